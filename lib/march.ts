@@ -1,0 +1,40 @@
+// The float64 twin of shaders/march/raymarch.glsl (and raymarch2.glsl): the reference every GPU
+// march is checked against. The loop is the GLSL loop, line for line.
+import { type Vec, along, dot } from './vec.ts';
+
+export type MarchStatus = 'hit' | 'miss' | 'out-of-steps';
+export type MarchResult = { t: number; steps: number; status: MarchStatus };
+export type MarchOptions = {
+    /** Evaluations of the field at most; the loop's bound. */
+    maxSteps: number;
+    /** Relative surface epsilon: a hit is f ≤ max(epsilon, FLOAT32_RESOLUTION) · t. */
+    epsilon: number;
+    /** A march whose t passes this is a miss. */
+    far: number;
+};
+/** Called once per evaluation with the parameter and the field value there (the stepper draws these). */
+export type MarchVisitor = (t: number, distance: number) => void;
+
+export const FLOAT32_RESOLUTION = 1.1920929e-7;
+
+export function raymarch<V extends Vec>(map: (p: V) => number, ro: V, rd: V, options: MarchOptions, visit?: MarchVisitor): MarchResult {
+    const maxSteps = Number.isFinite(options.maxSteps) ? Math.max(0, Math.floor(options.maxSteps)) : 0;
+    const threshold = Math.max(options.epsilon, FLOAT32_RESOLUTION);
+    let t = 0;
+    const lengthSquared = dot(rd, rd);
+    if (!(lengthSquared > 0 && isFinite32(lengthSquared))) return { t: 0, steps: 0, status: 'miss' };
+    for (let i = 0; i < maxSteps; i++) {
+        const d = map(along(ro, rd, t));
+        if (!isFinite32(d)) return { t, steps: i + 1, status: 'miss' };
+        visit?.(t, d);
+        if (d <= threshold * t) return { t, steps: i + 1, status: 'hit' };
+        t += d;
+        if (t > options.far) return { t, steps: i + 1, status: 'miss' };
+    }
+    return { t, steps: maxSteps, status: 'out-of-steps' };
+}
+
+// Mirrors marchValueIsFinite() in march.glsl, whose bound is the float32 range.
+function isFinite32(x: number): boolean {
+    return Math.abs(x) < 3.0e38;
+}

@@ -1,0 +1,46 @@
+// Twin of shaders/scenes/field-slicer.frag: the same field, camera and panel layout in float64, so
+// tests can say what every pixel of the slicer must be.
+import { pinholeRay } from '../camera.ts';
+import { sdSphere } from '../sdf.ts';
+import type { MarchOptions } from '../march.ts';
+import type { Vec2, Vec3 } from '../vec.ts';
+
+export const SLICER = {
+    radius: 0.7,
+    eye: [2.3, 1.5, 3.1] as Vec3,
+    focal: 2.6,
+    sliceHalfSize: 1.2,
+    march: { maxSteps: 64, epsilon: 1e-3, far: 10 } satisfies MarchOptions,
+    sliceZRange: [-1, 1] as const,
+};
+
+/** The view's field: the sphere with everything in front of the plane z = sliceZ removed. */
+export function slicerViewMap(sliceZ: number): (p: Vec3) => number {
+    return (p) => Math.max(sdSphere(p, SLICER.radius), p[2] - sliceZ);
+}
+
+export type SlicerPixel =
+    | { panel: 'view'; ro: Vec3; rd: Vec3; pixel: number }
+    | { panel: 'slice'; p: Vec3; pixel: number };
+
+/** What the pixel whose centre is `fragCoord` (GL convention, y up) shows. */
+export function slicerPixel(fragCoord: Vec2, resolution: Vec2, sliceZ: number): SlicerPixel {
+    const wide = resolution[0] >= 1.5 * resolution[1];
+    const size: Vec2 = wide ? [0.5 * resolution[0], resolution[1]] : [resolution[0], 0.5 * resolution[1]];
+    const inView = wide ? fragCoord[0] < size[0] : fragCoord[1] >= size[1];
+    const origin: Vec2 = inView ? [0, wide ? 0 : size[1]] : [wide ? size[0] : 0, 0];
+    const shorter = Math.min(size[0], size[1]);
+    const uv: Vec2 = [(2 * (fragCoord[0] - origin[0]) - size[0]) / shorter, (2 * (fragCoord[1] - origin[1]) - size[1]) / shorter];
+    const pixel = 2 / shorter;
+    if (inView) {
+        const forward: Vec3 = [-SLICER.eye[0], -SLICER.eye[1], -SLICER.eye[2]];
+        return { panel: 'view', ro: SLICER.eye, rd: pinholeRay(forward, uv, SLICER.focal), pixel };
+    }
+    return { panel: 'slice', p: [uv[0] * SLICER.sliceHalfSize, uv[1] * SLICER.sliceHalfSize, sliceZ], pixel };
+}
+
+/** The slice through z is a circle of this radius, or empty (null) past the poles. */
+export function sliceRadius(sliceZ: number): number | null {
+    const squared = SLICER.radius ** 2 - sliceZ ** 2;
+    return squared >= 0 ? Math.sqrt(squared) : null;
+}

@@ -1,0 +1,40 @@
+// Plain-array vectors, [x, y] or [x, y, z], in float64: the twins' arithmetic.
+
+export type Vec = readonly number[];
+export type Vec2 = readonly [number, number];
+export type Vec3 = readonly [number, number, number];
+
+export function add<V extends Vec>(a: V, b: V): V {
+    return a.map((x, i) => x + b[i]) as unknown as V;
+}
+
+export function sub<V extends Vec>(a: V, b: V): V {
+    return a.map((x, i) => x - b[i]) as unknown as V;
+}
+
+export function scale<V extends Vec>(a: V, s: number): V {
+    return a.map((x) => x * s) as unknown as V;
+}
+
+/** a + t·d: the point at parameter t along a ray. */
+export function along<V extends Vec>(origin: V, direction: V, t: number): V {
+    return origin.map((x, i) => x + t * direction[i]) as unknown as V;
+}
+
+export function dot(a: Vec, b: Vec): number {
+    let sum = 0;
+    for (let i = 0; i < a.length; i++) sum += a[i] * b[i];
+    return sum;
+}
+
+export function length(a: Vec): number {
+    return Math.hypot(...a);
+}
+
+export function normalize<V extends Vec>(a: V): V {
+    return scale(a, 1 / length(a));
+}
+
+export function cross(a: Vec3, b: Vec3): Vec3 {
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+}

@@ -1,0 +1,201 @@
+// The base of every WebGL2 widget: it owns the canvas and its context (created when the figure
+// nears the viewport), sizes the drawing buffer to CSS size × devicePixelRatio, draws one frame per
+// state change and none while idle or off-screen, survives context loss, and shows compile errors
+// and a missing WebGL2 in the figure instead of a blank canvas.
+import { type ComposedShader, type Defines, composeShader } from './glsl/compose.ts';
+import type { LinkedShader } from './glsl/link.ts';
+import { type Program, createProgram } from './gl/program.ts';
+import { mountFigure, type FigureParts } from '../widgets/parts/figure.ts';
+import { CodePanel } from '../widgets/parts/code-panel.ts';
+import fullscreenVertex from '../shaders/common/fullscreen.vert';
+
+export type WidgetState = 'loading' | 'ready' | 'error' | 'no-webgl2';
+
+/** What a widget compiles: its scene and the defines (knobs and switched-on features) for it now. */
+export type ProgramSpec = { scene: LinkedShader; defines: Defines };
+
+/** The size of what is being drawn: the canvas's drawing buffer, or an offscreen target in tests. */
+export type Target = { width: number; height: number };
+
+export type PixelReadback = { width: number; height: number; data: Uint8Array | Float32Array };
+
+const PROGRAM_CACHE_SIZE = 8;
+
+export abstract class GLWidget<State extends object> {
+    readonly figure: HTMLElement;
+    readonly parts: FigureParts;
+    state: State;
+    protected gl: WebGL2RenderingContext | null = null;
+    private readonly codePanel: CodePanel;
+    private readonly programs = new Map<string, Program>();
+    private composed: ComposedShader | null = null;
+    private visible = false;
+    private frameRequested = false;
+    private pendingDraw = true;
+
+    constructor(figure: HTMLElement, initial: State) {
+        this.figure = figure;
+        this.state = initial;
+        this.parts = mountFigure(figure);
+        this.codePanel = new CodePanel(this.parts.codePanel);
+        this.setStatus('loading');
+        this.observe();
+    }
+
+    /** Merges a change into the state and schedules one frame. */
+    set(patch: Partial<State>): void {
+        this.state = { ...this.state, ...patch };
+        this.stateChanged();
+        this.invalidate();
+    }
+
+    /** Schedules one frame, if one is not already coming and the figure is on screen. */
+    invalidate(): void {
+        this.pendingDraw = true;
+        if (this.frameRequested || !this.visible || !this.gl || this.gl.isContextLost()) return;
+        this.frameRequested = true;
+        requestAnimationFrame(() => {
+            this.frameRequested = false;
+            this.frame();
+        });
+    }
+
+    /** Draws once into an offscreen target of exactly this size and reads it back (tests, export). */
+    renderPixels(width: number, height: number, options: { float?: boolean; defines?: Defines } = {}): PixelReadback {
+        const gl = this.requireContext();
+        const float = options.float === true;
+        if (float && !gl.getExtension('EXT_color_buffer_float')) throw new Error('EXT_color_buffer_float is missing');
+        const texture = gl.createTexture();
+        gl.bindTexture(gl.TEXTURE_2D, texture);
+        gl.texStorage2D(gl.TEXTURE_2D, 1, float ? gl.RGBA32F : gl.RGBA8, width, height);
+        const framebuffer = gl.createFramebuffer();
+        gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
+        gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
+        try {
+            const program = this.useProgram({ ...this.programSpec().defines, ...options.defines }, false);
+            gl.viewport(0, 0, width, height);
+            this.draw(gl, program, { width, height });
+            const data = float ? new Float32Array(width * height * 4) : new Uint8Array(width * height * 4);
+            gl.readPixels(0, 0, width, height, gl.RGBA, float ? gl.FLOAT : gl.UNSIGNED_BYTE, data);
+            return { width, height, data };
+        } finally {
+            gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+            gl.deleteFramebuffer(framebuffer);
+            gl.deleteTexture(texture);
+            this.invalidate();
+        }
+    }
+
+    /** The composed fragment source the widget runs now (what its code panel shows). */
+    get source(): ComposedShader | null {
+        return this.composed;
+    }
+
+    /** What to compile for the current state. */
+    protected abstract programSpec(): ProgramSpec;
+
+    /** Draws the frame; the viewport is already set to the target. */
+    protected abstract draw(gl: WebGL2RenderingContext, program: Program, target: Target): void;
+
+    /** Called after every set(): readouts and knobs follow the state here. */
+    protected stateChanged(): void {}
+
+    protected setStatus(status: WidgetState): void {
+        this.figure.dataset.state = status;
+    }
+
+    private frame(): void {
+        const gl = this.gl;
+        if (!gl || gl.isContextLost() || !this.visible) return;
+        this.pendingDraw = false;
+        this.resizeDrawingBuffer();
+        try {
+            const program = this.useProgram(this.programSpec().defines, true);
+            gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+            this.draw(gl, program, { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight });
+            this.parts.showError(null);
+            this.setStatus('ready');
+        } catch (error) {
+            this.parts.showError(error instanceof Error ? error.message : String(error));
+            this.setStatus('error');
+        }
+    }
+
+    /** Compiles (or takes from the cache) and binds the program for these defines. */
+    private useProgram(defines: Defines, shownInPanel: boolean): Program {
+        const gl = this.requireContext();
+        const spec = this.programSpec();
+        const composed = composeShader(spec.scene, defines);
+        if (shownInPanel && composed.source !== this.composed?.source) {
+            this.composed = composed;
+            this.codePanel.show(spec.scene, defines, composed.source);
+        }
+        let program = this.programs.get(composed.source);
+        if (!program) {
+            program = createProgram(gl, composeShader(fullscreenVertex), composed);
+            this.programs.set(composed.source, program);
+            if (this.programs.size > PROGRAM_CACHE_SIZE) this.evictOldestProgram(gl);
+        }
+        gl.useProgram(program.id);
+        return program;
+    }
+
+    private evictOldestProgram(gl: WebGL2RenderingContext): void {
+        const [source, program] = this.programs.entries().next().value!;
+        gl.deleteProgram(program.id);
+        this.programs.delete(source);
+    }
+
+    private requireContext(): WebGL2RenderingContext {
+        if (!this.gl) this.createContext();
+        if (!this.gl) throw new Error('WebGL2 is not available');
+        return this.gl;
+    }
+
+    private observe(): void {
+        const near = new IntersectionObserver(
+            (entries) => {
+                const entry = entries[entries.length - 1];
+                this.visible = entry.isIntersecting;
+                if (this.visible && !this.gl) this.createContext();
+                if (this.visible && this.pendingDraw) this.invalidate();
+            },
+            { rootMargin: '200px 0px' },
+        );
+        near.observe(this.figure);
+        new ResizeObserver(() => this.invalidate()).observe(this.parts.canvas);
+    }
+
+    private createContext(): void {
+        const canvas = this.parts.canvas;
+        const gl = canvas.getContext('webgl2', { antialias: false, premultipliedAlpha: false, preserveDrawingBuffer: false });
+        if (!gl) {
+            this.parts.showNoWebGL2();
+            this.setStatus('no-webgl2');
+            return;
+        }
+        this.gl = gl;
+        canvas.addEventListener('webglcontextlost', (event) => {
+            // Without preventDefault the browser never offers the context back.
+            event.preventDefault();
+            this.programs.clear();
+            this.setStatus('loading');
+        });
+        canvas.addEventListener('webglcontextrestored', () => {
+            this.pendingDraw = true;
+            this.invalidate();
+        });
+        this.invalidate();
+    }
+
+    private resizeDrawingBuffer(): void {
+        const canvas = this.parts.canvas;
+        const ratio = window.devicePixelRatio || 1;
+        const width = Math.max(1, Math.round(canvas.clientWidth * ratio));
+        const height = Math.max(1, Math.round(canvas.clientHeight * ratio));
+        if (canvas.width !== width || canvas.height !== height) {
+            canvas.width = width;
+            canvas.height = height;
+        }
+    }
+}

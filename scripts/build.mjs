@@ -1,0 +1,44 @@
+// Builds the static site into dist/: pages with their TeX typeset as MathML, one bundled script
+// (each widget a chunk of its own), styles and images. Every URL is relative.
+import { build } from 'esbuild';
+import { cpSync, mkdirSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { shaderPlugin } from './shader-plugin.mjs';
+import { typesetMath } from './typeset.mjs';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+const dist = join(root, 'dist');
+
+export async function buildSite({ quiet = false } = {}) {
+    rmSync(dist, { recursive: true, force: true });
+    mkdirSync(join(dist, 'levels'), { recursive: true });
+
+    await build({
+        entryPoints: [join(root, 'site/main.ts')],
+        outdir: join(dist, 'assets'),
+        bundle: true,
+        splitting: true,
+        format: 'esm',
+        target: 'es2022',
+        minify: true,
+        sourcemap: 'linked',
+        chunkNames: 'chunks/[name]-[hash]',
+        plugins: [shaderPlugin(root)],
+        logLevel: quiet ? 'error' : 'warning',
+    });
+
+    const pages = ['index.html', ...readdirSync(join(root, 'levels')).filter((f) => f.endsWith('.html')).map((f) => `levels/${f}`)];
+    for (const page of pages) {
+        const html = readFileSync(join(root, page), 'utf8');
+        writeFileSync(join(dist, page), typesetMath(html, page));
+    }
+    cpSync(join(root, 'styles'), join(dist, 'styles'), { recursive: true });
+    cpSync(join(root, 'images'), join(dist, 'images'), { recursive: true });
+    if (!quiet) console.log(`built ${pages.length} pages into dist/`);
+    return { dist, pages };
+}
+
+if (process.argv[1] === fileURLToPath(import.meta.url)) {
+    await buildSite();
+}

@@ -1,0 +1,18 @@
+// shaders/march/raymarch2.glsl — the 2D form of raymarch(), for scenes drawn in a plane (Level 3's stepper).
+/* use: March raymarch(vec2 ro, vec2 rd) — march the scene's float map(vec2 p); the same loop and
+   the same three knobs as the 3D form in raymarch.glsl */
+#include "march.glsl"
+
+March raymarch(vec2 ro, vec2 rd) {
+    float t = 0.0;
+    float lengthSquared = dot(rd, rd);
+    if (!(lengthSquared > 0.0 && marchValueIsFinite(lengthSquared))) return March(0.0, 0, MARCH_MISS);
+    for (int i = 0; i < MAX_STEPS; i++) {
+        float d = map(ro + t * rd);
+        if (!marchValueIsFinite(d)) return March(t, i + 1, MARCH_MISS);
+        if (d <= max(SURFACE_EPSILON, FLOAT32_RESOLUTION) * t) return March(t, i + 1, MARCH_HIT);
+        t += d;
+        if (t > FAR_LIMIT) return March(t, i + 1, MARCH_MISS);
+    }
+    return March(t, MAX_STEPS, MARCH_OUT_OF_STEPS);
+}

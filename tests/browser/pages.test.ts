@@ -1,0 +1,43 @@
+// Every page loads on both software back ends with every widget ready, no console error or
+// warning, and no request to any other origin.
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import type { Browser } from 'playwright-core';
+import { readdirSync } from 'node:fs';
+import { join } from 'node:path';
+import { BACKENDS, type Backend, ROOT, type Site, launch, openPage, rendererOf, serveSite, waitForWidgets } from '../helpers/browser.ts';
+
+const pages = ['index.html', ...readdirSync(join(ROOT, 'dist/levels')).filter((f) => f.endsWith('.html')).map((f) => `levels/${f}`)];
+
+for (const backend of Object.keys(BACKENDS) as Backend[]) {
+    describe(`every page on ${backend}`, () => {
+        let browser: Browser;
+        let site: Site;
+        before(async () => {
+            [browser, site] = await Promise.all([launch(backend), serveSite()]);
+        });
+        after(async () => {
+            await browser?.close();
+            await site?.close();
+        });
+
+        test(`the renderer is ${backend}`, async () => {
+            const { page } = await openPage(browser, site.url);
+            assert.match(await rendererOf(page), BACKENDS[backend].renderer);
+            await page.close();
+        });
+
+        for (const path of pages) {
+            test(`${path} loads with every widget ready and nothing on the console`, async () => {
+                const { page, problems } = await openPage(browser, site.url + path);
+                await waitForWidgets(page);
+                const states = await page.locator('figure[data-widget]').evaluateAll((figures) =>
+                    figures.map((f) => `${(f as HTMLElement).dataset.widget}: ${(f as HTMLElement).dataset.state}`));
+                assert.deepEqual(states.filter((s) => !s.endsWith(': ready')), [], 'widgets not ready');
+                assert.deepEqual(problems.console, []);
+                assert.deepEqual(problems.foreignRequests, []);
+                await page.close();
+            });
+        }
+    });
+}

@@ -1,0 +1,68 @@
+// Launches Debian's Chromium on one of the two software WebGL2 back ends and serves dist/, with
+// every console message, page error and foreign request collected for the test to assert on.
+import { type Browser, type Page, chromium } from 'playwright-core';
+import { join } from 'node:path';
+// @ts-expect-error: a plain JavaScript module of the project's scripts.
+import { serve } from '../../scripts/static-server.mjs';
+
+export type Backend = 'llvmpipe' | 'swiftshader';
+
+const COMMON_FLAGS = [
+    '--no-sandbox', '--headless', '--no-first-run', '--disable-background-networking', '--disable-component-update',
+    '--disable-sync', '--force-device-scale-factor=1', '--force-color-profile=srgb', '--hide-scrollbars',
+];
+
+export const BACKENDS: Record<Backend, { flags: string[]; renderer: RegExp }> = {
+    llvmpipe: { flags: ['--use-gl=angle', '--use-angle=gl-egl', '--ignore-gpu-blocklist'], renderer: /llvmpipe/ },
+    swiftshader: { flags: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader'], renderer: /SwiftShader/ },
+};
+
+export const ROOT = process.env.SIGNED_DISTANCE_ROOT ?? process.cwd();
+
+export async function launch(backend: Backend | 'no-webgl', extraFlags: string[] = []): Promise<Browser> {
+    const flags = backend === 'no-webgl' ? ['--disable-webgl', '--disable-3d-apis'] : BACKENDS[backend].flags;
+    return chromium.launch({ executablePath: '/usr/bin/chromium', args: [...COMMON_FLAGS, ...flags, ...extraFlags] });
+}
+
+export type Site = { url: string; close(): Promise<void> };
+
+export function serveSite(): Promise<Site> {
+    return serve(join(ROOT, 'dist'));
+}
+
+/** What a page said and asked for that a clean page never does. */
+export type PageProblems = { console: string[]; foreignRequests: string[] };
+
+export async function openPage(browser: Browser, url: string, viewport = { width: 1100, height: 900 }): Promise<{ page: Page; problems: PageProblems }> {
+    const page = await browser.newPage({ viewport });
+    const problems: PageProblems = { console: [], foreignRequests: [] };
+    const origin = new URL(url).origin;
+    page.on('console', (message) => {
+        if (message.type() === 'error' || message.type() === 'warning') problems.console.push(`${message.type()}: ${message.text()}`);
+    });
+    page.on('pageerror', (error) => problems.console.push(`pageerror: ${error.message}`));
+    page.on('request', (request) => {
+        const requested = new URL(request.url());
+        if (!['data:', 'blob:'].includes(requested.protocol) && requested.origin !== origin) problems.foreignRequests.push(request.url());
+    });
+    await page.goto(url);
+    return { page, problems };
+}
+
+/** The renderer string of the page's WebGL2, so a test fails when the back end is not the one asked for. */
+export async function rendererOf(page: Page): Promise<string> {
+    return page.evaluate(() => {
+        const gl = document.createElement('canvas').getContext('webgl2');
+        if (!gl) return 'no WebGL2';
+        const info = gl.getExtension('WEBGL_debug_renderer_info');
+        return String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+    });
+}
+
+/** Scrolls each widget figure into view and waits until none is still loading. */
+export async function waitForWidgets(page: Page): Promise<void> {
+    for (const figure of await page.locator('figure[data-widget]').all()) {
+        await figure.scrollIntoViewIfNeeded();
+        await page.waitForFunction((node) => node?.getAttribute('data-state') !== 'loading', await figure.elementHandle(), { timeout: 20_000 });
+    }
+}

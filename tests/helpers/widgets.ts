@@ -1,0 +1,32 @@
+// Drives a mounted widget from a test: set its state, render it offscreen at an exact size, read
+// its pixels back (RGBA8 for goldens, RGBA32F for the raw march values of RAW_OUTPUT).
+import type { Page } from 'playwright-core';
+import type { Rgba } from './images.ts';
+import { flipRows } from './images.ts';
+
+export type RawPixels = { width: number; height: number; data: number[] };
+
+export async function setWidgetState(page: Page, widget: string, patch: Record<string, unknown>): Promise<void> {
+    await page.evaluate(({ widget, patch }) => {
+        const figure = document.querySelector<HTMLElement>(`figure[data-widget="${widget}"]`)!;
+        window.signedDistance.widgets.get(figure)!.set(patch);
+    }, { widget, patch });
+}
+
+/** Renders the widget at exactly width × height and returns top-down RGBA8. */
+export async function renderWidget(page: Page, widget: string, width: number, height: number): Promise<Rgba> {
+    const data = await page.evaluate(({ widget, width, height }) => {
+        const figure = document.querySelector<HTMLElement>(`figure[data-widget="${widget}"]`)!;
+        return Array.from(window.signedDistance.widgets.get(figure)!.renderPixels(width, height).data);
+    }, { widget, width, height });
+    return flipRows({ width, height, data: Uint8Array.from(data) });
+}
+
+/** Renders the widget's RAW_OUTPUT variant into a float target; rows bottom-up, as gl_FragCoord counts. */
+export async function renderRaw(page: Page, widget: string, width: number, height: number): Promise<RawPixels> {
+    const data = await page.evaluate(({ widget, width, height }) => {
+        const figure = document.querySelector<HTMLElement>(`figure[data-widget="${widget}"]`)!;
+        return Array.from(window.signedDistance.widgets.get(figure)!.renderPixels(width, height, { float: true, defines: { RAW_OUTPUT: true } }).data);
+    }, { widget, width, height });
+    return { width, height, data };
+}

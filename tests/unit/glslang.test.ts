@@ -1,0 +1,61 @@
+// Every composed shader through glslangValidator: a CPU-only compile check of each scene with the
+// knobs set and with each of its optional features switched on in turn.
+import { describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, readdirSync, writeFileSync, existsSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { type Defines, composeShader } from '../../lib/glsl/compose.ts';
+import { linkShader } from '../../lib/glsl/link.ts';
+import { mapCompileLog } from '../../lib/glsl/log.ts';
+import { marchDefines } from '../../widgets/parts/march-knobs.ts';
+import { ROOT } from '../helpers/browser.ts';
+
+const SHADERS = join(ROOT, 'shaders');
+const read = (path: string) => (existsSync(join(SHADERS, path)) ? readFileSync(join(SHADERS, path), 'utf8') : undefined);
+const work = mkdtempSync(join(tmpdir(), 'glslang-'));
+
+function validate(source: string, stage: 'frag' | 'vert'): { ok: boolean; log: string } {
+    const file = join(work, `shader.${stage}`);
+    writeFileSync(file, source);
+    try {
+        execFileSync('glslangValidator', [file], { encoding: 'utf8' });
+        return { ok: true, log: '' };
+    } catch (error) {
+        return { ok: false, log: String((error as { stdout?: string }).stdout ?? error) };
+    }
+}
+
+const entries = [
+    ...readdirSync(join(SHADERS, 'scenes')).map((f) => `scenes/${f}`),
+    ...readdirSync(join(SHADERS, 'common')).filter((f) => /\.(frag|vert)$/.test(f)).map((f) => `common/${f}`),
+];
+const knobs = marchDefines({ maxSteps: 64, epsilon: 1e-3, far: 20 });
+
+describe('glslangValidator accepts every composed shader', () => {
+    for (const entry of entries) {
+        const linked = linkShader(entry, read);
+        const features = [...new Set(linked.segments.flatMap((s) => s.lines).flatMap((line) => /^\s*#\s*ifn?def\s+(\w+)/.exec(line)?.[1] ?? []))]
+            .filter((name) => !(name in knobs));
+        const variants: [string, Defines][] = [['as shipped', knobs], ...features.map((f): [string, Defines] => [f, { ...knobs, [f]: true }])];
+        for (const [name, defines] of variants) {
+            test(`${entry} (${name})`, () => {
+                const composed = composeShader(linked, defines);
+                const result = validate(composed.source, entry.endsWith('.vert') ? 'vert' : 'frag');
+                assert.ok(result.ok, mapCompileLog(result.log.split('\n').slice(1).join('\n'), composed.files));
+            });
+        }
+    }
+
+    test('a compile error maps back to the library file and line that hold it', () => {
+        const tree: Record<string, string> = {
+            'e.frag': '#version 300 es\nprecision highp float;\n#include "lib/broken.glsl"\nout vec4 c;\nvoid main() { c = vec4(f()); }',
+            'lib/broken.glsl': '// two lines of header\n// before the body\nfloat f() { return undeclaredName; }',
+        };
+        const composed = composeShader(linkShader('e.frag', (p) => tree[p]));
+        const result = validate(composed.source, 'frag');
+        assert.equal(result.ok, false);
+        assert.match(mapCompileLog(result.log, composed.files), /^shaders\/lib\/broken\.glsl:3: error: 'undeclaredName' : undeclared identifier/m);
+    });
+});

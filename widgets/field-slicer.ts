@@ -1,0 +1,46 @@
+// widgets/field-slicer.ts — Level 3, "Same formulas, three components": a movable plane cuts the
+// 3D field length(p) − 0.7, and the slice is painted as a Level-1 distance picture.
+import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
+import { type Program, setUniforms } from '../lib/gl/program.ts';
+import { SLICER, sliceRadius } from '../lib/scenes/field-slicer.ts';
+import scene from '../shaders/scenes/field-slicer.frag';
+import { marchDefines } from './parts/march-knobs.ts';
+import { addReadout, addSlider, formatFixed } from './parts/knobs.ts';
+
+type State = { sliceZ: number };
+
+export default class FieldSlicer extends GLWidget<State> {
+    private readonly readout: HTMLOutputElement;
+
+    constructor(figure: HTMLElement) {
+        super(figure, { sliceZ: 0.3 });
+        addSlider(this.parts.knobs, {
+            label: 'plane z',
+            description: 'height of the slicing plane along z',
+            min: SLICER.sliceZRange[0],
+            max: SLICER.sliceZRange[1],
+            step: 0.01,
+            value: this.state.sliceZ,
+            format: formatFixed(2),
+            onInput: (sliceZ) => this.set({ sliceZ }),
+        });
+        this.readout = addReadout(this.parts.knobs, 'what the slice holds');
+        this.stateChanged();
+    }
+
+    protected override stateChanged(): void {
+        const radius = sliceRadius(this.state.sliceZ);
+        this.readout.textContent = radius === null
+            ? 'slice: empty — the plane has passed the pole'
+            : `slice: a circle of radius ${radius.toFixed(3)}`;
+    }
+
+    protected programSpec(): ProgramSpec {
+        return { scene, defines: marchDefines(SLICER.march) };
+    }
+
+    protected draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
+        setUniforms(gl, program, { u_resolution: [target.width, target.height], u_sliceZ: this.state.sliceZ });
+        gl.drawArrays(gl.TRIANGLES, 0, 3);
+    }
+}

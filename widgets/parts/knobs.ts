@@ -1,0 +1,95 @@
+// Knobs under a picture: real, labelled form controls that show their symbol and value
+// (`ε = 1.0e-3`) in monospace digits. Every value is clamped to the knob's range, so a knob can
+// never hand a widget something unsafe.
+import { element } from './figure.ts';
+
+export type SliderSpec = {
+    /** What the label shows before the value: a symbol or name, e.g. `ε` or `MAX_STEPS`. */
+    label: string;
+    /** Spoken description for screen readers, e.g. "surface epsilon". */
+    description: string;
+    min: number;
+    max: number;
+    /** Step in value units; in log scale, the step of log10(value). */
+    step: number;
+    value: number;
+    scale?: 'linear' | 'log';
+    format: (value: number) => string;
+    onInput: (value: number) => void;
+};
+
+export type Slider = { input: HTMLInputElement; set(value: number): void };
+
+export function clamp(x: number, min: number, max: number): number {
+    return Number.isFinite(x) ? Math.min(max, Math.max(min, x)) : min;
+}
+
+export function addSlider(container: HTMLElement, spec: SliderSpec): Slider {
+    const log = spec.scale === 'log';
+    const toInput = (v: number) => (log ? Math.log10(v) : v);
+    const fromInput = (x: number) => clamp(log ? 10 ** x : x, spec.min, spec.max);
+
+    const label = element('label', 'knob');
+    const text = element('span', 'knob-label');
+    const input = element('input');
+    input.type = 'range';
+    input.min = String(toInput(spec.min));
+    input.max = String(toInput(spec.max));
+    input.step = String(spec.step);
+    input.setAttribute('aria-label', spec.description);
+    label.append(text, input);
+    container.append(label);
+
+    const show = (value: number) => {
+        const shown = `${spec.label} = ${spec.format(value)}`;
+        text.textContent = shown;
+        input.setAttribute('aria-valuetext', shown);
+    };
+    const set = (value: number) => {
+        const safe = clamp(value, spec.min, spec.max);
+        input.value = String(toInput(safe));
+        show(safe);
+    };
+    input.addEventListener('input', () => {
+        const value = fromInput(Number(input.value));
+        show(value);
+        spec.onInput(value);
+    });
+    set(spec.value);
+    return { input, set };
+}
+
+export function addToggle(container: HTMLElement, labelText: string, checked: boolean, onChange: (on: boolean) => void): HTMLInputElement {
+    const label = element('label', 'knob knob-toggle');
+    const input = element('input');
+    input.type = 'checkbox';
+    input.checked = checked;
+    input.addEventListener('change', () => onChange(input.checked));
+    label.append(input, element('span', 'knob-label', labelText));
+    container.append(label);
+    return input;
+}
+
+export function addButton(container: HTMLElement, text: string, onClick: () => void): HTMLButtonElement {
+    const button = element('button', 'knob-button', text);
+    button.type = 'button';
+    button.addEventListener('click', onClick);
+    container.append(button);
+    return button;
+}
+
+/** A live readout beside the knobs, e.g. the slice's radius. */
+export function addReadout(container: HTMLElement, description: string): HTMLOutputElement {
+    const output = element('output', 'readout');
+    output.setAttribute('aria-label', description);
+    container.append(output);
+    return output;
+}
+
+export function formatExponent(x: number): string {
+    return x.toExponential(1);
+}
+
+export function formatFixed(digits: number): (x: number) => string {
+    return (x) => x.toFixed(digits).replace(/^-(0\.0*)$/, '$1');
+}
