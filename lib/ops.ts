@@ -1,5 +1,7 @@
 // Float64 twins of the operators in shaders/ops/, labelled as their GLSL headers are.
-import type { FieldLabel } from './sdf.ts';
+import type { FieldLabel } from './labels.ts';
+import { sdCircle } from './sdf.ts';
+import type { Vec2 } from './vec.ts';
 
 /** shaders/ops/opSmoothUnion.glsl — the polynomial smooth minimum with blend radius k. */
 export function opSmoothUnion(a: number, b: number, k: number): number {
@@ -8,5 +10,8 @@ export function opSmoothUnion(a: number, b: number, k: number): number {
 }
 
 export const operatorLabels: Record<string, FieldLabel> = {
-    opSmoothUnion: { kind: 'bound', lipschitz: 1 },
+    opSmoothUnion: {
+        kind: 'bound', lipschitz: 1, dims: 2,
+        example: (p) => opSmoothUnion(sdCircle([p[0] - 0.3, p[1]] as Vec2, 0.4), sdCircle([p[0] + 0.35, p[1] - 0.1] as Vec2, 0.3), 0.3),
+    },
 };

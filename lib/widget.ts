@@ -5,8 +5,10 @@
 import { type ComposedShader, type Defines, composeShader } from './glsl/compose.ts';
 import type { LinkedShader } from './glsl/link.ts';
 import { type Program, createProgram } from './gl/program.ts';
+import { type Schema, type StateOf, defaultState, sanitizePatch } from './state.ts';
 import { mountFigure, type FigureParts } from '../widgets/parts/figure.ts';
 import { CodePanel } from '../widgets/parts/code-panel.ts';
+import { addFigureActions, readPermalink } from '../widgets/parts/actions.ts';
 import fullscreenVertex from '../shaders/common/fullscreen.vert';
 
 export type WidgetState = 'loading' | 'ready' | 'error' | 'no-webgl2';
@@ -21,10 +23,11 @@ export type PixelReadback = { width: number; height: number; data: Uint8Array | 
 
 const PROGRAM_CACHE_SIZE = 8;
 
-export abstract class GLWidget<State extends object> {
+export abstract class GLWidget<S extends Schema> {
     readonly figure: HTMLElement;
     readonly parts: FigureParts;
-    state: State;
+    readonly schema: S;
+    state: StateOf<S>;
     protected gl: WebGL2RenderingContext | null = null;
     private readonly codePanel: CodePanel;
     private readonly programs = new Map<string, Program>();
@@ -33,20 +36,29 @@ export abstract class GLWidget<State extends object> {
     private frameRequested = false;
     private pendingDraw = true;
 
-    constructor(figure: HTMLElement, initial: State) {
+    /** The state starts at the schema's defaults, overridden by a permalink naming this figure. */
+    constructor(figure: HTMLElement, schema: S) {
         this.figure = figure;
-        this.state = initial;
+        this.schema = schema;
+        this.state = { ...defaultState(schema), ...readPermalink(figure, schema) };
         this.parts = mountFigure(figure);
         this.codePanel = new CodePanel(this.parts.codePanel);
+        addFigureActions(this);
         this.setStatus('loading');
         this.observe();
     }
 
-    /** Merges a change into the state and schedules one frame. */
-    set(patch: Partial<State>): void {
-        this.state = { ...this.state, ...patch };
+    /** Merges a change into the state, each value clamped to its schema, and schedules one frame. */
+    set(patch: Partial<StateOf<S>> | Record<string, unknown>): void {
+        this.state = { ...this.state, ...sanitizePatch(this.schema, patch) };
         this.stateChanged();
         this.invalidate();
+    }
+
+    /** Draws a frame now and hands the canvas's picture to `use` while it is still valid. */
+    snapshot(use: (canvas: HTMLCanvasElement) => void): void {
+        if (this.gl && !this.gl.isContextLost()) this.frame(true);
+        use(this.parts.canvas);
     }
 
     /** Schedules one frame, if one is not already coming and the figure is on screen. */
@@ -100,13 +112,19 @@ export abstract class GLWidget<State extends object> {
     /** Called after every set(): readouts and knobs follow the state here. */
     protected stateChanged(): void {}
 
+    /** Creates what the widget keeps on the GPU besides programs (textures, buffers); runs again after a context loss. */
+    protected setup(_gl: WebGL2RenderingContext): void {}
+
+    /** Draws a still picture with the float64 twin when WebGL2 is missing; without it the figure shows a note only. */
+    protected drawFallback?(context: CanvasRenderingContext2D, width: number, height: number): void;
+
     protected setStatus(status: WidgetState): void {
         this.figure.dataset.state = status;
     }
 
-    private frame(): void {
+    private frame(force = false): void {
         const gl = this.gl;
-        if (!gl || gl.isContextLost() || !this.visible) return;
+        if (!gl || gl.isContextLost() || (!this.visible && !force)) return;
         this.pendingDraw = false;
         this.resizeDrawingBuffer();
         try {
@@ -170,11 +188,11 @@ export abstract class GLWidget<State extends object> {
         const canvas = this.parts.canvas;
         const gl = canvas.getContext('webgl2', { antialias: false, premultipliedAlpha: false, preserveDrawingBuffer: false });
         if (!gl) {
-            this.parts.showNoWebGL2();
-            this.setStatus('no-webgl2');
+            this.showFallback();
             return;
         }
         this.gl = gl;
+        this.setup(gl);
         canvas.addEventListener('webglcontextlost', (event) => {
             // Without preventDefault the browser never offers the context back.
             event.preventDefault();
@@ -182,10 +200,25 @@ export abstract class GLWidget<State extends object> {
             this.setStatus('loading');
         });
         canvas.addEventListener('webglcontextrestored', () => {
+            this.setup(gl);
             this.pendingDraw = true;
             this.invalidate();
         });
         this.invalidate();
+    }
+
+    private showFallback(): void {
+        this.setStatus('no-webgl2');
+        const context = this.drawFallback && this.parts.replaceWithCanvas2D();
+        if (!context || !this.drawFallback) {
+            this.parts.showNoWebGL2();
+            return;
+        }
+        const { canvas } = context;
+        canvas.width = Math.max(1, Math.round(canvas.clientWidth / 2));
+        canvas.height = Math.max(1, Math.round(canvas.clientHeight / 2));
+        this.drawFallback(context, canvas.width, canvas.height);
+        this.parts.showNoWebGL2(true);
     }
 
     private resizeDrawingBuffer(): void {

@@ -33,7 +33,10 @@ export async function buildSite({ quiet = false } = {}) {
         const html = readFileSync(join(root, page), 'utf8');
         writeFileSync(join(dist, page), typesetMath(html, page));
     }
-    cpSync(join(root, 'styles'), join(dist, 'styles'), { recursive: true });
+    // One stylesheet: the site's look first, then each part's own file in name order.
+    const sheets = readdirSync(join(root, 'styles')).filter((f) => f.endsWith('.css')).sort((a, b) => (a === 'site.css' ? -1 : b === 'site.css' ? 1 : a.localeCompare(b)));
+    mkdirSync(join(dist, 'styles'));
+    writeFileSync(join(dist, 'styles/site.css'), sheets.map((f) => `/* styles/${f} */\n${readFileSync(join(root, 'styles', f), 'utf8')}`).join('\n'));
     cpSync(join(root, 'images'), join(dist, 'images'), { recursive: true });
     if (!quiet) console.log(`built ${pages.length} pages into dist/`);
     return { dist, pages };

@@ -1,17 +1,19 @@
 // The site's one script: mounts each <figure data-widget="…"> with its widget module, loaded
 // only on pages that show it.
 import type { GLWidget } from '../lib/widget.ts';
+import type { Schema } from '../lib/state.ts';
 
-type WidgetModule = { default: new (figure: HTMLElement) => GLWidget<object> };
+type AnyWidget = GLWidget<Schema>;
+type WidgetModule = { default: new (figure: HTMLElement) => AnyWidget };
 
 declare global {
     interface Window {
         /** Every mounted widget, for tests and the curious reader's console. */
-        signedDistance: { widgets: Map<HTMLElement, GLWidget<object>> };
+        signedDistance: { widgets: Map<HTMLElement, AnyWidget> };
     }
 }
 
-const widgets = new Map<HTMLElement, GLWidget<object>>();
+const widgets = new Map<HTMLElement, AnyWidget>();
 window.signedDistance = { widgets };
 
 for (const figure of document.querySelectorAll<HTMLElement>('figure[data-widget]')) {

@@ -4,21 +4,24 @@ import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
 import { type Program, setUniforms } from '../lib/gl/program.ts';
 import { SLICER, sliceRadius } from '../lib/scenes/field-slicer.ts';
 import scene from '../shaders/scenes/field-slicer.frag';
+import type { Schema } from '../lib/state.ts';
 import { marchDefines } from './parts/march-knobs.ts';
-import { addReadout, addSlider, formatFixed } from './parts/knobs.ts';
+import { type Slider, addReadout, addSlider, formatFixed } from './parts/knobs.ts';
 
-type State = { sliceZ: number };
+const SCHEMA = {
+    sliceZ: { kind: 'number', min: SLICER.sliceZRange[0], max: SLICER.sliceZRange[1], default: 0.3 },
+} satisfies Schema;
 
-export default class FieldSlicer extends GLWidget<State> {
+export default class FieldSlicer extends GLWidget<typeof SCHEMA> {
+    private readonly slider: Slider;
     private readonly readout: HTMLOutputElement;
 
     constructor(figure: HTMLElement) {
-        super(figure, { sliceZ: 0.3 });
-        addSlider(this.parts.knobs, {
+        super(figure, SCHEMA);
+        this.slider = addSlider(this.parts.knobs, {
             label: 'plane z',
             description: 'height of the slicing plane along z',
-            min: SLICER.sliceZRange[0],
-            max: SLICER.sliceZRange[1],
+            ...SCHEMA.sliceZ,
             step: 0.01,
             value: this.state.sliceZ,
             format: formatFixed(2),
@@ -29,6 +32,7 @@ export default class FieldSlicer extends GLWidget<State> {
     }
 
     protected override stateChanged(): void {
+        this.slider.set(this.state.sliceZ);
         const radius = sliceRadius(this.state.sliceZ);
         this.readout.textContent = radius === null
             ? 'slice: empty — the plane has passed the pole'

@@ -8,8 +8,10 @@ export type FigureParts = {
     codePanel: HTMLDetailsElement;
     /** Shows a mapped compile error over the picture, or clears it with null. */
     showError(message: string | null): void;
-    /** Replaces the picture with a note that WebGL2 is missing; the stage keeps its size. */
-    showNoWebGL2(): void;
+    /** Says that WebGL2 is missing: over the whole stage, or as a strip under a fallback picture. */
+    showNoWebGL2(underPicture?: boolean): void;
+    /** Swaps the WebGL canvas for a 2D one of the same size, for a picture drawn by the twin. */
+    replaceWithCanvas2D(): CanvasRenderingContext2D | null;
 };
 
 export function mountFigure(figure: HTMLElement): FigureParts {
@@ -22,12 +24,15 @@ export function mountFigure(figure: HTMLElement): FigureParts {
     stage.append(canvas, message);
 
     const knobs = element('div', 'knobs');
+    const parts = { canvas };
     const codePanel = element('details', 'code-panel');
     figure.querySelector('figcaption')?.after(stage, knobs, codePanel) ?? figure.append(stage, knobs, codePanel);
 
     return {
         stage,
-        canvas,
+        get canvas() {
+            return parts.canvas;
+        },
         knobs,
         codePanel,
         showError(text) {
@@ -38,13 +43,22 @@ export function mountFigure(figure: HTMLElement): FigureParts {
                 message.append(element('strong', '', 'This shader did not compile.'), element('pre', '', text));
             }
         },
-        showNoWebGL2() {
+        showNoWebGL2(underPicture = false) {
             message.hidden = false;
-            message.className = 'stage-message stage-note';
+            message.className = underPicture ? 'stage-message stage-note stage-note-strip' : 'stage-message stage-note';
             message.replaceChildren(
-                element('p', '', 'This figure is drawn live with WebGL2, which this browser did not provide.'),
-                element('p', '', 'The text around it tells the same story.'),
+                element('p', '', underPicture
+                    ? 'A still picture computed on the CPU: this browser did not provide WebGL2 for the live figure.'
+                    : 'This figure is drawn live with WebGL2, which this browser did not provide.'),
+                ...(underPicture ? [] : [element('p', '', 'The text around it tells the same story.')]),
             );
+        },
+        replaceWithCanvas2D() {
+            const replacement = element('canvas', 'stage-canvas');
+            for (const name of ['role', 'aria-label']) replacement.setAttribute(name, parts.canvas.getAttribute(name) ?? '');
+            parts.canvas.replaceWith(replacement);
+            parts.canvas = replacement;
+            return replacement.getContext('2d');
         },
     };
 }

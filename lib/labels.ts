@@ -1,0 +1,11 @@
+// How a twin declares what its GLSL file's header says: exact or bound, and its Lipschitz constant
+// L (|f(p) − f(q)| ≤ L·|p − q|), with an example field that tests sample to check the claim.
+import type { Vec } from './vec.ts';
+
+export type FieldLabel = {
+    kind: 'exact' | 'bound';
+    lipschitz: number;
+    dims: 2 | 3;
+    /** A field built with the function and typical arguments, sampled by the Lipschitz test. */
+    example: (p: Vec) => number;
+};
