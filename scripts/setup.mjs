@@ -1,7 +1,8 @@
 // Installs what a fresh clone is missing: npm packages from the lock file and, with --browser,
 // Debian's chromium and glslang-tools (through apt-get when running as root).
 import { execFileSync } from 'node:child_process';
-import { existsSync, statSync } from 'node:fs';
+import { createHash } from 'node:crypto';
+import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -15,10 +16,13 @@ function run(command, args) {
     execFileSync(command, args, { cwd: root, stdio: 'inherit', env: { ...process.env, DEBIAN_FRONTEND: 'noninteractive' } });
 }
 
-const installed = join(root, 'node_modules/.package-lock.json');
-if (!existsSync(installed) || statSync(installed).mtimeMs < statSync(join(root, 'package-lock.json')).mtimeMs) {
+// node_modules remembers which lock file it was installed from; a changed lock file reinstalls.
+const lockHash = createHash('sha256').update(readFileSync(join(root, 'package-lock.json'))).digest('hex');
+const stamp = join(root, 'node_modules/.installed-from-lock');
+if (!existsSync(stamp) || readFileSync(stamp, 'utf8') !== lockHash) {
     console.log('setup: installing npm packages from package-lock.json');
     run('npm', ['ci', '--no-audit', '--no-fund']);
+    writeFileSync(stamp, lockHash);
 }
 
 if (process.argv.includes('--browser')) {
