@@ -1,0 +1,30 @@
+// A choice knob: a labelled group of radio buttons (arrow keys move between them), for a widget's
+// choice fields such as which shape or which way to paint.
+import { element } from './figure.ts';
+
+export type ChoiceOption<T extends string> = { value: T; label: string };
+
+export type Choice<T extends string> = { set(value: T): void };
+
+let groups = 0;
+
+export function addChoice<T extends string>(container: HTMLElement, legend: string, options: ChoiceOption<T>[], value: T, onChange: (value: T) => void): Choice<T> {
+    const fieldset = element('fieldset', 'knob-choice');
+    fieldset.append(element('legend', 'knob-label', legend));
+    const name = `choice-${++groups}`;
+    const inputs = options.map((option) => {
+        const label = element('label', 'knob-choice-option');
+        const input = element('input');
+        input.type = 'radio';
+        input.name = name;
+        input.value = option.value;
+        input.addEventListener('change', () => input.checked && onChange(option.value));
+        label.append(input, element('span', '', option.label));
+        fieldset.append(label);
+        return input;
+    });
+    container.append(fieldset);
+    const set = (next: T) => inputs.forEach((input) => (input.checked = input.value === next));
+    set(value);
+    return { set };
+}
