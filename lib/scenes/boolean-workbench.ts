@@ -1,0 +1,46 @@
+// Twin of shaders/scenes/boolean-workbench.frag: a circle A and a box B the reader drags, combined by
+// union, intersection or subtraction (Level 2), with what each result's label honestly means.
+import { operatorLabels, opIntersection, opSubtraction, opUnion } from '../ops.ts';
+import { sdBox2, sdCircle } from '../sdf.ts';
+import type { FieldLabel } from '../labels.ts';
+import type { Vec2 } from '../vec.ts';
+
+export const BOOLEAN_OPS = ['union', 'intersection', 'subtraction'] as const;
+export type BooleanOp = (typeof BOOLEAN_OPS)[number];
+
+export const WORKBENCH = {
+    halfHeight: 1.2,
+    circleRadius: 0.55,
+    boxHalfSize: [0.5, 0.35] as Vec2,
+    centreRange: { x: [-1.7, 1.7], y: [-1.0, 1.0] } as const,
+};
+
+type Operation = { combine: (a: number, b: number) => number; call: string; formula: string; label: FieldLabel; exactWhere: string };
+
+/** The order here is the shader's u_op index. */
+export const OPERATIONS: Record<BooleanOp, Operation> = {
+    union: {
+        combine: opUnion, call: 'opUnion(a, b)', formula: 'min(a, b)', label: operatorLabels.opUnion,
+        exactWhere: 'exact outside the result, too small inside where the shapes overlap',
+    },
+    intersection: {
+        combine: opIntersection, call: 'opIntersection(a, b)', formula: 'max(a, b)', label: operatorLabels.opIntersection,
+        exactWhere: 'exact inside the result, too small outside it, most of all beyond the corners where the outlines cross',
+    },
+    subtraction: {
+        combine: opSubtraction, call: 'opSubtraction(a, b)', formula: 'max(−a, b)', label: operatorLabels.opSubtraction,
+        exactWhere: 'exact inside the result, too small outside it near the bite',
+    },
+};
+
+export function circleField(p: Vec2, centre: Vec2): number {
+    return sdCircle([p[0] - centre[0], p[1] - centre[1]], WORKBENCH.circleRadius);
+}
+
+export function boxField(p: Vec2, centre: Vec2): number {
+    return sdBox2([p[0] - centre[0], p[1] - centre[1]], WORKBENCH.boxHalfSize);
+}
+
+export function workbenchField(p: Vec2, op: BooleanOp, a: Vec2, b: Vec2): number {
+    return OPERATIONS[op].combine(circleField(p, a), boxField(p, b));
+}

@@ -1,0 +1,66 @@
+// Twin of shaders/scenes/domain-tricks.frag: one shape evaluated at a folded, repeated or waved
+// point (Level 2), and what each trick does to the Lipschitz promise.
+import { opMirror, opRepeat, opWave, waveLipschitz } from '../ops.ts';
+import { sdBox2, sdCircle } from '../sdf.ts';
+import { gradientLength2 } from '../analysis.ts';
+import { planePixel, planePoint } from '../plane.ts';
+import type { Vec2 } from '../vec.ts';
+
+export const TRICKS = ['repeat', 'mirror', 'wave'] as const;
+export type Trick = (typeof TRICKS)[number];
+
+export const DOMAIN = {
+    halfHeight: 1.2,
+    period: 0.8,
+    repeatRadius: 0.22,
+    mirrorRadius: 0.45,
+    waveFrequency: 4,
+    barHalfSize: [2.2, 0.15] as Vec2,
+    shiftRange: [0, 0.4] as const,
+    offsetRange: [-0.6, 1] as const,
+    amplitudeRange: [0, 0.5] as const,
+};
+
+export type TrickState = { trick: Trick; shift: number; offset: number; amplitude: number; divideByL: boolean };
+
+/** The field the figure shows; the shader's map(), case for case. */
+export function trickField(s: TrickState): (p: Vec2) => number {
+    switch (s.trick) {
+        case 'repeat': {
+            const period: Vec2 = [DOMAIN.period, DOMAIN.period];
+            return (p) => {
+                const q = opRepeat(p, period);
+                return sdCircle([q[0] - s.shift, q[1]], DOMAIN.repeatRadius);
+            };
+        }
+        case 'mirror':
+            return (p) => {
+                const q = opMirror(p);
+                return sdCircle([q[0] - s.offset, q[1] - 0.1], DOMAIN.mirrorRadius);
+            };
+        case 'wave': {
+            const scale = waveScale(s);
+            return (p) => sdBox2(opWave(p, s.amplitude, DOMAIN.waveFrequency), DOMAIN.barHalfSize) / scale;
+        }
+    }
+}
+
+/** The divisor the wave's field gets: 1, or its Lipschitz constant when the reader asks for a bound. */
+export function waveScale(s: TrickState): number {
+    return s.divideByL ? waveLipschitz(s.amplitude, DOMAIN.waveFrequency) : 1;
+}
+
+/** What the GPU's gradient view measures at a pixel: |∇f| by central differences one pixel apart. */
+export function trickGradient(s: TrickState, fragCoord: Vec2, resolution: Vec2): number {
+    const p = planePoint(fragCoord, resolution, DOMAIN.halfHeight);
+    return gradientLength2(trickField(s), p, planePixel(resolution, DOMAIN.halfHeight));
+}
+
+/** The largest |∇f| over a grid of samples of the picture, as the readout reports it. */
+export function largestGradient(s: TrickState, resolution: Vec2 = [160, 80]): number {
+    let largest = 0;
+    for (let y = 0; y < resolution[1]; y++) {
+        for (let x = 0; x < resolution[0]; x++) largest = Math.max(largest, trickGradient(s, [x + 0.5, y + 0.5], resolution));
+    }
+    return largest;
+}
