@@ -9,10 +9,10 @@ import { type Slider, addSlider, formatFixed } from './parts/knobs.ts';
 
 const { period, blend, warp, rings, hue } = ART.ranges;
 const SCHEMA = {
-    period: { kind: 'number', min: period[0], max: period[1], default: 0.5 },
+    period: { kind: 'number', min: period[0], max: period[1], default: 0.6 },
     blend: { kind: 'number', min: blend[0], max: blend[1], default: 0.25 },
     warp: { kind: 'number', min: warp[0], max: warp[1], default: 0.15 },
-    rings: { kind: 'number', min: rings[0], max: rings[1], default: 8, integer: true },
+    rings: { kind: 'number', min: rings[0], max: rings[1], default: 12, integer: true },
     hue: { kind: 'number', min: hue[0], max: hue[1], default: 0.6 },
 } satisfies Schema;
 

@@ -20,7 +20,7 @@ export type ArtState = { period: number; blend: number; warp: number; rings: num
 export function artField(p: Vec2, s: ArtState): number {
     const q = opMirror(opWave(p, s.warp, 2.5));
     const cell = opRepeat(q, [s.period, s.period]);
-    const dots = sdCircle(cell, 0.22 * s.period);
+    const dots = sdCircle(cell, 0.16 * s.period);
     const triangle = sdEquilateralTriangle([q[0] - 0.75, q[1] + 0.05], 0.45);
     return opSmoothUnion(dots, triangle, s.blend);
 }
