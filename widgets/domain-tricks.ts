@@ -88,7 +88,7 @@ export default class DomainTricks extends GLWidget<typeof SCHEMA> {
         if (s.trick === 'mirror') {
             return s.offset >= DOMAIN.mirrorRadius
                 ? 'exact, L = 1: the circle keeps to its own side of the mirror'
-                : 'a bound, L = 1: abs never stretches space, but the circle crosses the mirror and loses its left part';
+                : 'a bound, L = 1: abs never stretches space, but the circle crosses the mirror, so its left side is replaced by a reflection of its right';
         }
         const L = waveLipschitz(s.amplitude, DOMAIN.waveFrequency);
         if (s.amplitude === 0) return 'exact, L = 1: no wave, no stretch';
