@@ -5,6 +5,7 @@
 import { type ComposedShader, type Defines, composeShader } from './glsl/compose.ts';
 import type { LinkedShader } from './glsl/link.ts';
 import { type Program, createProgram } from './gl/program.ts';
+import { acquireContext } from './gl/context-budget.ts';
 import { type Schema, type StateOf, defaultState, sanitizePatch } from './state.ts';
 import { mountFigure, type FigureParts } from '../widgets/parts/figure.ts';
 import { CodePanel } from '../widgets/parts/code-panel.ts';
@@ -32,8 +33,12 @@ export abstract class GLWidget<S extends Schema> {
     private readonly codePanel: CodePanel;
     private readonly programs = new Map<string, Program>();
     private composed: ComposedShader | null = null;
-    private visible = false;
+    private onScreen = false;
+    private seenAt = 0;
+    /** True while the context was given back to the page's budget (see gl/context-budget.ts). */
+    private released = false;
     private frameRequested = false;
+    private fallbackContext: CanvasRenderingContext2D | null = null;
     private pendingDraw = true;
 
     /** The state starts at the schema's defaults, overridden by a permalink naming this figure. */
@@ -52,7 +57,8 @@ export abstract class GLWidget<S extends Schema> {
     set(patch: Partial<StateOf<S>> | Record<string, unknown>): void {
         this.state = { ...this.state, ...sanitizePatch(this.schema, patch) };
         this.stateChanged();
-        this.invalidate();
+        if (this.fallbackContext) this.paintFallback(this.fallbackContext);
+        else this.invalidate();
     }
 
     /** Draws a frame now and hands the canvas's picture to `use` while it is still valid. */
@@ -64,7 +70,7 @@ export abstract class GLWidget<S extends Schema> {
     /** Schedules one frame, if one is not already coming and the figure is on screen. */
     invalidate(): void {
         this.pendingDraw = true;
-        if (this.frameRequested || !this.visible || !this.gl || this.gl.isContextLost()) return;
+        if (this.frameRequested || !this.onScreen || !this.gl || this.gl.isContextLost()) return;
         this.frameRequested = true;
         requestAnimationFrame(() => {
             this.frameRequested = false;
@@ -124,7 +130,7 @@ export abstract class GLWidget<S extends Schema> {
 
     private frame(force = false): void {
         const gl = this.gl;
-        if (!gl || gl.isContextLost() || (!this.visible && !force)) return;
+        if (!gl || gl.isContextLost() || (!this.onScreen && !force)) return;
         this.pendingDraw = false;
         this.resizeDrawingBuffer();
         try {
@@ -170,13 +176,28 @@ export abstract class GLWidget<S extends Schema> {
         return this.gl;
     }
 
+    get visible(): boolean {
+        return this.onScreen;
+    }
+
+    get lastSeen(): number {
+        return this.seenAt;
+    }
+
+    releaseContext(): void {
+        this.released = true;
+        this.gl?.getExtension('WEBGL_lose_context')?.loseContext();
+    }
+
     private observe(): void {
         const near = new IntersectionObserver(
             (entries) => {
-                const entry = entries[entries.length - 1];
-                this.visible = entry.isIntersecting;
-                if (this.visible && !this.gl) this.createContext();
-                if (this.visible && this.pendingDraw) this.invalidate();
+                this.onScreen = entries[entries.length - 1].isIntersecting;
+                this.seenAt = performance.now();
+                if (!this.onScreen) return;
+                if (!this.gl) this.createContext();
+                else if (this.released) this.reacquireContext();
+                if (this.pendingDraw) this.invalidate();
             },
             { rootMargin: '200px 0px' },
         );
@@ -192,6 +213,7 @@ export abstract class GLWidget<S extends Schema> {
             return;
         }
         this.gl = gl;
+        acquireContext(this);
         this.setup(gl);
         canvas.addEventListener('webglcontextlost', (event) => {
             // Without preventDefault the browser never offers the context back.
@@ -200,11 +222,18 @@ export abstract class GLWidget<S extends Schema> {
             this.setStatus('loading');
         });
         canvas.addEventListener('webglcontextrestored', () => {
+            this.released = false;
             this.setup(gl);
             this.pendingDraw = true;
             this.invalidate();
         });
         this.invalidate();
+    }
+
+    private reacquireContext(): void {
+        this.released = false;
+        acquireContext(this);
+        this.gl?.getExtension('WEBGL_lose_context')?.restoreContext();
     }
 
     private showFallback(): void {
@@ -214,11 +243,17 @@ export abstract class GLWidget<S extends Schema> {
             this.parts.showNoWebGL2();
             return;
         }
+        this.fallbackContext = context;
+        this.paintFallback(context);
+        this.parts.showNoWebGL2(true);
+    }
+
+    // Half the CSS size: the twin runs on the CPU, and a coarse still is enough.
+    private paintFallback(context: CanvasRenderingContext2D): void {
         const { canvas } = context;
         canvas.width = Math.max(1, Math.round(canvas.clientWidth / 2));
         canvas.height = Math.max(1, Math.round(canvas.clientHeight / 2));
-        this.drawFallback(context, canvas.width, canvas.height);
-        this.parts.showNoWebGL2(true);
+        this.drawFallback?.(context, canvas.width, canvas.height);
     }
 
     private resizeDrawingBuffer(): void {

@@ -2,10 +2,11 @@
 // 3D field length(p) − 0.7, and the slice is painted as a Level-1 distance picture.
 import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
 import { type Program, setUniforms } from '../lib/gl/program.ts';
-import { SLICER, sliceRadius } from '../lib/scenes/field-slicer.ts';
+import { SLICER, sliceRadius, slicerStillColor } from '../lib/scenes/field-slicer.ts';
 import scene from '../shaders/scenes/field-slicer.frag';
 import type { Schema } from '../lib/state.ts';
 import { marchDefines } from './parts/march-knobs.ts';
+import { paintPixels } from './parts/fallback.ts';
 import { type Slider, addReadout, addSlider, formatFixed } from './parts/knobs.ts';
 
 const SCHEMA = {
@@ -46,5 +47,9 @@ export default class FieldSlicer extends GLWidget<typeof SCHEMA> {
     protected draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
         setUniforms(gl, program, { u_resolution: [target.width, target.height], u_sliceZ: this.state.sliceZ });
         gl.drawArrays(gl.TRIANGLES, 0, 3);
+    }
+
+    protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {
+        paintPixels(context, width, height, (fragCoord) => slicerStillColor(fragCoord, [width, height], this.state.sliceZ));
     }
 }

@@ -2,8 +2,9 @@
 // tests can say what every pixel of the slicer must be.
 import { pinholeRay } from '../camera.ts';
 import { sdSphere } from '../sdf.ts';
-import type { MarchOptions } from '../march.ts';
-import type { Vec2, Vec3 } from '../vec.ts';
+import { type MarchOptions, raymarch } from '../march.ts';
+import { type Rgb, distanceColor } from '../color.ts';
+import { type Vec2, type Vec3, along } from '../vec.ts';
 
 export const SLICER = {
     radius: 0.7,
@@ -43,4 +44,15 @@ export function slicerPixel(fragCoord: Vec2, resolution: Vec2, sliceZ: number): 
 export function sliceRadius(sliceZ: number): number | null {
     const squared = SLICER.radius ** 2 - sliceZ ** 2;
     return squared >= 0 ? Math.sqrt(squared) : null;
+}
+
+/** The still picture shown without WebGL2: the slice as drawn, and the cut sphere's silhouette without the plane. */
+export function slicerStillColor(fragCoord: Vec2, resolution: Vec2, sliceZ: number): Rgb {
+    const pixel = slicerPixel(fragCoord, resolution, sliceZ);
+    if (pixel.panel === 'slice') return distanceColor(sdSphere(pixel.p, SLICER.radius), pixel.pixel * SLICER.sliceHalfSize);
+    const march = raymarch(slicerViewMap(sliceZ), pixel.ro, pixel.rd, SLICER.march);
+    if (march.status !== 'hit') return [0.055, 0.063, 0.082];
+    const p = along(pixel.ro, pixel.rd, march.t);
+    const footprint = (pixel.pixel * march.t) / SLICER.focal;
+    return p[2] > sliceZ - footprint ? distanceColor(sdSphere(p, SLICER.radius), footprint) : [0.45, 0.5, 0.6];
 }

@@ -6,19 +6,20 @@ import { flipRows } from './images.ts';
 
 export type RawPixels = { width: number; height: number; data: number[] };
 
-export async function setWidgetState(page: Page, widget: string, patch: Record<string, unknown>): Promise<void> {
-    await page.evaluate(({ widget, patch }) => {
-        const figure = document.querySelector<HTMLElement>(`figure[data-widget="${widget}"]`)!;
+// `index` picks the n-th figure of that kind on the page (0 = the first).
+export async function setWidgetState(page: Page, widget: string, patch: Record<string, unknown>, index = 0): Promise<void> {
+    await page.evaluate(({ widget, patch, index }) => {
+        const figure = document.querySelectorAll<HTMLElement>(`figure[data-widget="${widget}"]`)[index];
         window.signedDistance.widgets.get(figure)!.set(patch);
-    }, { widget, patch });
+    }, { widget, patch, index });
 }
 
 /** Renders the widget at exactly width × height and returns top-down RGBA8. */
-export async function renderWidget(page: Page, widget: string, width: number, height: number): Promise<Rgba> {
-    const data = await page.evaluate(({ widget, width, height }) => {
-        const figure = document.querySelector<HTMLElement>(`figure[data-widget="${widget}"]`)!;
+export async function renderWidget(page: Page, widget: string, width: number, height: number, index = 0): Promise<Rgba> {
+    const data = await page.evaluate(({ widget, width, height, index }) => {
+        const figure = document.querySelectorAll<HTMLElement>(`figure[data-widget="${widget}"]`)[index];
         return Array.from(window.signedDistance.widgets.get(figure)!.renderPixels(width, height).data);
-    }, { widget, width, height });
+    }, { widget, width, height, index });
     return flipRows({ width, height, data: Uint8Array.from(data) });
 }
 

@@ -1,0 +1,108 @@
+// Every page for every reader: labelled controls, a visible keyboard focus, text contrast at WCAG AA
+// in the light and the dark theme, and layouts without sideways scrolling from phone to wide desktop.
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import type { Browser, Page } from 'playwright-core';
+import { type Site, launch, serveSite, waitForWidgets } from '../helpers/browser.ts';
+import { PAGES } from '../helpers/pages.ts';
+
+/** Text elements whose contrast against their effective background falls below 4.5:1. */
+function lowContrast(page: Page): Promise<string[]> {
+    return page.evaluate(() => {
+        const parse = (colour: string) => (colour.match(/[\d.]+/g) ?? []).map(Number);
+        const luminance = ([r, g, b]: number[]) => {
+            const channel = (c: number) => ((c /= 255) <= 0.03928 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
+            return 0.2126 * channel(r) + 0.7152 * channel(g) + 0.0722 * channel(b);
+        };
+        const background = (node: Element | null): number[] => {
+            for (; node; node = node.parentElement) {
+                const rgba = parse(getComputedStyle(node).backgroundColor);
+                if (rgba.length === 3 || rgba[3] > 0.5) return rgba.slice(0, 3);
+            }
+            return [255, 255, 255];
+        };
+        const failures: string[] = [];
+        const selector = 'main p, main li, main a, main summary, main td, main th, figcaption, .knob-label, .readout, .wordmark, .site-header nav, .badge, .action-button, .code-summary-note';
+        for (const node of document.querySelectorAll(selector)) {
+            if (!(node as HTMLElement).offsetParent || !node.textContent?.trim()) continue;
+            const text = luminance(parse(getComputedStyle(node).color));
+            const behind = luminance(background(node));
+            const ratio = (Math.max(text, behind) + 0.05) / (Math.min(text, behind) + 0.05);
+            if (ratio < 4.5) failures.push(`${node.tagName.toLowerCase()}.${(node as HTMLElement).className}: ${ratio.toFixed(2)} "${node.textContent.trim().slice(0, 30)}"`);
+        }
+        return failures;
+    });
+}
+
+describe('accessibility on llvmpipe', () => {
+    let browser: Browser;
+    let site: Site;
+    before(async () => {
+        [browser, site] = await Promise.all([launch('llvmpipe'), serveSite()]);
+    });
+    after(async () => {
+        await browser?.close();
+        await site?.close();
+    });
+
+    for (const path of PAGES) {
+        test(`${path}: every control has an accessible name`, async () => {
+            const page = await browser.newPage();
+            await page.goto(site.url + path);
+            await waitForWidgets(page);
+            const unnamed = await page.locator('input, button, select, summary, [tabindex]').evaluateAll((nodes) =>
+                nodes.filter((node) => {
+                    const input = node as HTMLInputElement;
+                    const labelled = node.getAttribute('aria-label') || node.getAttribute('aria-labelledby') || input.labels?.length || node.textContent?.trim();
+                    return !labelled;
+                }).map((node) => node.outerHTML.slice(0, 80)));
+            assert.deepEqual(unnamed, []);
+            await page.close();
+        });
+
+        for (const colorScheme of ['light', 'dark'] as const) {
+            test(`${path}: text contrast meets WCAG AA in the ${colorScheme} theme`, async () => {
+                const page = await browser.newPage({ colorScheme });
+                await page.goto(site.url + path);
+                await waitForWidgets(page);
+                await page.locator('details').evaluateAll((all) => all.forEach((d) => ((d as HTMLDetailsElement).open = true)));
+                assert.deepEqual(await lowContrast(page), []);
+                const pageLuminance = await page.evaluate(() => getComputedStyle(document.documentElement).backgroundColor);
+                assert.equal(Number(/rgb\((\d+)/.exec(pageLuminance)![1]) < 100, colorScheme === 'dark', `background ${pageLuminance}`);
+                await page.close();
+            });
+        }
+
+        test(`${path}: no sideways scrolling from a 360 px phone to a 1600 px desktop`, async () => {
+            for (const width of [360, 768, 1600]) {
+                const page = await browser.newPage({ viewport: { width, height: 800 } });
+                await page.goto(site.url + path);
+                await waitForWidgets(page);
+                const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+                assert.ok(overflow <= 0, `${width} px: ${overflow} px too wide`);
+                await page.close();
+            }
+        });
+    }
+
+    test('the keyboard focus is visible on links, sliders and buttons', async () => {
+        const page = await browser.newPage();
+        await page.goto(`${site.url}levels/3-march.html`);
+        await waitForWidgets(page);
+        const seen = new Set<string>();
+        for (let i = 0; i < 40 && seen.size < 3; i++) {
+            await page.keyboard.press('Tab');
+            const focus = await page.evaluate(() => {
+                const node = document.activeElement as HTMLElement;
+                const style = getComputedStyle(node);
+                return { kind: node.tagName === 'INPUT' ? 'slider' : node.tagName.toLowerCase(), outline: style.outlineStyle !== 'none' && parseFloat(style.outlineWidth) >= 2 };
+            });
+            if (['a', 'slider', 'button'].includes(focus.kind)) {
+                assert.ok(focus.outline, `no visible focus ring on a ${focus.kind}`);
+                seen.add(focus.kind);
+            }
+        }
+        assert.equal(seen.size, 3, `tabbed through only ${[...seen].join(', ')}`);
+        await page.close();
+    });
+});

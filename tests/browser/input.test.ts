@@ -1,0 +1,108 @@
+// What a reader can do to a page: slam every slider to its ends and hold a key down, share a
+// permalink, paste garbage into the URL, and save a widget's picture as a PNG.
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import type { Browser } from 'playwright-core';
+import { readFileSync } from 'node:fs';
+import { PNG } from 'pngjs';
+import { type Site, launch, openPage, serveSite, waitForWidgets } from '../helpers/browser.ts';
+import { PAGES, widgetsOn } from '../helpers/pages.ts';
+
+const BROKEN = /NaN|Infinity|undefined|null/;
+const widgetPages = PAGES.filter((p) => widgetsOn(p).length > 0);
+
+describe('reader input on llvmpipe', () => {
+    let browser: Browser;
+    let site: Site;
+    before(async () => {
+        [browser, site] = await Promise.all([launch('llvmpipe'), serveSite()]);
+    });
+    after(async () => {
+        await browser?.close();
+        await site?.close();
+    });
+
+    for (const path of widgetPages) {
+        test(`${path}: Home, End and a held key on every slider give finite readouts`, async () => {
+            const { page, problems } = await openPage(browser, site.url + path);
+            await waitForWidgets(page);
+            const sliders = page.locator('figure[data-widget] input[type="range"]');
+            for (let i = 0; i < (await sliders.count()); i++) {
+                const slider = sliders.nth(i);
+                await slider.focus();
+                await page.keyboard.press('End');
+                await page.keyboard.press('Home');
+                for (let k = 0; k < 60; k++) await page.keyboard.press('ArrowRight', { delay: 0 });
+                await page.keyboard.press('End');
+            }
+            await page.waitForTimeout(200);
+            const shown = await page.locator('figure[data-widget] .knobs, figure[data-widget] output, figure[data-widget] [aria-live]').allTextContents();
+            assert.deepEqual(shown.filter((text) => BROKEN.test(text)), []);
+            const states = await page.locator('figure[data-widget]').evaluateAll((fs) => fs.map((f) => (f as HTMLElement).dataset.state));
+            assert.deepEqual(states.filter((s) => s !== 'ready'), []);
+            assert.deepEqual(problems.console, []);
+            await page.close();
+        });
+
+        test(`${path}: each widget's state round-trips through its permalink`, async () => {
+            const { page } = await openPage(browser, site.url + path);
+            await waitForWidgets(page);
+            for (const [index, name] of widgetsOn(path).entries()) {
+                const figure = page.locator('figure[data-widget]').nth(index);
+                const slider = figure.locator('input[type="range"]').first();
+                if (await slider.count()) {
+                    await slider.focus();
+                    await page.keyboard.press('End');
+                    await page.keyboard.press('ArrowLeft');
+                }
+                await figure.getByRole('button', { name: 'Copy link' }).click();
+                const url = page.url();
+                assert.match(url, new RegExp(`#${name}`));
+                const state = await figure.evaluate((f) => JSON.stringify(window.signedDistance.widgets.get(f as HTMLElement)!.state));
+                const shared = await browser.newPage({ viewport: { width: 1100, height: 900 } });
+                await shared.goto(url);
+                await waitForWidgets(shared);
+                const reopened = await shared.locator('figure[data-widget]').nth(index).evaluate((f) => JSON.stringify(window.signedDistance.widgets.get(f as HTMLElement)!.state));
+                if (widgetsOn(path).indexOf(name) === index) assert.equal(reopened, state, `${name}: permalink lost the state`);
+                await shared.close();
+            }
+            await page.close();
+        });
+
+        test(`${path}: garbage, NaN, huge numbers and markup in the URL fall back to defaults`, async () => {
+            const [first] = widgetsOn(path);
+            const { page: clean } = await openPage(browser, site.url + path);
+            await waitForWidgets(clean);
+            const defaults = await clean.locator('figure[data-widget]').first().evaluate((f) => JSON.stringify(window.signedDistance.widgets.get(f as HTMLElement)!.state));
+            await clean.close();
+            for (const hash of [`${first}?%%%`, `${first}?sliceZ=NaN&steps=1e999`, `${first}?x=<img src=x onerror=alert(1)>`, '%E0%A4%A', `${first}?${'a=1&'.repeat(500)}`]) {
+                const { page, problems } = await openPage(browser, `${site.url}${path}#${hash}`);
+                await waitForWidgets(page);
+                const state = await page.locator('figure[data-widget]').first().evaluate((f) => window.signedDistance.widgets.get(f as HTMLElement)!.state as Record<string, unknown>);
+                for (const value of Object.values(state)) assert.ok(typeof value !== 'number' || Number.isFinite(value), `${hash}: ${JSON.stringify(state)}`);
+                if (!hash.includes('=NaN')) assert.equal(JSON.stringify(state), defaults, hash);
+                assert.equal(await page.locator('img[src="x"]').count(), 0);
+                assert.deepEqual(problems.console, [], hash);
+                await page.close();
+            }
+        });
+
+        test(`${path}: every widget's picture can be saved as a PNG`, async () => {
+            const { page } = await openPage(browser, site.url + path);
+            await waitForWidgets(page);
+            for (const [index, name] of widgetsOn(path).entries()) {
+                const figure = page.locator('figure[data-widget]').nth(index);
+                await figure.scrollIntoViewIfNeeded();
+                const [download] = await Promise.all([page.waitForEvent('download'), figure.getByRole('button', { name: 'Save PNG' }).click()]);
+                assert.equal(download.suggestedFilename(), `${name}.png`);
+                const png = PNG.sync.read(readFileSync((await download.path())!));
+                const canvas = await figure.locator('canvas').first().evaluate((c: HTMLCanvasElement) => [c.width, c.height]);
+                assert.deepEqual([png.width, png.height], canvas);
+                const colours = new Set<number>();
+                for (let i = 0; i < png.data.length; i += 4 * 13) colours.add(png.data.readUInt32BE(i));
+                assert.ok(colours.size > 16, `${name}: the saved picture is blank`);
+            }
+            await page.close();
+        });
+    }
+});

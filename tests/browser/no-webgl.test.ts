@@ -1,0 +1,44 @@
+// With WebGL switched off (Chromium's --disable-webgl --disable-3d-apis) every lesson stays whole:
+// each widget says so briefly and shows a still picture computed by the float64 twin.
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import type { Browser } from 'playwright-core';
+import { type Site, launch, openPage, serveSite } from '../helpers/browser.ts';
+import { PAGES, widgetsOn } from '../helpers/pages.ts';
+
+describe('without WebGL2', () => {
+    let browser: Browser;
+    let site: Site;
+    before(async () => {
+        [browser, site] = await Promise.all([launch('no-webgl'), serveSite()]);
+    });
+    after(async () => {
+        await browser?.close();
+        await site?.close();
+    });
+
+    for (const path of PAGES) {
+        test(`${path}: the text is whole and every widget shows a note and a still from the twin`, async () => {
+            const { page, problems } = await openPage(browser, site.url + path);
+            assert.ok((await page.locator('main p').count()) >= 2, 'the lesson text is missing');
+            for (const [index, name] of widgetsOn(path).entries()) {
+                const figure = page.locator('figure[data-widget]').nth(index);
+                await figure.scrollIntoViewIfNeeded();
+                await page.waitForFunction((i) => document.querySelectorAll<HTMLElement>('figure[data-widget]')[i].dataset.state !== 'loading', index);
+                assert.equal(await figure.getAttribute('data-state'), 'no-webgl2', name);
+                assert.match(await figure.locator('.stage-note').textContent() ?? '', /WebGL2/, `${name}: no note`);
+                const distinct = await figure.locator('canvas').first().evaluate((canvas: HTMLCanvasElement) => {
+                    const context = canvas.getContext('2d');
+                    if (!context) return 0;
+                    const data = context.getImageData(0, 0, canvas.width, canvas.height).data;
+                    const colours = new Set<number>();
+                    for (let i = 0; i < data.length; i += 4 * 7) colours.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]);
+                    return colours.size;
+                });
+                assert.ok(distinct > 16, `${name}: the still picture is blank (${distinct} colours)`);
+            }
+            assert.deepEqual(problems.console, []);
+            await page.close();
+        });
+    }
+});

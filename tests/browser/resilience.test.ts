@@ -1,0 +1,109 @@
+// What a browser can do to a page: lose every widget's context and give it back (same pixels
+// after), hold many widgets on one page (never more than 8 live contexts), and leave the page idle
+// (nothing draws).
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import type { Browser, Page } from 'playwright-core';
+import { cpSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { type Site, launch, openPage, serveSite, waitForWidgets } from '../helpers/browser.ts';
+import { DIST, PAGES, widgetsOn } from '../helpers/pages.ts';
+import { renderWidget } from '../helpers/widgets.ts';
+// @ts-expect-error: a plain JavaScript module of the project's scripts.
+import { serve } from '../../scripts/static-server.mjs';
+
+async function loseAndRestore(page: Page, index: number): Promise<void> {
+    await page.evaluate(async (index) => {
+        const figure = document.querySelectorAll<HTMLElement>('figure[data-widget]')[index];
+        const canvas = figure.querySelector('canvas')!;
+        const lose = canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+        const lost = new Promise((resolve) => canvas.addEventListener('webglcontextlost', resolve, { once: true }));
+        lose.loseContext();
+        await lost;
+        if (figure.dataset.state !== 'loading') throw new Error(`state ${figure.dataset.state} after the loss`);
+        const restored = new Promise((resolve) => canvas.addEventListener('webglcontextrestored', resolve, { once: true }));
+        lose.restoreContext();
+        await restored;
+    }, index);
+    await page.waitForFunction((index) => document.querySelectorAll<HTMLElement>('figure[data-widget]')[index].dataset.state === 'ready', index);
+}
+
+describe('resilience on llvmpipe', () => {
+    let browser: Browser;
+    let site: Site;
+    before(async () => {
+        [browser, site] = await Promise.all([launch('llvmpipe'), serveSite()]);
+    });
+    after(async () => {
+        await browser?.close();
+        await site?.close();
+    });
+
+    for (const path of PAGES.filter((p) => widgetsOn(p).length > 0)) {
+        test(`${path}: every widget recovers from a lost context with the same pixels`, async () => {
+            const { page, problems } = await openPage(browser, site.url + path);
+            await waitForWidgets(page);
+            const names = widgetsOn(path);
+            for (const [index, name] of names.entries()) {
+                const ofItsKind = names.slice(0, index).filter((other) => other === name).length;
+                await page.locator('figure[data-widget]').nth(index).scrollIntoViewIfNeeded();
+                const before = await renderWidget(page, name, 96, 64, ofItsKind);
+                await loseAndRestore(page, index);
+                const afterLoss = await renderWidget(page, name, 96, 64, ofItsKind);
+                assert.deepEqual(afterLoss.data, before.data, `${name}: pixels differ after the context came back`);
+            }
+            assert.deepEqual(problems.console, []);
+            await page.close();
+        });
+    }
+
+    test('a page with twelve widgets never holds more than 8 live contexts, and each draws when reached', async () => {
+        const folder = mkdtempSync(join(tmpdir(), 'many-widgets-'));
+        cpSync(DIST, folder, { recursive: true });
+        const level = readFileSync(join(DIST, 'levels/3-march.html'), 'utf8');
+        const figure = /<figure class="widget" data-widget="field-slicer"[\s\S]*?<\/figure>/.exec(level)![0];
+        const filler = '<p>Filler text that keeps the figures apart, so only a few are on screen at once.</p>'.repeat(6);
+        writeFileSync(join(folder, 'levels/many.html'), level.replace(/<main>[\s\S]*<\/main>/, `<main>${Array(12).fill(figure + filler).join('')}</main>`));
+        const manySite = await serve(folder);
+        const { page, problems } = await openPage(browser, `${manySite.url}levels/many.html`, { width: 900, height: 700 });
+        let most = 0;
+        const figures = page.locator('figure[data-widget]');
+        for (let i = 0; i < 12; i++) {
+            await figures.nth(i).scrollIntoViewIfNeeded();
+            await page.waitForFunction((i) => document.querySelectorAll<HTMLElement>('figure[data-widget]')[i].dataset.state === 'ready', i);
+            const live = await page.evaluate(() => [...document.querySelectorAll('canvas')]
+                .filter((c) => { const gl = c.getContext('webgl2'); return gl !== null && !gl.isContextLost(); }).length);
+            most = Math.max(most, live);
+        }
+        assert.ok(most <= 8, `${most} live contexts`);
+        await figures.nth(0).scrollIntoViewIfNeeded();
+        await page.waitForFunction(() => document.querySelector<HTMLElement>('figure[data-widget]')!.dataset.state === 'ready');
+        assert.deepEqual(problems.console.filter((m) => !/WebGL context was lost/.test(m)), []);
+        await page.close();
+        await manySite.close();
+    });
+
+    for (const path of PAGES) {
+        test(`${path}: nothing draws while the page is idle (reduced motion)`, async () => {
+            const page = await browser.newPage({ viewport: { width: 1100, height: 900 }, reducedMotion: 'reduce' });
+            await page.addInitScript(() => {
+                const counter = { draws: 0 };
+                Object.assign(window, { drawCounter: counter });
+                const original = WebGL2RenderingContext.prototype.drawArrays;
+                WebGL2RenderingContext.prototype.drawArrays = function (...args) {
+                    counter.draws++;
+                    return original.apply(this, args);
+                };
+            });
+            await page.goto(site.url + path);
+            await waitForWidgets(page);
+            await page.waitForTimeout(300);
+            const start = await page.evaluate(() => (window as unknown as { drawCounter: { draws: number } }).drawCounter.draws);
+            await page.waitForTimeout(1000);
+            const end = await page.evaluate(() => (window as unknown as { drawCounter: { draws: number } }).drawCounter.draws);
+            assert.equal(end - start, 0, `${end - start} draws in an idle second`);
+            await page.close();
+        });
+    }
+});
