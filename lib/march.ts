@@ -11,6 +11,11 @@ export type MarchOptions = {
     epsilon: number;
     /** A march whose t passes this is a miss. */
     far: number;
+    /**
+     * The scene field's Lipschitz constant L when it exceeds 1 (a property of the field, not a
+     * knob): every value is divided by it, so each step is f / L. GLSL: #define MAP_LIPSCHITZ.
+     */
+    lipschitz?: number;
 };
 /** Called once per evaluation with the parameter and the field value there (the stepper draws these). */
 export type MarchVisitor = (t: number, distance: number) => void;
@@ -20,11 +25,12 @@ export const FLOAT32_RESOLUTION = 1.1920929e-7;
 export function raymarch<V extends Vec>(map: (p: V) => number, ro: V, rd: V, options: MarchOptions, visit?: MarchVisitor): MarchResult {
     const maxSteps = Number.isFinite(options.maxSteps) ? Math.max(0, Math.floor(options.maxSteps)) : 0;
     const threshold = Math.max(options.epsilon, FLOAT32_RESOLUTION);
+    const lipschitz = lipschitzOf(options);
     let t = 0;
     const lengthSquared = dot(rd, rd);
     if (!(lengthSquared > 0 && isFinite32(lengthSquared))) return { t: 0, steps: 0, status: 'miss' };
     for (let i = 0; i < maxSteps; i++) {
-        const d = map(along(ro, rd, t));
+        const d = map(along(ro, rd, t)) / lipschitz;
         if (!isFinite32(d)) return { t, steps: i + 1, status: 'miss' };
         visit?.(t, d);
         if (d <= threshold * t) return { t, steps: i + 1, status: 'hit' };
@@ -35,6 +41,12 @@ export function raymarch<V extends Vec>(map: (p: V) => number, ro: V, rd: V, opt
 }
 
 // Mirrors marchValueIsFinite() in march.glsl, whose bound is the float32 range.
-function isFinite32(x: number): boolean {
+export function isFinite32(x: number): boolean {
     return Math.abs(x) < 3.0e38;
+}
+
+/** MAP_LIPSCHITZ of march.glsl: the option when it is a positive finite number, else 1. */
+export function lipschitzOf(options: MarchOptions): number {
+    const lipschitz = options.lipschitz ?? 1;
+    return Number.isFinite(lipschitz) && lipschitz > 0 ? lipschitz : 1;
 }
