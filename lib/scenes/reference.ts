@@ -1,14 +1,14 @@
 // The reference scenes of the numerics suite and the benchmark, in float64: each field, its
 // surfaces as polynomials along a ray (lib/roots.ts gives the analytic first root), and a camera.
-// Twin of the SCENE_* maps in shaders/tests/march-rays.frag.
+// The fields are those of shaders/tests/march-rays.frag with its default shape.
 import { pinholeRay } from '../camera.ts';
 import { type Polynomial, ellipsoidPolynomial, planePolynomial, spherePolynomial, torusPolynomial } from '../roots.ts';
-import { sdEllipsoid, sdPlane, sdSphere, sdTorus } from '../sdf.ts';
 import { type Vec2, type Vec3, sub } from '../vec.ts';
+import { DEFAULT_SHAPE, SCENES, sceneMap } from './march-rays.ts';
 
 export type ReferenceScene = {
     name: string;
-    /** The SCENE_* number of shaders/tests/march-rays.frag. */
+    /** The SCENE number of shaders/tests/march-rays.frag. */
     glslScene: number;
     map: (p: Vec3) => number;
     polynomials: (ro: Vec3, rd: Vec3) => Polynomial[];
@@ -19,30 +19,29 @@ export type ReferenceScene = {
 };
 
 const UP: Vec3 = [0, 1, 0];
-export const TORUS = { ring: 1, tube: 0.02 };
-export const ELLIPSOID_AXES: Vec3 = [1.4, 0.6, 0.9];
-export const GROUND_HEIGHT = 1; // the ground is the plane y = −1, under the unit sphere
+const { ring, tube, axes, height, centre, radius } = DEFAULT_SHAPE;
+export const TORUS = { ring, tube };
 
 export const REFERENCE_SCENES: ReferenceScene[] = [
     {
-        name: 'sphere', glslScene: 1, eye: [0, 0.6, -3.5], target: [0, 0, 0], focal: 2, far: 20,
-        map: (p) => sdSphere(p, 1),
-        polynomials: (ro, rd) => [spherePolynomial(ro, rd, [0, 0, 0], 1)],
+        name: 'sphere', glslScene: SCENES.sphere, eye: [0, 0.6, -3.5], target: [0, 0, 0], focal: 2, far: 20,
+        map: sceneMap(SCENES.sphere, DEFAULT_SHAPE),
+        polynomials: (ro, rd) => [spherePolynomial(ro, rd, centre, radius)],
     },
     {
-        name: 'sphere + ground plane', glslScene: 2, eye: [0, 0.8, -4], target: [0, -0.2, 0], focal: 2, far: 40,
-        map: (p) => Math.min(sdSphere(p, 1), sdPlane(p, UP, GROUND_HEIGHT)),
-        polynomials: (ro, rd) => [spherePolynomial(ro, rd, [0, 0, 0], 1), planePolynomial(ro, rd, UP, GROUND_HEIGHT)],
+        name: 'sphere + ground plane', glslScene: SCENES.sphereGround, eye: [0, 0.8, -4], target: [0, -0.2, 0], focal: 2, far: 40,
+        map: sceneMap(SCENES.sphereGround, DEFAULT_SHAPE),
+        polynomials: (ro, rd) => [spherePolynomial(ro, rd, centre, radius), planePolynomial(ro, rd, UP, height)],
     },
     {
-        name: 'thin torus', glslScene: 3, eye: [0, 1.6, -2.6], target: [0, 0, 0], focal: 2, far: 20,
-        map: (p) => sdTorus(p, TORUS.ring, TORUS.tube),
-        polynomials: (ro, rd) => [torusPolynomial(ro, rd, TORUS.ring, TORUS.tube)],
+        name: 'thin torus', glslScene: SCENES.torus, eye: [0, 1.6, -2.6], target: [0, 0, 0], focal: 2, far: 20,
+        map: sceneMap(SCENES.torus, DEFAULT_SHAPE),
+        polynomials: (ro, rd) => [torusPolynomial(ro, rd, ring, tube)],
     },
     {
-        name: 'bound ellipsoid', glslScene: 4, eye: [0.5, 0.9, -3.5], target: [0, 0, 0], focal: 2, far: 20,
-        map: (p) => sdEllipsoid(p, ELLIPSOID_AXES),
-        polynomials: (ro, rd) => [ellipsoidPolynomial(ro, rd, ELLIPSOID_AXES)],
+        name: 'bound ellipsoid', glslScene: SCENES.ellipsoid, eye: [0.5, 0.9, -3.5], target: [0, 0, 0], focal: 2, far: 20,
+        map: sceneMap(SCENES.ellipsoid, DEFAULT_SHAPE),
+        polynomials: (ro, rd) => [ellipsoidPolynomial(ro, rd, axes)],
     },
 ];
 

@@ -29,6 +29,7 @@ function validate(source: string, stage: 'frag' | 'vert'): { ok: boolean; log: s
 
 const entries = [
     ...readdirSync(join(SHADERS, 'scenes')).map((f) => `scenes/${f}`),
+    ...readdirSync(join(SHADERS, 'tests')).map((f) => `tests/${f}`),
     ...readdirSync(join(SHADERS, 'common')).filter((f) => /\.(frag|vert)$/.test(f)).map((f) => `common/${f}`),
 ];
 const knobs = marchDefines({ maxSteps: 64, epsilon: 1e-3, far: 20 });
@@ -36,7 +37,8 @@ const knobs = marchDefines({ maxSteps: 64, epsilon: 1e-3, far: 20 });
 describe('glslangValidator accepts every composed shader', () => {
     for (const entry of entries) {
         const linked = linkShader(entry, read);
-        const features = [...new Set(linked.segments.flatMap((s) => s.lines).flatMap((line) => /^\s*#\s*ifn?def\s+(\w+)/.exec(line)?.[1] ?? []))]
+        // Features are #ifdef switches; an #ifndef only gives a value (SCENE, MAP_LIPSCHITZ) its default.
+        const features = [...new Set(linked.segments.flatMap((s) => s.lines).flatMap((line) => /^\s*#\s*ifdef\s+(\w+)/.exec(line)?.[1] ?? []))]
             .filter((name) => !(name in knobs));
         const variants: [string, Defines][] = [['as shipped', knobs], ...features.map((f): [string, Defines] => [f, { ...knobs, [f]: true }])];
         for (const [name, defines] of variants) {
