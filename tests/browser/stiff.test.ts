@@ -9,7 +9,7 @@ import { BACKENDS, type Backend, ROOT, type Site, launch, openPage } from '../he
 import { bundleTestPages } from '../../scripts/test-pages.mjs';
 // @ts-expect-error: a plain JavaScript module of the project's scripts.
 import { serve } from '../../scripts/static-server.mjs';
-import type { MarchRaysRequest, MarchRaysResult } from '../pages/march-rays.ts';
+import { loadRays, marchRays } from '../helpers/march-rays.ts';
 import { glslFloat, glslInt } from '../../lib/glsl/compose.ts';
 import type { MarchOptions, MarchResult, MarchStatus } from '../../lib/march.ts';
 import { firstRoot } from '../../lib/roots.ts';
@@ -36,21 +36,15 @@ async function run(page: Page, c: Case): Promise<Outcome[]> {
     const height = Math.ceil(c.rays.length / WIDTH);
     const padded = [...c.rays, ...Array.from({ length: WIDTH * height - c.rays.length }, (): Ray => ({ ro: [0, 0, 0], rd: [0, 0, 0] }))];
     const shape = { ...DEFAULT_SHAPE, ...c.shape };
-    const request: MarchRaysRequest = {
-        width: WIDTH, height, frames: 0,
-        origins: padded.flatMap((r) => f32(r.ro)), directions: padded.flatMap((r) => f32(r.rd)),
-        uniforms: shapeUniforms(shape),
-        defines: {
-            MAX_STEPS: glslInt(c.options.maxSteps), SURFACE_EPSILON: glslFloat(c.options.epsilon), FAR_LIMIT: glslFloat(c.options.far),
-            SCENE: String(c.scene), MARCHER: String(c.marcher), OMEGA: glslFloat(c.omega),
-            MAP_LIPSCHITZ: glslFloat(c.options.lipschitz ?? 1),
-        },
-    };
-    const result: MarchRaysResult = await page.evaluate((r) => window.marchRays(r), request);
+    await loadRays(page, WIDTH, height, padded.flatMap((r) => f32(r.ro)), padded.flatMap((r) => f32(r.rd)));
+    const result = await marchRays(page, {
+        MAX_STEPS: glslInt(c.options.maxSteps), SURFACE_EPSILON: glslFloat(c.options.epsilon), FAR_LIMIT: glslFloat(c.options.far),
+        SCENE: String(c.scene), MARCHER: String(c.marcher), OMEGA: glslFloat(c.omega), MAP_LIPSCHITZ: glslFloat(c.options.lipschitz ?? 1),
+    }, shapeUniforms(shape));
     const map = sceneMap(c.scene, shape);
     return c.rays.map((ray, i) => ({
         ray,
-        gpu: { t: result.data[4 * i], steps: result.data[4 * i + 1], status: STATUS[result.data[4 * i + 2]] },
+        gpu: { t: result.t[i], steps: result.steps[i], status: STATUS[result.status[i]] },
         twin: marchWith(c.marcher, c.omega, map, f32(ray.ro), f32(ray.rd), c.options),
     }));
 }

@@ -6,12 +6,15 @@ import { type Program, type UniformValue, createProgram, setUniforms } from '../
 import marchRaysScene from '../../shaders/tests/march-rays.frag';
 import fullscreenVertex from '../../shaders/common/fullscreen.vert';
 
-export type MarchRaysRequest = {
+export type RaysRequest = {
     width: number;
     height: number;
-    /** xyz per ray, rows bottom-up. */
-    origins: number[];
-    directions: number[];
+    /** xyz per ray, rows bottom-up, as float32 bytes in base64 (fast to hand across). */
+    origins: string;
+    directions: string;
+};
+
+export type MarchRaysRequest = {
     defines: Defines;
     uniforms: Record<string, UniformValue>;
     /** Frames to time after the one read back; 0 times none. */
@@ -19,8 +22,8 @@ export type MarchRaysRequest = {
 };
 
 export type MarchRaysResult = {
-    /** t, steps, status, 0 per ray. */
-    data: number[];
+    /** Per ray t, then steps · 4 + status, as float32 bytes in base64. */
+    data: string;
     /** Wall time of each timed frame: draw, then a one-texel readback that waits for it. */
     frameMs: number[];
     compileMs: number;
@@ -28,6 +31,7 @@ export type MarchRaysResult = {
 
 declare global {
     interface Window {
+        loadRays: (request: RaysRequest) => void;
         marchRays: (request: MarchRaysRequest) => MarchRaysResult;
         renderer: () => string;
     }
@@ -36,8 +40,23 @@ declare global {
 const gl = document.createElement('canvas').getContext('webgl2')!;
 if (!gl.getExtension('EXT_color_buffer_float')) throw new Error('EXT_color_buffer_float is missing');
 const programs = new Map<string, Program>();
+let rays: { width: number; height: number; origins: WebGLTexture; directions: WebGLTexture } | null = null;
 
-function floatTexture(width: number, height: number, xyz: number[] | null): WebGLTexture {
+function floatsToBase64(values: Float32Array): string {
+    const bytes = new Uint8Array(values.buffer, values.byteOffset, values.byteLength);
+    let binary = '';
+    for (let i = 0; i < bytes.length; i += 0x8000) binary += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+    return btoa(binary);
+}
+
+function base64ToFloats(text: string): Float32Array {
+    const binary = atob(text);
+    const bytes = new Uint8Array(binary.length);
+    for (let i = 0; i < binary.length; i++) bytes[i] = binary.charCodeAt(i);
+    return new Float32Array(bytes.buffer);
+}
+
+function floatTexture(width: number, height: number, xyz: Float32Array | null): WebGLTexture {
     const texture = gl.createTexture();
     gl.bindTexture(gl.TEXTURE_2D, texture);
     gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, width, height);
@@ -56,8 +75,15 @@ window.renderer = () => {
     return String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
 };
 
-window.marchRays = (request) => {
+window.loadRays = (request) => {
+    if (rays) for (const texture of [rays.origins, rays.directions]) gl.deleteTexture(texture);
     const { width, height } = request;
+    rays = { width, height, origins: floatTexture(width, height, base64ToFloats(request.origins)), directions: floatTexture(width, height, base64ToFloats(request.directions)) };
+};
+
+window.marchRays = (request) => {
+    if (!rays) throw new Error('loadRays first');
+    const { width, height } = rays;
     const fragment = composeShader(marchRaysScene, request.defines);
     let compileMs = 0;
     let program = programs.get(fragment.source);
@@ -67,8 +93,6 @@ window.marchRays = (request) => {
         compileMs = performance.now() - start;
         programs.set(fragment.source, program);
     }
-    const origins = floatTexture(width, height, request.origins);
-    const directions = floatTexture(width, height, request.directions);
     const target = floatTexture(width, height, null);
     const framebuffer = gl.createFramebuffer();
     gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
@@ -76,15 +100,15 @@ window.marchRays = (request) => {
     gl.viewport(0, 0, width, height);
     gl.useProgram(program.id);
     gl.activeTexture(gl.TEXTURE0);
-    gl.bindTexture(gl.TEXTURE_2D, origins);
+    gl.bindTexture(gl.TEXTURE_2D, rays.origins);
     gl.activeTexture(gl.TEXTURE1);
-    gl.bindTexture(gl.TEXTURE_2D, directions);
+    gl.bindTexture(gl.TEXTURE_2D, rays.directions);
     gl.uniform1i(program.uniforms.get('u_origins')!.location, 0);
     gl.uniform1i(program.uniforms.get('u_directions')!.location, 1);
     setUniforms(gl, program, request.uniforms);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
-    const data = new Float32Array(width * height * 4);
-    gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, data);
+    const rgba = new Float32Array(width * height * 4);
+    gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, rgba);
     const frameMs: number[] = [];
     const texel = new Float32Array(4);
     for (let i = 0; i < request.frames; i++) {
@@ -95,6 +119,12 @@ window.marchRays = (request) => {
     }
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     gl.deleteFramebuffer(framebuffer);
-    for (const texture of [origins, directions, target]) gl.deleteTexture(texture);
-    return { data: Array.from(data), frameMs, compileMs };
+    gl.deleteTexture(target);
+    const count = width * height;
+    const packed = new Float32Array(2 * count);
+    for (let i = 0; i < count; i++) {
+        packed[i] = rgba[4 * i];
+        packed[count + i] = rgba[4 * i + 1] * 4 + rgba[4 * i + 2];
+    }
+    return { data: floatsToBase64(packed), frameMs, compileMs };
 };
