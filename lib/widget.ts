@@ -37,6 +37,8 @@ export abstract class GLWidget<S extends Schema> {
     private seenAt = 0;
     /** True while the context was given back to the page's budget (see gl/context-budget.ts). */
     private released = false;
+    // Kept from creation: a lost context answers getExtension with null.
+    private loseContextExtension: WEBGL_lose_context | null = null;
     private frameRequested = false;
     private fallbackContext: CanvasRenderingContext2D | null = null;
     private pendingDraw = true;
@@ -186,7 +188,7 @@ export abstract class GLWidget<S extends Schema> {
 
     releaseContext(): void {
         this.released = true;
-        this.gl?.getExtension('WEBGL_lose_context')?.loseContext();
+        this.loseContextExtension?.loseContext();
     }
 
     private observe(): void {
@@ -213,6 +215,7 @@ export abstract class GLWidget<S extends Schema> {
             return;
         }
         this.gl = gl;
+        this.loseContextExtension = gl.getExtension('WEBGL_lose_context');
         acquireContext(this);
         this.setup(gl);
         canvas.addEventListener('webglcontextlost', (event) => {
@@ -233,7 +236,7 @@ export abstract class GLWidget<S extends Schema> {
     private reacquireContext(): void {
         this.released = false;
         acquireContext(this);
-        this.gl?.getExtension('WEBGL_lose_context')?.restoreContext();
+        this.loseContextExtension?.restoreContext();
     }
 
     private showFallback(): void {

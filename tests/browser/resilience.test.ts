@@ -22,7 +22,12 @@ async function loseAndRestore(page: Page, index: number): Promise<void> {
         lose.loseContext();
         await lost;
         if (figure.dataset.state !== 'loading') throw new Error(`state ${figure.dataset.state} after the loss`);
-        const restored = new Promise((resolve) => canvas.addEventListener('webglcontextrestored', resolve, { once: true }));
+        // The browser records whether the loss may be undone only after the event's dispatch returns.
+        await new Promise((resolve) => setTimeout(resolve, 0));
+        const restored = new Promise((resolve, reject) => {
+            canvas.addEventListener('webglcontextrestored', resolve, { once: true });
+            setTimeout(() => reject(new Error('the context was not restored within 10 s')), 10_000);
+        });
         lose.restoreContext();
         await restored;
     }, index);
@@ -66,20 +71,34 @@ describe('resilience on llvmpipe', () => {
         const filler = '<p>Filler text that keeps the figures apart, so only a few are on screen at once.</p>'.repeat(6);
         writeFileSync(join(folder, 'levels/many.html'), level.replace(/<main>[\s\S]*<\/main>/, `<main>${Array(12).fill(figure + filler).join('')}</main>`));
         const manySite = await serve(folder);
-        const { page, problems } = await openPage(browser, `${manySite.url}levels/many.html`, { width: 900, height: 700 });
+        const page = await browser.newPage({ viewport: { width: 900, height: 700 } });
+        const errors: string[] = [];
+        page.on('console', (message) => message.type() === 'error' && errors.push(message.text()));
+        // Count the contexts the page itself creates, without creating any.
+        await page.addInitScript(() => {
+            const created: WebGL2RenderingContext[] = [];
+            Object.assign(window, { createdContexts: created });
+            const original = HTMLCanvasElement.prototype.getContext;
+            HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, ...args: Parameters<typeof original>) {
+                const context = original.apply(this, args);
+                if (args[0] === 'webgl2' && context && !created.includes(context as WebGL2RenderingContext)) created.push(context as WebGL2RenderingContext);
+                return context;
+            } as typeof original;
+        });
+        await page.goto(`${manySite.url}levels/many.html`);
         let most = 0;
         const figures = page.locator('figure[data-widget]');
         for (let i = 0; i < 12; i++) {
             await figures.nth(i).scrollIntoViewIfNeeded();
             await page.waitForFunction((i) => document.querySelectorAll<HTMLElement>('figure[data-widget]')[i].dataset.state === 'ready', i);
-            const live = await page.evaluate(() => [...document.querySelectorAll('canvas')]
-                .filter((c) => { const gl = c.getContext('webgl2'); return gl !== null && !gl.isContextLost(); }).length);
+            const live = await page.evaluate(() => (window as unknown as { createdContexts: WebGL2RenderingContext[] }).createdContexts.filter((gl) => !gl.isContextLost()).length);
             most = Math.max(most, live);
         }
         assert.ok(most <= 8, `${most} live contexts`);
         await figures.nth(0).scrollIntoViewIfNeeded();
         await page.waitForFunction(() => document.querySelector<HTMLElement>('figure[data-widget]')!.dataset.state === 'ready');
-        assert.deepEqual(problems.console.filter((m) => !/WebGL context was lost/.test(m)), []);
+        assert.ok(most >= 6, `only ${most} contexts were ever live at once`);
+        assert.deepEqual(errors, []);
         await page.close();
         await manySite.close();
     });
