@@ -71,12 +71,20 @@ describe('GLSL headers match the registries', () => {
         for (const file of files) {
             const name = file.replace(/\.glsl$/, '');
             test(`shaders/${dir}/${file} has a ${kind} registry entry with its header's label`, () => {
-                const header = /\/\*\s*(exact|bound),\s*L\s*=\s*([0-9.e+-]+)\s*\.\s*use:/.exec(readFileSync(join(ROOT, 'shaders', dir, file), 'utf8'));
-                assert.ok(header, 'no "/* exact|bound, L = … . use:" header');
+                const source = readFileSync(join(ROOT, 'shaders', dir, file), 'utf8');
+                const header = /\/\*\s*(exact|bound),\s*L\s*=\s*([0-9.e+-]+)\s*\.\s*use:/.exec(source);
+                // A field that stretches space states its constant as a formula of its arguments.
+                const stretching = /\/\*\s*not a bound,\s*L\s*=\s*[^.]+\.\s*use:/.exec(source);
+                assert.ok(header || stretching, 'no "/* exact|bound, L = … . use:" or "/* not a bound, L = formula. use:" header');
                 const label = labels[name];
                 assert.ok(label, `no entry ${name} in the ${kind} labels`);
-                assert.equal(label.kind, header[1]);
-                assert.equal(label.lipschitz, Number(header[2]));
+                if (stretching) {
+                    assert.equal(label.kind, 'not-a-bound');
+                    assert.ok(label.lipschitz > 1, `a field that is not a bound declares L = ${label.lipschitz}`);
+                    return;
+                }
+                assert.equal(label.kind, header![1]);
+                assert.equal(label.lipschitz, Number(header![2]));
             });
         }
         test(`every ${kind} registry entry has its shaders/${dir} file`, () => {
