@@ -2,7 +2,8 @@
 // pick how to combine them, and read what the result's field honestly is.
 import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
 import { type Program, setUniforms } from '../lib/gl/program.ts';
-import { BOOLEAN_OPS, type BooleanOp, OPERATIONS, WORKBENCH } from '../lib/scenes/boolean-workbench.ts';
+import { BOOLEAN_OPS, type BooleanOp, OPERATIONS, WORKBENCH, workbenchStillColor } from '../lib/scenes/boolean-workbench.ts';
+import { paintPixels } from './parts/fallback.ts';
 import scene from '../shaders/scenes/boolean-workbench.frag';
 import type { Schema } from '../lib/state.ts';
 import type { Vec2 } from '../lib/vec.ts';
@@ -72,5 +73,9 @@ export default class BooleanWorkbench extends GLWidget<typeof SCHEMA> {
             u_ringed: this.drag.ringed,
         });
         gl.drawArrays(gl.TRIANGLES, 0, 3);
+    }
+
+    protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {
+        paintPixels(context, width, height, (fragCoord) => workbenchStillColor(fragCoord, [width, height], this.state.op, this.circleCentre, this.boxCentre));
     }
 }

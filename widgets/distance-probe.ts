@@ -3,7 +3,8 @@
 // probe's level set.
 import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
 import { type Program, setUniforms } from '../lib/gl/program.ts';
-import { PROBE, nearestOnCircle, probeField } from '../lib/scenes/distance-probe.ts';
+import { PROBE, nearestOnCircle, probeField, probeStillColor } from '../lib/scenes/distance-probe.ts';
+import { paintPixels } from './parts/fallback.ts';
 import scene from '../shaders/scenes/distance-probe.frag';
 import type { Schema } from '../lib/state.ts';
 import type { Vec2 } from '../lib/vec.ts';
@@ -68,5 +69,9 @@ export default class DistanceProbe extends GLWidget<typeof SCHEMA> {
             u_ringed: this.drag.ringed,
         });
         gl.drawArrays(gl.TRIANGLES, 0, 3);
+    }
+
+    protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {
+        paintPixels(context, width, height, (fragCoord) => probeStillColor(fragCoord, [width, height], this.probe, this.state.radius));
     }
 }

@@ -2,7 +2,8 @@
 // sine-wave bend, with a gradient-length view that shows where a trick breaks the Lipschitz promise.
 import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
 import { type Program, setUniforms } from '../lib/gl/program.ts';
-import { DOMAIN, TRICKS, type Trick, largestGradient, waveScale } from '../lib/scenes/domain-tricks.ts';
+import { DOMAIN, TRICKS, type Trick, largestGradient, trickStillColor, waveScale } from '../lib/scenes/domain-tricks.ts';
+import { paintPixels } from './parts/fallback.ts';
 import { waveLipschitz } from '../lib/ops.ts';
 import scene from '../shaders/scenes/domain-tricks.frag';
 import type { Schema } from '../lib/state.ts';
@@ -112,5 +113,9 @@ export default class DomainTricks extends GLWidget<typeof SCHEMA> {
             u_scale: waveScale(s),
         });
         gl.drawArrays(gl.TRIANGLES, 0, 3);
+    }
+
+    protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {
+        paintPixels(context, width, height, (fragCoord) => trickStillColor(fragCoord, [width, height], this.state, this.state.gradientView));
     }
 }

@@ -2,7 +2,8 @@
 // in sign colours, contour stripes or a grey ramp, with the shape's label from the library registry.
 import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
 import { type Program, setUniforms } from '../lib/gl/program.ts';
-import { PAINTS, type PaintName, SHAPES, SHAPE_FIELDS, type ShapeName } from '../lib/scenes/field-views.ts';
+import { PAINTS, type PaintName, SHAPES, SHAPE_FIELDS, type ShapeName, fieldViewsStillColor } from '../lib/scenes/field-views.ts';
+import { paintPixels } from './parts/fallback.ts';
 import scene from '../shaders/scenes/field-views.frag';
 import type { Schema } from '../lib/state.ts';
 import { addReadout } from './parts/knobs.ts';
@@ -44,5 +45,9 @@ export default class FieldViews extends GLWidget<typeof SCHEMA> {
     protected draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
         setUniforms(gl, program, { u_resolution: [target.width, target.height], u_shape: SHAPES.indexOf(this.state.shape) });
         gl.drawArrays(gl.TRIANGLES, 0, 3);
+    }
+
+    protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {
+        paintPixels(context, width, height, (fragCoord) => fieldViewsStillColor(fragCoord, [width, height], this.state.shape, this.state.paint));
     }
 }

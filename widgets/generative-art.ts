@@ -2,7 +2,8 @@
 // the level's algebra; the figure's Save PNG keeps the picture.
 import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
 import { type Program, setUniforms } from '../lib/gl/program.ts';
-import { ART, type ArtState } from '../lib/scenes/generative-art.ts';
+import { ART, type ArtState, artStillColor } from '../lib/scenes/generative-art.ts';
+import { paintPixels } from './parts/fallback.ts';
 import scene from '../shaders/scenes/generative-art.frag';
 import type { Schema } from '../lib/state.ts';
 import { type Slider, addSlider, formatFixed } from './parts/knobs.ts';
@@ -50,5 +51,9 @@ export default class GenerativeArt extends GLWidget<typeof SCHEMA> {
             u_period: s.period, u_blend: s.blend, u_warp: s.warp, u_rings: s.rings, u_hue: s.hue,
         });
         gl.drawArrays(gl.TRIANGLES, 0, 3);
+    }
+
+    protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {
+        paintPixels(context, width, height, (fragCoord) => artStillColor(fragCoord, [width, height], this.state));
     }
 }

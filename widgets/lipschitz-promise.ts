@@ -2,7 +2,8 @@
 // the readout checks |f(p) − f(q)| ≤ |p − q| and each yellow circle of radius |f| stays off the box.
 import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
 import { type Program, setUniforms } from '../lib/gl/program.ts';
-import { PROMISE, promiseField, promiseSides } from '../lib/scenes/lipschitz-promise.ts';
+import { PROMISE, promiseField, promiseSides, promiseStillColor } from '../lib/scenes/lipschitz-promise.ts';
+import { paintPixels } from './parts/fallback.ts';
 import scene from '../shaders/scenes/lipschitz-promise.frag';
 import type { Schema } from '../lib/state.ts';
 import type { Vec2 } from '../lib/vec.ts';
@@ -61,5 +62,9 @@ export default class LipschitzPromise extends GLWidget<typeof SCHEMA> {
     protected draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
         setUniforms(gl, program, { u_resolution: [target.width, target.height], u_p: this.p, u_q: this.q, u_ringed: this.drag.ringed });
         gl.drawArrays(gl.TRIANGLES, 0, 3);
+    }
+
+    protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {
+        paintPixels(context, width, height, (fragCoord) => promiseStillColor(fragCoord, [width, height], this.p, this.q));
     }
 }

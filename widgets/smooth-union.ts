@@ -2,7 +2,8 @@
 // crease) and by opSmoothUnion (a blend), with the blend radius k on a slider.
 import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
 import { type Program, setUniforms } from '../lib/gl/program.ts';
-import { SMOOTH } from '../lib/scenes/smooth-union.ts';
+import { SMOOTH, smoothStillColor } from '../lib/scenes/smooth-union.ts';
+import { paintPixels } from './parts/fallback.ts';
 import { operatorLabels } from '../lib/ops.ts';
 import scene from '../shaders/scenes/smooth-union.frag';
 import type { Schema } from '../lib/state.ts';
@@ -41,5 +42,9 @@ export default class SmoothUnion extends GLWidget<typeof SCHEMA> {
     protected draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
         setUniforms(gl, program, { u_resolution: [target.width, target.height], u_k: this.state.k });
         gl.drawArrays(gl.TRIANGLES, 0, 3);
+    }
+
+    protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {
+        paintPixels(context, width, height, (fragCoord) => smoothStillColor(fragCoord, [width, height], this.state.k));
     }
 }

@@ -4,6 +4,9 @@ import { operatorLabels, opIntersection, opSubtraction, opUnion } from '../ops.t
 import { sdBox2, sdCircle } from '../sdf.ts';
 import type { FieldLabel } from '../labels.ts';
 import type { Vec2 } from '../vec.ts';
+import { type Rgb, distanceColor } from '../color.ts';
+import { drawHandle, drawLine } from '../draw.ts';
+import { planePixel, planePoint } from '../plane.ts';
 
 export const BOOLEAN_OPS = ['union', 'intersection', 'subtraction'] as const;
 export type BooleanOp = (typeof BOOLEAN_OPS)[number];
@@ -43,4 +46,16 @@ export function boxField(p: Vec2, centre: Vec2): number {
 
 export function workbenchField(p: Vec2, op: BooleanOp, a: Vec2, b: Vec2): number {
     return OPERATIONS[op].combine(circleField(p, a), boxField(p, b));
+}
+
+/** The picture without WebGL2, as the shader paints it: the result's field, dashed ghosts, both handles. */
+export function workbenchStillColor(fragCoord: Vec2, resolution: Vec2, op: BooleanOp, a: Vec2, b: Vec2): Rgb {
+    const p = planePoint(fragCoord, resolution, WORKBENCH.halfHeight);
+    const pixel = planePixel(resolution, WORKBENCH.halfHeight);
+    let color = distanceColor(workbenchField(p, op, a, b), pixel);
+    const dash = (p[0] + p[1]) / (12 * pixel);
+    const ghost: [number, number, number, number] = [1, 1, 1, dash - Math.floor(dash) >= 0.5 ? 0.55 : 0];
+    color = drawLine(color, ghost, Math.abs(circleField(p, a)), 0.6 * pixel, pixel);
+    color = drawLine(color, ghost, Math.abs(boxField(p, b)), 0.6 * pixel, pixel);
+    return drawHandle(drawHandle(color, p, a, pixel, false), p, b, pixel, false);
 }

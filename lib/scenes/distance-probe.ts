@@ -1,6 +1,9 @@
 // Twin of shaders/scenes/distance-probe.frag: a circle's field, and the probe's ruler to the
 // nearest point of the circle (Level 1).
-import { sdCircle } from '../sdf.ts';
+import { sdCircle, sdSegment } from '../sdf.ts';
+import { type Rgb, distanceColor } from '../color.ts';
+import { drawHandle, drawLine } from '../draw.ts';
+import { planePixel, planePoint } from '../plane.ts';
 import type { Vec2 } from '../vec.ts';
 
 export const PROBE = {
@@ -18,4 +21,19 @@ export function probeField(p: Vec2, radius: number): number {
 export function nearestOnCircle(p: Vec2, radius: number): Vec2 {
     const length = Math.hypot(p[0], p[1]);
     return length === 0 ? [radius, 0] : [(radius * p[0]) / length, (radius * p[1]) / length];
+}
+
+const RULER: [number, number, number, number] = [0.98, 0.84, 0.35, 1];
+
+/** The picture without WebGL2, as the shader paints it: field, level ring, ruler and probe. */
+export function probeStillColor(fragCoord: Vec2, resolution: Vec2, probe: Vec2, radius: number): Rgb {
+    const p = planePoint(fragCoord, resolution, PROBE.halfHeight);
+    const pixel = planePixel(resolution, PROBE.halfHeight);
+    const d = probeField(p, radius);
+    const nearest = nearestOnCircle(probe, radius);
+    let color = distanceColor(d, pixel);
+    color = drawLine(color, [1, 1, 1, 0.5], Math.abs(d - probeField(probe, radius)), 0.5 * pixel, pixel);
+    color = drawLine(color, RULER, sdSegment(p, probe, nearest), pixel, pixel);
+    color = drawLine(color, RULER, Math.hypot(p[0] - nearest[0], p[1] - nearest[1]), 3.5 * pixel, pixel);
+    return drawHandle(color, p, probe, pixel, false);
 }

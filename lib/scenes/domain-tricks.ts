@@ -5,6 +5,8 @@ import { sdBox2, sdCircle } from '../sdf.ts';
 import { gradientLength2 } from '../analysis.ts';
 import { planePixel, planePoint } from '../plane.ts';
 import type { Vec2 } from '../vec.ts';
+import { type Rgb, distanceColor, gradientColor } from '../color.ts';
+import { drawLine } from '../draw.ts';
 
 export const TRICKS = ['repeat', 'mirror', 'wave'] as const;
 export type Trick = (typeof TRICKS)[number];
@@ -63,4 +65,13 @@ export function largestGradient(s: TrickState, resolution: Vec2 = [160, 80]): nu
         for (let x = 0; x < resolution[0]; x++) largest = Math.max(largest, trickGradient(s, [x + 0.5, y + 0.5], resolution));
     }
     return largest;
+}
+
+/** The picture without WebGL2, as the shader paints it: the field or its gradient length (guides left out). */
+export function trickStillColor(fragCoord: Vec2, resolution: Vec2, s: TrickState, gradientView: boolean): Rgb {
+    const p = planePoint(fragCoord, resolution, DOMAIN.halfHeight);
+    const pixel = planePixel(resolution, DOMAIN.halfHeight);
+    const d = trickField(s)(p);
+    if (!gradientView) return distanceColor(d, pixel);
+    return drawLine(gradientColor(trickGradient(s, fragCoord, resolution)), [1, 1, 1, 1], Math.abs(d), 0.6 * pixel, pixel);
 }

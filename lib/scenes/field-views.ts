@@ -3,6 +3,8 @@
 import { primitiveLabels, sdBox2, sdCircle, sdEllipse, sdEquilateralTriangle, sdSegment } from '../sdf.ts';
 import type { FieldLabel } from '../labels.ts';
 import type { Vec2 } from '../vec.ts';
+import { type Rgb, distanceColor, greyRamp, stripeColor } from '../color.ts';
+import { planePixel, planePoint } from '../plane.ts';
 
 export const SHAPES = ['circle', 'box', 'segment', 'triangle', 'ellipse'] as const;
 export type ShapeName = (typeof SHAPES)[number];
@@ -24,3 +26,10 @@ export const SHAPE_FIELDS: Record<ShapeName, Shape> = {
     triangle: { formula: 'sdEquilateralTriangle(p, 0.85)', label: primitiveLabels.sdEquilateralTriangle, field: (p) => sdEquilateralTriangle(p, 0.85) },
     ellipse: { formula: 'sdEllipse(p, vec2(1.1, 0.5))', label: primitiveLabels.sdEllipse, field: (p) => sdEllipse(p, [1.1, 0.5]) },
 };
+
+/** The picture without WebGL2, painted as the shader paints it. */
+export function fieldViewsStillColor(fragCoord: Vec2, resolution: Vec2, shape: ShapeName, paint: PaintName): Rgb {
+    const d = SHAPE_FIELDS[shape].field(planePoint(fragCoord, resolution, FIELD_VIEWS.halfHeight));
+    const pixel = planePixel(resolution, FIELD_VIEWS.halfHeight);
+    return paint === 'stripes' ? stripeColor(d, pixel) : paint === 'grey' ? greyRamp(d) : distanceColor(d, pixel);
+}

@@ -3,6 +3,9 @@
 import { opMirror, opRepeat, opSmoothUnion, opWave } from '../ops.ts';
 import { sdCircle, sdEquilateralTriangle } from '../sdf.ts';
 import type { Vec2 } from '../vec.ts';
+import { type Rgb, fract, mixRgb, palette, smoothstep } from '../color.ts';
+import { gradientLength2 } from '../analysis.ts';
+import { planePixel, planePoint } from '../plane.ts';
 
 export const ART = {
     halfHeight: 1.2,
@@ -23,4 +26,17 @@ export function artField(p: Vec2, s: ArtState): number {
     const dots = sdCircle(cell, 0.16 * s.period);
     const triangle = sdEquilateralTriangle([q[0] - 0.75, q[1] + 0.05], 0.45);
     return opSmoothUnion(dots, triangle, s.blend);
+}
+
+/** The picture without WebGL2, as the shader paints it. */
+export function artStillColor(fragCoord: Vec2, resolution: Vec2, s: ArtState): Rgb {
+    const p = planePoint(fragCoord, resolution, ART.halfHeight);
+    const pixel = planePixel(resolution, ART.halfHeight);
+    const d = artField(p, s);
+    const t = d * s.rings;
+    const width = s.rings * gradientLength2((q) => artField(q, s), p, pixel) * pixel;
+    let color = palette(Math.floor(t) * 0.13 + s.hue, [0.5, 0.5, 0.5], [0.5, 0.5, 0.5], [1, 1, 1], [0, 0.1, 0.2]);
+    const dim = (0.45 + 0.55 * Math.exp(-1.2 * Math.max(d, 0))) * (0.15 + 0.85 * smoothstep(0, 1.5 * width, Math.abs(fract(t + 0.5) - 0.5)));
+    color = color.map((c) => c * dim) as Rgb;
+    return mixRgb([0.04, 0.05, 0.08], color, smoothstep(-width, width, t));
 }

@@ -1,5 +1,8 @@
 // Twin of shaders/scenes/lipschitz-promise.frag: a box's field and two probes p and q (Level 1).
-import { sdBox2 } from '../sdf.ts';
+import { sdBox2, sdSegment } from '../sdf.ts';
+import { type Rgb, distanceColor } from '../color.ts';
+import { drawHandle, drawLine } from '../draw.ts';
+import { planePixel, planePoint } from '../plane.ts';
 import type { Vec2 } from '../vec.ts';
 
 export const PROMISE = {
@@ -15,4 +18,16 @@ export function promiseField(p: Vec2): number {
 /** Both sides of the promise |f(p) − f(q)| ≤ |p − q|. */
 export function promiseSides(p: Vec2, q: Vec2): { change: number; distance: number } {
     return { change: Math.abs(promiseField(p) - promiseField(q)), distance: Math.hypot(p[0] - q[0], p[1] - q[1]) };
+}
+
+/** The picture without WebGL2, as the shader paints it: field, both safety circles, both probes. */
+export function promiseStillColor(fragCoord: Vec2, resolution: Vec2, p: Vec2, q: Vec2): Rgb {
+    const x = planePoint(fragCoord, resolution, PROMISE.halfHeight);
+    const pixel = planePixel(resolution, PROMISE.halfHeight);
+    const circle = (centre: Vec2) => Math.abs(Math.hypot(x[0] - centre[0], x[1] - centre[1]) - Math.abs(promiseField(centre)));
+    let color = distanceColor(promiseField(x), pixel);
+    color = drawLine(color, [0.98, 0.84, 0.35, 1], circle(p), pixel, pixel);
+    color = drawLine(color, [0.98, 0.84, 0.35, 0.7], circle(q), 0.6 * pixel, pixel);
+    color = drawLine(color, [1, 1, 1, 0.6], sdSegment(x, p, q), 0.6 * pixel, pixel);
+    return drawHandle(drawHandle(color, x, p, pixel, false), x, q, pixel, false);
 }

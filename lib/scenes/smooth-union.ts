@@ -4,6 +4,8 @@ import { opSmoothUnion, opUnion } from '../ops.ts';
 import { sdCircle } from '../sdf.ts';
 import { planePoint } from '../plane.ts';
 import type { Vec2 } from '../vec.ts';
+import { type Rgb, distanceColor } from '../color.ts';
+import { drawLine } from '../draw.ts';
 
 export const SMOOTH = {
     halfHeight: 1.0,
@@ -31,4 +33,13 @@ export function smoothPanelPoint(fragCoord: Vec2, resolution: Vec2): { panel: 0 
     const half = 0.5 * resolution[0];
     const panel = fragCoord[0] < half ? 0 : 1;
     return { panel, p: planePoint([fragCoord[0] - panel * half, fragCoord[1]], [half, resolution[1]], SMOOTH.halfHeight) };
+}
+
+/** The picture without WebGL2, as the shader paints it (the seam left out). */
+export function smoothStillColor(fragCoord: Vec2, resolution: Vec2, k: number): Rgb {
+    const { panel, p } = smoothPanelPoint(fragCoord, resolution);
+    const pixel = (2 * SMOOTH.halfHeight) / resolution[1];
+    let color = distanceColor(panel === 0 ? creaseField(p) : blendField(p, k), pixel);
+    color = drawLine(color, [1, 1, 1, 0.35], Math.abs(circleLeft(p)), 0.5 * pixel, pixel);
+    return drawLine(color, [1, 1, 1, 0.35], Math.abs(circleRight(p)), 0.5 * pixel, pixel);
 }
