@@ -4,10 +4,10 @@ import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
 import { BACKENDS, type Backend, type Site, launch, openPage, rendererOf, serveSite, waitForWidgets } from '../helpers/browser.ts';
-import { TOLERANCE, checkGolden } from '../helpers/images.ts';
+import { TOLERANCE, checkGolden, compareImages } from '../helpers/images.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
-import { compareChannel, mouseDrag, touchDrag, widgetState } from '../helpers/plane.ts';
-import { PROBE, nearestOnCircle, probeField } from '../../lib/scenes/distance-probe.ts';
+import { compareChannel, mouseDrag, touchDrag, twinImage, widgetState } from '../helpers/plane.ts';
+import { PROBE, nearestOnCircle, probeField, probeStillColor } from '../../lib/scenes/distance-probe.ts';
 import { planePoint } from '../../lib/plane.ts';
 import { sdCircle } from '../../lib/sdf.ts';
 import type { Vec2 } from '../../lib/vec.ts';
@@ -64,6 +64,14 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
             assert.ok(r > 220 && g > 180 && b < 130, `ruler midpoint is rgb(${r}, ${g}, ${b})`);
             const [r2, g2, b2] = at([-(state.px + foot[0]) / 2, (state.py + foot[1]) / 2]);
             assert.ok(!(r2 > 220 && g2 > 180 && b2 < 130), `the mirror image of the ruler is yellow too: rgb(${r2}, ${g2}, ${b2})`);
+        });
+
+        test('the picture, ruler and ring included, matches its float64 twin (the still shown without WebGL2)', async () => {
+            await setWidgetState(page, WIDGET, { px: 1.1, py: 0.45, radius: 0.6 });
+            const gpu = await renderWidget(page, WIDGET, 240, 120);
+            const twin = twinImage(240, 120, (c, res) => probeStillColor(c, res, [1.1, 0.45], 0.6));
+            const result = compareImages(gpu, twin, { channel: 3, outlierShare: 0.01 });
+            assert.ok(result.ok, result.message);
         });
 
         test('dragging with the mouse moves the probe to the pointer, and the readout gives f there', async () => {

@@ -5,10 +5,10 @@ import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
 import { BACKENDS, type Backend, type Site, launch, openPage, rendererOf, serveSite, waitForWidgets } from '../helpers/browser.ts';
-import { TOLERANCE, checkGolden } from '../helpers/images.ts';
+import { TOLERANCE, checkGolden, compareImages } from '../helpers/images.ts';
 import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
-import { compareChannel, widgetSource, widgetState } from '../helpers/plane.ts';
-import { DOMAIN, type TrickState, trickField, trickGradient } from '../../lib/scenes/domain-tricks.ts';
+import { compareChannel, twinImage, widgetSource, widgetState } from '../helpers/plane.ts';
+import { DOMAIN, type TrickState, trickField, trickGradient, trickStillColor } from '../../lib/scenes/domain-tricks.ts';
 import { planePoint } from '../../lib/plane.ts';
 import { waveLipschitz } from '../../lib/ops.ts';
 
@@ -83,6 +83,15 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
                 assert.ok(result.ok, result.message);
             });
         }
+
+        test('the gradient view matches its float64 twin (the still shown without WebGL2)', async () => {
+            const state = { ...BASE, trick: 'wave' as const, amplitude: 0.3 };
+            await setWidgetState(page, WIDGET, { ...state, gradientView: true });
+            const gpu = await renderWidget(page, WIDGET, 200, 100);
+            const twin = twinImage(200, 100, (c, res) => trickStillColor(c, res, state, true));
+            const result = compareImages(gpu, twin, { channel: 3, outlierShare: 0.01 });
+            assert.ok(result.ok, result.message);
+        });
 
         test('the trick, its knob and the toggles are form controls, and the readout follows what they do to the promise', async () => {
             await page.reload();

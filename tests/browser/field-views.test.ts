@@ -4,10 +4,10 @@ import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
 import { BACKENDS, type Backend, type Site, launch, openPage, rendererOf, serveSite, waitForWidgets } from '../helpers/browser.ts';
-import { TOLERANCE, checkGolden } from '../helpers/images.ts';
+import { TOLERANCE, checkGolden, compareImages } from '../helpers/images.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
-import { compareChannel, widgetSource, widgetState } from '../helpers/plane.ts';
-import { FIELD_VIEWS, SHAPES, SHAPE_FIELDS } from '../../lib/scenes/field-views.ts';
+import { compareChannel, twinImage, widgetSource, widgetState } from '../helpers/plane.ts';
+import { FIELD_VIEWS, SHAPES, SHAPE_FIELDS, fieldViewsStillColor } from '../../lib/scenes/field-views.ts';
 import { planePoint } from '../../lib/plane.ts';
 
 const WIDGET = 'field-views';
@@ -43,6 +43,16 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
                 await setWidgetState(page, WIDGET, state);
                 const image = await renderWidget(page, WIDGET, 320, 160);
                 const result = checkGolden(`${WIDGET}-${name}`, image, TOLERANCE[backend], { canUpdate: backend === 'llvmpipe' });
+                assert.ok(result.ok, result.message);
+            });
+        }
+
+        for (const paint of ['sign', 'stripes', 'grey'] as const) {
+            test(`the ${paint} painting matches its float64 twin (the still shown without WebGL2)`, async () => {
+                await setWidgetState(page, WIDGET, { shape: 'segment', paint });
+                const gpu = await renderWidget(page, WIDGET, 200, 100);
+                const twin = twinImage(200, 100, (c, res) => fieldViewsStillColor(c, res, 'segment', paint));
+                const result = compareImages(gpu, twin, { channel: 3, outlierShare: 0.01 });
                 assert.ok(result.ok, result.message);
             });
         }

@@ -8,8 +8,8 @@ import type { Browser, Page } from 'playwright-core';
 import { BACKENDS, type Backend, type Site, launch, openPage, rendererOf, serveSite, waitForWidgets } from '../helpers/browser.ts';
 import { TOLERANCE, checkGolden, compareImages } from '../helpers/images.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
-import { compareChannel, widgetState } from '../helpers/plane.ts';
-import { ART, type ArtState, artField } from '../../lib/scenes/generative-art.ts';
+import { compareChannel, twinImage, widgetState } from '../helpers/plane.ts';
+import { ART, type ArtState, artField, artStillColor } from '../../lib/scenes/generative-art.ts';
 import { planePoint } from '../../lib/plane.ts';
 
 const WIDGET = 'generative-art';
@@ -49,6 +49,13 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
                 assert.ok(result.ok, result.message);
             });
         }
+
+        test('the picture matches its float64 twin (the still shown without WebGL2)', async () => {
+            await setWidgetState(page, WIDGET, DEFAULT);
+            const gpu = await renderWidget(page, WIDGET, 200, 100);
+            const result = compareImages(gpu, twinImage(200, 100, (c, res) => artStillColor(c, res, DEFAULT)), { channel: 3, outlierShare: 0.01 });
+            assert.ok(result.ok, result.message);
+        });
 
         test('each knob is a slider that changes the picture', async () => {
             await page.reload();

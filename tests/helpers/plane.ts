@@ -2,6 +2,7 @@
 // centres, and pointer, touch and keyboard input at field coordinates through lib/plane.ts.
 import type { Page } from 'playwright-core';
 import { renderRaw } from './widgets.ts';
+import type { Rgba } from './images.ts';
 import { planeToPointer } from '../../lib/plane.ts';
 import type { Vec2 } from '../../lib/vec.ts';
 
@@ -88,4 +89,18 @@ export async function widgetSource(page: Page, widget: string): Promise<string> 
         const figure = document.querySelector<HTMLElement>(`figure[data-widget="${widget}"]`)!;
         return window.signedDistance.widgets.get(figure)!.source?.source ?? '';
     }, widget);
+}
+
+/** A still painted from a float64 colour function as widgets/parts/fallback.ts paints it, top-down RGBA8. */
+export function twinImage(width: number, height: number, colorAt: (fragCoord: Vec2, resolution: Vec2) => readonly number[]): Rgba {
+    const data = new Uint8Array(width * height * 4);
+    for (let y = 0; y < height; y++) {
+        for (let x = 0; x < width; x++) {
+            const color = colorAt([x + 0.5, height - y - 0.5], [width, height]);
+            const i = (y * width + x) * 4;
+            for (let c = 0; c < 3; c++) data[i + c] = Math.round(255 * Math.min(1, Math.max(0, color[c])));
+            data[i + 3] = 255;
+        }
+    }
+    return { width, height, data };
 }
