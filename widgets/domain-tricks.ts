@@ -95,7 +95,7 @@ export default class DomainTricks extends GLWidget<typeof SCHEMA> {
         if (s.amplitude === 0) return 'exact, L = 1: no wave, no stretch';
         return s.divideByL
             ? `a bound, L = 1: the wave stretches space by up to ${fixed2(L)}, and dividing by that undoes it`
-            : `not a bound, L = ${fixed2(L)}: the wave stretches space and the field overstates distance by up to ${Math.round(100 * (L - 1))} %`;
+            : `not a bound, L = ${fixed2(L)}: the wave stretches space and the field can overstate distance by up to ${Math.round(100 * (L - 1))} %`;
     }
 
     protected programSpec(): ProgramSpec {
