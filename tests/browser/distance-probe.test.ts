@@ -96,6 +96,21 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
             assert.match(readout ?? '', /f\(p\) = -0\.\d{3}, inside/);
         });
 
+        test('at devicePixelRatio 2 the drawing buffer doubles and a drag still lands where the pointer is', async () => {
+            const context = await browser.newContext({ viewport: { width: 900, height: 700 }, deviceScaleFactor: 2 });
+            const hiDpi = await context.newPage();
+            await hiDpi.goto(`${site.url}levels/1-distance.html`);
+            await waitForWidgets(hiDpi);
+            const canvas = hiDpi.locator(`[data-widget="${WIDGET}"] canvas`);
+            const sizes = await canvas.evaluate((c: HTMLCanvasElement) => [c.width, c.height, c.clientWidth, c.clientHeight]);
+            assert.ok(Math.abs(sizes[0] - 2 * sizes[2]) <= 1 && Math.abs(sizes[1] - 2 * sizes[3]) <= 1, `buffer ${sizes}`);
+            const target: Vec2 = [-1.3, 0.7];
+            await mouseDrag(hiDpi, WIDGET, [1.1, 0.45], target, PROBE.halfHeight);
+            const state = await widgetState(hiDpi, WIDGET);
+            assert.ok(Math.hypot(Number(state.px) - target[0], Number(state.py) - target[1]) < 0.01, JSON.stringify(state));
+            await context.close();
+        });
+
         test('arrow keys on the focused picture move the probe by 0.02, Shift by 0.1, and the ruler follows', async () => {
             await setWidgetState(page, WIDGET, { px: 1, py: 0, radius: 0.6 });
             await page.locator(`[data-widget="${WIDGET}"] canvas`).focus();
