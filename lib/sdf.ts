@@ -1,6 +1,6 @@
 // Float64 twins of the SDF primitives in shaders/sdf/, each labelled as its GLSL header is.
 import type { FieldLabel } from './labels.ts';
-import { type Vec, type Vec2, type Vec3, length } from './vec.ts';
+import { type Vec, type Vec2, type Vec3, dot, length } from './vec.ts';
 
 /** shaders/sdf/sdSphere.glsl */
 export function sdSphere(p: Vec3, r: number): number {
@@ -12,7 +12,27 @@ export function sdCircle(p: Vec2, r: number): number {
     return length(p as Vec) - r;
 }
 
+/** shaders/sdf/sdPlane.glsl */
+export function sdPlane(p: Vec3, n: Vec3, h: number): number {
+    return dot(p, n) + h;
+}
+
+/** shaders/sdf/sdTorus.glsl */
+export function sdTorus(p: Vec3, t: Vec2): number {
+    const q: Vec2 = [Math.hypot(p[0], p[2]) - t[0], p[1]];
+    return length(q) - t[1];
+}
+
+/** shaders/sdf/sdBox.glsl */
+export function sdBox(p: Vec3, b: Vec3): number {
+    const q = [Math.abs(p[0]) - b[0], Math.abs(p[1]) - b[1], Math.abs(p[2]) - b[2]];
+    return length(q.map((x) => Math.max(x, 0))) + Math.min(Math.max(q[0], Math.max(q[1], q[2])), 0);
+}
+
 export const primitiveLabels: Record<string, FieldLabel> = {
     sdSphere: { kind: 'exact', lipschitz: 1, dims: 3, example: (p) => sdSphere(p as Vec3, 0.7) },
     sdCircle: { kind: 'exact', lipschitz: 1, dims: 2, example: (p) => sdCircle(p as Vec2, 0.7) },
+    sdPlane: { kind: 'exact', lipschitz: 1, dims: 3, example: (p) => sdPlane(p as Vec3, [0, 0.6, 0.8], 0.3) },
+    sdTorus: { kind: 'exact', lipschitz: 1, dims: 3, example: (p) => sdTorus(p as Vec3, [0.6, 0.2]) },
+    sdBox: { kind: 'exact', lipschitz: 1, dims: 3, example: (p) => sdBox(p as Vec3, [0.5, 0.3, 0.4]) },
 };
