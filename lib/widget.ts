@@ -109,6 +109,11 @@ export abstract class GLWidget<S extends Schema> {
     /** Draws the frame; the viewport is already set to the target. */
     protected abstract draw(gl: WebGL2RenderingContext, program: Program, target: Target): void;
 
+    /** The drawing buffer's size relative to CSS size × devicePixelRatio; a costly scene draws fewer pixels and CSS scales them up. */
+    protected resolutionScale(): number {
+        return 1;
+    }
+
     /** Called after every set(): readouts and knobs follow the state here. */
     protected stateChanged(): void {}
 
@@ -223,7 +228,7 @@ export abstract class GLWidget<S extends Schema> {
 
     private resizeDrawingBuffer(): void {
         const canvas = this.parts.canvas;
-        const ratio = window.devicePixelRatio || 1;
+        const ratio = (window.devicePixelRatio || 1) * this.resolutionScale();
         const width = Math.max(1, Math.round(canvas.clientWidth * ratio));
         const height = Math.max(1, Math.round(canvas.clientHeight * ratio));
         if (canvas.width !== width || canvas.height !== height) {

@@ -1,0 +1,85 @@
+// widgets/hero.ts — the landing page's live picture: three shapes melting into one another, one
+// distance function marched per pixel with a soft shadow, ambient occlusion and a reflection.
+// It animates gently, holds still under prefers-reduced-motion, and pauses on request.
+import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
+import { type Program, setUniforms } from '../lib/gl/program.ts';
+import { HERO } from '../lib/scenes/hero.ts';
+import scene from '../shaders/scenes/hero.frag';
+import type { Schema } from '../lib/state.ts';
+import { marchDefines } from './parts/march-knobs.ts';
+import { type Slider, addButton, addReadout, addSlider } from './parts/knobs.ts';
+
+const SCHEMA = {
+    paused: { kind: 'boolean', default: false },
+    time: { kind: 'number', min: 0, max: HERO.period, default: HERO.stillTime },
+} satisfies Schema;
+
+// Shadows and a second march per pixel are costly on a software rasterizer: draw a quarter of the
+// pixels and let CSS scale them up; the soft, glowing scene loses little.
+const RESOLUTION_SCALE = 0.5;
+
+export default class Hero extends GLWidget<typeof SCHEMA> {
+    private readonly playButton: HTMLButtonElement;
+    private readonly slider: Slider;
+    private readonly note: HTMLOutputElement;
+    private readonly reducedMotion = matchMedia('(prefers-reduced-motion: reduce)');
+    /** performance.now() at which the animation's time was 0; time = (now − origin) mod period. */
+    private clockOrigin = 0;
+
+    constructor(figure: HTMLElement) {
+        super(figure, SCHEMA);
+        this.playButton = addButton(this.parts.knobs, '', () => this.set({ paused: !this.state.paused }));
+        this.slider = addSlider(this.parts.knobs, {
+            label: 'time',
+            description: 'moment of the animation, in seconds',
+            ...SCHEMA.time,
+            step: 0.05,
+            value: this.state.time,
+            format: (s) => `${s.toFixed(1)} s`,
+            onInput: (time) => this.set({ time }),
+        });
+        this.note = addReadout(this.parts.knobs, 'why the picture is still');
+        // A reader who asked the system for less motion gets a still picture; Play still works.
+        if (this.reducedMotion.matches) this.state = { ...this.state, paused: true };
+        this.reducedMotion.addEventListener('change', (event) => {
+            if (event.matches) this.set({ paused: true, time: HERO.stillTime });
+            else this.stateChanged();
+        });
+        this.stateChanged();
+    }
+
+    protected override resolutionScale(): number {
+        return RESOLUTION_SCALE;
+    }
+
+    protected override stateChanged(): void {
+        // Playing resumes from the moment shown, whoever set it (the slider, a permalink, a test).
+        this.clockOrigin = performance.now() - this.state.time * 1000;
+        this.playButton.textContent = this.state.paused ? '▶ Play' : '❚❚ Pause';
+        this.playButton.setAttribute('aria-label', this.state.paused ? 'play the animation' : 'pause the animation');
+        this.showTime();
+        this.note.textContent = this.state.paused && this.reducedMotion.matches
+            ? 'Held still because your system asks for reduced motion; Play animates it anyway.'
+            : '';
+    }
+
+    protected programSpec(): ProgramSpec {
+        return { scene, defines: marchDefines(HERO.march) };
+    }
+
+    protected draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
+        if (!this.state.paused) {
+            const seconds = (performance.now() - this.clockOrigin) / 1000;
+            this.state = { ...this.state, time: seconds % HERO.period };
+            this.showTime();
+        }
+        setUniforms(gl, program, { u_resolution: [target.width, target.height], u_time: this.state.time });
+        gl.drawArrays(gl.TRIANGLES, 0, 3);
+        // The base draws on demand: asking for the next frame is what keeps the animation going.
+        if (!this.state.paused) this.invalidate();
+    }
+
+    private showTime(): void {
+        this.slider.set(this.state.time);
+    }
+}
