@@ -1,0 +1,185 @@
+// The landing hero on both back ends: ready on load; its primary march and sunlight against the
+// float64 twin at pixel centres; golden images at two held moments; a permalink that holds one
+// moment; the animation moving, and standing still under prefers-reduced-motion; the pause button.
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import type { Browser, Page } from 'playwright-core';
+import { BACKENDS, type Backend, type Site, launch, openPage, rendererOf, serveSite, waitForWidgets } from '../helpers/browser.ts';
+import { TOLERANCE, checkGolden, compareImages } from '../helpers/images.ts';
+import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
+import { HERO, heroMap, heroPixelRay, heroSunlight } from '../../lib/scenes/hero.ts';
+import { type MarchResult, raymarch } from '../../lib/march.ts';
+
+const STATUS = { 1: 'hit', 2: 'miss', 3: 'out-of-steps' } as Record<number, string>;
+
+type HeroState = { paused: boolean; time: number };
+
+function heroState(page: Page): Promise<HeroState> {
+    return page.evaluate(() => {
+        const figure = document.querySelector<HTMLElement>('figure[data-widget="hero"]')!;
+        return { ...window.signedDistance.widgets.get(figure)!.state } as unknown as HeroState;
+    });
+}
+
+/** The GPU's primary march and sunlight against the twin; a one-pixel band at silhouettes is masked. */
+async function compareWithTwin(page: Page, time: number, width: number, height: number) {
+    await setWidgetState(page, 'hero', { paused: true, time });
+    const raw = await renderRaw(page, 'hero', width, height);
+    const map = heroMap(time);
+    const twin: { ro: readonly number[]; rd: readonly number[]; march: MarchResult }[] = [];
+    for (let y = 0; y < height; y++) {
+        for (let x = 0; x < width; x++) {
+            const { ro, rd } = heroPixelRay([x + 0.5, y + 0.5], [width, height]);
+            twin.push({ ro, rd, march: raymarch(map, ro, rd, HERO.march) });
+        }
+    }
+    const statusAt = (x: number, y: number) => twin[y * width + x].march.status;
+    const report = { compared: 0, masked: 0, hits: 0, statusMismatches: 0, depthMismatches: 0, stepsOffByMoreThanOne: 0, sunlightOff: 0, sunlightWorst: 0 };
+    for (let y = 0; y < height; y++) {
+        for (let x = 0; x < width; x++) {
+            const i = y * width + x;
+            const [t, steps, status, sunlight] = raw.data.slice(i * 4, i * 4 + 4);
+            const { ro, rd, march } = twin[i];
+            const neighbours = [[x - 1, y], [x + 1, y], [x, y - 1], [x, y + 1]].filter(([nx, ny]) => nx >= 0 && ny >= 0 && nx < width && ny < height);
+            if (neighbours.some(([nx, ny]) => statusAt(nx, ny) !== march.status)) {
+                report.masked++;
+                continue;
+            }
+            report.compared++;
+            if (STATUS[status] !== march.status) {
+                report.statusMismatches++;
+                continue;
+            }
+            if (march.status !== 'hit') continue;
+            report.hits++;
+            if (Math.abs(t - march.t) > 2 * HERO.march.epsilon * march.t + 1e-4) report.depthMismatches++;
+            if (Math.abs(steps - march.steps) > 1) report.stepsOffByMoreThanOne++;
+            const expected = heroSunlight(time, ro as never, rd as never, march.t);
+            const off = Math.abs(sunlight - expected);
+            report.sunlightWorst = Math.max(report.sunlightWorst, off);
+            if (off > 0.02) report.sunlightOff++;
+        }
+    }
+    return report;
+}
+
+for (const backend of Object.keys(BACKENDS) as Backend[]) {
+    describe(`landing hero on ${backend}`, () => {
+        let browser: Browser;
+        let site: Site;
+        let page: Page;
+        before(async () => {
+            [browser, site] = await Promise.all([launch(backend), serveSite()]);
+            ({ page } = await openPage(browser, `${site.url}index.html`));
+            assert.match(await rendererOf(page), BACKENDS[backend].renderer);
+            await waitForWidgets(page);
+        });
+        after(async () => {
+            await browser?.close();
+            await site?.close();
+        });
+
+        test('the hero is ready and animating on load', async () => {
+            assert.equal(await page.locator('figure[data-widget="hero"]').getAttribute('data-state'), 'ready');
+            assert.equal((await heroState(page)).paused, false);
+        });
+
+        test('the picture changes between two moments while it animates', async () => {
+            await setWidgetState(page, 'hero', { paused: false });
+            const first = await renderWidget(page, 'hero', 160, 80);
+            await page.waitForTimeout(600);
+            const second = await renderWidget(page, 'hero', 160, 80);
+            const comparison = compareImages(second, first, { channel: 2, outlierShare: 0 });
+            assert.ok(comparison.outliers > 100, `only ${comparison.outliers} pixels changed`);
+        });
+
+        for (const [time, width, height] of [[HERO.stillTime, 128, 64], [15, 96, 72]]) {
+            test(`the primary march and its sunlight match the float64 twin at pixel centres (time ${time}, ${width}×${height})`, async (t) => {
+                const report = await compareWithTwin(page, time, width, height);
+                const detail = JSON.stringify(report);
+                t.diagnostic(detail);
+                assert.ok(report.compared > 0.7 * width * height, detail);
+                assert.ok(report.hits > 0.4 * report.compared, detail);
+                assert.equal(report.statusMismatches, 0, detail);
+                assert.equal(report.depthMismatches, 0, detail);
+                assert.ok(report.stepsOffByMoreThanOne <= 0.01 * report.hits, detail);
+                assert.ok(report.sunlightOff <= 0.01 * report.hits, detail);
+            });
+        }
+
+        for (const [name, time, width, height] of [['still', HERO.stillTime, 384, 192], ['apart', 15, 384, 192], ['phone', 21, 240, 180]] as const) {
+            test(`matches its golden image held at time ${time}: ${name}`, async () => {
+                await setWidgetState(page, 'hero', { paused: true, time });
+                const image = await renderWidget(page, 'hero', width, height);
+                const result = checkGolden(`hero-${name}`, image, TOLERANCE[backend], { canUpdate: backend === 'llvmpipe' });
+                assert.ok(result.ok, result.message);
+            });
+        }
+
+        test('a permalink holds one exact moment, still', async () => {
+            const { page: held, problems } = await openPage(browser, `${site.url}index.html#hero?paused=1&time=15`);
+            await waitForWidgets(held);
+            assert.deepEqual(await heroState(held), { paused: true, time: 15 });
+            const first = await renderWidget(held, 'hero', 96, 48);
+            await held.waitForTimeout(400);
+            const second = await renderWidget(held, 'hero', 96, 48);
+            assert.equal(compareImages(second, first, { channel: 0, outlierShare: 0 }).outliers, 0);
+            assert.deepEqual(problems.console, []);
+            await held.close();
+        });
+
+        test('under prefers-reduced-motion it draws one still frame at the chosen moment', async () => {
+            const context = await browser.newContext({ reducedMotion: 'reduce', viewport: { width: 1100, height: 900 } });
+            const still = await context.newPage();
+            await still.goto(`${site.url}index.html`);
+            await waitForWidgets(still);
+            assert.deepEqual(await heroState(still), { paused: true, time: HERO.stillTime });
+            const first = await renderWidget(still, 'hero', 96, 48);
+            await still.waitForTimeout(600);
+            const second = await renderWidget(still, 'hero', 96, 48);
+            assert.equal(compareImages(second, first, { channel: 0, outlierShare: 0 }).outliers, 0);
+            assert.match(await still.locator('[data-widget="hero"] output').textContent() ?? '', /reduced motion/);
+            await context.close();
+        });
+
+        test('turning on reduced motion while it plays stops it at the chosen moment', async () => {
+            await setWidgetState(page, 'hero', { paused: false });
+            await page.emulateMedia({ reducedMotion: 'reduce' });
+            // The media query's change event arrives on its own schedule.
+            await page.waitForFunction(() => matchMedia('(prefers-reduced-motion: reduce)').matches);
+            await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(resolve)));
+            assert.deepEqual(await heroState(page), { paused: true, time: HERO.stillTime });
+            await page.emulateMedia({ reducedMotion: 'no-preference' });
+            await page.waitForFunction(() => !matchMedia('(prefers-reduced-motion: reduce)').matches);
+            await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(resolve)));
+            assert.deepEqual(await heroState(page), { paused: true, time: HERO.stillTime }, 'it stays still until the reader presses Play');
+        });
+
+        test('the pause button works by pointer and by keyboard, and playing resumes from the held moment', async () => {
+            await setWidgetState(page, 'hero', { paused: false });
+            const button = page.locator('[data-widget="hero"] .knob-button');
+            await button.click();
+            const held = await heroState(page);
+            assert.equal(held.paused, true);
+            assert.match(await button.textContent() ?? '', /Play/);
+            await page.waitForTimeout(300);
+            assert.equal((await heroState(page)).time, held.time, 'time moved while paused');
+            await button.focus();
+            await page.keyboard.press('Space');
+            assert.equal((await heroState(page)).paused, false);
+            await page.waitForTimeout(300);
+            const resumed = (await heroState(page)).time;
+            assert.ok(resumed > held.time && resumed < held.time + 2, `resumed at ${resumed} from ${held.time}`);
+            await setWidgetState(page, 'hero', { paused: true });
+        });
+
+        test('the time slider moves the picture by keyboard', async () => {
+            await setWidgetState(page, 'hero', { paused: true, time: 0 });
+            const slider = page.locator('[data-widget="hero"] input[type="range"]');
+            await slider.focus();
+            for (let i = 0; i < 10; i++) await page.keyboard.press('ArrowRight');
+            assert.ok(Math.abs((await heroState(page)).time - 0.5) < 1e-9);
+            assert.match(await page.locator('[data-widget="hero"] .knob-label').textContent() ?? '', /^time = 0\.5 s$/);
+        });
+    });
+}
