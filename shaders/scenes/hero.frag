@@ -31,6 +31,7 @@ mat2 rotation(float a) {
 // Where the shapes are at this frame's time, set once in main() so map() spends no time on sines.
 vec3 sphereCentre, torusCentre, boxCentre;
 mat2 torusSpin, boxSpin;
+float pixelAngle; // the angle one pixel spans, set in main() too
 const float TORUS_TILT = 1.1;
 const float BOX_TILT = 0.6;
 
@@ -116,8 +117,11 @@ vec3 albedo(vec3 p) {
     if (onFloor(p)) {
         float d = shapes(p);
         float ring = 1.0 - smoothstep(0.0, 0.05, abs(fract(d / 0.16 + 0.5) - 0.5));
-        // Fade the rings before they get thinner than a pixel, where they would shimmer.
-        ring *= exp(-2.0 * d) * (1.0 - smoothstep(3.5, 5.5, length(p - EYE)));
+        // Fade the rings before they get thinner than a pixel, where they would shimmer: a pixel
+        // covers about pixelAngle·r²/height of floor at distance r from an eye at that height.
+        float r = length(p - EYE);
+        float footprint = pixelAngle * r * r / (EYE.y + FLOOR_HEIGHT);
+        ring *= exp(-2.0 * d) * (1.0 - smoothstep(0.035, 0.07, footprint));
         return vec3(0.018, 0.020, 0.028) + vec3(0.30, 0.14, 0.05) * ring;
     }
     vec3 d = shapeDistances(p);
@@ -179,6 +183,7 @@ vec3 render(vec3 ro, vec3 rd) {
 void main() {
     placeShapes(u_time);
     float shorter = min(u_resolution.x, u_resolution.y);
+    pixelAngle = 2.0 / (shorter * FOCAL);
     vec2 uv = (2.0 * gl_FragCoord.xy - u_resolution) / shorter;
     vec3 rd = pinholeRay(TARGET - EYE, uv, FOCAL);
 #ifdef RAW_OUTPUT
