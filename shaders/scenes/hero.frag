@@ -92,6 +92,7 @@ const vec3 SUN_DIRECTION = normalize(vec3(-0.55, 0.72, 0.42));
 const vec3 SUN = vec3(1.0, 0.72, 0.45) * 2.6;             // warm key light
 const vec3 SKY = vec3(0.30, 0.45, 0.80) * 0.55;           // cool fill from above
 const float SHADOW_K = 10.0;
+const float SHADOW_TMIN = 0.02;
 const float SHADOW_TMAX = 4.0; // past this the sun ray is above every shape
 
 // How far above a hit a secondary ray starts, so it does not find the surface it leaves.
@@ -136,7 +137,7 @@ vec3 light(vec3 p, vec3 n, vec3 rd, float t, bool withShadows) {
     float sunlight = diffuse;
     float openness = 1.0;
     if (withShadows) {
-        if (diffuse > 0.0) sunlight *= softShadow(p + surfaceOffset(t) * n, SUN_DIRECTION, 0.02, SHADOW_TMAX, SHADOW_K);
+        if (diffuse > 0.0) sunlight *= softShadow(p + surfaceOffset(t) * n, SUN_DIRECTION, SHADOW_TMIN, SHADOW_TMAX, SHADOW_K);
         openness = ambientOcclusion(p, n);
     }
     float skyLight = (0.55 + 0.45 * n.y) * openness;
@@ -163,11 +164,11 @@ vec3 render(vec3 ro, vec3 rd) {
     vec3 rr = reflect(rd, n);
     vec3 ro2 = p + surfaceOffset(m.t) * n;
     vec3 mirrored = background(rr);
-    bool floor = onFloor(p);
+    bool isFloor = onFloor(p);
     // From the floor the mirrored ray rises, so it can only meet the shapes: if it passes wide of
     // their bounding sphere it sees the sky, and the march can be skipped.
     vec3 toGroup = GROUP_CENTRE - ro2;
-    bool canHit = !floor || length(toGroup - max(dot(toGroup, rr), 0.0) * rr) < GROUP_RADIUS;
+    bool canHit = !isFloor || length(toGroup - max(dot(toGroup, rr), 0.0) * rr) < GROUP_RADIUS;
     if (canHit) {
         March r = raymarch(ro2, rr);
         if (r.status == MARCH_HIT) {
@@ -176,7 +177,7 @@ vec3 render(vec3 ro, vec3 rd) {
         }
     }
     float fresnel = 0.04 + 0.96 * pow(1.0 - max(dot(n, -rd), 0.0), 5.0);
-    color += mirrored * fresnel * (floor ? 0.9 : 0.6);
+    color += mirrored * fresnel * (isFloor ? 0.9 : 0.6);
     return fog(color, rd, m.t);
 }
 
@@ -193,7 +194,7 @@ void main() {
     if (m.status == MARCH_HIT) {
         vec3 p = EYE + m.t * rd;
         vec3 n = calcNormal(p, m.t);
-        sunlight = softShadow(p + surfaceOffset(m.t) * n, SUN_DIRECTION, 0.02, SHADOW_TMAX, SHADOW_K);
+        sunlight = softShadow(p + surfaceOffset(m.t) * n, SUN_DIRECTION, SHADOW_TMIN, SHADOW_TMAX, SHADOW_K);
     }
     fragColor = vec4(m.t, float(m.steps), float(m.status), sunlight);
 #else
