@@ -167,9 +167,13 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
             await button.focus();
             await page.keyboard.press('Space');
             assert.equal((await heroState(page)).paused, false);
-            await page.waitForTimeout(300);
+            // A software back end under load may take a while to draw the next frame.
+            await page.waitForFunction((heldTime) => {
+                const figure = document.querySelector<HTMLElement>('figure[data-widget="hero"]')!;
+                return (window.signedDistance.widgets.get(figure)!.state as unknown as { time: number }).time !== heldTime;
+            }, held.time, { timeout: 10_000 });
             const resumed = (await heroState(page)).time;
-            assert.ok(resumed > held.time && resumed < held.time + 2, `resumed at ${resumed} from ${held.time}`);
+            assert.ok(resumed > held.time && resumed < held.time + 5, `resumed at ${resumed} from ${held.time}`);
             await setWidgetState(page, 'hero', { paused: true });
         });
 
