@@ -12,15 +12,17 @@ export function sdCircle(p: Vec2, r: number): number {
     return length(p as Vec) - r;
 }
 
-/** shaders/sdf/sdPlane.glsl */
+// Level 3's reference scenes: plane, torus, ellipsoid.
+
+/** shaders/sdf/sdPlane.glsl — n of unit length. */
 export function sdPlane(p: Vec3, n: Vec3, h: number): number {
     return dot(p, n) + h;
 }
 
 /** shaders/sdf/sdTorus.glsl */
-export function sdTorus(p: Vec3, t: Vec2): number {
-    const q: Vec2 = [Math.hypot(p[0], p[2]) - t[0], p[1]];
-    return length(q) - t[1];
+export function sdTorus(p: Vec3, R: number, r: number): number {
+    const q: Vec2 = [Math.hypot(p[0], p[2]) - R, p[1]];
+    return length(q) - r;
 }
 
 /** shaders/sdf/sdBox.glsl */
@@ -29,10 +31,16 @@ export function sdBox(p: Vec3, b: Vec3): number {
     return length(q.map((x) => Math.max(x, 0))) + Math.min(Math.max(q[0], Math.max(q[1], q[2])), 0);
 }
 
+/** shaders/sdf/sdEllipsoid.glsl — a bound, not the exact distance. */
+export function sdEllipsoid(p: Vec3, r: Vec3): number {
+    return (length([p[0] / r[0], p[1] / r[1], p[2] / r[2]]) - 1) * Math.min(r[0], r[1], r[2]);
+}
+
 export const primitiveLabels: Record<string, FieldLabel> = {
     sdSphere: { kind: 'exact', lipschitz: 1, dims: 3, example: (p) => sdSphere(p as Vec3, 0.7) },
     sdCircle: { kind: 'exact', lipschitz: 1, dims: 2, example: (p) => sdCircle(p as Vec2, 0.7) },
-    sdPlane: { kind: 'exact', lipschitz: 1, dims: 3, example: (p) => sdPlane(p as Vec3, [0, 0.6, 0.8], 0.3) },
-    sdTorus: { kind: 'exact', lipschitz: 1, dims: 3, example: (p) => sdTorus(p as Vec3, [0.6, 0.2]) },
+    sdPlane: { kind: 'exact', lipschitz: 1, dims: 3, example: (p) => sdPlane(p as Vec3, [0.48, 0.8, 0.36], 0.3) },
+    sdTorus: { kind: 'exact', lipschitz: 1, dims: 3, example: (p) => sdTorus(p as Vec3, 0.8, 0.25) },
     sdBox: { kind: 'exact', lipschitz: 1, dims: 3, example: (p) => sdBox(p as Vec3, [0.5, 0.3, 0.4]) },
+    sdEllipsoid: { kind: 'bound', lipschitz: 1, dims: 3, example: (p) => sdEllipsoid(p as Vec3, [1.2, 0.5, 0.8]) },
 };

@@ -3,11 +3,13 @@
 // It animates gently, holds still under prefers-reduced-motion, and pauses on request.
 import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
 import { type Program, setUniforms } from '../lib/gl/program.ts';
-import { HERO } from '../lib/scenes/hero.ts';
+import { HERO, heroStillColor } from '../lib/scenes/hero.ts';
 import scene from '../shaders/scenes/hero.frag';
 import type { Schema } from '../lib/state.ts';
 import { marchDefines } from './parts/march-knobs.ts';
 import { type Slider, addButton, addReadout, addSlider } from './parts/knobs.ts';
+import { paintPixels } from './parts/fallback.ts';
+import { element } from './parts/figure.ts';
 
 const SCHEMA = {
     paused: { kind: 'boolean', default: false },
@@ -17,6 +19,8 @@ const SCHEMA = {
 // Shadows and a second march per pixel are costly on a software rasterizer: draw a quarter of the
 // pixels and let CSS scale them up; the soft, glowing scene loses little.
 const RESOLUTION_SCALE = 0.5;
+// Without WebGL2 the twin paints the still on the CPU: about this many pixels, scaled up.
+const FALLBACK_PIXELS = 6_000;
 
 export default class Hero extends GLWidget<typeof SCHEMA> {
     private readonly playButton: HTMLButtonElement;
@@ -77,6 +81,18 @@ export default class Hero extends GLWidget<typeof SCHEMA> {
         gl.drawArrays(gl.TRIANGLES, 0, 3);
         // The base draws on demand: asking for the next frame is what keeps the animation going.
         if (!this.state.paused) this.invalidate();
+    }
+
+    protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {
+        const scale = Math.min(1, Math.sqrt(FALLBACK_PIXELS / (width * height)));
+        const small = element('canvas');
+        small.width = Math.max(1, Math.round(width * scale));
+        small.height = Math.max(1, Math.round(height * scale));
+        const smallContext = small.getContext('2d');
+        if (!smallContext) return;
+        paintPixels(smallContext, small.width, small.height, (fragCoord) => heroStillColor(fragCoord, [small.width, small.height], this.state.time));
+        context.imageSmoothingQuality = 'high';
+        context.drawImage(small, 0, 0, width, height);
     }
 
     private showTime(): void {

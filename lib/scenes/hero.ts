@@ -2,10 +2,11 @@
 // in float64, so tests can say where every primary ray lands and how much sun it gets.
 import { pinholeRay } from '../camera.ts';
 import { calcNormal, softShadow } from '../light.ts';
-import type { MarchOptions } from '../march.ts';
+import { type MarchOptions, raymarch } from '../march.ts';
 import { opSmoothUnion } from '../ops.ts';
 import { sdBox, sdPlane, sdSphere, sdTorus } from '../sdf.ts';
-import { type Vec2, type Vec3, along, length, normalize, sub } from '../vec.ts';
+import { type Vec2, type Vec3, along, dot, length, normalize, sub } from '../vec.ts';
+import type { Rgb } from '../color.ts';
 
 export const HERO = {
     /** Seconds until the animation repeats exactly. */
@@ -50,7 +51,7 @@ export function heroShapeDistances(time: number): (p: Vec3) => Vec3 {
         const t = sub(p, torusCentre);
         const tSpun = rotate([t[0], t[2]], 2 * phase);
         const tTilted = rotate([t[1], tSpun[1]], HERO.torusTilt);
-        const torus = sdTorus([tSpun[0], tTilted[0], tTilted[1]], [0.36, 0.12]);
+        const torus = sdTorus([tSpun[0], tTilted[0], tTilted[1]], 0.36, 0.12);
         const b = sub(p, boxCentre);
         const bSpun = rotate([b[0], b[2]], -3 * phase);
         const bTilted = rotate([bSpun[0], b[1]], HERO.boxTilt);
@@ -95,4 +96,30 @@ export function heroSunlight(time: number, ro: Vec3, rd: Vec3, t: number): numbe
 /** How far above a hit a secondary ray starts, so it does not find the surface it leaves. */
 export function surfaceOffset(t: number): number {
     return 2e-3 * (1 + t);
+}
+
+const STILL = { background: [0.055, 0.06, 0.08] as Rgb, floor: [0.02, 0.022, 0.03] as Rgb, shapes: [0.95, 0.55, 0.3] as Rgb };
+
+/**
+ * The picture without WebGL2: the same march, normal and soft shadow in float64, lit plainly
+ * (sun and sky, no reflection) and gamma corrected; a still for the reader, not the GPU's twin.
+ */
+export function heroStillColor(fragCoord: Vec2, resolution: Vec2, time: number): Rgb {
+    const map = heroMap(time);
+    const { ro, rd } = heroPixelRay(fragCoord, resolution);
+    const march = raymarch(map, ro, rd, HERO.march);
+    if (march.status !== 'hit') return STILL.background;
+    const p = along(ro, rd, march.t);
+    const n = calcNormal(map, p, march.t);
+    const { tmin, tmax, k } = HERO.shadow;
+    const diffuse = Math.max(dot(n, HERO.sunDirection), 0);
+    const sun = diffuse > 0 ? diffuse * softShadow(map, along(p, n, surfaceOffset(march.t)), HERO.sunDirection, tmin, tmax, k) : 0;
+    const onFloor = sdPlane(p, [0, 1, 0], HERO.floorHeight) < heroShapes(time)(p);
+    const albedo = onFloor ? STILL.floor : STILL.shapes;
+    const linear = albedo.map((c) => c * (2.2 * sun + 0.35 * (0.55 + 0.45 * n[1])));
+    const shown = linear.map((c) => Math.pow(1 - Math.exp(-1.2 * c), 1 / 2.2));
+    // Fog as in the shader: clear near the shapes, the far floor sinks into the background.
+    const haze = Math.max(march.t - 3.5, 0);
+    const clear = Math.exp(-0.07 * haze * haze);
+    return shown.map((c, i) => STILL.background[i] + (c - STILL.background[i]) * clear) as Rgb;
 }

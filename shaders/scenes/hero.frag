@@ -57,7 +57,7 @@ vec3 shapeDistances(vec3 p) {
     vec3 t = p - torusCentre;
     t.xz = torusSpin * t.xz;
     t.yz = rotation(TORUS_TILT) * t.yz;
-    float torus = sdTorus(t, vec2(0.36, 0.12));
+    float torus = sdTorus(t, 0.36, 0.12);
     vec3 b = p - boxCentre;
     b.xz = boxSpin * b.xz;
     b.xy = rotation(BOX_TILT) * b.xy;
