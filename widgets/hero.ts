@@ -27,12 +27,13 @@ export default class Hero extends GLWidget<typeof SCHEMA> {
     private readonly slider: Slider;
     private readonly note: HTMLOutputElement;
     private readonly reducedMotion = matchMedia('(prefers-reduced-motion: reduce)');
-    /** performance.now() at which the animation's time was 0; time = (now − origin) mod period. */
-    private clockOrigin = 0;
+    /** performance.now() when the state last changed: playing shows state.time plus the seconds since. */
+    private playedFrom = 0;
 
     constructor(figure: HTMLElement) {
         super(figure, SCHEMA);
-        this.playButton = addButton(this.parts.knobs, '', () => this.set({ paused: !this.state.paused }));
+        // Pausing holds the moment on screen; playing goes on from the moment held.
+        this.playButton = addButton(this.parts.knobs, '', () => this.set({ paused: !this.state.paused, time: this.moment() }));
         this.slider = addSlider(this.parts.knobs, {
             label: 'time',
             description: 'moment of the animation, in seconds',
@@ -47,7 +48,7 @@ export default class Hero extends GLWidget<typeof SCHEMA> {
         if (this.reducedMotion.matches) this.state = { ...this.state, paused: true };
         this.reducedMotion.addEventListener('change', (event) => {
             if (event.matches) this.set({ paused: true, time: HERO.stillTime });
-            else this.stateChanged();
+            else this.showNote();
         });
         this.stateChanged();
     }
@@ -56,12 +57,24 @@ export default class Hero extends GLWidget<typeof SCHEMA> {
         return RESOLUTION_SCALE;
     }
 
+    /**
+     * The moment on screen. The state holds still while the picture plays (state.time is where
+     * playing started), so a permalink or a test reads one stable state.
+     */
+    moment(): number {
+        if (this.state.paused) return this.state.time;
+        return (this.state.time + (performance.now() - this.playedFrom) / 1000) % HERO.period;
+    }
+
     protected override stateChanged(): void {
-        // Playing resumes from the moment shown, whoever set it (the slider, a permalink, a test).
-        this.clockOrigin = performance.now() - this.state.time * 1000;
+        this.playedFrom = performance.now();
         this.playButton.textContent = this.state.paused ? '▶ Play' : '❚❚ Pause';
         this.playButton.setAttribute('aria-label', this.state.paused ? 'play the animation' : 'pause the animation');
-        this.showTime();
+        this.slider.set(this.moment());
+        this.showNote();
+    }
+
+    private showNote(): void {
         this.note.textContent = this.state.paused && this.reducedMotion.matches
             ? 'Held still because your system asks for reduced motion; Play animates it anyway.'
             : '';
@@ -72,12 +85,9 @@ export default class Hero extends GLWidget<typeof SCHEMA> {
     }
 
     protected draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
-        if (!this.state.paused) {
-            const seconds = (performance.now() - this.clockOrigin) / 1000;
-            this.state = { ...this.state, time: seconds % HERO.period };
-            this.showTime();
-        }
-        setUniforms(gl, program, { u_resolution: [target.width, target.height], u_time: this.state.time });
+        const moment = this.moment();
+        this.slider.set(moment);
+        setUniforms(gl, program, { u_resolution: [target.width, target.height], u_time: moment });
         gl.drawArrays(gl.TRIANGLES, 0, 3);
         // The base draws on demand: asking for the next frame is what keeps the animation going.
         if (!this.state.paused) this.invalidate();
@@ -93,9 +103,5 @@ export default class Hero extends GLWidget<typeof SCHEMA> {
         paintPixels(smallContext, small.width, small.height, (fragCoord) => heroStillColor(fragCoord, [small.width, small.height], this.state.time));
         context.imageSmoothingQuality = 'high';
         context.drawImage(small, 0, 0, width, height);
-    }
-
-    private showTime(): void {
-        this.slider.set(this.state.time);
     }
 }

@@ -14,6 +14,14 @@ const STATUS = { 1: 'hit', 2: 'miss', 3: 'out-of-steps' } as Record<number, stri
 
 type HeroState = { paused: boolean; time: number };
 
+/** The moment on screen, which moves while the state (where playing started) holds still. */
+function heroMoment(page: Page): Promise<number> {
+    return page.evaluate(() => {
+        const figure = document.querySelector<HTMLElement>('figure[data-widget="hero"]')!;
+        return (window.signedDistance.widgets.get(figure) as unknown as { moment(): number }).moment();
+    });
+}
+
 function heroState(page: Page): Promise<HeroState> {
     return page.evaluate(() => {
         const figure = document.querySelector<HTMLElement>('figure[data-widget="hero"]')!;
@@ -91,6 +99,11 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
             const second = await renderWidget(page, 'hero', 160, 80);
             const comparison = compareImages(second, first, { channel: 2, outlierShare: 0 });
             assert.ok(comparison.outliers > 100, `only ${comparison.outliers} pixels changed`);
+            const state = await heroState(page);
+            const moment = await heroMoment(page);
+            await page.waitForTimeout(300);
+            assert.deepEqual(await heroState(page), state, 'the state holds still while the picture plays');
+            assert.ok(await heroMoment(page) > moment, 'the moment on screen moves on');
         });
 
         for (const [time, width, height] of [[HERO.stillTime, 128, 64], [15, 96, 72]]) {
@@ -155,7 +168,7 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
             assert.deepEqual(await heroState(page), { paused: true, time: HERO.stillTime }, 'it stays still until the reader presses Play');
         });
 
-        test('the pause button works by pointer and by keyboard, and playing resumes from the held moment', async () => {
+        test('the pause button holds the moment on screen, and Play goes on from it, by pointer and by keyboard', async () => {
             await setWidgetState(page, 'hero', { paused: false });
             const button = page.locator('[data-widget="hero"] .knob-button');
             await button.click();
@@ -163,16 +176,16 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
             assert.equal(held.paused, true);
             assert.match(await button.textContent() ?? '', /Play/);
             await page.waitForTimeout(300);
-            assert.equal((await heroState(page)).time, held.time, 'time moved while paused');
+            assert.equal(await heroMoment(page), held.time, 'the picture moved while paused');
             await button.focus();
             await page.keyboard.press('Space');
-            assert.equal((await heroState(page)).paused, false);
+            assert.deepEqual(await heroState(page), { paused: false, time: held.time }, 'playing starts from the held moment');
             // A software back end under load may take a while to draw the next frame.
             await page.waitForFunction((heldTime) => {
                 const figure = document.querySelector<HTMLElement>('figure[data-widget="hero"]')!;
-                return (window.signedDistance.widgets.get(figure)!.state as unknown as { time: number }).time !== heldTime;
+                return (window.signedDistance.widgets.get(figure) as unknown as { moment(): number }).moment() !== heldTime;
             }, held.time, { timeout: 10_000 });
-            const resumed = (await heroState(page)).time;
+            const resumed = await heroMoment(page);
             assert.ok(resumed > held.time && resumed < held.time + 5, `resumed at ${resumed} from ${held.time}`);
             await setWidgetState(page, 'hero', { paused: true });
         });

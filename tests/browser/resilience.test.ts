@@ -43,6 +43,8 @@ describe('resilience on llvmpipe', () => {
     for (const path of PAGES.filter((p) => widgetsOn(p).length > 0)) {
         test(`${path}: every widget recovers from a lost context with the same pixels`, async () => {
             const { page, problems } = await openPage(browser, site.url + path);
+            // Animated widgets hold one moment, so the pixels before and after the loss can be compared.
+            await page.emulateMedia({ reducedMotion: 'reduce' });
             await waitForWidgets(page);
             const names = widgetsOn(path);
             for (const [index, name] of names.entries()) {
