@@ -157,14 +157,18 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
 
         test('turning on reduced motion while it plays stops it at the chosen moment', async () => {
             await setWidgetState(page, 'hero', { paused: false });
-            await page.emulateMedia({ reducedMotion: 'reduce' });
-            // The media query's change event arrives on its own schedule.
-            await page.waitForFunction(() => matchMedia('(prefers-reduced-motion: reduce)').matches);
-            await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(resolve)));
+            // Media query lists hear a change oldest first, so once this new one has heard it the widget's has too.
+            const emulate = async (reducedMotion: 'reduce' | 'no-preference') => {
+                await page.evaluate(() => {
+                    const heard = new Promise((resolve) => matchMedia('(prefers-reduced-motion: reduce)').addEventListener('change', resolve, { once: true }));
+                    Object.assign(window, { motionChangeHeard: heard });
+                });
+                await page.emulateMedia({ reducedMotion });
+                await page.evaluate(() => (window as unknown as { motionChangeHeard: Promise<unknown> }).motionChangeHeard);
+            };
+            await emulate('reduce');
             assert.deepEqual(await heroState(page), { paused: true, time: HERO.stillTime });
-            await page.emulateMedia({ reducedMotion: 'no-preference' });
-            await page.waitForFunction(() => !matchMedia('(prefers-reduced-motion: reduce)').matches);
-            await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(resolve)));
+            await emulate('no-preference');
             assert.deepEqual(await heroState(page), { paused: true, time: HERO.stillTime }, 'it stays still until the reader presses Play');
         });
 
