@@ -63,6 +63,12 @@ export function sdTorus(p: Vec3, R: number, r: number): number {
     return length(q) - r;
 }
 
+/** shaders/sdf/sdBox.glsl */
+export function sdBox(p: Vec3, b: Vec3): number {
+    const q = [Math.abs(p[0]) - b[0], Math.abs(p[1]) - b[1], Math.abs(p[2]) - b[2]];
+    return length(q.map((x) => Math.max(x, 0))) + Math.min(Math.max(q[0], Math.max(q[1], q[2])), 0);
+}
+
 /** shaders/sdf/sdEllipsoid.glsl — a bound, not the exact distance. */
 export function sdEllipsoid(p: Vec3, r: Vec3): number {
     return (length([p[0] / r[0], p[1] / r[1], p[2] / r[2]]) - 1) * Math.min(r[0], r[1], r[2]);
@@ -73,6 +79,7 @@ export const primitiveLabels: Record<string, FieldLabel> = {
     sdCircle: { kind: 'exact', lipschitz: 1, dims: 2, example: (p) => sdCircle(p as Vec2, 0.7) },
     sdPlane: { kind: 'exact', lipschitz: 1, dims: 3, example: (p) => sdPlane(p as Vec3, [0.48, 0.8, 0.36], 0.3) },
     sdTorus: { kind: 'exact', lipschitz: 1, dims: 3, example: (p) => sdTorus(p as Vec3, 0.8, 0.25) },
+    sdBox: { kind: 'exact', lipschitz: 1, dims: 3, example: (p) => sdBox(p as Vec3, [0.5, 0.3, 0.4]) },
     sdEllipsoid: { kind: 'bound', lipschitz: 1, dims: 3, example: (p) => sdEllipsoid(p as Vec3, [1.2, 0.5, 0.8]) },
     ...levelOneAndTwoLabels,
 };
