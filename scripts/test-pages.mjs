@@ -13,5 +13,6 @@ export async function bundleTestPages(root) {
     const entries = readdirSync(pages).filter((f) => f.endsWith('.ts')).map((f) => join(pages, f));
     await build({ entryPoints: entries, outdir: out, bundle: true, format: 'esm', target: 'es2022', plugins: [shaderPlugin(root)], logLevel: 'error' });
     for (const file of readdirSync(pages).filter((f) => f.endsWith('.html'))) copyFileSync(join(pages, file), join(out, file));
+    copyFileSync(join(root, 'images/favicon.svg'), join(out, 'favicon.svg'));
     return out;
 }
