@@ -18,9 +18,10 @@ await build({
     packages: 'external', plugins: [shaderPlugin(root)], logLevel: 'error',
 });
 const [site, pages] = await Promise.all([serve(dist), serve(pagesDir)]);
+process.env.SIGNED_DISTANCE_ROOT = root; // where the test helpers look for dist/
 try {
     const { runBench } = await import(pathToFileURL(outfile).href);
-    await runBench(root, dist, site, pages);
+    await runBench(root, site, pages);
 } finally {
     await Promise.all([site.close(), pages.close()]);
 }

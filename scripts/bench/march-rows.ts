@@ -8,7 +8,7 @@ import { DEFAULT_SHAPE, MARCHERS, shapeUniforms } from '../../lib/scenes/march-r
 import { REFERENCE_SCENES, type ReferenceScene, cameraRays } from '../../lib/scenes/reference.ts';
 import { FLOAT32_RESOLUTION } from '../../lib/march.ts';
 import { type Vec3, along } from '../../lib/vec.ts';
-import { loadRays, marchRays } from '../../tests/helpers/march-rays.ts';
+import { loadRays, marchRays, timeMarches } from '../../tests/helpers/march-rays.ts';
 
 export const WIDTH = 256;
 export const HEIGHT = 192;
@@ -57,12 +57,18 @@ function quantile(sorted: number[], q: number): number {
     return sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))];
 }
 
-export async function measureRow(page: Page, prepared: PreparedScene, epsilon: { label: string; value: number }, maxSteps: number, spec: typeof MARCHER_SPECS[number]): Promise<Row> {
+type Epsilon = { label: string; value: number };
+type MarcherSpec = typeof MARCHER_SPECS[number];
+
+const definesFor = (scene: ReferenceScene, epsilon: Epsilon, maxSteps: number, spec: MarcherSpec) => ({
+    MAX_STEPS: glslInt(maxSteps), SURFACE_EPSILON: glslFloat(epsilon.value), FAR_LIMIT: glslFloat(scene.far),
+    SCENE: String(scene.glslScene), MARCHER: String(spec.marcher), OMEGA: glslFloat(spec.omega),
+});
+
+/** One row's rays read back and scored; its GPU time is measured with its group's (measureAllRows). */
+async function measureRow(page: Page, prepared: PreparedScene, epsilon: Epsilon, maxSteps: number, spec: MarcherSpec): Promise<Omit<Row, 'gpuMs'>> {
     const { scene, roots, rays, pixelAngle } = prepared;
-    const result = await marchRays(page, {
-        MAX_STEPS: glslInt(maxSteps), SURFACE_EPSILON: glslFloat(epsilon.value), FAR_LIMIT: glslFloat(scene.far),
-        SCENE: String(scene.glslScene), MARCHER: String(spec.marcher), OMEGA: glslFloat(spec.omega),
-    }, shapeUniforms(DEFAULT_SHAPE), FRAMES);
+    const result = await marchRays(page, definesFor(scene, epsilon, maxSteps, spec), shapeUniforms(DEFAULT_SHAPE));
     const steps: number[] = [];
     const depth: number[] = [];
     let falseMisses = 0;
@@ -81,13 +87,12 @@ export async function measureRow(page: Page, prepared: PreparedScene, epsilon: {
     }
     steps.sort((a, b) => a - b);
     depth.sort((a, b) => a - b);
-    const frames = [...result.frameMs].sort((a, b) => a - b);
     return {
         scene: scene.name, epsilonLabel: epsilon.label, epsilon: epsilon.value, maxSteps, marcher: spec.name,
         meanEvaluations: steps.reduce((a, b) => a + b, 0) / steps.length, p95Evaluations: quantile(steps, 0.95),
         falseMisses, falseHits, rays: rays.length, raysWithRoot: roots.filter((r) => r !== null).length,
         depthMean: depth.length ? depth.reduce((a, b) => a + b, 0) / depth.length : 0, depthP99: quantile(depth, 0.99), depthMax: depth.at(-1) ?? 0,
-        exhaustedShare: exhausted / rays.length, gpuMs: quantile(frames, 0.5),
+        exhaustedShare: exhausted / rays.length,
     };
 }
 
@@ -98,7 +103,11 @@ export async function measureAllRows(page: Page, log: (line: string) => void): P
         await loadRays(page, WIDTH, HEIGHT, prepared.origins, prepared.directions);
         for (const epsilon of epsilons(scene)) {
             for (const maxSteps of MAX_STEPS) {
-                for (const spec of MARCHER_SPECS) rows.push(await measureRow(page, prepared, epsilon, maxSteps, spec));
+                const group: Omit<Row, 'gpuMs'>[] = [];
+                for (const spec of MARCHER_SPECS) group.push(await measureRow(page, prepared, epsilon, maxSteps, spec));
+                // The marchers of one group are timed frame by frame in turn, so they share the machine's load.
+                const ms = await timeMarches(page, MARCHER_SPECS.map((spec) => ({ defines: definesFor(scene, epsilon, maxSteps, spec), uniforms: shapeUniforms(DEFAULT_SHAPE) })), FRAMES);
+                group.forEach((row, i) => rows.push({ ...row, gpuMs: ms[i] }));
             }
             log(`  ${scene.name}, ε = ${epsilon.label}: ${rows.length} rows`);
         }

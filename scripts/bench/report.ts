@@ -70,13 +70,14 @@ export function writeReport(results: BenchResults): string {
     ];
 
     const speedups = (steps: number) => table(
-        ['ε', 'ω = 1 evaluations', 'ω = 1.2', 'ω = 1.6', 'auto-relaxed', 'false misses (ω = 1 / 1.2 / 1.6 / auto)'],
+        ['ε', 'ω = 1 evaluations', 'ω = 1.2', 'ω = 1.6', 'auto-relaxed', 'false misses (ω = 1 / 1.2 / 1.6 / auto)', 'GPU ms (ω = 1 / 1.2 / 1.6 / auto)'],
         [...new Set(rows.map((r) => r.epsilonLabel))].map((label) => {
             const pick = (name: string) => rows.find((r) => r.scene === SCENE && r.maxSteps === steps && r.epsilonLabel === label && r.marcher === name)!;
             const plain = pick(PLAIN);
             const cell = (name: string) => `${fixed(pick(name).meanEvaluations)} (${pct(1 - pick(name).meanEvaluations / plain.meanEvaluations)} fewer)`;
             return [label, fixed(plain.meanEvaluations), cell(KEINERT), cell('over-relaxed ω = 1.6'), cell(AUTO),
-                [PLAIN, KEINERT, 'over-relaxed ω = 1.6', AUTO].map((n) => pick(n).falseMisses).join(' / ')];
+                [PLAIN, KEINERT, 'over-relaxed ω = 1.6', AUTO].map((n) => pick(n).falseMisses).join(' / '),
+                [PLAIN, KEINERT, 'over-relaxed ω = 1.6', AUTO].map((n) => fixed(pick(n).gpuMs)).join(' / ')];
         }),
     );
 
@@ -105,6 +106,8 @@ How it measures:
   Grazing rays dominate the maximum: the band f ≤ ε·t lets t stop ε·t / sin θ short of the surface.
 - **GPU ms** is the median of ${results.frames} frames, each a draw followed by a one-texel \`readPixels\` that waits for it
   (wall time with \`performance.now()\`, i.e. \`gl.finish()\` semantics, not the timer query), every row in this one run.
+  The four marchers of a (scene, ε, MAX_STEPS) group are timed frame by frame in turn, so a load that comes and
+  goes on the machine (two cores, shared) falls on all four alike; single rows still carry noise of a millisecond or so.
 - ε "half pixel" is half a pixel's angular footprint at this camera: 1 / (${Math.min(results.width, results.height)} · focal 2).
 - Marchers: \`raymarch\` (ω = 1, the site's default), \`raymarchOverRelaxed\` with ω = 1.2 and 1.6 (Keinert et al. 2014,
   exact back-step), \`raymarchAutoRelaxed\` (Bán & Valasek 2023, β = 0.3).

@@ -7,12 +7,13 @@ import { FRAMES, HEIGHT, WIDTH, measureAllRows } from './march-rows.ts';
 import { errorVersusTimePlot } from './plot.ts';
 import { writeReport } from './report.ts';
 import { measureCameraInside, measureFarSpheres } from './targets.ts';
-import { builtPages, measureWidgets } from './widgets.ts';
+import { PAGES } from '../../tests/helpers/pages.ts';
+import { measureWidgets } from './widgets.ts';
 
 type Served = { url: string; close(): Promise<void> };
 const HEADLINE_STEPS = 512;
 
-export async function runBench(root: string, dist: string, site: Served, pages: Served): Promise<void> {
+export async function runBench(root: string, site: Served, pages: Served): Promise<void> {
     const started = Date.now();
     const log = (line: string) => console.log(`${((Date.now() - started) / 1000).toFixed(0).padStart(4)} s ${line}`);
     const browser = await launch('llvmpipe');
@@ -28,7 +29,7 @@ export async function runBench(root: string, dist: string, site: Served, pages: 
         if (problems.console.length > 0) throw new Error(`the march page logged: ${problems.console.join('; ')}`);
         await page.close();
         log('widgets');
-        const widgets = await measureWidgets(browser, site.url, pages.url, builtPages(dist), log);
+        const widgets = await measureWidgets(browser, site.url, pages.url, PAGES, log);
         const results = {
             date: new Date().toISOString().slice(0, 16).replace('T', ' ') + ' UTC', renderer, width: WIDTH, height: HEIGHT, frames: FRAMES,
             seconds: (Date.now() - started) / 1000, rows, far, inside, widgets, headlineSteps: HEADLINE_STEPS,

@@ -3,9 +3,7 @@
 // compile-and-link time and composed source lines, and where its RAW_OUTPUT writes (t, steps,
 // status), the share of exhausted rays at its default knobs.
 import type { Browser, Page } from 'playwright-core';
-import { readdirSync } from 'node:fs';
-import { join } from 'node:path';
-import { openPage, waitForWidgets } from '../../tests/helpers/browser.ts';
+import { openPage } from '../../tests/helpers/browser.ts';
 import type { BareRequest, BareResult, UniformSnapshot } from '../../tests/pages/bare.ts';
 import fullscreenVertex from '../../shaders/common/fullscreen.vert';
 import { composeShader } from '../../lib/glsl/compose.ts';
@@ -21,55 +19,51 @@ export type WidgetRow = {
 
 const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
 
-export function builtPages(dist: string): string[] {
-    return ['index.html', ...readdirSync(join(dist, 'levels')).filter((f) => f.endsWith('.html')).map((f) => `levels/${f}`)];
-}
-
 type Measured = { name: string; width: number; height: number; frameMs: number[]; fragment: string; uniforms: UniformSnapshot[]; exhaustedShare: number | null };
 
-/** Times each widget of the page on its own canvas: a forced frame, then a one-pixel readback that waits for it. */
-async function measurePage(page: Page): Promise<Measured[]> {
-    return page.evaluate((frames) => {
-        const out: Measured[] = [];
-        for (const figure of document.querySelectorAll<HTMLElement>('figure[data-widget]')) {
-            const widget = window.signedDistance.widgets.get(figure);
-            const canvas = figure.querySelector('canvas');
-            if (!widget || !canvas) continue;
-            const gl = canvas.getContext('webgl2')!;
-            const pixel = new Uint8Array(4);
-            const frameMs: number[] = [];
+/** Times one widget on its own canvas: a forced frame, then a one-pixel readback that waits for it. */
+async function measureWidget(page: Page, index: number): Promise<Measured | null> {
+    const figure = page.locator('figure[data-widget]').nth(index);
+    // Off-screen widgets may have handed their context back to the page's budget: bring this one on screen.
+    await figure.scrollIntoViewIfNeeded();
+    await page.waitForFunction((node) => node?.getAttribute('data-state') === 'ready', await figure.elementHandle(), { timeout: 20_000 });
+    return figure.evaluate((node, frames) => {
+        const widget = window.signedDistance.widgets.get(node as HTMLElement);
+        const canvas = node.querySelector('canvas');
+        if (!widget || !canvas) return null;
+        const gl = canvas.getContext('webgl2')!;
+        const pixel = new Uint8Array(4);
+        const frameMs: number[] = [];
+        widget.snapshot(() => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel));
+        for (let i = 0; i < frames; i++) {
+            const start = performance.now();
             widget.snapshot(() => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel));
-            for (let i = 0; i < frames; i++) {
-                const start = performance.now();
-                widget.snapshot(() => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel));
-                frameMs.push(performance.now() - start);
-            }
-            const program = gl.getParameter(gl.CURRENT_PROGRAM) as WebGLProgram;
-            const uniforms: UniformSnapshot[] = [];
-            const count = gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS) as number;
-            for (let i = 0; i < count; i++) {
-                const info = gl.getActiveUniform(program, i)!;
-                const value = gl.getUniform(program, gl.getUniformLocation(program, info.name)!);
-                uniforms.push({ name: info.name, type: info.type, value: typeof value === 'number' || typeof value === 'boolean' ? [Number(value)] : Array.from(value as ArrayLike<number>) });
-            }
-            let exhaustedShare: number | null = null;
-            try {
-                const raw = widget.renderPixels(gl.drawingBufferWidth, gl.drawingBufferHeight, { float: true, defines: { RAW_OUTPUT: true } }).data;
-                let marched = 0;
-                let exhausted = 0;
-                for (let i = 0; i < raw.length; i += 4) {
-                    const status = raw[i + 2];
-                    if (![1, 2, 3].includes(status) || !Number.isInteger(raw[i + 1])) continue;
-                    marched++;
-                    if (status === 3) exhausted++;
-                }
-                exhaustedShare = marched > 0 ? exhausted / marched : null;
-            } catch {
-                exhaustedShare = null; // the widget has no RAW_OUTPUT variant
-            }
-            out.push({ name: figure.dataset.widget ?? '', width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, frameMs, fragment: widget.source?.source ?? '', uniforms, exhaustedShare });
+            frameMs.push(performance.now() - start);
         }
-        return out;
+        const program = gl.getParameter(gl.CURRENT_PROGRAM) as WebGLProgram;
+        const uniforms: UniformSnapshot[] = [];
+        const count = gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS) as number;
+        for (let i = 0; i < count; i++) {
+            const info = gl.getActiveUniform(program, i)!;
+            const value = gl.getUniform(program, gl.getUniformLocation(program, info.name)!);
+            uniforms.push({ name: info.name, type: info.type, value: typeof value === 'number' || typeof value === 'boolean' ? [Number(value)] : Array.from(value as ArrayLike<number>) });
+        }
+        let exhaustedShare: number | null = null;
+        try {
+            const raw = widget.renderPixels(gl.drawingBufferWidth, gl.drawingBufferHeight, { float: true, defines: { RAW_OUTPUT: true } }).data;
+            let marched = 0;
+            let exhausted = 0;
+            for (let i = 0; i < raw.length; i += 4) {
+                const status = raw[i + 2];
+                if (![1, 2, 3].includes(status) || !Number.isInteger(raw[i + 1])) continue;
+                marched++;
+                if (status === 3) exhausted++;
+            }
+            exhaustedShare = marched > 0 ? exhausted / marched : null;
+        } catch {
+            exhaustedShare = null; // the widget has no RAW_OUTPUT variant
+        }
+        return { name: (node as HTMLElement).dataset.widget ?? '', width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, frameMs, fragment: widget.source?.source ?? '', uniforms, exhaustedShare };
     }, WIDGET_FRAMES);
 }
 
@@ -78,8 +72,11 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pagesUrl
     const vertex = composeShader(fullscreenVertex).source;
     for (const path of pages) {
         const { page } = await openPage(browser, siteUrl + path);
-        await waitForWidgets(page);
-        const measured = await measurePage(page);
+        const measured: Measured[] = [];
+        for (let i = 0; i < (await page.locator('figure[data-widget]').count()); i++) {
+            const widget = await measureWidget(page, i);
+            if (widget) measured.push(widget);
+        }
         await page.close();
         for (const widget of measured) {
             const { page: bare } = await openPage(browser, pagesUrl + 'bare.html');

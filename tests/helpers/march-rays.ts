@@ -5,7 +5,7 @@ import type { Defines } from '../../lib/glsl/compose.ts';
 import type { UniformValue } from '../../lib/gl/program.ts';
 import type { MarchRaysResult } from '../pages/march-rays.ts';
 
-export type MarchedRays = { t: Float32Array; steps: number[]; status: number[]; frameMs: number[]; compileMs: number };
+export type MarchedRays = { t: Float32Array; steps: number[]; status: number[] };
 
 const toBase64 = (values: number[]) => Buffer.from(new Float32Array(values).buffer).toString('base64');
 
@@ -14,15 +14,18 @@ export async function loadRays(page: Page, width: number, height: number, origin
     await page.evaluate((r) => window.loadRays(r), { width, height, origins: toBase64(origins), directions: toBase64(directions) });
 }
 
-/** Marches the loaded rays with these defines and uniforms; `frames` more are timed. */
-export async function marchRays(page: Page, defines: Defines, uniforms: Record<string, UniformValue>, frames = 0): Promise<MarchedRays> {
-    const result: MarchRaysResult = await page.evaluate((r) => window.marchRays(r), { defines, uniforms, frames });
+/** Marches the loaded rays with these defines and uniforms and reads the results back. */
+export async function marchRays(page: Page, defines: Defines, uniforms: Record<string, UniformValue>): Promise<MarchedRays> {
+    const result: MarchRaysResult = await page.evaluate((r) => window.marchRays(r), { defines, uniforms });
     const bytes = Buffer.from(result.data, 'base64');
     const packed = new Float32Array(bytes.buffer, bytes.byteOffset, bytes.byteLength / 4);
     const count = packed.length / 2;
     const codes = Array.from(packed.subarray(count));
-    return {
-        t: packed.subarray(0, count), steps: codes.map((c) => Math.floor(c / 4)), status: codes.map((c) => c % 4),
-        frameMs: result.frameMs, compileMs: result.compileMs,
-    };
+    return { t: packed.subarray(0, count), steps: codes.map((c) => Math.floor(c / 4)), status: codes.map((c) => c % 4) };
+}
+
+/** Times `frames` frames of each define set, taken in turn; the medians come back in order. */
+export async function timeMarches(page: Page, requests: { defines: Defines; uniforms: Record<string, UniformValue> }[], frames: number): Promise<number[]> {
+    const times: number[][] = await page.evaluate(([r, n]) => window.timeMarches(r, n), [requests, frames] as const);
+    return times.map((list) => [...list].sort((a, b) => a - b)[Math.floor(list.length / 2)]);
 }

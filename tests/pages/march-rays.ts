@@ -1,6 +1,6 @@
 // The numerics test page (tests/pages/march-rays.html): marches one ray per texel with
 // shaders/tests/march-rays.frag and reads (t, steps, status) back from an RGBA32F target. The
-// stiff suite and the benchmark drive it through window.marchRays.
+// stiff suite and the benchmark drive it through window.loadRays, marchRays and timeMarches.
 import { type Defines, composeShader } from '../../lib/glsl/compose.ts';
 import { type Program, type UniformValue, createProgram, setUniforms } from '../../lib/gl/program.ts';
 import marchRaysScene from '../../shaders/tests/march-rays.frag';
@@ -17,22 +17,18 @@ export type RaysRequest = {
 export type MarchRaysRequest = {
     defines: Defines;
     uniforms: Record<string, UniformValue>;
-    /** Frames to time after the one read back; 0 times none. */
-    frames: number;
 };
 
 export type MarchRaysResult = {
     /** Per ray t, then steps · 4 + status, as float32 bytes in base64. */
     data: string;
-    /** Wall time of each timed frame: draw, then a one-texel readback that waits for it. */
-    frameMs: number[];
-    compileMs: number;
 };
 
 declare global {
     interface Window {
         loadRays: (request: RaysRequest) => void;
         marchRays: (request: MarchRaysRequest) => MarchRaysResult;
+        timeMarches: (requests: MarchRaysRequest[], frames: number) => number[][];
         renderer: () => string;
     }
 }
@@ -81,50 +77,87 @@ window.loadRays = (request) => {
     rays = { width, height, origins: floatTexture(width, height, base64ToFloats(request.origins)), directions: floatTexture(width, height, base64ToFloats(request.directions)) };
 };
 
-window.marchRays = (request) => {
-    if (!rays) throw new Error('loadRays first');
-    const { width, height } = rays;
-    const fragment = composeShader(marchRaysScene, request.defines);
-    let compileMs = 0;
+function programFor(defines: Defines): Program {
+    const fragment = composeShader(marchRaysScene, defines);
     let program = programs.get(fragment.source);
     if (!program) {
-        const start = performance.now();
         program = createProgram(gl, composeShader(fullscreenVertex), fragment);
-        compileMs = performance.now() - start;
         programs.set(fragment.source, program);
     }
+    return program;
+}
+
+/** Binds the program, the loaded rays and the request's uniforms, ready to draw. */
+function bind(program: Program, request: MarchRaysRequest): void {
+    gl.useProgram(program.id);
+    gl.activeTexture(gl.TEXTURE0);
+    gl.bindTexture(gl.TEXTURE_2D, rays!.origins);
+    gl.activeTexture(gl.TEXTURE1);
+    gl.bindTexture(gl.TEXTURE_2D, rays!.directions);
+    gl.uniform1i(program.uniforms.get('u_origins')!.location, 0);
+    gl.uniform1i(program.uniforms.get('u_directions')!.location, 1);
+    setUniforms(gl, program, request.uniforms);
+}
+
+/** Runs `use` with a float target of the rays' size bound, then frees it. */
+function withTarget<T>(use: () => T): T {
+    const { width, height } = rays!;
     const target = floatTexture(width, height, null);
     const framebuffer = gl.createFramebuffer();
     gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
     gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, target, 0);
     gl.viewport(0, 0, width, height);
-    gl.useProgram(program.id);
-    gl.activeTexture(gl.TEXTURE0);
-    gl.bindTexture(gl.TEXTURE_2D, rays.origins);
-    gl.activeTexture(gl.TEXTURE1);
-    gl.bindTexture(gl.TEXTURE_2D, rays.directions);
-    gl.uniform1i(program.uniforms.get('u_origins')!.location, 0);
-    gl.uniform1i(program.uniforms.get('u_directions')!.location, 1);
-    setUniforms(gl, program, request.uniforms);
-    gl.drawArrays(gl.TRIANGLES, 0, 3);
-    const rgba = new Float32Array(width * height * 4);
-    gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, rgba);
-    const frameMs: number[] = [];
+    try {
+        return use();
+    } finally {
+        gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+        gl.deleteFramebuffer(framebuffer);
+        gl.deleteTexture(target);
+    }
+}
+
+/** One timed frame: draw, then a one-texel readback that waits for it. */
+function timeFrame(): number {
     const texel = new Float32Array(4);
-    for (let i = 0; i < request.frames; i++) {
-        const start = performance.now();
+    const start = performance.now();
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.FLOAT, texel);
+    return performance.now() - start;
+}
+
+window.marchRays = (request) => {
+    if (!rays) throw new Error('loadRays first');
+    const { width, height } = rays;
+    const program = programFor(request.defines);
+    return withTarget(() => {
+        bind(program, request);
         gl.drawArrays(gl.TRIANGLES, 0, 3);
-        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.FLOAT, texel);
-        frameMs.push(performance.now() - start);
-    }
-    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    gl.deleteFramebuffer(framebuffer);
-    gl.deleteTexture(target);
-    const count = width * height;
-    const packed = new Float32Array(2 * count);
-    for (let i = 0; i < count; i++) {
-        packed[i] = rgba[4 * i];
-        packed[count + i] = rgba[4 * i + 1] * 4 + rgba[4 * i + 2];
-    }
-    return { data: floatsToBase64(packed), frameMs, compileMs };
+        const rgba = new Float32Array(width * height * 4);
+        gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, rgba);
+        const count = width * height;
+        const packed = new Float32Array(2 * count);
+        for (let i = 0; i < count; i++) {
+            packed[i] = rgba[4 * i];
+            packed[count + i] = rgba[4 * i + 1] * 4 + rgba[4 * i + 2];
+        }
+        return { data: floatsToBase64(packed) };
+    });
+};
+
+// Frames of several programs taken in turn, so a load that comes and goes on the machine falls on
+// all of them alike; one warm-up frame each first.
+window.timeMarches = (requests, frames) => {
+    if (!rays) throw new Error('loadRays first');
+    const compiled = requests.map((request) => programFor(request.defines));
+    return withTarget(() => {
+        const times = requests.map((): number[] => []);
+        for (let round = -1; round < frames; round++) {
+            requests.forEach((request, i) => {
+                bind(compiled[i], request);
+                const ms = timeFrame();
+                if (round >= 0) times[i].push(ms);
+            });
+        }
+        return times;
+    });
 };
