@@ -110,6 +110,17 @@ describe('raymarch, the float64 twin', () => {
         assert.equal(raymarch(unitSphere, [-4, 0, 0], [1, 0, 0], { ...DEFAULTS, far: 2.5 }).status, 'miss');
     });
 
+    test('a Lipschitz factor L divides every step by L; a non-positive or non-finite one is ignored', () => {
+        const doubled = (p: Vec3) => 2 * sdSphere(p, 1);
+        const seen: number[] = [];
+        const result = raymarch(doubled, [-4, 0.3, 0], [1, 0, 0], { ...DEFAULTS, lipschitz: 2 }, (_, d) => seen.push(d));
+        assert.deepEqual(result, raymarch(unitSphere, [-4, 0.3, 0], [1, 0, 0], DEFAULTS));
+        assert.equal(seen[0], sdSphere([-4, 0.3, 0], 1));
+        for (const lipschitz of [0, -3, Number.NaN, Number.POSITIVE_INFINITY]) {
+            assert.deepEqual(raymarch(unitSphere, [-4, 0.3, 0], [1, 0, 0], { ...DEFAULTS, lipschitz }), raymarch(unitSphere, [-4, 0.3, 0], [1, 0, 0], DEFAULTS));
+        }
+    });
+
     test('works the same in 2D', () => {
         const circle = (p: readonly [number, number]) => Math.hypot(p[0], p[1]) - 1;
         const result = raymarch(circle, [-3, 0] as const, [1, 0] as const, DEFAULTS);
