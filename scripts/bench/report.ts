@@ -39,6 +39,20 @@ function extraMisses(rows: Row[], marcher: string): number {
     }, 0);
 }
 
+type Saving = ReturnType<typeof savings>[number];
+
+/** Says whether GPU time followed the evaluations at the headline row, and why it may not. */
+function timeNote(auto: Saving, keinert: Saving): string {
+    const ratio = (s: Saving) => s.other.gpuMs / s.plain.gpuMs;
+    const times = `At ε = half a pixel the GPU took ${fixed(auto.plain.gpuMs)} ms per frame with ω = 1, ${fixed(keinert.other.gpuMs)} ms over-relaxed (ω = 1.2) and ${fixed(auto.other.gpuMs)} ms auto-relaxed.`;
+    if (ratio(auto) < 1 && ratio(keinert) < 1) return `${times} Time followed the evaluations here.`;
+    return `${times} **On this renderer the time does not follow the evaluations.** The likely cause: the reference
+fields cost a handful of instructions each, so the relaxed loops' own work per iteration (the overlap test, the slope average
+and its division, the extra branch) weighs as much as the evaluations they save; and llvmpipe shades pixels in SIMD
+groups that run until their slowest ray, where a back-step costs the whole group. Fewer evaluations pay where
+map() is expensive; quote the savings as evaluations, not as frame time.`;
+}
+
 export function writeReport(results: BenchResults): string {
     const { rows, far, inside, widgets, headlineSteps } = results;
     const headline = (marcher: string) => savings(rows, marcher, headlineSteps).find((s) => s.label.startsWith('half pixel'))!;
@@ -128,6 +142,8 @@ ${speedups(headlineSteps)}
 At MAX_STEPS = 64:
 
 ${speedups(64)}
+
+${timeNote(auto, keinert)}
 
 Over-relaxation with ω = 1.6 usually loses: after its first rejected step it continues at ω = 1, as Keinert et al.
 prescribe, and every rejection costs an evaluation that is thrown away.
