@@ -164,7 +164,8 @@ ${table(['case', 'marcher', 'most evaluations on any ray', 'every ray a hit at t
 
 Every \`figure[data-widget]\` of the built pages, at its canvas size in a 1100 × 900 window; the bare page
 (\`tests/pages/bare.html\`) runs the same composed source (the widget's \`source\`) with the widget's uniform values.
-Frame times are medians of ${WIDGET_FRAMES} frames; compile-and-link is one compile of that source with a unique comment
+Frame times are medians of ${WIDGET_FRAMES} frames, the widget's and the bare page's taken in turn (the bare page is a
+second tab of the same browser; a ratio below 1 means that tab was the slower, which is scheduling noise); compile-and-link is one compile of that source with a unique comment
 appended, so no program cache answers.
 
 ${widgets.length === 0 ? 'No widgets were found.' : table(['page', 'widget', 'size', 'widget ms', 'bare ms', 'ratio', 'compile + link ms', 'composed lines', 'exhausted rays (RAW_OUTPUT)'],

@@ -2,9 +2,9 @@
 // a bare page (tests/pages/bare.html) running the same composed shader at the same size, its
 // compile-and-link time and composed source lines, and where its RAW_OUTPUT writes (t, steps,
 // status), the share of exhausted rays at its default knobs.
-import type { Browser, Page } from 'playwright-core';
+import type { Browser, Locator, Page } from 'playwright-core';
 import { openPage } from '../../tests/helpers/browser.ts';
-import type { BareRequest, BareResult, UniformSnapshot } from '../../tests/pages/bare.ts';
+import type { BareRequest, UniformSnapshot } from '../../tests/pages/bare.ts';
 import fullscreenVertex from '../../shaders/common/fullscreen.vert';
 import { composeShader } from '../../lib/glsl/compose.ts';
 
@@ -19,27 +19,31 @@ export type WidgetRow = {
 
 const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
 
-type Measured = { name: string; width: number; height: number; frameMs: number[]; fragment: string; uniforms: UniformSnapshot[]; exhaustedShare: number | null };
+type Prepared = { name: string; width: number; height: number; fragment: string; uniforms: UniformSnapshot[]; exhaustedShare: number | null };
 
-/** Times one widget on its own canvas: a forced frame, then a one-pixel readback that waits for it. */
-async function measureWidget(page: Page, index: number): Promise<Measured | null> {
-    const figure = page.locator('figure[data-widget]').nth(index);
+/** One frame of the widget on its own canvas: a forced frame, then a one-pixel readback that waits for it. */
+function widgetFrame(figure: Locator): Promise<number> {
+    return figure.evaluate((node) => {
+        const widget = window.signedDistance.widgets.get(node as HTMLElement)!;
+        const gl = node.querySelector('canvas')!.getContext('webgl2')!;
+        const pixel = new Uint8Array(4);
+        const start = performance.now();
+        widget.snapshot(() => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel));
+        return performance.now() - start;
+    });
+}
+
+/** Brings the widget on screen and reads what its bare page needs: size, source, uniform values. */
+async function prepareWidget(page: Page, figure: Locator): Promise<Prepared | null> {
     // Off-screen widgets may have handed their context back to the page's budget: bring this one on screen.
     await figure.scrollIntoViewIfNeeded();
     await page.waitForFunction((node) => node?.getAttribute('data-state') === 'ready', await figure.elementHandle(), { timeout: 20_000 });
-    return figure.evaluate((node, frames) => {
+    return figure.evaluate((node) => {
         const widget = window.signedDistance.widgets.get(node as HTMLElement);
         const canvas = node.querySelector('canvas');
         if (!widget || !canvas) return null;
         const gl = canvas.getContext('webgl2')!;
-        const pixel = new Uint8Array(4);
-        const frameMs: number[] = [];
-        widget.snapshot(() => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel));
-        for (let i = 0; i < frames; i++) {
-            const start = performance.now();
-            widget.snapshot(() => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel));
-            frameMs.push(performance.now() - start);
-        }
+        widget.snapshot(() => undefined);
         const program = gl.getParameter(gl.CURRENT_PROGRAM) as WebGLProgram;
         const uniforms: UniformSnapshot[] = [];
         const count = gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS) as number;
@@ -63,35 +67,43 @@ async function measureWidget(page: Page, index: number): Promise<Measured | null
         } catch {
             exhaustedShare = null; // the widget has no RAW_OUTPUT variant
         }
-        return { name: (node as HTMLElement).dataset.widget ?? '', width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, frameMs, fragment: widget.source?.source ?? '', uniforms, exhaustedShare };
-    }, WIDGET_FRAMES);
+        return { name: (node as HTMLElement).dataset.widget ?? '', width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, fragment: widget.source?.source ?? '', uniforms, exhaustedShare };
+    });
 }
 
 export async function measureWidgets(browser: Browser, siteUrl: string, pagesUrl: string, pages: string[], log: (line: string) => void): Promise<WidgetRow[]> {
     const rows: WidgetRow[] = [];
     const vertex = composeShader(fullscreenVertex).source;
+    const { page: bare } = await openPage(browser, pagesUrl + 'bare.html');
+    await bare.waitForFunction(() => typeof window.bareSetup === 'function');
     for (const path of pages) {
         const { page } = await openPage(browser, siteUrl + path);
-        const measured: Measured[] = [];
-        for (let i = 0; i < (await page.locator('figure[data-widget]').count()); i++) {
-            const widget = await measureWidget(page, i);
-            if (widget) measured.push(widget);
+        const figures = page.locator('figure[data-widget]');
+        for (let i = 0; i < (await figures.count()); i++) {
+            const figure = figures.nth(i);
+            const widget = await prepareWidget(page, figure);
+            if (!widget) continue;
+            const request: BareRequest = { vertex, fragment: widget.fragment, uniforms: widget.uniforms, width: widget.width, height: widget.height };
+            const compileMs = await bare.evaluate((r) => window.bareSetup(r), request);
+            // Widget and bare frames alternate, so a load that comes and goes falls on both alike.
+            const widgetMs: number[] = [];
+            const bareMs: number[] = [];
+            for (let frame = -1; frame < WIDGET_FRAMES; frame++) {
+                const a = await widgetFrame(figure);
+                const b = await bare.evaluate(() => window.bareFrame());
+                if (frame < 0) continue;
+                widgetMs.push(a);
+                bareMs.push(b);
+            }
+            const [w, b] = [median(widgetMs), median(bareMs)];
+            rows.push({
+                page: path, widget: widget.name, width: widget.width, height: widget.height, widgetMs: w, bareMs: b, ratio: w / b,
+                compileMs, sourceLines: widget.fragment.split('\n').length - 1, exhaustedShare: widget.exhaustedShare,
+            });
+            log(`  ${path} ${widget.name}: ${w.toFixed(2)} ms against ${b.toFixed(2)} ms bare`);
         }
         await page.close();
-        for (const widget of measured) {
-            const { page: bare } = await openPage(browser, pagesUrl + 'bare.html');
-            await bare.waitForFunction(() => typeof window.bareFrames === 'function');
-            const request: BareRequest = { vertex, fragment: widget.fragment, uniforms: widget.uniforms, width: widget.width, height: widget.height, frames: WIDGET_FRAMES };
-            const result: BareResult = await bare.evaluate((r) => window.bareFrames(r), request);
-            await bare.close();
-            const widgetMs = median(widget.frameMs);
-            const bareMs = median(result.frameMs);
-            rows.push({
-                page: path, widget: widget.name, width: widget.width, height: widget.height, widgetMs, bareMs, ratio: widgetMs / bareMs,
-                compileMs: result.compileMs, sourceLines: widget.fragment.split('\n').length - 1, exhaustedShare: widget.exhaustedShare,
-            });
-            log(`  ${path} ${widget.name}: ${widgetMs.toFixed(2)} ms against ${bareMs.toFixed(2)} ms bare`);
-        }
     }
+    await bare.close();
     return rows;
 }

@@ -3,15 +3,18 @@
 // compared with the cost of its shader alone.
 export type UniformSnapshot = { name: string; type: number; value: number[] };
 
-export type BareRequest = { vertex: string; fragment: string; uniforms: UniformSnapshot[]; width: number; height: number; frames: number };
-
-export type BareResult = { frameMs: number[]; compileMs: number };
+export type BareRequest = { vertex: string; fragment: string; uniforms: UniformSnapshot[]; width: number; height: number };
 
 declare global {
     interface Window {
-        bareFrames: (request: BareRequest) => BareResult;
+        /** Compiles the shader on a fresh canvas and sets its uniforms; returns compile-and-link ms. */
+        bareSetup: (request: BareRequest) => number;
+        /** Draws one frame and waits for it with a one-pixel readback; returns its ms. */
+        bareFrame: () => number;
     }
 }
+
+let bare: { gl: WebGL2RenderingContext; pixel: Uint8Array } | null = null;
 
 function compile(gl: WebGL2RenderingContext, vertex: string, fragment: string): WebGLProgram {
     const program = gl.createProgram();
@@ -41,7 +44,8 @@ function setUniform(gl: WebGL2RenderingContext, location: WebGLUniformLocation, 
     }
 }
 
-window.bareFrames = (request) => {
+window.bareSetup = (request) => {
+    document.querySelector('canvas')?.remove();
     const canvas = document.createElement('canvas');
     canvas.width = request.width;
     canvas.height = request.height;
@@ -58,14 +62,14 @@ window.bareFrames = (request) => {
         if (location) setUniform(gl, location, uniform.type, uniform.value);
     }
     gl.viewport(0, 0, request.width, request.height);
-    const pixel = new Uint8Array(4);
-    const frameMs: number[] = [];
-    for (let i = 0; i < request.frames; i++) {
-        const begin = performance.now();
-        gl.drawArrays(gl.TRIANGLES, 0, 3);
-        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
-        frameMs.push(performance.now() - begin);
-    }
-    canvas.remove();
-    return { frameMs, compileMs };
+    bare = { gl, pixel: new Uint8Array(4) };
+    return compileMs;
+};
+
+window.bareFrame = () => {
+    const { gl, pixel } = bare!;
+    const start = performance.now();
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+    return performance.now() - start;
 };
