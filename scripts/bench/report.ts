@@ -39,6 +39,20 @@ function extraMisses(rows: Row[], marcher: string): number {
     }, 0);
 }
 
+type Saving = ReturnType<typeof savings>[number];
+
+/** Says whether GPU time followed the evaluations at the headline row, and why it may not. */
+function timeNote(auto: Saving, keinert: Saving): string {
+    const ratio = (s: Saving) => s.other.gpuMs / s.plain.gpuMs;
+    const times = `At ε = half a pixel the GPU took ${fixed(auto.plain.gpuMs)} ms per frame with ω = 1, ${fixed(keinert.other.gpuMs)} ms over-relaxed (ω = 1.2) and ${fixed(auto.other.gpuMs)} ms auto-relaxed.`;
+    if (ratio(auto) < 1 && ratio(keinert) < 1) return `${times} Time followed the evaluations here.`;
+    return `${times} **On this renderer the time does not follow the evaluations.** The likely cause: the reference
+fields cost a handful of instructions each, so the relaxed loops' own work per iteration (the overlap test, the slope average
+and its division, the extra branch) weighs as much as the evaluations they save; and llvmpipe shades pixels in SIMD
+groups that run until their slowest ray, where a back-step costs the whole group. Fewer evaluations pay where
+map() is expensive; quote the savings as evaluations, not as frame time.`;
+}
+
 export function writeReport(results: BenchResults): string {
     const { rows, far, inside, widgets, headlineSteps } = results;
     const headline = (marcher: string) => savings(rows, marcher, headlineSteps).find((s) => s.label.startsWith('half pixel'))!;
@@ -70,13 +84,14 @@ export function writeReport(results: BenchResults): string {
     ];
 
     const speedups = (steps: number) => table(
-        ['ε', 'ω = 1 evaluations', 'ω = 1.2', 'ω = 1.6', 'auto-relaxed', 'false misses (ω = 1 / 1.2 / 1.6 / auto)'],
+        ['ε', 'ω = 1 evaluations', 'ω = 1.2', 'ω = 1.6', 'auto-relaxed', 'false misses (ω = 1 / 1.2 / 1.6 / auto)', 'GPU ms (ω = 1 / 1.2 / 1.6 / auto)'],
         [...new Set(rows.map((r) => r.epsilonLabel))].map((label) => {
             const pick = (name: string) => rows.find((r) => r.scene === SCENE && r.maxSteps === steps && r.epsilonLabel === label && r.marcher === name)!;
             const plain = pick(PLAIN);
             const cell = (name: string) => `${fixed(pick(name).meanEvaluations)} (${pct(1 - pick(name).meanEvaluations / plain.meanEvaluations)} fewer)`;
             return [label, fixed(plain.meanEvaluations), cell(KEINERT), cell('over-relaxed ω = 1.6'), cell(AUTO),
-                [PLAIN, KEINERT, 'over-relaxed ω = 1.6', AUTO].map((n) => pick(n).falseMisses).join(' / ')];
+                [PLAIN, KEINERT, 'over-relaxed ω = 1.6', AUTO].map((n) => pick(n).falseMisses).join(' / '),
+                [PLAIN, KEINERT, 'over-relaxed ω = 1.6', AUTO].map((n) => fixed(pick(n).gpuMs)).join(' / ')];
         }),
     );
 
@@ -105,6 +120,8 @@ How it measures:
   Grazing rays dominate the maximum: the band f ≤ ε·t lets t stop ε·t / sin θ short of the surface.
 - **GPU ms** is the median of ${results.frames} frames, each a draw followed by a one-texel \`readPixels\` that waits for it
   (wall time with \`performance.now()\`, i.e. \`gl.finish()\` semantics, not the timer query), every row in this one run.
+  The four marchers of a (scene, ε, MAX_STEPS) group are timed frame by frame in turn, so a load that comes and
+  goes on the machine (two cores, shared) falls on all four alike; single rows still carry noise of a millisecond or so.
 - ε "half pixel" is half a pixel's angular footprint at this camera: 1 / (${Math.min(results.width, results.height)} · focal 2).
 - Marchers: \`raymarch\` (ω = 1, the site's default), \`raymarchOverRelaxed\` with ω = 1.2 and 1.6 (Keinert et al. 2014,
   exact back-step), \`raymarchAutoRelaxed\` (Bán & Valasek 2023, β = 0.3).
@@ -126,6 +143,8 @@ At MAX_STEPS = 64:
 
 ${speedups(64)}
 
+${timeNote(auto, keinert)}
+
 Over-relaxation with ω = 1.6 usually loses: after its first rejected step it continues at ω = 1, as Keinert et al.
 prescribe, and every rejection costs an evaluation that is thrown away.
 
@@ -145,7 +164,8 @@ ${table(['case', 'marcher', 'most evaluations on any ray', 'every ray a hit at t
 
 Every \`figure[data-widget]\` of the built pages, at its canvas size in a 1100 × 900 window; the bare page
 (\`tests/pages/bare.html\`) runs the same composed source (the widget's \`source\`) with the widget's uniform values.
-Frame times are medians of ${WIDGET_FRAMES} frames; compile-and-link is one compile of that source with a unique comment
+Frame times are medians of ${WIDGET_FRAMES} frames, the widget's and the bare page's taken in turn (the bare page is a
+second tab of the same browser; a ratio below 1 means that tab was the slower, which is scheduling noise); compile-and-link is one compile of that source with a unique comment
 appended, so no program cache answers.
 
 ${widgets.length === 0 ? 'No widgets were found.' : table(['page', 'widget', 'size', 'widget ms', 'bare ms', 'ratio', 'compile + link ms', 'composed lines', 'exhausted rays (RAW_OUTPUT)'],
