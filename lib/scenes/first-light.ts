@@ -1,0 +1,40 @@
+// Twin of shaders/scenes/first-light.frag: its camera, its pixel layout and its field with the
+// failure switches, so tests can say what every pixel of first light must be.
+import { pinholeRay } from '../camera.ts';
+import type { MarchOptions } from '../march.ts';
+import { type Vec2, type Vec3, cross, normalize } from '../vec.ts';
+import { blobField } from './blob.ts';
+
+export const FIRST_LIGHT = {
+    focal: 1.8,
+    march: { maxSteps: 64, epsilon: 1e-3, far: 8 } satisfies MarchOptions,
+    /** FIELD_OVERESTIMATE: the field scaled past L = 1, so leaps overshoot. */
+    overestimate: 1.8,
+    /** FIELD_TIMID: a bound far below the true distance, so the march runs out of steps. */
+    timid: 0.15,
+};
+
+export type FieldMode = 'true' | 'overestimate' | 'timid';
+
+export function firstLightField(mode: FieldMode): (p: Vec3) => number {
+    const factor = mode === 'overestimate' ? FIRST_LIGHT.overestimate : mode === 'timid' ? FIRST_LIGHT.timid : 1;
+    return (p) => factor * blobField(p);
+}
+
+/** A pinhole camera: where it stands and which way it looks (never straight up or down). */
+export type Camera = { eye: Vec3; forward: Vec3 };
+
+/** The camera's right vector, as pinholeRay builds it. */
+export function cameraRight(camera: Camera): Vec3 {
+    return normalize(cross(normalize(camera.forward), [0, 1, 0]));
+}
+
+/** Screen coordinates of the pixel centred at fragCoord (GL convention, y up): the shorter side spans [−1, 1]. */
+export function screenUv(fragCoord: Vec2, resolution: Vec2): Vec2 {
+    const shorter = Math.min(resolution[0], resolution[1]);
+    return [(2 * fragCoord[0] - resolution[0]) / shorter, (2 * fragCoord[1] - resolution[1]) / shorter];
+}
+
+export function cameraRay(camera: Camera, uv: Vec2): Vec3 {
+    return pinholeRay(camera.forward, uv, FIRST_LIGHT.focal);
+}

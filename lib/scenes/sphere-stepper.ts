@@ -1,0 +1,41 @@
+// Twin of shaders/scenes/sphere-stepper.frag: the window onto the slice plane, and the stepper's
+// ray given in that plane's 2D coordinates.
+import type { MarchOptions } from '../march.ts';
+import type { Vec2 } from '../vec.ts';
+
+export const STEPPER = {
+    /** The picture is centred here in plane coordinates; the shorter side spans 2·halfHeight. */
+    centre: [-0.25, 0] as Vec2,
+    halfHeight: 1.1,
+    march: { maxSteps: 64, epsilon: 1e-3, far: 8 } satisfies MarchOptions,
+    /** From where the vectors box puts the camera, a little to the left of the big sphere's centre. */
+    defaultRay: { origin: [-1.6, 0], angle: 0.15 } as PlaneRay,
+    /** The range the ray's start may be dragged over: the picture's extent on a 2:1 canvas. */
+    originRange: { x: [-2.4, 1.9], y: [-1.05, 1.05] } as const,
+};
+
+/** A ray in a slice plane: where it starts and the angle of its direction from the plane's x axis. */
+export type PlaneRay = { origin: Vec2; angle: number };
+
+export function rayDirection2(angle: number): Vec2 {
+    return [Math.cos(angle), Math.sin(angle)];
+}
+
+/** The plane point under the pixel centred at fragCoord (GL convention, y up). */
+export function stepperPoint(fragCoord: Vec2, resolution: Vec2): Vec2 {
+    const shorter = Math.min(resolution[0], resolution[1]);
+    const unit = (2 * STEPPER.halfHeight) / shorter;
+    return [STEPPER.centre[0] + (fragCoord[0] - 0.5 * resolution[0]) * unit, STEPPER.centre[1] + (fragCoord[1] - 0.5 * resolution[1]) * unit];
+}
+
+/** The inverse: where plane point q falls on a canvas of this size, in the canvas's own pixels (y down). */
+export function stepperCanvasPoint(q: Vec2, resolution: Vec2): Vec2 {
+    const shorter = Math.min(resolution[0], resolution[1]);
+    const perUnit = shorter / (2 * STEPPER.halfHeight);
+    return [0.5 * resolution[0] + (q[0] - STEPPER.centre[0]) * perUnit, 0.5 * resolution[1] - (q[1] - STEPPER.centre[1]) * perUnit];
+}
+
+/** The plane units one canvas pixel spans. */
+export function stepperPixelSize(resolution: Vec2): number {
+    return (2 * STEPPER.halfHeight) / Math.min(resolution[0], resolution[1]);
+}

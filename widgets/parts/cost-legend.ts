@@ -1,0 +1,46 @@
+// The key under first light: what white, black and orange-red mean, and in the step-cost view the
+// viridis bar labelled in steps, painted with the colour map's float64 twin.
+import { viridis } from '../../lib/color.ts';
+import { element } from './figure.ts';
+
+export class CostLegend {
+    readonly root = element('div', 'cost-legend');
+    private readonly bar = element('canvas', 'cost-legend-bar');
+    private readonly ticks = element('div', 'cost-legend-ticks');
+    private readonly costKey = element('div', 'cost-legend-scale');
+    private readonly plainKey = element('p', 'cost-legend-key');
+
+    constructor(container: HTMLElement) {
+        this.bar.width = 256;
+        this.bar.height = 1;
+        this.bar.setAttribute('aria-hidden', 'true');
+        const context = this.bar.getContext('2d');
+        if (context) {
+            const image = context.createImageData(256, 1);
+            for (let i = 0; i < 256; i++) {
+                const [r, g, b] = viridis(i / 255);
+                image.data.set([r * 255, g * 255, b * 255, 255], i * 4);
+            }
+            context.putImageData(image, 0, 0);
+        }
+        this.costKey.append(element('span', 'cost-legend-title', 'steps per pixel'), this.bar, this.ticks);
+        this.plainKey.append(
+            swatch('swatch-hit'), 'hit ', swatch('swatch-miss'), 'miss (passed the far limit) ', swatch('swatch-out'), 'out of steps',
+        );
+        this.root.append(this.costKey, this.plainKey);
+        container.append(this.root);
+    }
+
+    show(stepCost: boolean, maxSteps: number): void {
+        this.costKey.hidden = !stepCost;
+        this.plainKey.hidden = stepCost;
+        const marks = [0, Math.round(maxSteps / 4), Math.round(maxSteps / 2), Math.round((3 * maxSteps) / 4), maxSteps];
+        this.ticks.replaceChildren(...marks.map((m, i) => element('span', '', i === marks.length - 1 ? `${m} = MAX_STEPS` : String(m))));
+    }
+}
+
+function swatch(className: string): HTMLElement {
+    const node = element('span', `swatch ${className}`);
+    node.setAttribute('aria-hidden', 'true');
+    return node;
+}

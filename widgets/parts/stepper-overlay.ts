@@ -1,0 +1,150 @@
+// The stepper's drawing layer over its WebGL picture: the ray, each step's yellow safety circle
+// and the point reached, drawn from the float64 twin; and the handles the reader drags (the ray's
+// start and its aim) with pointer events, or moves with the keyboard.
+import { type Vec2, add, scale, sub } from '../../lib/vec.ts';
+import { type PlaneRay, rayDirection2, stepperCanvasPoint, stepperPixelSize, stepperPoint } from '../../lib/scenes/sphere-stepper.ts';
+import { element } from './figure.ts';
+
+/** One evaluation of the march: where along the ray, and the safe radius the field gave there. */
+export type Visit = { t: number; d: number };
+
+const AIM_LENGTH = 0.42; // plane units from the start to the aim handle
+const GRAB_RADIUS = 16; // CSS pixels around the start that grab it rather than aim
+const MOVE_STEP = 0.05;
+const TURN_STEP = Math.PI / 180;
+
+export type OverlayInput = {
+    /** The reader moved or turned the ray. */
+    onRay(ray: PlaneRay): void;
+};
+
+export class StepperOverlay {
+    readonly canvas = element('canvas', 'stepper-overlay');
+    private dragging: 'origin' | 'aim' | null = null;
+    private ray: PlaneRay;
+
+    constructor(stage: HTMLElement, ray: PlaneRay, private readonly input: OverlayInput) {
+        this.ray = ray;
+        this.canvas.tabIndex = 0;
+        this.canvas.setAttribute('role', 'application');
+        this.canvas.setAttribute('aria-label', 'The ray: drag its start or aim it with the pointer; arrow keys move the start, Q and E or Shift with left and right arrows turn it');
+        stage.append(this.canvas);
+        this.canvas.addEventListener('pointerdown', (event) => this.pointerDown(event));
+        this.canvas.addEventListener('pointermove', (event) => this.pointerMove(event));
+        const release = () => (this.dragging = null);
+        this.canvas.addEventListener('pointerup', release);
+        this.canvas.addEventListener('pointercancel', release);
+        this.canvas.addEventListener('keydown', (event) => this.keyDown(event));
+    }
+
+    /** Draws the ray and the first `shown` visits; sizes itself to the stage at the device's pixel ratio. */
+    draw(ray: PlaneRay, visits: readonly Visit[], shown: number): void {
+        this.ray = ray;
+        const ratio = window.devicePixelRatio || 1;
+        const width = Math.max(1, Math.round(this.canvas.clientWidth * ratio));
+        const height = Math.max(1, Math.round(this.canvas.clientHeight * ratio));
+        if (this.canvas.width !== width || this.canvas.height !== height) {
+            this.canvas.width = width;
+            this.canvas.height = height;
+        }
+        const context = this.canvas.getContext('2d');
+        if (!context) return;
+        context.setTransform(1, 0, 0, 1, 0, 0);
+        context.clearRect(0, 0, width, height);
+        context.setTransform(ratio, 0, 0, ratio, 0, 0);
+        const size: Vec2 = [this.canvas.clientWidth, this.canvas.clientHeight];
+        const toCanvas = (q: Vec2) => stepperCanvasPoint(q, size);
+        const perUnit = 1 / stepperPixelSize(size);
+        const direction = rayDirection2(ray.angle);
+        const start = toCanvas(ray.origin);
+        const end = toCanvas(add(ray.origin, scale(direction, 20)));
+
+        context.lineWidth = 1.5;
+        context.strokeStyle = 'rgba(255, 255, 255, 0.55)';
+        context.setLineDash([5, 5]);
+        line(context, start, end);
+        context.setLineDash([]);
+
+        for (const visit of visits.slice(0, shown)) {
+            const centre = toCanvas(add(ray.origin, scale(direction, visit.t)));
+            const radius = Math.max(0, visit.d) * perUnit;
+            context.fillStyle = 'rgba(245, 213, 71, 0.10)';
+            context.strokeStyle = 'rgba(245, 213, 71, 0.95)';
+            context.beginPath();
+            context.arc(centre[0], centre[1], radius, 0, 2 * Math.PI);
+            context.fill();
+            context.stroke();
+            dot(context, centre, 3, '#f5d547', '#0e1117');
+        }
+        const aim = toCanvas(add(ray.origin, scale(direction, AIM_LENGTH)));
+        context.strokeStyle = '#ffffff';
+        context.lineWidth = 2;
+        line(context, start, aim);
+        dot(context, aim, 5, '#0e1117', '#ffffff');
+        dot(context, start, 7, '#ffffff', '#0e1117');
+    }
+
+    private planePoint(event: PointerEvent): Vec2 {
+        const box = this.canvas.getBoundingClientRect();
+        const x = event.clientX - box.left;
+        const y = event.clientY - box.top;
+        return stepperPoint([x, box.height - y], [box.width, box.height]);
+    }
+
+    private pointerDown(event: PointerEvent): void {
+        const box = this.canvas.getBoundingClientRect();
+        const start = stepperCanvasPoint(this.ray.origin, [box.width, box.height]);
+        const grabbed = Math.hypot(event.clientX - box.left - start[0], event.clientY - box.top - start[1]) <= GRAB_RADIUS;
+        this.dragging = grabbed ? 'origin' : 'aim';
+        this.canvas.setPointerCapture(event.pointerId);
+        this.canvas.focus({ preventScroll: true });
+        event.preventDefault();
+        this.pointerMove(event);
+    }
+
+    private pointerMove(event: PointerEvent): void {
+        if (!this.dragging) return;
+        const q = this.planePoint(event);
+        if (this.dragging === 'origin') {
+            this.input.onRay({ ...this.ray, origin: q });
+        } else {
+            const toward = sub(q, this.ray.origin);
+            if (Math.hypot(toward[0], toward[1]) > 1e-6) this.input.onRay({ ...this.ray, angle: Math.atan2(toward[1], toward[0]) });
+        }
+    }
+
+    private keyDown(event: KeyboardEvent): void {
+        const turn = { q: 1, Q: 1, e: -1, E: -1 }[event.key] ??
+            (event.shiftKey ? { ArrowLeft: 1, ArrowRight: -1 }[event.key] : undefined);
+        const move = event.shiftKey ? undefined : ({ ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] } as Record<string, Vec2>)[event.key];
+        if (turn !== undefined) {
+            this.input.onRay({ ...this.ray, angle: wrapAngle(this.ray.angle + turn * TURN_STEP) });
+        } else if (move) {
+            this.input.onRay({ ...this.ray, origin: add(this.ray.origin, scale(move, MOVE_STEP)) });
+        } else {
+            return;
+        }
+        event.preventDefault();
+    }
+}
+
+export function wrapAngle(angle: number): number {
+    return Math.atan2(Math.sin(angle), Math.cos(angle));
+}
+
+function line(context: CanvasRenderingContext2D, from: Vec2, to: Vec2): void {
+    context.beginPath();
+    context.moveTo(from[0], from[1]);
+    context.lineTo(to[0], to[1]);
+    context.stroke();
+}
+
+function dot(context: CanvasRenderingContext2D, at: Vec2, radius: number, fill: string, ring: string): void {
+    context.beginPath();
+    context.arc(at[0], at[1], radius, 0, 2 * Math.PI);
+    context.fillStyle = fill;
+    context.fill();
+    context.lineWidth = 2;
+    context.strokeStyle = ring;
+    context.stroke();
+}

@@ -1,0 +1,177 @@
+// widgets/sphere-stepper.ts — Level 3, showpiece A: the reader aims a ray across a slice of the
+// blob and watches sphere tracing leap from safety circle to safety circle. The picture is the
+// GPU's; the circles and points come from the float64 twin, whose end point the GPU's must match.
+import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
+import { type Program, setUniforms } from '../lib/gl/program.ts';
+import { type MarchOptions, type MarchResult, raymarch } from '../lib/march.ts';
+import { planeTilt, sliceField } from '../lib/scenes/blob.ts';
+import { STEPPER, type PlaneRay, rayDirection2 } from '../lib/scenes/sphere-stepper.ts';
+import type { Schema } from '../lib/state.ts';
+import scene from '../shaders/scenes/sphere-stepper.frag';
+import { addButton } from './parts/knobs.ts';
+import { marchDefines } from './parts/march-knobs.ts';
+import { MARCH_SCHEMA, type MarchSliders, addMarchSliders, marchOptionsOf } from './parts/march-sliders.ts';
+import { type SharedRay, sharedRayOf } from './parts/shared-ray.ts';
+import { StepperOverlay, type Visit } from './parts/stepper-overlay.ts';
+import { ConvergencePlot } from './parts/convergence-plot.ts';
+import { element } from './parts/figure.ts';
+
+const [X_MIN, X_MAX] = STEPPER.originRange.x;
+const [Y_MIN, Y_MAX] = STEPPER.originRange.y;
+const SCHEMA = {
+    originX: { kind: 'number', min: X_MIN, max: X_MAX, default: STEPPER.defaultRay.origin[0] },
+    originY: { kind: 'number', min: Y_MIN, max: Y_MAX, default: STEPPER.defaultRay.origin[1] },
+    angle: { kind: 'number', min: -Math.PI, max: Math.PI, default: STEPPER.defaultRay.angle },
+    ...MARCH_SCHEMA,
+} satisfies Schema;
+
+const STEP_INTERVAL_MS = 300;
+
+export type StepperMarch = { result: MarchResult; visits: Visit[] };
+
+export default class SphereStepper extends GLWidget<typeof SCHEMA> {
+    private readonly shared: SharedRay;
+    private readonly overlay: StepperOverlay;
+    private readonly counter = element('output', 'readout stepper-counter');
+    private readonly status = element('p', 'stepper-status');
+    private readonly planeNote = element('p', 'stepper-plane');
+    private readonly levelButton: HTMLButtonElement;
+    private readonly playButton: HTMLButtonElement;
+    private readonly sliders: MarchSliders;
+    private readonly plot: ConvergencePlot | null;
+    private marched: StepperMarch = { result: { t: 0, steps: 0, status: 'miss' }, visits: [] };
+    private shown = 0;
+    private playing = false;
+    private lastStepAt = 0;
+    private applyingShared = false;
+
+    constructor(figure: HTMLElement) {
+        super(figure, SCHEMA);
+        this.shared = sharedRayOf(document);
+        this.overlay = new StepperOverlay(this.parts.stage, this.planeRay, {
+            onRay: (ray) => this.set({ originX: ray.origin[0], originY: ray.origin[1], angle: ray.angle }),
+        });
+        const controls = element('div', 'stepper-controls');
+        addButton(controls, 'Step', () => this.step());
+        this.playButton = addButton(controls, 'Play', () => this.togglePlay());
+        addButton(controls, 'Reset', () => this.resetMarch());
+        this.levelButton = addButton(controls, 'Level the slice', () => this.shared.levelPlane(this.planeRay));
+        this.counter.setAttribute('aria-label', 'steps taken');
+        this.status.setAttribute('aria-live', 'polite');
+        controls.append(this.counter, this.status);
+        this.parts.knobs.append(controls);
+        this.sliders = addMarchSliders(this.parts.knobs, this.state, (patch) => this.set(patch));
+        this.parts.knobs.append(this.planeNote);
+        const plotHost = document.querySelector<HTMLElement>('[data-plot="sphere-stepper-convergence"]');
+        this.plot = plotHost ? new ConvergencePlot(plotHost) : null;
+        this.shared.subscribe(({ source }) => {
+            if (source === 'stepper') return this.stateChanged();
+            this.applyingShared = true;
+            const { origin, angle } = this.shared.ray;
+            this.set({ originX: origin[0], originY: origin[1], angle });
+            this.applyingShared = false;
+        });
+        this.shared.moveRay(this.planeRay);
+    }
+
+    /** The twin's march of the current ray, visit by visit (tests read it). */
+    get march(): StepperMarch {
+        return this.marched;
+    }
+
+    get marchOptions(): MarchOptions {
+        return marchOptionsOf(this.state);
+    }
+
+    private get planeRay(): PlaneRay {
+        return { origin: [this.state.originX, this.state.originY], angle: this.state.angle };
+    }
+
+    protected override stateChanged(): void {
+        const ray = this.planeRay;
+        const sharedRay = this.shared.ray;
+        if (!this.applyingShared && (ray.origin[0] !== sharedRay.origin[0] || ray.origin[1] !== sharedRay.origin[1] || ray.angle !== sharedRay.angle)) {
+            this.shared.moveRay(ray); // notifies back, and lands in the branch below
+            return;
+        }
+        const visits: Visit[] = [];
+        const result = raymarch(sliceField(this.shared.plane), ray.origin, rayDirection2(ray.angle), this.marchOptions, (t, d) => visits.push({ t, d }));
+        this.marched = { result, visits };
+        this.shown = visits.length;
+        this.playing = false;
+        this.sliders.show(this.state);
+        this.plot?.show([{ name: 'ω = 1 (the library)', className: 'series-plain', visits, result }], this.marchOptions);
+        const tilt = planeTilt(this.shared.plane);
+        this.levelButton.hidden = tilt < 1e-9;
+        this.planeNote.textContent = tilt < 1e-9
+            ? 'Slice: the camera’s horizontal plane, y = 0.2, seen from above.'
+            : `Slice: the plane through the pixel you picked in first light and the camera’s right vector, tilted ${(tilt * 180 / Math.PI).toFixed(1)}° from the horizontal.`;
+        this.showProgress();
+        this.invalidate();
+    }
+
+    protected programSpec(): ProgramSpec {
+        return { scene, defines: marchDefines(this.marchOptions) };
+    }
+
+    protected draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
+        if (this.playing && performance.now() - this.lastStepAt >= STEP_INTERVAL_MS) this.advance();
+        const plane = this.shared.plane;
+        setUniforms(gl, program, {
+            u_resolution: [target.width, target.height],
+            u_planeOrigin: plane.origin, u_planeX: plane.axisX, u_planeY: plane.axisY,
+            u_rayOrigin: [this.state.originX, this.state.originY], u_rayDir: rayDirection2(this.state.angle),
+        });
+        gl.drawArrays(gl.TRIANGLES, 0, 3);
+        this.overlay.draw(this.planeRay, this.marched.visits, this.shown);
+        if (this.playing) this.invalidate();
+    }
+
+    private step(): void {
+        this.playing = false;
+        if (this.shown >= this.marched.visits.length) this.shown = 0;
+        this.shown++;
+        this.showProgress();
+        this.invalidate();
+    }
+
+    private togglePlay(): void {
+        if (this.playing) {
+            this.playing = false;
+        } else if (matchMedia('(prefers-reduced-motion: reduce)').matches) {
+            this.shown = this.marched.visits.length;
+        } else {
+            if (this.shown >= this.marched.visits.length) this.shown = 0;
+            this.playing = true;
+            this.lastStepAt = performance.now() - STEP_INTERVAL_MS;
+        }
+        this.showProgress();
+        this.invalidate();
+    }
+
+    private resetMarch(): void {
+        this.playing = false;
+        this.shown = 0;
+        this.showProgress();
+        this.invalidate();
+    }
+
+    private advance(): void {
+        this.shown = Math.min(this.shown + 1, this.marched.visits.length);
+        this.lastStepAt = performance.now();
+        if (this.shown >= this.marched.visits.length) this.playing = false;
+        this.showProgress();
+    }
+
+    private showProgress(): void {
+        const { result, visits } = this.marched;
+        this.counter.textContent = `steps = ${this.shown}`;
+        this.playButton.textContent = this.playing ? 'Pause' : 'Play';
+        const far = this.marchOptions.far;
+        this.status.textContent = this.shown === 0 && visits.length > 0 ? 'ready: press Step or Play'
+            : this.shown < visits.length ? 'marching…'
+            : result.status === 'hit' ? `hit at t = ${result.t.toFixed(3)}`
+            : result.status === 'miss' ? `miss: t = ${result.t.toFixed(2)} passed the far limit ${far.toFixed(1)}`
+            : `out of steps: all MAX_STEPS = ${this.marchOptions.maxSteps} used, stopped at t = ${result.t.toFixed(3)}`;
+    }
+}
