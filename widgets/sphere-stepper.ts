@@ -48,7 +48,8 @@ export default class SphereStepper extends GLWidget<typeof SCHEMA> {
     constructor(figure: HTMLElement) {
         super(figure, SCHEMA);
         this.shared = sharedRayOf(document);
-        this.overlay = new StepperOverlay(this.parts.stage, this.planeRay, {
+        this.overlay = new StepperOverlay(this.parts.stage, {
+            ray: () => this.planeRay,
             onRay: (ray) => this.set({ originX: ray.origin[0], originY: ray.origin[1], angle: ray.angle }),
         });
         const controls = element('div', 'stepper-controls');

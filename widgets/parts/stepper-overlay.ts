@@ -14,6 +14,8 @@ const MOVE_STEP = 0.05;
 const TURN_STEP = Math.PI / 180;
 
 export type OverlayInput = {
+    /** The ray as it is now (read on every event, so fast key presses build on each other). */
+    ray(): PlaneRay;
     /** The reader moved or turned the ray. */
     onRay(ray: PlaneRay): void;
 };
@@ -21,10 +23,8 @@ export type OverlayInput = {
 export class StepperOverlay {
     readonly canvas = element('canvas', 'stepper-overlay');
     private dragging: 'origin' | 'aim' | null = null;
-    private ray: PlaneRay;
 
-    constructor(stage: HTMLElement, ray: PlaneRay, private readonly input: OverlayInput) {
-        this.ray = ray;
+    constructor(stage: HTMLElement, private readonly input: OverlayInput) {
         this.canvas.tabIndex = 0;
         this.canvas.setAttribute('role', 'application');
         this.canvas.setAttribute('aria-label', 'The ray: drag its start or aim it with the pointer; arrow keys move the start, Q and E or Shift with left and right arrows turn it');
@@ -39,7 +39,6 @@ export class StepperOverlay {
 
     /** Draws the ray and the first `shown` visits; sizes itself to the stage at the device's pixel ratio. */
     draw(ray: PlaneRay, visits: readonly Visit[], shown: number): void {
-        this.ray = ray;
         const ratio = window.devicePixelRatio || 1;
         const width = Math.max(1, Math.round(this.canvas.clientWidth * ratio));
         const height = Math.max(1, Math.round(this.canvas.clientHeight * ratio));
@@ -93,7 +92,7 @@ export class StepperOverlay {
 
     private pointerDown(event: PointerEvent): void {
         const box = this.canvas.getBoundingClientRect();
-        const start = stepperCanvasPoint(this.ray.origin, [box.width, box.height]);
+        const start = stepperCanvasPoint(this.input.ray().origin, [box.width, box.height]);
         const grabbed = Math.hypot(event.clientX - box.left - start[0], event.clientY - box.top - start[1]) <= GRAB_RADIUS;
         this.dragging = grabbed ? 'origin' : 'aim';
         this.canvas.setPointerCapture(event.pointerId);
@@ -105,11 +104,12 @@ export class StepperOverlay {
     private pointerMove(event: PointerEvent): void {
         if (!this.dragging) return;
         const q = this.planePoint(event);
+        const ray = this.input.ray();
         if (this.dragging === 'origin') {
-            this.input.onRay({ ...this.ray, origin: q });
+            this.input.onRay({ ...ray, origin: q });
         } else {
-            const toward = sub(q, this.ray.origin);
-            if (Math.hypot(toward[0], toward[1]) > 1e-6) this.input.onRay({ ...this.ray, angle: Math.atan2(toward[1], toward[0]) });
+            const toward = sub(q, ray.origin);
+            if (Math.hypot(toward[0], toward[1]) > 1e-6) this.input.onRay({ ...ray, angle: Math.atan2(toward[1], toward[0]) });
         }
     }
 
@@ -117,10 +117,11 @@ export class StepperOverlay {
         const turn = { q: 1, Q: 1, e: -1, E: -1 }[event.key] ??
             (event.shiftKey ? { ArrowLeft: 1, ArrowRight: -1 }[event.key] : undefined);
         const move = event.shiftKey ? undefined : ({ ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] } as Record<string, Vec2>)[event.key];
+        const ray = this.input.ray();
         if (turn !== undefined) {
-            this.input.onRay({ ...this.ray, angle: wrapAngle(this.ray.angle + turn * TURN_STEP) });
+            this.input.onRay({ ...ray, angle: wrapAngle(ray.angle + turn * TURN_STEP) });
         } else if (move) {
-            this.input.onRay({ ...this.ray, origin: add(this.ray.origin, scale(move, MOVE_STEP)) });
+            this.input.onRay({ ...ray, origin: add(ray.origin, scale(move, MOVE_STEP)) });
         } else {
             return;
         }
