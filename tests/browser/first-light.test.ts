@@ -1,0 +1,265 @@
+// First light on both back ends: its hit mask against the float64 twin at pixel centres, the
+// stepper's count equal to first light's at the pixel whose ray it shows, the failure switches
+// doing what the "only a bound" box says, its goldens, and the code panel as compiled.
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import type { Browser, Page } from 'playwright-core';
+import { BACKENDS, type Backend, type PageProblems, type Site, launch, openPage, rendererOf, serveSite, waitForWidgets } from '../helpers/browser.ts';
+import { TOLERANCE, checkGolden } from '../helpers/images.ts';
+import { type RawPixels, renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
+import { type MarchOptions, type MarchResult, raymarch } from '../../lib/march.ts';
+import { type Camera, type FieldMode, cameraRay, firstLightField, screenUv } from '../../lib/scenes/first-light.ts';
+import { STEPPER } from '../../lib/scenes/sphere-stepper.ts';
+import type { Vec2 } from '../../lib/vec.ts';
+
+const STATUS = { 1: 'hit', 2: 'miss', 3: 'out-of-steps' } as Record<number, string>;
+const DEFAULTS = { stepCost: false, field: 'true', ...STEPPER.march };
+const DEFAULT_RAY = { originX: STEPPER.defaultRay.origin[0], originY: STEPPER.defaultRay.origin[1], angle: STEPPER.defaultRay.angle };
+
+type Shared = { camera: Camera; pickedPixel: { uv: Vec2 } | null };
+
+function readShared(page: Page): Promise<{ camera: Camera; picked: Vec2 | null; stepper: MarchResult; plane: string; options: MarchOptions }> {
+    return page.evaluate(() => {
+        const get = (name: string) => window.signedDistance.widgets.get(document.querySelector<HTMLElement>(`figure[data-widget="${name}"]`)!)! as unknown;
+        const stepper = get('sphere-stepper') as { shared: Shared; march: { result: MarchResult }; marchOptions: MarchOptions };
+        return {
+            camera: stepper.shared.camera, picked: stepper.shared.pickedPixel?.uv ?? null, stepper: stepper.march.result, options: stepper.marchOptions,
+            plane: document.querySelector('[data-widget="sphere-stepper"] .stepper-plane')?.textContent ?? '',
+        };
+    });
+}
+
+/** Puts the stepper back on the default ray in the horizontal slice, as a fresh page has it. */
+function resetRay(page: Page, ray: Record<string, number> = {}): Promise<void> {
+    return page.evaluate(({ ray }) => {
+        const figure = document.querySelector<HTMLElement>('figure[data-widget="sphere-stepper"]')!;
+        const stepper = window.signedDistance.widgets.get(figure)! as unknown as { shared: { levelPlane(r: unknown): void }; set(p: unknown): void };
+        stepper.shared.levelPlane({ origin: [ray.originX, ray.originY], angle: ray.angle });
+        stepper.set(ray);
+    }, { ray: { ...DEFAULT_RAY, ...ray } });
+}
+
+function pick(page: Page, fragCoord: Vec2, resolution: Vec2): Promise<void> {
+    return page.evaluate(({ fragCoord, resolution }) => {
+        const figure = document.querySelector<HTMLElement>('figure[data-widget="first-light"]')!;
+        (window.signedDistance.widgets.get(figure)! as unknown as { pickPixel(f: Vec2, r: Vec2): void }).pickPixel(fragCoord, resolution);
+    }, { fragCoord, resolution });
+}
+
+/** The twin's march for every pixel centre of a width × height render. */
+function twinMarches(camera: Camera, width: number, height: number, mode: FieldMode, options: MarchOptions): MarchResult[] {
+    const map = firstLightField(mode);
+    const marches: MarchResult[] = [];
+    for (let y = 0; y < height; y++) {
+        for (let x = 0; x < width; x++) marches.push(raymarch(map, camera.eye, cameraRay(camera, screenUv([x + 0.5, y + 0.5], [width, height])), options));
+    }
+    return marches;
+}
+
+/** GPU against twin: hits agree away from silhouettes (pixels whose four neighbours all share the twin's status). */
+function compareHitMask(raw: RawPixels, twin: MarchResult[], epsilon: number) {
+    const { width, height } = raw;
+    const report = { compared: 0, masked: 0, hitDisagreements: 0, depthMismatches: 0, stepsOffByMoreThanOne: 0 };
+    for (let y = 0; y < height; y++) {
+        for (let x = 0; x < width; x++) {
+            const i = y * width + x;
+            const expected = twin[i];
+            const neighbours = [[x - 1, y], [x + 1, y], [x, y - 1], [x, y + 1]].filter(([nx, ny]) => nx >= 0 && ny >= 0 && nx < width && ny < height);
+            if (neighbours.some(([nx, ny]) => twin[ny * width + nx].status !== expected.status)) {
+                report.masked++;
+                continue;
+            }
+            report.compared++;
+            const [t, steps, status] = raw.data.slice(i * 4, i * 4 + 3);
+            if ((STATUS[status] === 'hit') !== (expected.status === 'hit')) report.hitDisagreements++;
+            else if (expected.status === 'hit' && Math.abs(t - expected.t) > 2 * epsilon * expected.t + 1e-4) report.depthMismatches++;
+            if (Math.abs(steps - expected.steps) > 1) report.stepsOffByMoreThanOne++;
+        }
+    }
+    return report;
+}
+
+const rawAt = (raw: RawPixels, x: number, y: number) => {
+    const [t, steps, status] = raw.data.slice((y * raw.width + x) * 4, (y * raw.width + x) * 4 + 3);
+    return { t, steps, status: STATUS[status] };
+};
+
+for (const backend of Object.keys(BACKENDS) as Backend[]) {
+    describe(`first light on ${backend}`, () => {
+        let browser: Browser;
+        let site: Site;
+        let page: Page;
+        let problems: PageProblems;
+        before(async () => {
+            [browser, site] = await Promise.all([launch(backend), serveSite()]);
+            ({ page, problems } = await openPage(browser, `${site.url}levels/3-march.html`));
+            assert.match(await rendererOf(page), BACKENDS[backend].renderer);
+            await waitForWidgets(page);
+        });
+        after(async () => {
+            await browser?.close();
+            await site?.close();
+        });
+
+        const cameras: [string, Record<string, number>][] = [
+            ['the default camera', {}],
+            ['a camera moved and turned by the stepper', { originX: -1.9, originY: 0.5, angle: -0.35 }],
+        ];
+        for (const [name, ray] of cameras) {
+            test(`its hit mask agrees with the twin on ≥ 99.9 % of pixels away from silhouettes: ${name}`, async () => {
+                await resetRay(page, ray);
+                await setWidgetState(page, 'first-light', DEFAULTS);
+                const { camera } = await readShared(page);
+                const [width, height] = [200, 100];
+                const raw = await renderRaw(page, 'first-light', width, height);
+                const report = compareHitMask(raw, twinMarches(camera, width, height, 'true', STEPPER.march), STEPPER.march.epsilon);
+                assert.ok(report.compared > 0.9 * width * height, JSON.stringify(report));
+                assert.ok(report.hitDisagreements <= 0.001 * report.compared, JSON.stringify(report));
+                assert.equal(report.depthMismatches, 0, JSON.stringify(report));
+                assert.ok(report.stepsOffByMoreThanOne <= 0.001 * report.compared, JSON.stringify(report));
+                assert.ok(raw.data.some((_, i) => i % 4 === 2 && raw.data[i] === 1), 'some pixel hits');
+            });
+        }
+
+        test('the stepper’s count for its ray equals first light’s step count at the pixel whose ray it is', async () => {
+            await resetRay(page);
+            await setWidgetState(page, 'first-light', DEFAULTS);
+            // An odd size puts a pixel centre exactly on the screen's centre, the stepper's own ray.
+            const [width, height] = [161, 81];
+            const raw = await renderRaw(page, 'first-light', width, height);
+            const centre = await readShared(page);
+            assert.equal(centre.picked, null);
+            assert.equal(centre.stepper.steps, rawAt(raw, 80, 40).steps, 'the centre pixel');
+            assert.equal(centre.stepper.status, rawAt(raw, 80, 40).status);
+            const camera = centre.camera;
+            const twin = twinMarches(camera, width, height, 'true', STEPPER.march);
+            // Head-on, near an edge, in a weld, and in the open: pixels whose neighbours agree in the twin.
+            const pixels: Vec2[] = [[80, 40], [100, 45], [60, 60], [120, 30], [20, 70], [45, 40], [132, 40]];
+            for (const [x, y] of pixels) {
+                await pick(page, [x + 0.5, y + 0.5], [width, height]);
+                const shared = await readShared(page);
+                assert.deepEqual(shared.camera, camera, 'picking a pixel leaves the camera where it was');
+                const gpu = rawAt(raw, x, y);
+                assert.equal(shared.stepper.steps, gpu.steps, `pixel (${x}, ${y}): stepper ${JSON.stringify(shared.stepper)}, first light ${JSON.stringify(gpu)}`);
+                assert.equal(shared.stepper.status, gpu.status);
+                assert.equal(shared.stepper.steps, twin[y * width + x].steps, 'the 2D march in the slice plane and the 3D march agree');
+                if (y !== 40) assert.match(shared.plane, /tilted \d+\.\d°/);
+            }
+            const counts = pixels.map(([x, y]) => rawAt(raw, x, y).steps);
+            assert.ok(Math.max(...counts) >= 3 * Math.min(...counts), `the pixels chosen span cheap and costly rays: ${counts}`);
+        });
+
+        test('a click on a pixel puts its ray into the stepper, which shows the tilted slice', async () => {
+            await resetRay(page);
+            const canvas = page.locator('[data-widget="first-light"] .stage-canvas');
+            await canvas.scrollIntoViewIfNeeded();
+            const box = (await canvas.boundingBox())!;
+            const size = await canvas.evaluate((c) => [(c as HTMLCanvasElement).width, (c as HTMLCanvasElement).height] as Vec2);
+            // Whole-pixel page coordinates, as a mouse delivers them.
+            const [clickX, clickY] = [Math.round(box.x + box.width * 0.4), Math.round(box.y + box.height * 0.3)];
+            await page.mouse.click(clickX, clickY);
+            const shared = await readShared(page);
+            const [x, y] = [Math.floor(((clickX - box.x) / box.width) * size[0]), Math.floor(((clickY - box.y) / box.height) * size[1])];
+            const expectedUv = screenUv([x + 0.5, size[1] - y - 0.5], size);
+            assert.deepEqual(shared.picked, expectedUv);
+            assert.match(shared.plane, /tilted \d+\.\d° from the horizontal/);
+            const raw = await renderRaw(page, 'first-light', size[0], size[1]);
+            assert.equal(shared.stepper.steps, rawAt(raw, x, size[1] - 1 - y).steps);
+            assert.equal(await page.locator('[data-widget="sphere-stepper"] button', { hasText: 'Level the slice' }).isVisible(), true);
+            await page.locator('[data-widget="sphere-stepper"] button', { hasText: 'Level the slice' }).click();
+            assert.match((await readShared(page)).plane, /horizontal plane/);
+        });
+
+        test('the overestimating field opens holes well inside the true silhouette', async () => {
+            await resetRay(page);
+            await setWidgetState(page, 'first-light', { ...DEFAULTS, field: 'overestimate' });
+            const { camera } = await readShared(page);
+            const [width, height] = [200, 100];
+            const raw = await renderRaw(page, 'first-light', width, height);
+            const truth = twinMarches(camera, width, height, 'true', STEPPER.march);
+            const deepInside = (x: number, y: number) => [-3, 0, 3].every((dx) => [-3, 0, 3].every((dy) => truth[(y + dy) * width + x + dx]?.status === 'hit'));
+            let holes = 0;
+            for (let y = 3; y < height - 3; y++) for (let x = 3; x < width - 3; x++) if (deepInside(x, y) && rawAt(raw, x, y).status === 'miss') holes++;
+            assert.ok(holes > 100, `${holes} hole pixels`);
+            const report = compareHitMask(raw, twinMarches(camera, width, height, 'overestimate', STEPPER.march), STEPPER.march.epsilon);
+            assert.ok(report.hitDisagreements <= 0.001 * report.compared, `the twin predicts the holes: ${JSON.stringify(report)}`);
+        });
+
+        test('the timid bound runs out of steps at the edges, painted orange-red rather than black, and more steps heal them', async () => {
+            await setWidgetState(page, 'first-light', { ...DEFAULTS, field: 'timid' });
+            const [width, height] = [200, 100];
+            const outOfSteps = (raw: RawPixels) => raw.data.filter((v, i) => i % 4 === 2 && v === 3).length;
+            const raw = await renderRaw(page, 'first-light', width, height);
+            const exhausted = outOfSteps(raw);
+            assert.ok(exhausted > 0.05 * width * height, `${exhausted} pixels ran out of steps`);
+            const colour = await renderWidget(page, 'first-light', width, height);
+            let orange = 0;
+            for (let y = 0; y < height; y++) {
+                for (let x = 0; x < width; x++) {
+                    if (rawAt(raw, x, y).status !== 'out-of-steps') continue;
+                    const i = ((height - 1 - y) * width + x) * 4; // the colour image is top-down
+                    if (colour.data[i] === 255 && colour.data[i + 1] > 80 && colour.data[i + 1] < 105 && colour.data[i + 2] < 60) orange++;
+                }
+            }
+            assert.equal(orange, exhausted, 'every out-of-steps pixel is orange-red');
+            await setWidgetState(page, 'first-light', { maxSteps: 256 });
+            assert.ok(outOfSteps(await renderRaw(page, 'first-light', width, height)) < 0.25 * exhausted, 'MAX_STEPS = 256 heals most of the edge');
+        });
+
+        test('epsilon at its extremes: ε = 0.1 inflates the surface, ε = 1e-5 costs more steps per hit', async () => {
+            const [width, height] = [200, 100];
+            const summary = async (epsilon: number) => {
+                await setWidgetState(page, 'first-light', { ...DEFAULTS, epsilon });
+                const raw = await renderRaw(page, 'first-light', width, height);
+                let hits = 0;
+                let hitSteps = 0;
+                for (let i = 0; i < width * height; i++) if (raw.data[i * 4 + 2] === 1) { hits++; hitSteps += raw.data[i * 4 + 1]; }
+                return { hits, meanSteps: hitSteps / hits };
+            };
+            const loose = await summary(0.1);
+            const usual = await summary(1e-3);
+            const tight = await summary(1e-5);
+            assert.ok(loose.hits > 1.2 * usual.hits, `inflated: ${loose.hits} vs ${usual.hits} hits`);
+            assert.ok(tight.meanSteps > usual.meanSteps + 1, `tight ε: ${tight.meanSteps} vs ${usual.meanSteps} steps per hit`);
+        });
+
+        for (const [name, patch] of [
+            ['default', {}], ['step-cost', { stepCost: true }], ['overestimate', { field: 'overestimate' }], ['timid', { field: 'timid' }],
+        ] as const) {
+            test(`matches its golden image: ${name}`, async () => {
+                await resetRay(page);
+                await setWidgetState(page, 'first-light', { ...DEFAULTS, ...patch });
+                const image = await renderWidget(page, 'first-light', 320, 160);
+                const result = checkGolden(`first-light-${name}`, image, TOLERANCE[backend], { canUpdate: backend === 'llvmpipe' });
+                assert.ok(result.ok, result.message);
+            });
+        }
+
+        test('its code panel shows the library’s raymarch loop, with the step-cost view compiled in only while it is on', async () => {
+            const sourceNow = async (patch: Record<string, unknown>) => {
+                await setWidgetState(page, 'first-light', { ...DEFAULTS, ...patch });
+                return page.evaluate(async () => {
+                    await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+                    const figure = document.querySelector<HTMLElement>('figure[data-widget="first-light"]')!;
+                    return window.signedDistance.widgets.get(figure)!.source?.source ?? '';
+                });
+            };
+            const plain = await sourceNow({ maxSteps: 100 });
+            assert.match(plain, /March raymarch\(vec3 ro, vec3 rd\)/);
+            assert.match(plain, /#define MAX_STEPS 100\n#define SURFACE_EPSILON 0\.001\n#define FAR_LIMIT 8\.0\n/);
+            assert.doesNotMatch(plain, /#define (STEP_COST_VIEW|FIELD_)/);
+            const cost = await sourceNow({ stepCost: true });
+            assert.match(cost, /#define STEP_COST_VIEW\n/);
+            assert.match(await sourceNow({ field: 'timid' }), /#define FIELD_TIMID\n/);
+            const panel = page.locator('[data-widget="first-light"] details.code-panel');
+            await panel.locator('summary').click();
+            assert.match(await panel.locator('.code-body').textContent() ?? '', /March raymarch\(vec3 ro, vec3 rd\)/);
+            await panel.locator('summary').click();
+        });
+
+        test('nothing reached the console', () => {
+            assert.deepEqual(problems.console, []);
+            assert.deepEqual(problems.foreignRequests, []);
+        });
+    });
+}
