@@ -39,8 +39,10 @@ export default class FirstLight extends GLWidget<typeof SCHEMA> {
     constructor(figure: HTMLElement) {
         super(figure, SCHEMA);
         this.shared = sharedRayOf(document);
-        this.costToggle = addToggle(this.parts.knobs, 'step-cost view', this.state.stepCost, (stepCost) => this.set({ stepCost }));
-        this.fieldChoice = this.addFieldChoice();
+        const switches = element('div', 'first-light-switches');
+        this.parts.knobs.append(switches);
+        this.costToggle = addToggle(switches, 'step-cost view', this.state.stepCost, (stepCost) => this.set({ stepCost }));
+        this.fieldChoice = this.addFieldChoice(switches);
         this.sliders = addMarchSliders(this.parts.knobs, this.state, (patch) => this.set(patch));
         this.legend = new CostLegend(this.parts.knobs);
         this.parts.knobs.append(this.cameraNote);
@@ -94,13 +96,13 @@ export default class FirstLight extends GLWidget<typeof SCHEMA> {
         gl.drawArrays(gl.TRIANGLES, 0, 3);
     }
 
-    private addFieldChoice(): HTMLSelectElement {
-        const label = element('label', 'knob');
+    private addFieldChoice(container: HTMLElement): HTMLSelectElement {
+        const label = element('label', 'knob knob-choice');
         const select = element('select', 'knob-select');
         for (const field of FIELDS) select.append(new Option(FIELD_LABELS[field], field));
         select.addEventListener('change', () => this.set({ field: select.value }));
         label.append(element('span', 'knob-label', 'field'), select);
-        this.parts.knobs.append(label);
+        container.append(label);
         return select;
     }
 

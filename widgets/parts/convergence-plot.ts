@@ -1,7 +1,7 @@
 // Level 3's convergence box: for the stepper's current ray, the field value at each step (the
 // distance still to cover, at most) against the step number on a log scale, as an SVG built with
 // DOM calls. Each series is one marcher's visits; the dashed line is the hit threshold ε·t.
-import type { MarchOptions, MarchResult } from '../../lib/march.ts';
+import { FLOAT32_RESOLUTION, type MarchOptions, type MarchResult } from '../../lib/march.ts';
 import type { Visit } from './stepper-overlay.ts';
 import { element } from './figure.ts';
 
@@ -31,7 +31,7 @@ export class ConvergencePlot {
         const top = Math.ceil(Math.log10(Math.max(1, ...values)));
         const bottom = Math.floor(Math.log10(Math.min(options.epsilon * 0.1, ...values)));
         const x = (i: number) => MARGIN.left + (i / (steps - 1)) * (WIDTH - MARGIN.left - MARGIN.right);
-        const y = (d: number) => MARGIN.top + ((top - Math.log10(Math.max(FLOOR, d))) / (top - bottom)) * (HEIGHT - MARGIN.top - MARGIN.bottom);
+        const y = (d: number) => MARGIN.top + ((top - Math.max(bottom, Math.log10(Math.max(FLOOR, d)))) / (top - bottom)) * (HEIGHT - MARGIN.top - MARGIN.bottom);
         const nodes: SVGElement[] = [];
         for (let decade = bottom; decade <= top; decade++) {
             nodes.push(svg('line', { x1: MARGIN.left, x2: WIDTH - MARGIN.right, y1: y(10 ** decade), y2: y(10 ** decade), class: 'plot-grid' }));
@@ -42,10 +42,12 @@ export class ConvergencePlot {
             nodes.push(svg('text', { x: x(i), y: HEIGHT - MARGIN.bottom + 16, class: 'plot-label plot-label-x' }, String(i + 1)));
         }
         nodes.push(svg('text', { x: (MARGIN.left + WIDTH) / 2, y: HEIGHT - 4, class: 'plot-label plot-label-x' }, 'step'));
+        nodes.push(svg('text', { x: WIDTH - MARGIN.right - 4, y: MARGIN.top + 12, class: 'plot-label plot-label-y' }, 'f at each step (log scale); dashed: the hit threshold ε·t'));
         for (const s of series) {
             if (s.visits.length === 0) continue;
-            const threshold = s.visits.map((v, i) => `${x(i)},${y(Math.max(options.epsilon, 1.1920929e-7) * v.t)}`).join(' ');
-            if (s === series[0]) nodes.push(svg('polyline', { points: threshold, class: 'plot-threshold' }));
+            // The threshold is 0 at t = 0, off any log scale: it is drawn from the second step on.
+            const threshold = s.visits.flatMap((v, i) => (v.t > 0 ? [`${x(i)},${y(Math.max(options.epsilon, FLOAT32_RESOLUTION) * v.t)}`] : [])).join(' ');
+            if (s === series[0] && threshold) nodes.push(svg('polyline', { points: threshold, class: 'plot-threshold' }));
             nodes.push(svg('polyline', { points: s.visits.map((v, i) => `${x(i)},${y(Math.abs(v.d))}`).join(' '), class: `plot-series ${s.className}` }));
             for (const [i, v] of s.visits.entries()) nodes.push(svg('circle', { cx: x(i), cy: y(Math.abs(v.d)), r: 2.5, class: `plot-point ${s.className}` }));
         }
