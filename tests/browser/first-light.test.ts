@@ -170,6 +170,22 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
             assert.match((await readShared(page)).plane, /horizontal plane/);
         });
 
+        test('the keyboard picks pixels too: arrow keys move the ringed pixel from the centre', async () => {
+            await resetRay(page);
+            const canvas = page.locator('[data-widget="first-light"] .stage-canvas');
+            await canvas.focus();
+            await page.keyboard.press('ArrowUp');
+            let shared = await readShared(page);
+            assert.deepEqual(shared.picked, [0, 0.02]);
+            await page.keyboard.press('Shift+ArrowLeft');
+            shared = await readShared(page);
+            assert.ok(Math.abs(shared.picked![0] + 0.1) < 1e-12 && Math.abs(shared.picked![1] - 0.02) < 1e-12, `picked ${shared.picked}`);
+            assert.match(shared.plane, /tilted/);
+            const expected = raymarch(firstLightField('true'), shared.camera.eye, cameraRay(shared.camera, shared.picked!), STEPPER.march);
+            assert.equal(shared.stepper.steps, expected.steps);
+            assert.equal(shared.stepper.status, expected.status);
+        });
+
         test('the overestimating field opens holes well inside the true silhouette', async () => {
             await resetRay(page);
             await setWidgetState(page, 'first-light', { ...DEFAULTS, field: 'overestimate' });
