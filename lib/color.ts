@@ -1,4 +1,24 @@
-// Float64 twins of the colour maps in shaders/color/ that a page also needs on the CPU (legends).
+// Float64 twins of the colour maps in shaders/color/: distanceColor for pictures drawn without
+// WebGL2, viridis for the step-cost legend.
+export type Rgb = [number, number, number];
+
+function smoothstep(edge0: number, edge1: number, x: number): number {
+    const t = Math.min(1, Math.max(0, (x - edge0) / (edge1 - edge0)));
+    return t * t * (3 - 2 * t);
+}
+
+function fract(x: number): number {
+    return x - Math.floor(x);
+}
+
+export function distanceColor(d: number, pixel: number): Rgb {
+    const base: Rgb = d < 0 ? [0.32, 0.62, 0.98] : [0.98, 0.62, 0.28];
+    const shade = 0.35 + 0.65 * (1 - Math.exp(-4 * Math.abs(d)));
+    const contour = Math.abs(fract(d / 0.1 + 0.5) - 0.5) * 0.1;
+    const line = 0.55 + 0.45 * smoothstep(0, 1.2 * pixel, contour);
+    const zero = 1 - smoothstep(0.5 * pixel, 2 * pixel, Math.abs(d));
+    return base.map((c) => c * shade * line * (1 - zero) + zero) as Rgb;
+}
 
 const VIRIDIS = [
     [0.2777273272234177, 0.005407344544966578, 0.3340998053353061],
@@ -11,7 +31,7 @@ const VIRIDIS = [
 ] as const;
 
 /** shaders/color/viridis.glsl — the same polynomial, evaluated by Horner's rule as the GLSL does. */
-export function viridis(x: number): [number, number, number] {
+export function viridis(x: number): Rgb {
     const t = Math.min(1, Math.max(0, x));
     const channel = (c: 0 | 1 | 2) => VIRIDIS.reduceRight((sum, row) => row[c] + t * sum, 0);
     return [channel(0), channel(1), channel(2)];
