@@ -3,7 +3,10 @@
 // keyboard) picks a pixel, whose ray the stepper then shows.
 import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
 import { type Program, setUniforms } from '../lib/gl/program.ts';
-import { screenUv } from '../lib/scenes/first-light.ts';
+import { type FieldMode, cameraRay, firstLightField, screenUv } from '../lib/scenes/first-light.ts';
+import { raymarch } from '../lib/march.ts';
+import { viridis } from '../lib/color.ts';
+import { paintPixels } from './parts/fallback.ts';
 import type { Schema } from '../lib/state.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/first-light.frag';
@@ -14,14 +17,14 @@ import { type SharedRay, sharedRayOf } from './parts/shared-ray.ts';
 import { CostLegend } from './parts/cost-legend.ts';
 import { element } from './parts/figure.ts';
 
-const FIELDS = ['true', 'overestimate', 'timid'] as const;
+const FIELDS: readonly FieldMode[] = ['true', 'overestimate', 'timid'];
 const SCHEMA = {
     stepCost: { kind: 'boolean', default: false },
-    field: { kind: 'choice', options: FIELDS, default: 'true' },
+    field: { kind: 'choice', options: FIELDS, default: 'true' as FieldMode },
     ...MARCH_SCHEMA,
 } satisfies Schema;
 
-const FIELD_LABELS: Record<(typeof FIELDS)[number], string> = {
+const FIELD_LABELS: Record<FieldMode, string> = {
     true: 'the true field (L = 1)',
     overestimate: 'overestimating: 1.8 × the field',
     timid: 'timid bound: 0.15 × the field',
@@ -94,6 +97,15 @@ export default class FirstLight extends GLWidget<typeof SCHEMA> {
             u_showPicked: picked !== null,
         });
         gl.drawArrays(gl.TRIANGLES, 0, 3);
+    }
+
+    /** Without WebGL2: the twin's step-cost view, a still that holds both the silhouette and the cost of each ray. */
+    protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {
+        const camera = this.shared.camera;
+        const map = firstLightField(this.state.field);
+        const options = marchOptionsOf(this.state);
+        paintPixels(context, width, height, (fragCoord) =>
+            viridis(raymarch(map, camera.eye, cameraRay(camera, screenUv(fragCoord, [width, height])), options).steps / options.maxSteps));
     }
 
     private addFieldChoice(container: HTMLElement): HTMLSelectElement {

@@ -5,7 +5,7 @@ import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
 import { type Program, setUniforms } from '../lib/gl/program.ts';
 import { type MarchOptions, type MarchResult, raymarch } from '../lib/march.ts';
 import { planeTilt, sliceField } from '../lib/scenes/blob.ts';
-import { STEPPER, type PlaneRay, rayDirection2 } from '../lib/scenes/sphere-stepper.ts';
+import { STEPPER, type PlaneRay, rayDirection2, stepperPixelSize, stepperPoint } from '../lib/scenes/sphere-stepper.ts';
 import type { Schema } from '../lib/state.ts';
 import scene from '../shaders/scenes/sphere-stepper.frag';
 import { addButton } from './parts/knobs.ts';
@@ -15,6 +15,8 @@ import { type SharedRay, sharedRayOf } from './parts/shared-ray.ts';
 import { StepperOverlay, type Visit } from './parts/stepper-overlay.ts';
 import { ConvergencePlot } from './parts/convergence-plot.ts';
 import { element } from './parts/figure.ts';
+import { paintPixels } from './parts/fallback.ts';
+import { distanceColor } from '../lib/color.ts';
 
 const [X_MIN, X_MAX] = STEPPER.originRange.x;
 const [Y_MIN, Y_MAX] = STEPPER.originRange.y;
@@ -96,12 +98,13 @@ export default class SphereStepper extends GLWidget<typeof SCHEMA> {
             return;
         }
         const visits: Visit[] = [];
-        const result = raymarch(sliceField(this.shared.plane), ray.origin, rayDirection2(ray.angle), this.marchOptions, (t, d) => visits.push({ t, d }));
+        const field = sliceField(this.shared.plane);
+        const result = raymarch(field, ray.origin, rayDirection2(ray.angle), this.marchOptions, (t, d) => visits.push({ t, d }));
         this.marched = { result, visits };
         this.shown = visits.length;
         this.playing = false;
         this.sliders.show(this.state);
-        this.plot?.show([{ name: 'ω = 1 (the library)', className: 'series-plain', visits, result }], this.marchOptions);
+        this.plot?.showRay({ map: field, ro: ray.origin, rd: rayDirection2(ray.angle), options: this.marchOptions, visits, result });
         const tilt = planeTilt(this.shared.plane);
         this.levelButton.hidden = tilt < 1e-9;
         this.planeNote.textContent = tilt < 1e-9
@@ -126,6 +129,14 @@ export default class SphereStepper extends GLWidget<typeof SCHEMA> {
         gl.drawArrays(gl.TRIANGLES, 0, 3);
         this.overlay.draw(this.planeRay, this.marched.visits, this.shown);
         if (this.playing) this.invalidate();
+    }
+
+    /** Without WebGL2: the slice's distance picture from the twin, with the drawing layer over it as usual. */
+    protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {
+        const field = sliceField(this.shared.plane);
+        const pixel = stepperPixelSize([width, height]);
+        paintPixels(context, width, height, (fragCoord) => distanceColor(field(stepperPoint(fragCoord, [width, height])), pixel));
+        this.overlay.draw(this.planeRay, this.marched.visits, this.shown);
     }
 
     private step(): void {

@@ -1,9 +1,19 @@
-// Level 3's convergence box: for the stepper's current ray, the field value at each step (the
-// distance still to cover, at most) against the step number on a log scale, as an SVG built with
-// DOM calls. Each series is one marcher's visits; the dashed line is the hit threshold ε·t.
+// Level 3's convergence box: for the stepper's current ray, the field value at each evaluation
+// (the distance still to cover, at most) against the evaluation number on a log scale, as an SVG
+// built with DOM calls: the library's march (ω = 1) beside the same ray over-relaxed with the
+// overlap fall-back (Keinert et al. 2014, ω on a slider) and automatically relaxed (Bán & Valasek
+// 2023). The dashed line is the hit threshold ε·t.
 import { FLOAT32_RESOLUTION, type MarchOptions, type MarchResult } from '../../lib/march.ts';
+import { raymarchAutoRelaxed, raymarchOverRelaxed } from '../../lib/march-relaxed.ts';
+import type { Vec2 } from '../../lib/vec.ts';
 import type { Visit } from './stepper-overlay.ts';
 import { element } from './figure.ts';
+import { type Slider, addSlider, formatFixed } from './knobs.ts';
+
+/** The stepper's ray and its own march, which the plot shows first. */
+export type PlotRay = { map: (q: Vec2) => number; ro: Vec2; rd: Vec2; options: MarchOptions; visits: readonly Visit[]; result: MarchResult };
+
+export const OMEGA_RANGE = { min: 1, max: 1.95, default: 1.6 };
 
 export type PlotSeries = { name: string; className: string; visits: readonly Visit[]; result: MarchResult };
 
@@ -16,16 +26,43 @@ const FLOOR = 1e-7; // distances below this are drawn on the floor (a hit may la
 export class ConvergencePlot {
     private readonly svg = document.createElementNS(SVG, 'svg');
     private readonly caption = element('p', 'convergence-counts');
+    private readonly omegaSlider: Slider;
+    private omega = OMEGA_RANGE.default;
+    private ray: PlotRay | null = null;
 
     constructor(host: HTMLElement) {
         this.svg.setAttribute('viewBox', `0 0 ${WIDTH} ${HEIGHT}`);
         this.svg.setAttribute('class', 'convergence-plot');
         this.svg.setAttribute('role', 'img');
         this.caption.setAttribute('aria-live', 'polite');
-        host.append(this.svg, this.caption);
+        const knobs = element('div', 'knobs convergence-knobs');
+        this.omegaSlider = addSlider(knobs, {
+            label: 'ω', description: 'over-relaxation factor of the comparison march',
+            ...OMEGA_RANGE, step: 0.05, value: this.omega, format: formatFixed(2),
+            onInput: (omega) => {
+                this.omega = omega;
+                if (this.ray) this.showRay(this.ray);
+            },
+        });
+        host.append(this.svg, knobs, this.caption);
     }
 
-    show(series: readonly PlotSeries[], options: MarchOptions): void {
+    /** Marches the stepper's ray the two relaxed ways and plots all three. */
+    showRay(ray: PlotRay): void {
+        this.ray = ray;
+        this.omegaSlider.set(this.omega);
+        const relaxedVisits: Visit[] = [];
+        const relaxed = raymarchOverRelaxed(ray.map, ray.ro, ray.rd, { ...ray.options, omega: this.omega }, (t, d) => relaxedVisits.push({ t, d }));
+        const autoVisits: Visit[] = [];
+        const auto = raymarchAutoRelaxed(ray.map, ray.ro, ray.rd, ray.options, (t, d) => autoVisits.push({ t, d }));
+        this.show([
+            { name: 'ω = 1 (the library)', className: 'series-plain', visits: ray.visits, result: ray.result },
+            { name: `ω = ${this.omega.toFixed(2)} with fall-back`, className: 'series-relaxed', visits: relaxedVisits, result: relaxed },
+            { name: 'automatic relaxation', className: 'series-auto', visits: autoVisits, result: auto },
+        ], ray.options);
+    }
+
+    private show(series: readonly PlotSeries[], options: MarchOptions): void {
         const steps = Math.max(2, ...series.map((s) => s.visits.length));
         const values = series.flatMap((s) => s.visits.map((v) => Math.max(FLOOR, Math.abs(v.d))));
         const top = Math.ceil(Math.log10(Math.max(1, ...values)));
@@ -41,8 +78,8 @@ export class ConvergencePlot {
         for (let i = 0; i < steps; i += tickEvery) {
             nodes.push(svg('text', { x: x(i), y: HEIGHT - MARGIN.bottom + 16, class: 'plot-label plot-label-x' }, String(i + 1)));
         }
-        nodes.push(svg('text', { x: (MARGIN.left + WIDTH) / 2, y: HEIGHT - 4, class: 'plot-label plot-label-x' }, 'step'));
-        nodes.push(svg('text', { x: WIDTH - MARGIN.right - 4, y: MARGIN.top + 12, class: 'plot-label plot-label-y' }, 'f at each step (log scale); dashed: the hit threshold ε·t'));
+        nodes.push(svg('text', { x: (MARGIN.left + WIDTH) / 2, y: HEIGHT - 4, class: 'plot-label plot-label-x' }, 'evaluation of the field'));
+        nodes.push(svg('text', { x: WIDTH - MARGIN.right - 4, y: MARGIN.top + 12, class: 'plot-label plot-label-y' }, 'f at each evaluation (log scale); dashed: the hit threshold ε·t'));
         for (const s of series) {
             if (s.visits.length === 0) continue;
             // The threshold is 0 at t = 0, off any log scale: it is drawn from the second step on.
@@ -53,7 +90,11 @@ export class ConvergencePlot {
         }
         this.svg.replaceChildren(...nodes);
         this.svg.setAttribute('aria-label', `Field value against step number, log scale: ${series.map((s) => `${s.name}, ${s.visits.length} steps`).join('; ')}`);
-        this.caption.textContent = series.map((s) => `${s.name}: ${s.result.steps} steps, ${s.result.status === 'hit' ? `hit at t = ${s.result.t.toFixed(4)}` : s.result.status}`).join(' · ');
+        this.caption.replaceChildren(...series.map((s) => {
+            const line = element('span', `convergence-count ${s.className}`);
+            line.textContent = `${s.name}: ${s.result.steps} evaluations, ${s.result.status === 'hit' ? `hit at t = ${s.result.t.toFixed(4)}` : s.result.status}`;
+            return line;
+        }));
     }
 }
 
