@@ -9,6 +9,7 @@ import { BACKENDS, type Backend, type PageProblems, type Site, launch, openPage,
 import { TOLERANCE, checkGolden } from '../helpers/images.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
 import { type MarchOptions, type MarchResult, raymarch } from '../../lib/march.ts';
+import { raymarchAutoRelaxed, raymarchOverRelaxed } from '../../lib/march-relaxed.ts';
 import { type SlicePlane, sliceField } from '../../lib/scenes/blob.ts';
 import { STEPPER, rayDirection2, stepperCanvasPoint, stepperPoint } from '../../lib/scenes/sphere-stepper.ts';
 
@@ -217,7 +218,33 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
             assert.match((await readStepper(page)).status, /^out of steps: all MAX_STEPS = 5 used/);
         });
 
+        test('the convergence box plots the stepper’s ray marched three ways, with the counts the twins give', async () => {
+            await page.reload();
+            await waitForWidgets(page);
+            await page.locator('#convergence summary').click();
+            const box = page.locator('[data-plot="sphere-stepper-convergence"]');
+            const counts = async () => (await box.locator('.convergence-count').allTextContents());
+            for (const [angle, omega] of [[STEPPER.defaultRay.angle, 1.6], [-22.45 * DEGREE, 1.6], [-30 * DEGREE, 1.3]]) {
+                await setWidgetState(page, 'sphere-stepper', { angle });
+                const slider = box.locator('input[type="range"]');
+                await slider.fill(String(omega));
+                const view = await readStepper(page);
+                const map = sliceField(view.plane);
+                const rd = rayDirection2(view.angle);
+                const plain = raymarch(map, view.origin, rd, view.options);
+                const relaxed = raymarchOverRelaxed(map, view.origin, rd, { ...view.options, omega });
+                const auto = raymarchAutoRelaxed(map, view.origin, rd, view.options);
+                const [first, second, third] = await counts();
+                assert.match(first, new RegExp(`^ω = 1 \\(the library\\): ${plain.steps} evaluations`));
+                assert.equal(view.result.steps, plain.steps, 'the stepper itself stays at ω = 1');
+                assert.match(second, new RegExp(`^ω = ${omega.toFixed(2)} with fall-back: ${relaxed.steps} evaluations`));
+                assert.match(third, new RegExp(`^automatic relaxation: ${auto.steps} evaluations`));
+                assert.equal(await box.locator('circle.series-relaxed').count(), relaxed.steps, 'one point per evaluation');
+            }
+        });
+
         test('its code panel shows the library’s 2D raymarch loop with the knobs as set', async () => {
+            await page.locator('[data-widget="sphere-stepper"]').scrollIntoViewIfNeeded();
             await setWidgetState(page, 'sphere-stepper', { maxSteps: 40, epsilon: 0.002, far: 6 });
             await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
             const source = await page.evaluate(() => {
