@@ -94,7 +94,6 @@ export default class FirstLight extends GLWidget<typeof SCHEMA> {
             u_eye: camera.eye,
             u_forward: camera.forward,
             u_picked: picked?.uv ?? [0, 0],
-            u_showPicked: picked !== null,
         });
         gl.drawArrays(gl.TRIANGLES, 0, 3);
     }
@@ -140,6 +139,6 @@ export default class FirstLight extends GLWidget<typeof SCHEMA> {
         const format = (v: readonly number[]) => `(${v.map((x) => x.toFixed(2).replace(/^-(0\.00)$/, '$1')).join(', ')})`;
         const picked = this.shared.pickedPixel;
         this.cameraNote.textContent = `Camera at ${format(eye)}, looking along ${format(forward)}.` +
-            (picked ? ` The ringed pixel’s ray is in the stepper.` : ' Its centre pixel’s ray is the stepper’s.');
+            (picked ? ' The ringed pixel’s ray is in the stepper.' : ' The ringed centre pixel’s ray is the stepper’s.');
     }
 }

@@ -8,9 +8,8 @@ precision highp float;
 uniform vec2 u_resolution;
 uniform vec3 u_eye;
 uniform vec3 u_forward;
-// The pixel whose ray the stepper shows, in screen coordinates; a marker is drawn there.
+// The pixel whose ray the stepper shows, in screen coordinates (the centre until one is picked).
 uniform vec2 u_picked;
-uniform bool u_showPicked;
 out vec4 fragColor;
 
 const float FOCAL = 1.8;
@@ -48,11 +47,9 @@ void main() {
 #else
     vec3 color = m.status == MARCH_HIT ? vec3(1.0) : m.status == MARCH_MISS ? vec3(0.0) : OUT_OF_STEPS;
 #endif
-    if (u_showPicked) {
-        // A small ring around the picked pixel, in screen units so it keeps its size.
-        float ring = abs(0.5 * length(uv - u_picked) * shorter - 7.0);
-        color = mix(color, MARKER, 1.0 - smoothstep(0.8, 1.8, ring));
-    }
+    // A soft ring, 8 pixels across, around the pixel whose ray the stepper shows.
+    float ring = abs(0.5 * length(uv - u_picked) * shorter - 8.0);
+    color = mix(color, MARKER, 0.9 * (1.0 - smoothstep(0.5, 3.0, ring)));
     fragColor = vec4(color, 1.0);
 #endif
 }

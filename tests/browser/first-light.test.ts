@@ -210,14 +210,17 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
             assert.ok(exhausted > 0.05 * width * height, `${exhausted} pixels ran out of steps`);
             const colour = await renderWidget(page, 'first-light', width, height);
             let orange = 0;
+            let exhaustedAwayFromMarker = 0;
             for (let y = 0; y < height; y++) {
                 for (let x = 0; x < width; x++) {
-                    if (rawAt(raw, x, y).status !== 'out-of-steps') continue;
+                    // The ring around the centre pixel (the stepper's ray) is drawn over the picture.
+                    if (rawAt(raw, x, y).status !== 'out-of-steps' || Math.hypot(x + 0.5 - width / 2, y + 0.5 - height / 2) < 14) continue;
+                    exhaustedAwayFromMarker++;
                     const i = ((height - 1 - y) * width + x) * 4; // the colour image is top-down
                     if (colour.data[i] === 255 && colour.data[i + 1] > 80 && colour.data[i + 1] < 105 && colour.data[i + 2] < 60) orange++;
                 }
             }
-            assert.equal(orange, exhausted, 'every out-of-steps pixel is orange-red');
+            assert.equal(orange, exhaustedAwayFromMarker, 'every out-of-steps pixel is orange-red');
             await setWidgetState(page, 'first-light', { maxSteps: 256 });
             assert.ok(outOfSteps(await renderRaw(page, 'first-light', width, height)) < 0.25 * exhausted, 'MAX_STEPS = 256 heals most of the edge');
         });
