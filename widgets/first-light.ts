@@ -108,7 +108,7 @@ export default class FirstLight extends GLWidget<typeof SCHEMA> {
     }
 
     private addFieldChoice(container: HTMLElement): HTMLSelectElement {
-        const label = element('label', 'knob knob-choice');
+        const label = element('label', 'knob knob-select-row');
         const select = element('select', 'knob-select');
         for (const field of FIELDS) select.append(new Option(FIELD_LABELS[field], field));
         select.addEventListener('change', () => this.set({ field: select.value }));
