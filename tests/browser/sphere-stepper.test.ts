@@ -246,7 +246,11 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
         test('its code panel shows the library’s 2D raymarch loop with the knobs as set', async () => {
             await page.locator('[data-widget="sphere-stepper"]').scrollIntoViewIfNeeded();
             await setWidgetState(page, 'sphere-stepper', { maxSteps: 40, epsilon: 0.002, far: 6 });
-            await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+            // The panel follows the next frame drawn on screen; wait for it rather than for a fixed count of frames.
+            await page.waitForFunction(() => {
+                const figure = document.querySelector<HTMLElement>('figure[data-widget="sphere-stepper"]')!;
+                return window.signedDistance.widgets.get(figure)!.source?.source.includes('#define MAX_STEPS 40') === true;
+            }, null, { timeout: 10_000 });
             const source = await page.evaluate(() => {
                 const figure = document.querySelector<HTMLElement>('figure[data-widget="sphere-stepper"]')!;
                 return window.signedDistance.widgets.get(figure)!.source?.source ?? '';
