@@ -27,7 +27,7 @@ const SCHEMA = {
 const FIELD_LABELS: Record<FieldMode, string> = {
     true: 'the true field (L = 1)',
     overestimate: 'overestimating: 1.8 × the field',
-    timid: 'timid bound: 0.15 × the field',
+    timid: 'timid bound: 0.1 × the field',
 };
 const PICK_STEP = 0.02; // screen units per arrow key press
 

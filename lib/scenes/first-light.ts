@@ -1,17 +1,15 @@
 // Twin of shaders/scenes/first-light.frag: its camera, its pixel layout and its field with the
 // failure switches, so tests can say what every pixel of first light must be.
 import { pinholeRay } from '../camera.ts';
-import type { MarchOptions } from '../march.ts';
 import { type Vec2, type Vec3, cross, normalize } from '../vec.ts';
 import { blobField } from './blob.ts';
 
 export const FIRST_LIGHT = {
     focal: 1.8,
-    march: { maxSteps: 64, epsilon: 1e-3, far: 8 } satisfies MarchOptions,
     /** FIELD_OVERESTIMATE: the field scaled past L = 1, so leaps overshoot. */
     overestimate: 1.8,
     /** FIELD_TIMID: a bound far below the true distance, so the march runs out of steps. */
-    timid: 0.15,
+    timid: 0.1,
 };
 
 export type FieldMode = 'true' | 'overestimate' | 'timid';

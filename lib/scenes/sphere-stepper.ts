@@ -7,7 +7,8 @@ export const STEPPER = {
     /** The picture is centred here in plane coordinates; the shorter side spans 2·halfHeight. */
     centre: [-0.25, 0] as Vec2,
     halfHeight: 1.1,
-    march: { maxSteps: 64, epsilon: 1e-3, far: 8 } satisfies MarchOptions,
+    /** The knobs both Level 3 showpieces start from; 128 steps leave no silhouette pixel of first light exhausted. */
+    march: { maxSteps: 128, epsilon: 1e-3, far: 8 } satisfies MarchOptions,
     /** From where the vectors box puts the camera, a little to the left of the big sphere's centre. */
     defaultRay: { origin: [-1.6, 0], angle: 0.15 } as PlaneRay,
     /** The range the ray's start may be dragged over: the picture's extent on a 2:1 canvas. */

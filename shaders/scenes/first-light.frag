@@ -21,7 +21,7 @@ float map(vec3 p) {
     d *= 1.8; // L = 1.8: leaps overshoot thin parts and edges
 #endif
 #ifdef FIELD_TIMID
-    d *= 0.15; // a bound far below the truth: leaps crawl
+    d *= 0.1; // a bound far below the truth: leaps crawl
 #endif
     return d;
 }

@@ -272,7 +272,8 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
             assert.match(await sourceNow({ field: 'timid' }), /#define FIELD_TIMID\n/);
             const panel = page.locator('[data-widget="first-light"] details.code-panel');
             await panel.locator('summary').click();
-            assert.match(await panel.locator('.code-body').textContent() ?? '', /March raymarch\(vec3 ro, vec3 rd\)/);
+            // The panel fills itself on the toggle event, which the browser fires after the click returns.
+            await panel.locator('.code-body', { hasText: 'March raymarch(vec3 ro, vec3 rd)' }).waitFor({ timeout: 5000 });
             await panel.locator('summary').click();
         });
 

@@ -4,11 +4,13 @@ import type { MarchOptions } from '../../lib/march.ts';
 import type { Schema } from '../../lib/state.ts';
 import { type Slider, addSlider, formatExponent, formatFixed } from './knobs.ts';
 import { MARCH_LIMITS } from './march-knobs.ts';
+import { STEPPER } from '../../lib/scenes/sphere-stepper.ts';
 
+// Both Level 3 showpieces march the same scene, so they start from the same knobs.
 export const MARCH_SCHEMA = {
-    maxSteps: { kind: 'number', min: 1, max: 256, default: 64, integer: true },
-    epsilon: { kind: 'number', min: 1e-5, max: MARCH_LIMITS.epsilon[1], default: 1e-3 },
-    far: { kind: 'number', min: 1, max: 20, default: 8 },
+    maxSteps: { kind: 'number', min: 1, max: 256, default: STEPPER.march.maxSteps, integer: true },
+    epsilon: { kind: 'number', min: 1e-5, max: MARCH_LIMITS.epsilon[1], default: STEPPER.march.epsilon },
+    far: { kind: 'number', min: 1, max: 20, default: STEPPER.march.far },
 } satisfies Schema;
 
 export type MarchState = { maxSteps: number; epsilon: number; far: number };
