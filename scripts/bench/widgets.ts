@@ -78,6 +78,8 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pagesUrl
     await bare.waitForFunction(() => typeof window.bareSetup === 'function');
     for (const path of pages) {
         const { page } = await openPage(browser, siteUrl + path);
+        // An animating widget (the landing hero) would draw its own frames between the timed ones; hold it still.
+        await page.emulateMedia({ reducedMotion: 'reduce' });
         const figures = page.locator('figure[data-widget]');
         for (let i = 0; i < (await figures.count()); i++) {
             const figure = figures.nth(i);
