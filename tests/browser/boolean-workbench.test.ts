@@ -3,7 +3,7 @@
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
-import { BACKENDS, type Backend, type Site, launch, openPage, rendererOf, serveSite, waitForWidgets } from '../helpers/browser.ts';
+import { BACKENDS, type Backend, type Site, waitForWidgets, closeWidgetPage, openWidgetPage } from '../helpers/browser.ts';
 import { TOLERANCE, checkGolden } from '../helpers/images.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, mouseDrag, widgetState } from '../helpers/plane.ts';
@@ -15,19 +15,9 @@ const WIDGET = 'boolean-workbench';
 
 for (const backend of Object.keys(BACKENDS) as Backend[]) {
     describe(`Boolean workbench on ${backend}`, () => {
-        let browser: Browser;
-        let site: Site;
-        let page: Page;
-        before(async () => {
-            [browser, site] = await Promise.all([launch(backend), serveSite()]);
-            ({ page } = await openPage(browser, `${site.url}levels/2-algebra.html`));
-            assert.match(await rendererOf(page), BACKENDS[backend].renderer);
-            await waitForWidgets(page);
-        });
-        after(async () => {
-            await browser?.close();
-            await site?.close();
-        });
+        let browser: Browser, site: Site, page: Page;
+        before(async () => ({ browser, site, page } = await openWidgetPage(backend, 'levels/2-algebra.html')));
+        after(() => closeWidgetPage({ browser, site }));
 
         const a: Vec2 = [-0.2, 0.3], b: Vec2 = [0.4, -0.05];
         for (const op of BOOLEAN_OPS) {

@@ -4,7 +4,7 @@
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
-import { BACKENDS, type Backend, type Site, launch, openPage, rendererOf, serveSite, waitForWidgets } from '../helpers/browser.ts';
+import { BACKENDS, type Backend, type Site, openPage, waitForWidgets, closeWidgetPage, openWidgetPage } from '../helpers/browser.ts';
 import { TOLERANCE, checkGolden, compareImages } from '../helpers/images.ts';
 import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { HERO, heroMap, heroPixelRay, heroSunlight } from '../../lib/scenes/hero.ts';
@@ -73,19 +73,9 @@ async function compareWithTwin(page: Page, time: number, width: number, height: 
 
 for (const backend of Object.keys(BACKENDS) as Backend[]) {
     describe(`landing hero on ${backend}`, () => {
-        let browser: Browser;
-        let site: Site;
-        let page: Page;
-        before(async () => {
-            [browser, site] = await Promise.all([launch(backend), serveSite()]);
-            ({ page } = await openPage(browser, `${site.url}index.html`));
-            assert.match(await rendererOf(page), BACKENDS[backend].renderer);
-            await waitForWidgets(page);
-        });
-        after(async () => {
-            await browser?.close();
-            await site?.close();
-        });
+        let browser: Browser, site: Site, page: Page;
+        before(async () => ({ browser, site, page } = await openWidgetPage(backend, 'index.html')));
+        after(() => closeWidgetPage({ browser, site }));
 
         test('the hero is ready and animating on load', async () => {
             assert.equal(await page.locator('figure[data-widget="hero"]').getAttribute('data-state'), 'ready');

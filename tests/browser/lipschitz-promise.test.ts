@@ -3,7 +3,7 @@
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
-import { BACKENDS, type Backend, type Site, launch, openPage, rendererOf, serveSite, waitForWidgets } from '../helpers/browser.ts';
+import { BACKENDS, type Backend, type Site, waitForWidgets, closeWidgetPage, openWidgetPage } from '../helpers/browser.ts';
 import { TOLERANCE, checkGolden } from '../helpers/images.ts';
 import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, mouseDrag, widgetState } from '../helpers/plane.ts';
@@ -15,19 +15,9 @@ const WIDGET = 'lipschitz-promise';
 
 for (const backend of Object.keys(BACKENDS) as Backend[]) {
     describe(`Lipschitz promise on ${backend}`, () => {
-        let browser: Browser;
-        let site: Site;
-        let page: Page;
-        before(async () => {
-            [browser, site] = await Promise.all([launch(backend), serveSite()]);
-            ({ page } = await openPage(browser, `${site.url}levels/1-distance.html`));
-            assert.match(await rendererOf(page), BACKENDS[backend].renderer);
-            await waitForWidgets(page);
-        });
-        after(async () => {
-            await browser?.close();
-            await site?.close();
-        });
+        let browser: Browser, site: Site, page: Page;
+        before(async () => ({ browser, site, page } = await openWidgetPage(backend, 'levels/1-distance.html')));
+        after(() => closeWidgetPage({ browser, site }));
 
         test('the field matches the float64 twin at pixel centres', async () => {
             const report = await compareChannel(page, WIDGET, 160, 80, 0, (c, res) => promiseField(planePoint(c, res, PROMISE.halfHeight)));

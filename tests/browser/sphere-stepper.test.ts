@@ -5,7 +5,7 @@ import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
 import { PNG } from 'pngjs';
-import { BACKENDS, type Backend, type PageProblems, type Site, launch, openPage, rendererOf, serveSite, waitForWidgets } from '../helpers/browser.ts';
+import { BACKENDS, type Backend, type PageProblems, type Site, waitForWidgets, closeWidgetPage, openWidgetPage } from '../helpers/browser.ts';
 import { TOLERANCE, checkGolden } from '../helpers/images.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
 import { type MarchOptions, type MarchResult, raymarch } from '../../lib/march.ts';
@@ -47,20 +47,9 @@ async function stageImage(page: Page) {
 
 for (const backend of Object.keys(BACKENDS) as Backend[]) {
     describe(`sphere-trace stepper on ${backend}`, () => {
-        let browser: Browser;
-        let site: Site;
-        let page: Page;
-        let problems: PageProblems;
-        before(async () => {
-            [browser, site] = await Promise.all([launch(backend), serveSite()]);
-            ({ page, problems } = await openPage(browser, `${site.url}levels/3-march.html`));
-            assert.match(await rendererOf(page), BACKENDS[backend].renderer);
-            await waitForWidgets(page);
-        });
-        after(async () => {
-            await browser?.close();
-            await site?.close();
-        });
+        let browser: Browser, site: Site, page: Page, problems: PageProblems;
+        before(async () => ({ browser, site, page, problems } = await openWidgetPage(backend, 'levels/3-march.html')));
+        after(() => closeWidgetPage({ browser, site }));
 
         const rays: [string, Record<string, number>][] = [
             ['the default ray', {}],

@@ -66,3 +66,20 @@ export async function waitForWidgets(page: Page): Promise<void> {
         await page.waitForFunction((node) => node?.getAttribute('data-state') !== 'loading', await figure.elementHandle(), { timeout: 20_000 });
     }
 }
+
+export type WidgetPage = { browser: Browser; site: Site; page: Page; problems: PageProblems };
+
+/** A browser on `backend` at a page of the site, its renderer checked and every widget ready. */
+export async function openWidgetPage(backend: Backend, path: string): Promise<WidgetPage> {
+    const [browser, site] = await Promise.all([launch(backend), serveSite()]);
+    const { page, problems } = await openPage(browser, site.url + path);
+    const renderer = await rendererOf(page);
+    if (!BACKENDS[backend].renderer.test(renderer)) throw new Error(`asked for ${backend}, got ${renderer}`);
+    await waitForWidgets(page);
+    return { browser, site, page, problems };
+}
+
+export async function closeWidgetPage(session: { browser?: Browser; site?: Site }): Promise<void> {
+    await session.browser?.close();
+    await session.site?.close();
+}
