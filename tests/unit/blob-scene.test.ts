@@ -81,10 +81,10 @@ describe('Level 3 scene twin', () => {
         assert.ok(grazing.steps >= 5 * headOn.steps, `grazing: ${grazing.steps} steps`);
     });
 
-    test('the failure switches scale the field: overestimating by 1.8, timid by 0.15', () => {
+    test('the failure switches scale the field: overestimating by 1.8, timid by 0.1', () => {
         const p: Vec3 = [-1, 0.5, 0.3];
         assert.ok(close(firstLightField('overestimate')(p), 1.8 * blobField(p)));
-        assert.ok(close(firstLightField('timid')(p), 0.15 * blobField(p)));
+        assert.ok(close(firstLightField('timid')(p), 0.1 * blobField(p)));
         assert.equal(firstLightField('true')(p), blobField(p));
     });
 });
