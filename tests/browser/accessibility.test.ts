@@ -3,7 +3,7 @@
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
-import { type Site, launch, serveSite, waitForWidgets } from '../helpers/browser.ts';
+import { type Site, waitForWidgets, closeSite, openSite } from '../helpers/browser.ts';
 import { PAGES } from '../helpers/pages.ts';
 
 /** Text elements whose contrast against their effective background falls below 4.5:1. */
@@ -37,13 +37,8 @@ function lowContrast(page: Page): Promise<string[]> {
 describe('accessibility on llvmpipe', () => {
     let browser: Browser;
     let site: Site;
-    before(async () => {
-        [browser, site] = await Promise.all([launch('llvmpipe'), serveSite()]);
-    });
-    after(async () => {
-        await browser?.close();
-        await site?.close();
-    });
+    before(async () => ({ browser, site } = await openSite('llvmpipe')));
+    after(() => closeSite({ browser, site }));
 
     for (const path of PAGES) {
         test(`${path}: every control has an accessible name`, async () => {

@@ -3,7 +3,7 @@
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
-import { BACKENDS, type Backend, type Site, waitForWidgets, closeWidgetPage, openWidgetPage } from '../helpers/browser.ts';
+import { BACKENDS, type Backend, type Site, waitForWidgets, closeSite, openWidgetPage } from '../helpers/browser.ts';
 import { TOLERANCE, checkGolden, compareImages } from '../helpers/images.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, mouseDrag, touchDrag, twinImage, widgetState } from '../helpers/plane.ts';
@@ -18,7 +18,7 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
     describe(`distance probe on ${backend}`, () => {
         let browser: Browser, site: Site, page: Page;
         before(async () => ({ browser, site, page } = await openWidgetPage(backend, 'levels/1-distance.html')));
-        after(() => closeWidgetPage({ browser, site }));
+        after(() => closeSite({ browser, site }));
 
         for (const [radius, width, height] of [[0.6, 160, 80], [0.95, 90, 60]]) {
             test(`the field matches the float64 twin at pixel centres (r = ${radius}, ${width}×${height})`, async () => {

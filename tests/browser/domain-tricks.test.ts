@@ -4,7 +4,7 @@
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
-import { BACKENDS, type Backend, type Site, waitForWidgets, closeWidgetPage, openWidgetPage } from '../helpers/browser.ts';
+import { BACKENDS, type Backend, type Site, waitForWidgets, closeSite, openWidgetPage } from '../helpers/browser.ts';
 import { TOLERANCE, checkGolden, compareImages } from '../helpers/images.ts';
 import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, twinImage, widgetSource, widgetState } from '../helpers/plane.ts';
@@ -29,7 +29,7 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
     describe(`domain tricks on ${backend}`, () => {
         let browser: Browser, site: Site, page: Page;
         before(async () => ({ browser, site, page } = await openWidgetPage(backend, 'levels/2-algebra.html')));
-        after(() => closeWidgetPage({ browser, site }));
+        after(() => closeSite({ browser, site }));
 
         for (const [name, patch] of CASES) {
             test(`${name}: the field and its gradient length match the float64 twin at pixel centres`, async () => {

@@ -4,7 +4,7 @@
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
-import { BACKENDS, type Backend, type Site, waitForWidgets, closeWidgetPage, openWidgetPage } from '../helpers/browser.ts';
+import { BACKENDS, type Backend, type Site, waitForWidgets, closeSite, openWidgetPage } from '../helpers/browser.ts';
 import { TOLERANCE, checkGolden } from '../helpers/images.ts';
 import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { SLICER, type SlicerPixel, slicerPixel, slicerViewMap } from '../../lib/scenes/field-slicer.ts';
@@ -60,7 +60,7 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
     describe(`field slicer on ${backend}`, () => {
         let browser: Browser, site: Site, page: Page;
         before(async () => ({ browser, site, page } = await openWidgetPage(backend, 'levels/3-march.html')));
-        after(() => closeWidgetPage({ browser, site }));
+        after(() => closeSite({ browser, site }));
 
         for (const [sliceZ, width, height] of [[0.3, 192, 96], [-0.55, 192, 96], [0.45, 96, 120]]) {
             test(`matches the float64 twin at pixel centres (z = ${sliceZ}, ${width}×${height})`, async () => {

@@ -3,7 +3,7 @@
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
-import { BACKENDS, type Backend, type Site, waitForWidgets, closeWidgetPage, openWidgetPage } from '../helpers/browser.ts';
+import { BACKENDS, type Backend, type Site, waitForWidgets, closeSite, openWidgetPage } from '../helpers/browser.ts';
 import { TOLERANCE, checkGolden, compareImages } from '../helpers/images.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, twinImage, widgetSource, widgetState } from '../helpers/plane.ts';
@@ -16,7 +16,7 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
     describe(`field views on ${backend}`, () => {
         let browser: Browser, site: Site, page: Page;
         before(async () => ({ browser, site, page } = await openWidgetPage(backend, 'levels/1-distance.html')));
-        after(() => closeWidgetPage({ browser, site }));
+        after(() => closeSite({ browser, site }));
 
         for (const shape of SHAPES) {
             test(`the ${shape}'s field matches the float64 twin at pixel centres`, async () => {

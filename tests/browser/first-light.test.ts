@@ -4,7 +4,7 @@
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
-import { BACKENDS, type Backend, type PageProblems, type Site, closeWidgetPage, openWidgetPage } from '../helpers/browser.ts';
+import { BACKENDS, type Backend, type PageProblems, type Site, closeSite, openWidgetPage } from '../helpers/browser.ts';
 import { TOLERANCE, checkGolden } from '../helpers/images.ts';
 import { type RawPixels, renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { type MarchOptions, type MarchResult, raymarch } from '../../lib/march.ts';
@@ -88,7 +88,7 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
     describe(`first light on ${backend}`, () => {
         let browser: Browser, site: Site, page: Page, problems: PageProblems;
         before(async () => ({ browser, site, page, problems } = await openWidgetPage(backend, 'levels/3-march.html')));
-        after(() => closeWidgetPage({ browser, site }));
+        after(() => closeSite({ browser, site }));
 
         const cameras: [string, Record<string, number>][] = [
             ['the default camera', {}],

@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
 import type { Browser, Page } from 'playwright-core';
-import { BACKENDS, type Backend, type Site, waitForWidgets, closeWidgetPage, openWidgetPage } from '../helpers/browser.ts';
+import { BACKENDS, type Backend, type Site, waitForWidgets, closeSite, openWidgetPage } from '../helpers/browser.ts';
 import { TOLERANCE, checkGolden, compareImages } from '../helpers/images.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, twinImage, widgetState } from '../helpers/plane.ts';
@@ -19,7 +19,7 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
     describe(`generative art on ${backend}`, () => {
         let browser: Browser, site: Site, page: Page;
         before(async () => ({ browser, site, page } = await openWidgetPage(backend, 'levels/2-algebra.html')));
-        after(() => closeWidgetPage({ browser, site }));
+        after(() => closeSite({ browser, site }));
 
         for (const state of [DEFAULT, { period: 0.9, blend: 0.6, warp: 0.35, rings: 14, hue: 0.1 }]) {
             test(`the field matches the float64 twin at pixel centres (cell ${state.period}, k ${state.blend}, wave ${state.warp})`, async () => {

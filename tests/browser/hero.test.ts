@@ -4,7 +4,7 @@
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
-import { BACKENDS, type Backend, type Site, openPage, waitForWidgets, closeWidgetPage, openWidgetPage } from '../helpers/browser.ts';
+import { BACKENDS, type Backend, type Site, openPage, waitForWidgets, closeSite, openWidgetPage } from '../helpers/browser.ts';
 import { TOLERANCE, checkGolden, compareImages } from '../helpers/images.ts';
 import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { HERO, heroMap, heroPixelRay, heroSunlight } from '../../lib/scenes/hero.ts';
@@ -75,7 +75,7 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
     describe(`landing hero on ${backend}`, () => {
         let browser: Browser, site: Site, page: Page;
         before(async () => ({ browser, site, page } = await openWidgetPage(backend, 'index.html')));
-        after(() => closeWidgetPage({ browser, site }));
+        after(() => closeSite({ browser, site }));
 
         test('the hero is ready and animating on load', async () => {
             assert.equal(await page.locator('figure[data-widget="hero"]').getAttribute('data-state'), 'ready');

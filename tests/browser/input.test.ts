@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import type { Browser } from 'playwright-core';
 import { readFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
-import { type Site, launch, openPage, serveSite, waitForWidgets } from '../helpers/browser.ts';
+import { type Site, openPage, waitForWidgets, closeSite, openSite } from '../helpers/browser.ts';
 import { PAGES, widgetsOn } from '../helpers/pages.ts';
 
 const BROKEN = /NaN|Infinity|undefined|null/;
@@ -14,13 +14,8 @@ const widgetPages = PAGES.filter((p) => widgetsOn(p).length > 0);
 describe('reader input on llvmpipe', () => {
     let browser: Browser;
     let site: Site;
-    before(async () => {
-        [browser, site] = await Promise.all([launch('llvmpipe'), serveSite()]);
-    });
-    after(async () => {
-        await browser?.close();
-        await site?.close();
-    });
+    before(async () => ({ browser, site } = await openSite('llvmpipe')));
+    after(() => closeSite({ browser, site }));
 
     for (const path of widgetPages) {
         test(`${path}: Home, End and a held key on every slider give finite readouts`, async () => {

@@ -3,7 +3,7 @@
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
-import { BACKENDS, type Backend, type Site, waitForWidgets, closeWidgetPage, openWidgetPage } from '../helpers/browser.ts';
+import { BACKENDS, type Backend, type Site, waitForWidgets, closeSite, openWidgetPage } from '../helpers/browser.ts';
 import { TOLERANCE, checkGolden } from '../helpers/images.ts';
 import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, mouseDrag, widgetState } from '../helpers/plane.ts';
@@ -17,7 +17,7 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
     describe(`Lipschitz promise on ${backend}`, () => {
         let browser: Browser, site: Site, page: Page;
         before(async () => ({ browser, site, page } = await openWidgetPage(backend, 'levels/1-distance.html')));
-        after(() => closeWidgetPage({ browser, site }));
+        after(() => closeSite({ browser, site }));
 
         test('the field matches the float64 twin at pixel centres', async () => {
             const report = await compareChannel(page, WIDGET, 160, 80, 0, (c, res) => promiseField(planePoint(c, res, PROMISE.halfHeight)));

@@ -3,19 +3,14 @@
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser } from 'playwright-core';
-import { type Site, launch, openPage, serveSite } from '../helpers/browser.ts';
+import { type Site, openPage, closeSite, openSite } from '../helpers/browser.ts';
 import { PAGES, widgetsOn } from '../helpers/pages.ts';
 
 describe('without WebGL2', () => {
     let browser: Browser;
     let site: Site;
-    before(async () => {
-        [browser, site] = await Promise.all([launch('no-webgl'), serveSite()]);
-    });
-    after(async () => {
-        await browser?.close();
-        await site?.close();
-    });
+    before(async () => ({ browser, site } = await openSite('no-webgl')));
+    after(() => closeSite({ browser, site }));
 
     for (const path of PAGES) {
         test(`${path}: the text is whole and every widget shows a note and a still from the twin`, async () => {

@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import type { Browser } from 'playwright-core';
 import { readdirSync } from 'node:fs';
 import { join } from 'node:path';
-import { BACKENDS, type Backend, ROOT, type Site, launch, openPage, rendererOf, serveSite, waitForWidgets } from '../helpers/browser.ts';
+import { BACKENDS, type Backend, ROOT, type Site, openPage, rendererOf, waitForWidgets, closeSite, openSite } from '../helpers/browser.ts';
 
 const pages = ['index.html', ...readdirSync(join(ROOT, 'dist/levels')).filter((f) => f.endsWith('.html')).map((f) => `levels/${f}`)];
 
@@ -13,13 +13,8 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
     describe(`every page on ${backend}`, () => {
         let browser: Browser;
         let site: Site;
-        before(async () => {
-            [browser, site] = await Promise.all([launch(backend), serveSite()]);
-        });
-        after(async () => {
-            await browser?.close();
-            await site?.close();
-        });
+        before(async () => ({ browser, site } = await openSite(backend)));
+        after(() => closeSite({ browser, site }));
 
         test(`the renderer is ${backend}`, async () => {
             const { page } = await openPage(browser, site.url);

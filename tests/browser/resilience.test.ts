@@ -7,7 +7,7 @@ import type { Browser, Page } from 'playwright-core';
 import { cpSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { type Site, launch, openPage, serveSite, waitForWidgets } from '../helpers/browser.ts';
+import { type Site, openPage, waitForWidgets, closeSite, openSite } from '../helpers/browser.ts';
 import { DIST, PAGES, widgetsOn } from '../helpers/pages.ts';
 import { renderWidget } from '../helpers/widgets.ts';
 // @ts-expect-error: a plain JavaScript module of the project's scripts.
@@ -37,13 +37,8 @@ async function loseAndRestore(page: Page, index: number): Promise<void> {
 describe('resilience on llvmpipe', () => {
     let browser: Browser;
     let site: Site;
-    before(async () => {
-        [browser, site] = await Promise.all([launch('llvmpipe'), serveSite()]);
-    });
-    after(async () => {
-        await browser?.close();
-        await site?.close();
-    });
+    before(async () => ({ browser, site } = await openSite('llvmpipe')));
+    after(() => closeSite({ browser, site }));
 
     for (const path of PAGES.filter((p) => widgetsOn(p).length > 0)) {
         test(`${path}: every widget recovers from a lost context with the same pixels`, async () => {

@@ -5,7 +5,7 @@ import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
 import { PNG } from 'pngjs';
-import { BACKENDS, type Backend, type PageProblems, type Site, waitForWidgets, closeWidgetPage, openWidgetPage } from '../helpers/browser.ts';
+import { BACKENDS, type Backend, type PageProblems, type Site, waitForWidgets, closeSite, openWidgetPage } from '../helpers/browser.ts';
 import { TOLERANCE, checkGolden } from '../helpers/images.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
 import { type MarchOptions, type MarchResult, raymarch } from '../../lib/march.ts';
@@ -49,7 +49,7 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
     describe(`sphere-trace stepper on ${backend}`, () => {
         let browser: Browser, site: Site, page: Page, problems: PageProblems;
         before(async () => ({ browser, site, page, problems } = await openWidgetPage(backend, 'levels/3-march.html')));
-        after(() => closeWidgetPage({ browser, site }));
+        after(() => closeSite({ browser, site }));
 
         const rays: [string, Record<string, number>][] = [
             ['the default ray', {}],

@@ -67,11 +67,19 @@ export async function waitForWidgets(page: Page): Promise<void> {
     }
 }
 
-export type WidgetPage = { browser: Browser; site: Site; page: Page; problems: PageProblems };
+export type BrowserSite = { browser: Browser; site: Site };
+
+/** A browser on `backend` (or with WebGL switched off) and the built site served beside it. */
+export async function openSite(backend: Backend | 'no-webgl'): Promise<BrowserSite> {
+    const [browser, site] = await Promise.all([launch(backend), serveSite()]);
+    return { browser, site };
+}
+
+export type WidgetPage = BrowserSite & { page: Page; problems: PageProblems };
 
 /** A browser on `backend` at a page of the site, its renderer checked and every widget ready. */
 export async function openWidgetPage(backend: Backend, path: string): Promise<WidgetPage> {
-    const [browser, site] = await Promise.all([launch(backend), serveSite()]);
+    const { browser, site } = await openSite(backend);
     const { page, problems } = await openPage(browser, site.url + path);
     const renderer = await rendererOf(page);
     if (!BACKENDS[backend].renderer.test(renderer)) throw new Error(`asked for ${backend}, got ${renderer}`);
@@ -79,7 +87,7 @@ export async function openWidgetPage(backend: Backend, path: string): Promise<Wi
     return { browser, site, page, problems };
 }
 
-export async function closeWidgetPage(session: { browser?: Browser; site?: Site }): Promise<void> {
+export async function closeSite(session: Partial<BrowserSite>): Promise<void> {
     await session.browser?.close();
     await session.site?.close();
 }
