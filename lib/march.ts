@@ -3,6 +3,8 @@
 import { type Vec, along, dot } from './vec.ts';
 
 export type MarchStatus = 'hit' | 'miss' | 'out-of-steps';
+/** The GLSL status codes of march.glsl (MARCH_HIT = 1, MARCH_MISS = 2, MARCH_OUT_OF_STEPS = 3), by number. */
+export const MARCH_STATUS_BY_CODE: Readonly<Record<number, MarchStatus>> = { 1: 'hit', 2: 'miss', 3: 'out-of-steps' };
 export type MarchResult = { t: number; steps: number; status: MarchStatus };
 export type MarchOptions = {
     /** Evaluations of the field at most; the loop's bound. */
