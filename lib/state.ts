@@ -1,9 +1,24 @@
 // A widget's state is a flat record described by a schema: every number has its safe range, so
 // knobs, permalinks and tests all go through one clamp, and malformed input falls back to defaults.
+// A field also carries what its control shows (label, description, step, scale, format), so a
+// knob is written once, beside the scene it belongs to.
 
-export type NumberField = { kind: 'number'; min: number; max: number; default: number; integer?: boolean };
-export type BooleanField = { kind: 'boolean'; default: boolean };
-export type ChoiceField<T extends string = string> = { kind: 'choice'; options: readonly T[]; default: T };
+/** What a field's control shows: the label before its value (a symbol such as `ε`) and what a screen reader hears. */
+export type ControlFacts = { label?: string; description?: string };
+
+export type NumberField = ControlFacts & {
+    kind: 'number'; min: number; max: number; default: number; integer?: boolean;
+    /** The slider's step in value units; on a log scale, the step of log10(value). */
+    step?: number;
+    scale?: 'linear' | 'log';
+    format?: (value: number) => string;
+};
+export type BooleanField = ControlFacts & { kind: 'boolean'; default: boolean };
+export type ChoiceField<T extends string = string> = ControlFacts & {
+    kind: 'choice'; options: readonly T[]; default: T;
+    /** What each option reads as, where it is more than its value. */
+    optionLabels?: Readonly<Record<T, string>>;
+};
 export type Field = NumberField | BooleanField | ChoiceField;
 export type Schema = Record<string, Field>;
 
@@ -13,6 +28,11 @@ export type StateOf<S extends Schema> = {
 
 export function defaultState<S extends Schema>(schema: S): StateOf<S> {
     return Object.fromEntries(Object.entries(schema).map(([key, field]) => [key, field.default])) as StateOf<S>;
+}
+
+/** x within [min, max]; anything not finite gives min. */
+export function clamp(x: number, min: number, max: number): number {
+    return Number.isFinite(x) ? Math.min(max, Math.max(min, x)) : min;
 }
 
 /** One value made safe for its field: clamped, rounded, or the default when it cannot be read. */

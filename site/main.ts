@@ -1,6 +1,6 @@
 // The site's one script: mounts each <figure data-widget="…"> with its widget module, loaded
 // only on pages that show it.
-import type { GLWidget } from '../lib/widget.ts';
+import type { GLWidget } from '../widgets/base/gl-widget.ts';
 import type { Schema } from '../lib/state.ts';
 
 type AnyWidget = GLWidget<Schema>;

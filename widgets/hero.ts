@@ -1,20 +1,12 @@
 // widgets/hero.ts — the landing page's live picture: three shapes melting into one another, one
 // distance function marched per pixel with a soft shadow, ambient occlusion and a reflection.
 // It animates gently, holds still under prefers-reduced-motion, and pauses on request.
-import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
-import { type Program, setUniforms } from '../lib/gl/program.ts';
-import { HERO, heroStillColor } from '../lib/scenes/hero.ts';
+import { FullscreenWidget } from './base/fullscreen-widget.ts';
+import { HERO, HERO_SCHEMA, heroStillColor } from '../lib/scenes/hero.ts';
+import { marchDefines } from '../lib/march-knobs.ts';
+import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/hero.frag';
-import type { Schema } from '../lib/state.ts';
-import { marchDefines } from './parts/march-knobs.ts';
-import { type Slider, addButton, addReadout, addSlider } from './parts/knobs.ts';
-import { paintPixels } from './parts/fallback.ts';
-import { element } from './parts/figure.ts';
-
-const SCHEMA = {
-    paused: { kind: 'boolean', default: false },
-    time: { kind: 'number', min: 0, max: HERO.period, default: HERO.stillTime },
-} satisfies Schema;
+import { type Slider, addButton, addReadout } from './parts/knobs.ts';
 
 // Shadows and a second march per pixel are costly on a software rasterizer: draw a quarter of the
 // pixels and let CSS scale them up; the soft, glowing scene loses little.
@@ -22,7 +14,7 @@ const RESOLUTION_SCALE = 0.5;
 // Without WebGL2 the twin paints the still on the CPU: about this many pixels, scaled up.
 const FALLBACK_PIXELS = 6_000;
 
-export default class Hero extends GLWidget<typeof SCHEMA> {
+export default class Hero extends FullscreenWidget<typeof HERO_SCHEMA> {
     private readonly playButton: HTMLButtonElement;
     private readonly slider: Slider;
     private readonly note: HTMLOutputElement;
@@ -31,18 +23,10 @@ export default class Hero extends GLWidget<typeof SCHEMA> {
     private playedFrom = 0;
 
     constructor(figure: HTMLElement) {
-        super(figure, SCHEMA);
+        super(figure, scene, HERO_SCHEMA);
         // Pausing holds the moment on screen; playing goes on from the moment held.
         this.playButton = addButton(this.parts.knobs, '', () => this.set({ paused: !this.state.paused, time: this.moment() }));
-        this.slider = addSlider(this.parts.knobs, {
-            label: 'time',
-            description: 'moment of the animation, in seconds',
-            ...SCHEMA.time,
-            step: 0.05,
-            value: this.state.time,
-            format: (s) => `${s.toFixed(1)} s`,
-            onInput: (time) => this.set({ time }),
-        });
+        this.slider = this.bindSlider('time');
         this.note = addReadout(this.parts.knobs, 'why the picture is still');
         // A reader who asked the system for less motion gets a still picture; Play still works.
         if (this.reducedMotion.matches) this.state = { ...this.state, paused: true };
@@ -50,11 +34,14 @@ export default class Hero extends GLWidget<typeof SCHEMA> {
             if (event.matches) this.set({ paused: true, time: HERO.stillTime });
             else this.showNote();
         });
-        this.stateChanged();
     }
 
     protected override resolutionScale(): number {
         return RESOLUTION_SCALE;
+    }
+
+    protected override animating(): boolean {
+        return !this.state.paused;
     }
 
     /**
@@ -80,28 +67,21 @@ export default class Hero extends GLWidget<typeof SCHEMA> {
             : '';
     }
 
-    protected programSpec(): ProgramSpec {
-        return { scene, defines: marchDefines(HERO.march) };
+    protected override defines() {
+        return marchDefines(HERO.march);
     }
 
-    protected draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
+    protected uniforms() {
         const moment = this.moment();
         this.slider.set(moment);
-        setUniforms(gl, program, { u_resolution: [target.width, target.height], u_time: moment });
-        gl.drawArrays(gl.TRIANGLES, 0, 3);
-        // The base draws on demand: asking for the next frame is what keeps the animation going.
-        if (!this.state.paused) this.invalidate();
+        return { u_time: moment };
     }
 
-    protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {
-        const scale = Math.min(1, Math.sqrt(FALLBACK_PIXELS / (width * height)));
-        const small = element('canvas');
-        small.width = Math.max(1, Math.round(width * scale));
-        small.height = Math.max(1, Math.round(height * scale));
-        const smallContext = small.getContext('2d');
-        if (!smallContext) return;
-        paintPixels(smallContext, small.width, small.height, (fragCoord) => heroStillColor(fragCoord, [small.width, small.height], this.state.time));
-        context.imageSmoothingQuality = 'high';
-        context.drawImage(small, 0, 0, width, height);
+    protected override stillPixels(): number {
+        return FALLBACK_PIXELS;
+    }
+
+    protected override stillColor(fragCoord: Vec2, resolution: Vec2) {
+        return heroStillColor(fragCoord, resolution, this.state.time);
     }
 }

@@ -1,37 +1,25 @@
 // widgets/sphere-stepper.ts — Level 3, showpiece A: the reader aims a ray across a slice of the
 // blob and watches sphere tracing leap from safety circle to safety circle. The picture is the
 // GPU's; the circles and points come from the float64 twin, whose end point the GPU's must match.
-import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
-import { type Program, setUniforms } from '../lib/gl/program.ts';
+import { FullscreenWidget } from './base/fullscreen-widget.ts';
 import { type MarchOptions, type MarchResult, raymarch } from '../lib/march.ts';
+import { MARCH_KEYS, marchDefines, marchOptionsOf } from '../lib/march-knobs.ts';
 import { planeTilt, sliceField } from '../lib/scenes/blob.ts';
-import { STEPPER, type PlaneRay, rayDirection2, stepperPixelSize, stepperPoint } from '../lib/scenes/sphere-stepper.ts';
-import type { Schema } from '../lib/state.ts';
+import { STEPPER_SCHEMA, type PlaneRay, rayDirection2, stepperPixelSize, stepperPoint } from '../lib/scenes/sphere-stepper.ts';
+import { distanceColor } from '../lib/color.ts';
+import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/sphere-stepper.frag';
 import { addButton } from './parts/knobs.ts';
-import { marchDefines } from './parts/march-knobs.ts';
-import { MARCH_SCHEMA, type MarchSliders, addMarchSliders, marchOptionsOf } from './parts/march-sliders.ts';
 import { type SharedRay, sharedRayOf } from './parts/shared-ray.ts';
 import { StepperOverlay, type Visit } from './parts/stepper-overlay.ts';
 import { ConvergencePlot } from './parts/convergence-plot.ts';
 import { element } from './parts/figure.ts';
-import { paintPixels } from './parts/fallback.ts';
-import { distanceColor } from '../lib/color.ts';
-
-const [X_MIN, X_MAX] = STEPPER.originRange.x;
-const [Y_MIN, Y_MAX] = STEPPER.originRange.y;
-const SCHEMA = {
-    originX: { kind: 'number', min: X_MIN, max: X_MAX, default: STEPPER.defaultRay.origin[0] },
-    originY: { kind: 'number', min: Y_MIN, max: Y_MAX, default: STEPPER.defaultRay.origin[1] },
-    angle: { kind: 'number', min: -Math.PI, max: Math.PI, default: STEPPER.defaultRay.angle },
-    ...MARCH_SCHEMA,
-} satisfies Schema;
 
 const STEP_INTERVAL_MS = 300;
 
 export type StepperMarch = { result: MarchResult; visits: Visit[] };
 
-export default class SphereStepper extends GLWidget<typeof SCHEMA> {
+export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEMA> {
     private readonly shared: SharedRay;
     private readonly overlay: StepperOverlay;
     private readonly counter = element('output', 'readout stepper-counter');
@@ -39,7 +27,6 @@ export default class SphereStepper extends GLWidget<typeof SCHEMA> {
     private readonly planeNote = element('p', 'stepper-plane');
     private readonly levelButton: HTMLButtonElement;
     private readonly playButton: HTMLButtonElement;
-    private readonly sliders: MarchSliders;
     private readonly plot: ConvergencePlot | null;
     private marched: StepperMarch = { result: { t: 0, steps: 0, status: 'miss' }, visits: [] };
     private shown = 0;
@@ -48,7 +35,7 @@ export default class SphereStepper extends GLWidget<typeof SCHEMA> {
     private applyingShared = false;
 
     constructor(figure: HTMLElement) {
-        super(figure, SCHEMA);
+        super(figure, scene, STEPPER_SCHEMA);
         this.shared = sharedRayOf(document);
         this.overlay = new StepperOverlay(this.parts.stage, {
             ray: () => this.planeRay,
@@ -63,7 +50,7 @@ export default class SphereStepper extends GLWidget<typeof SCHEMA> {
         this.status.setAttribute('aria-live', 'polite');
         controls.append(this.counter, this.status);
         this.parts.knobs.append(controls);
-        this.sliders = addMarchSliders(this.parts.knobs, this.state, (patch) => this.set(patch));
+        for (const key of MARCH_KEYS) this.bindSlider(key);
         this.parts.knobs.append(this.planeNote);
         const plotHost = document.querySelector<HTMLElement>('[data-plot="sphere-stepper-convergence"]');
         this.plot = plotHost ? new ConvergencePlot(plotHost) : null;
@@ -103,7 +90,6 @@ export default class SphereStepper extends GLWidget<typeof SCHEMA> {
         this.marched = { result, visits };
         this.shown = visits.length;
         this.playing = false;
-        this.sliders.show(this.state);
         this.plot?.showRay({ map: field, ro: ray.origin, rd: rayDirection2(ray.angle), options: this.marchOptions, visits, result });
         const tilt = planeTilt(this.shared.plane);
         this.levelButton.hidden = tilt < 1e-9;
@@ -114,28 +100,29 @@ export default class SphereStepper extends GLWidget<typeof SCHEMA> {
         this.invalidate();
     }
 
-    protected programSpec(): ProgramSpec {
-        return { scene, defines: marchDefines(this.marchOptions) };
+    protected override defines() {
+        return marchDefines(this.marchOptions);
     }
 
-    protected draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
+    protected override animating(): boolean {
+        return this.playing;
+    }
+
+    protected uniforms() {
         if (this.playing && performance.now() - this.lastStepAt >= STEP_INTERVAL_MS) this.advance();
         const plane = this.shared.plane;
-        setUniforms(gl, program, {
-            u_resolution: [target.width, target.height],
+        return {
             u_planeOrigin: plane.origin, u_planeX: plane.axisX, u_planeY: plane.axisY,
             u_rayOrigin: [this.state.originX, this.state.originY], u_rayDir: rayDirection2(this.state.angle),
-        });
-        gl.drawArrays(gl.TRIANGLES, 0, 3);
-        this.overlay.draw(this.planeRay, this.marched.visits, this.shown);
-        if (this.playing) this.invalidate();
+        };
     }
 
     /** Without WebGL2: the slice's distance picture from the twin, with the drawing layer over it as usual. */
-    protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {
-        const field = sliceField(this.shared.plane);
-        const pixel = stepperPixelSize([width, height]);
-        paintPixels(context, width, height, (fragCoord) => distanceColor(field(stepperPoint(fragCoord, [width, height])), pixel));
+    protected override stillColor(fragCoord: Vec2, resolution: Vec2) {
+        return distanceColor(sliceField(this.shared.plane)(stepperPoint(fragCoord, resolution)), stepperPixelSize(resolution));
+    }
+
+    protected override drawOverlay(): void {
         this.overlay.draw(this.planeRay, this.marched.visits, this.shown);
     }
 

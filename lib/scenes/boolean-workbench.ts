@@ -7,6 +7,7 @@ import type { Vec2 } from '../vec.ts';
 import { type Rgb, distanceColor } from '../color.ts';
 import { drawHandle, drawLine } from '../draw.ts';
 import { planePixel, planePoint } from '../plane.ts';
+import type { Schema } from '../state.ts';
 
 export const BOOLEAN_OPS = ['union', 'intersection', 'subtraction'] as const;
 export type BooleanOp = (typeof BOOLEAN_OPS)[number];
@@ -59,3 +60,15 @@ export function workbenchStillColor(fragCoord: Vec2, resolution: Vec2, op: Boole
     color = drawLine(color, ghost, Math.abs(boxField(p, b)), 0.6 * pixel, pixel);
     return drawHandle(drawHandle(color, p, a, pixel, false), p, b, pixel, false);
 }
+
+const { x, y } = WORKBENCH.centreRange;
+export const WORKBENCH_SCHEMA = {
+    op: {
+        kind: 'choice', options: BOOLEAN_OPS, default: 'union' as BooleanOp, label: 'combine',
+        optionLabels: Object.fromEntries(BOOLEAN_OPS.map((op) => [op, `${op} ${OPERATIONS[op].formula}`])) as Record<BooleanOp, string>,
+    },
+    ax: { kind: 'number', min: x[0], max: x[1], default: -0.35 },
+    ay: { kind: 'number', min: y[0], max: y[1], default: 0.1 },
+    bx: { kind: 'number', min: x[0], max: x[1], default: 0.3 },
+    by: { kind: 'number', min: y[0], max: y[1], default: -0.1 },
+} satisfies Schema;

@@ -5,10 +5,11 @@ import { type Rgb, distanceColor } from '../color.ts';
 import { drawHandle, drawLine } from '../draw.ts';
 import { planePixel, planePoint } from '../plane.ts';
 import type { Vec2 } from '../vec.ts';
+import type { Schema } from '../state.ts';
+import { formatFixed } from '../format.ts';
 
 export const PROBE = {
     halfHeight: 1.2,
-    radiusRange: [0.2, 1] as const,
     /** The probe stays where a 3:2 canvas still shows it. */
     probeRange: { x: [-1.7, 1.7], y: [-1.1, 1.1] } as const,
 };
@@ -37,3 +38,12 @@ export function probeStillColor(fragCoord: Vec2, resolution: Vec2, probe: Vec2, 
     color = drawLine(color, RULER, Math.hypot(p[0] - nearest[0], p[1] - nearest[1]), 3.5 * pixel, pixel);
     return drawHandle(color, p, probe, pixel, false);
 }
+
+export const PROBE_SCHEMA = {
+    px: { kind: 'number', min: PROBE.probeRange.x[0], max: PROBE.probeRange.x[1], default: 1.1 },
+    py: { kind: 'number', min: PROBE.probeRange.y[0], max: PROBE.probeRange.y[1], default: 0.45 },
+    radius: {
+        kind: 'number', min: 0.2, max: 1, default: 0.6,
+        label: 'r', description: 'radius of the circle', step: 0.01, format: formatFixed(2),
+    },
+} satisfies Schema;

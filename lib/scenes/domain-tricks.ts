@@ -7,6 +7,8 @@ import { planePixel, planePoint } from '../plane.ts';
 import type { Vec2 } from '../vec.ts';
 import { type Rgb, distanceColor, gradientColor } from '../color.ts';
 import { drawLine } from '../draw.ts';
+import type { Schema } from '../state.ts';
+import { formatFixed } from '../format.ts';
 
 export const TRICKS = ['repeat', 'mirror', 'wave'] as const;
 export type Trick = (typeof TRICKS)[number];
@@ -18,9 +20,6 @@ export const DOMAIN = {
     mirrorRadius: 0.45,
     waveFrequency: 4,
     barHalfSize: [2.2, 0.15] as Vec2,
-    shiftRange: [0, 0.4] as const,
-    offsetRange: [-0.6, 1] as const,
-    amplitudeRange: [0, 0.5] as const,
 };
 
 export type TrickState = { trick: Trick; shift: number; offset: number; amplitude: number; divideByL: boolean };
@@ -75,3 +74,25 @@ export function trickStillColor(fragCoord: Vec2, resolution: Vec2, s: TrickState
     if (!gradientView) return distanceColor(d, pixel);
     return drawLine(gradientColor(trickGradient(s, fragCoord, resolution)), [1, 1, 1, 1], Math.abs(d), 0.6 * pixel, pixel);
 }
+
+const fixed2 = formatFixed(2);
+export const DOMAIN_SCHEMA = {
+    trick: {
+        kind: 'choice', options: TRICKS, default: 'repeat' as Trick, label: 'trick',
+        optionLabels: { repeat: 'repeat (mod)', mirror: 'mirror (abs)', wave: 'wave (sin)' },
+    },
+    shift: {
+        kind: 'number', min: 0, max: 0.4, default: 0,
+        label: 'shift', description: "the circle's offset from the centre of its cell", step: 0.01, format: fixed2,
+    },
+    offset: {
+        kind: 'number', min: -0.6, max: 1, default: 0.6,
+        label: 'offset', description: "the circle's distance from the mirror", step: 0.01, format: fixed2,
+    },
+    amplitude: {
+        kind: 'number', min: 0, max: 0.5, default: 0.25,
+        label: 'a', description: 'amplitude of the wave', step: 0.01, format: fixed2,
+    },
+    divideByL: { kind: 'boolean', default: false, label: 'divide by L' },
+    gradientView: { kind: 'boolean', default: false, label: 'gradient length |∇f|' },
+} satisfies Schema;

@@ -5,6 +5,8 @@ import { sdSphere } from '../sdf.ts';
 import { type MarchOptions, raymarch } from '../march.ts';
 import { type Rgb, distanceColor } from '../color.ts';
 import { type Vec2, type Vec3, along } from '../vec.ts';
+import type { Schema } from '../state.ts';
+import { formatFixed } from '../format.ts';
 
 export const SLICER = {
     radius: 0.7,
@@ -12,7 +14,6 @@ export const SLICER = {
     focal: 2.6,
     sliceHalfSize: 1.2,
     march: { maxSteps: 64, epsilon: 1e-3, far: 10 } satisfies MarchOptions,
-    sliceZRange: [-1, 1] as const,
 };
 
 /** The view's field: the sphere with everything in front of the plane z = sliceZ removed. */
@@ -56,3 +57,10 @@ export function slicerStillColor(fragCoord: Vec2, resolution: Vec2, sliceZ: numb
     const footprint = (pixel.pixel * march.t) / SLICER.focal;
     return p[2] > sliceZ - footprint ? distanceColor(sdSphere(p, SLICER.radius), footprint) : [0.45, 0.5, 0.6];
 }
+
+export const SLICER_SCHEMA = {
+    sliceZ: {
+        kind: 'number', min: -1, max: 1, default: 0.3,
+        label: 'plane z', description: 'height of the slicing plane along z', step: 0.01, format: formatFixed(2),
+    },
+} satisfies Schema;

@@ -5,6 +5,7 @@ import type { FieldLabel } from '../labels.ts';
 import type { Vec2 } from '../vec.ts';
 import { type Rgb, distanceColor, greyRamp, stripeColor } from '../color.ts';
 import { planePixel, planePoint } from '../plane.ts';
+import type { Schema } from '../state.ts';
 
 export const SHAPES = ['circle', 'box', 'segment', 'triangle', 'ellipse'] as const;
 export type ShapeName = (typeof SHAPES)[number];
@@ -33,3 +34,11 @@ export function fieldViewsStillColor(fragCoord: Vec2, resolution: Vec2, shape: S
     const pixel = planePixel(resolution, FIELD_VIEWS.halfHeight);
     return paint === 'stripes' ? stripeColor(d, pixel) : paint === 'grey' ? greyRamp(d) : distanceColor(d, pixel);
 }
+
+export const FIELD_VIEWS_SCHEMA = {
+    shape: { kind: 'choice', options: SHAPES, default: 'box' as ShapeName, label: 'shape' },
+    paint: {
+        kind: 'choice', options: PAINTS, default: 'sign' as PaintName, label: 'paint',
+        optionLabels: { sign: 'sign colours', stripes: 'contour stripes', grey: 'grey ramp' },
+    },
+} satisfies Schema;

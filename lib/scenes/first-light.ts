@@ -3,6 +3,9 @@
 import { pinholeRay } from '../camera.ts';
 import { type Vec2, type Vec3, cross, normalize } from '../vec.ts';
 import { blobField } from './blob.ts';
+import type { Schema } from '../state.ts';
+import { marchSchema } from '../march-knobs.ts';
+import { STEPPER } from './sphere-stepper.ts';
 
 export const FIRST_LIGHT = {
     focal: 1.8,
@@ -36,3 +39,15 @@ export function screenUv(fragCoord: Vec2, resolution: Vec2): Vec2 {
 export function cameraRay(camera: Camera, uv: Vec2): Vec3 {
     return pinholeRay(camera.forward, uv, FIRST_LIGHT.focal);
 }
+
+export const FIELD_MODES: readonly FieldMode[] = ['true', 'overestimate', 'timid'];
+
+/** Both Level 3 showpieces march the same scene, so first light starts from the stepper's knobs. */
+export const FIRST_LIGHT_SCHEMA = {
+    stepCost: { kind: 'boolean', default: false, label: 'step-cost view' },
+    field: {
+        kind: 'choice', options: FIELD_MODES, default: 'true' as FieldMode, label: 'field',
+        optionLabels: { true: 'the true field (L = 1)', overestimate: 'overestimating: 1.8 × the field', timid: 'timid bound: 0.1 × the field' },
+    },
+    ...marchSchema(STEPPER.march),
+} satisfies Schema;

@@ -6,16 +6,11 @@ import type { Vec2 } from '../vec.ts';
 import { type Rgb, fract, mixRgb, palette, smoothstep } from '../color.ts';
 import { gradientLength2 } from '../analysis.ts';
 import { planePixel, planePoint } from '../plane.ts';
+import type { Schema } from '../state.ts';
+import { formatFixed } from '../format.ts';
 
 export const ART = {
     halfHeight: 1.2,
-    ranges: {
-        period: [0.3, 1.2],
-        blend: [0.01, 0.8],
-        warp: [0, 0.4],
-        rings: [2, 24],
-        hue: [0, 1],
-    },
 } as const;
 
 export type ArtState = { period: number; blend: number; warp: number; rings: number; hue: number };
@@ -40,3 +35,15 @@ export function artStillColor(fragCoord: Vec2, resolution: Vec2, s: ArtState): R
     color = color.map((c) => c * dim) as Rgb;
     return mixRgb([0.04, 0.05, 0.08], color, smoothstep(-width, width, t));
 }
+
+const fixed2 = formatFixed(2);
+export const ART_SCHEMA = {
+    period: { kind: 'number', min: 0.3, max: 1.2, default: 0.6, label: 'cell', description: 'size of the repeated cell', step: 0.01, format: fixed2 },
+    blend: { kind: 'number', min: 0.01, max: 0.8, default: 0.25, label: 'k', description: 'blend radius of the smooth union', step: 0.01, format: fixed2 },
+    warp: { kind: 'number', min: 0, max: 0.4, default: 0.15, label: 'wave a', description: 'amplitude of the wave', step: 0.01, format: fixed2 },
+    rings: {
+        kind: 'number', min: 2, max: 24, default: 12, integer: true,
+        label: 'rings', description: 'contour bands per unit of distance', step: 1, format: formatFixed(0),
+    },
+    hue: { kind: 'number', min: 0, max: 1, default: 0.6, label: 'hue', description: 'where the palette starts', step: 0.01, format: fixed2 },
+} satisfies Schema;

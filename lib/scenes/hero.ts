@@ -7,6 +7,7 @@ import { opSmoothUnion } from '../ops.ts';
 import { sdBox, sdPlane, sdSphere, sdTorus } from '../sdf.ts';
 import { type Vec2, type Vec3, along, dot, length, normalize, sub } from '../vec.ts';
 import type { Rgb } from '../color.ts';
+import type { Schema } from '../state.ts';
 
 export const HERO = {
     /** Seconds until the animation repeats exactly. */
@@ -123,3 +124,11 @@ export function heroStillColor(fragCoord: Vec2, resolution: Vec2, time: number):
     const clear = Math.exp(-0.07 * haze * haze);
     return shown.map((c, i) => STILL.background[i] + (c - STILL.background[i]) * clear) as Rgb;
 }
+
+export const HERO_SCHEMA = {
+    paused: { kind: 'boolean', default: false },
+    time: {
+        kind: 'number', min: 0, max: HERO.period, default: HERO.stillTime,
+        label: 'time', description: 'moment of the animation, in seconds', step: 0.05, format: (s: number) => `${s.toFixed(1)} s`,
+    },
+} satisfies Schema;

@@ -4,6 +4,7 @@ import { type Rgb, distanceColor } from '../color.ts';
 import { drawHandle, drawLine } from '../draw.ts';
 import { planePixel, planePoint } from '../plane.ts';
 import type { Vec2 } from '../vec.ts';
+import type { Schema } from '../state.ts';
 
 export const PROMISE = {
     halfHeight: 1.2,
@@ -31,3 +32,11 @@ export function promiseStillColor(fragCoord: Vec2, resolution: Vec2, p: Vec2, q:
     color = drawLine(color, [1, 1, 1, 0.6], sdSegment(x, p, q), 0.6 * pixel, pixel);
     return drawHandle(drawHandle(color, x, p, pixel, false), x, q, pixel, false);
 }
+
+const { x, y } = PROMISE.pointRange;
+export const PROMISE_SCHEMA = {
+    px: { kind: 'number', min: x[0], max: x[1], default: -1.25 },
+    py: { kind: 'number', min: y[0], max: y[1], default: 0.55 },
+    qx: { kind: 'number', min: x[0], max: x[1], default: 0.95 },
+    qy: { kind: 'number', min: y[0], max: y[1], default: -0.6 },
+} satisfies Schema;

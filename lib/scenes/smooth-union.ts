@@ -6,10 +6,11 @@ import { planePoint } from '../plane.ts';
 import type { Vec2 } from '../vec.ts';
 import { type Rgb, distanceColor } from '../color.ts';
 import { drawLine } from '../draw.ts';
+import type { Schema } from '../state.ts';
+import { formatFixed } from '../format.ts';
 
 export const SMOOTH = {
     halfHeight: 1.0,
-    kRange: [0.01, 1] as const,
 };
 
 export function circleLeft(p: Vec2): number {
@@ -43,3 +44,10 @@ export function smoothStillColor(fragCoord: Vec2, resolution: Vec2, k: number): 
     color = drawLine(color, [1, 1, 1, 0.35], Math.abs(circleLeft(p)), 0.5 * pixel, pixel);
     return drawLine(color, [1, 1, 1, 0.35], Math.abs(circleRight(p)), 0.5 * pixel, pixel);
 }
+
+export const SMOOTH_SCHEMA = {
+    k: {
+        kind: 'number', min: 0.01, max: 1, default: 0.3,
+        label: 'k', description: 'blend radius of the smooth minimum', step: 0.01, format: formatFixed(2),
+    },
+} satisfies Schema;

@@ -2,6 +2,8 @@
 // ray given in that plane's 2D coordinates.
 import type { MarchOptions } from '../march.ts';
 import type { Vec2 } from '../vec.ts';
+import type { Schema } from '../state.ts';
+import { marchSchema } from '../march-knobs.ts';
 
 export const STEPPER = {
     /** The picture is centred here in plane coordinates; the shorter side spans 2·halfHeight. */
@@ -40,3 +42,11 @@ export function stepperCanvasPoint(q: Vec2, resolution: Vec2): Vec2 {
 export function stepperPixelSize(resolution: Vec2): number {
     return (2 * STEPPER.halfHeight) / Math.min(resolution[0], resolution[1]);
 }
+
+const { x, y } = STEPPER.originRange;
+export const STEPPER_SCHEMA = {
+    originX: { kind: 'number', min: x[0], max: x[1], default: STEPPER.defaultRay.origin[0] },
+    originY: { kind: 'number', min: y[0], max: y[1], default: STEPPER.defaultRay.origin[1] },
+    angle: { kind: 'number', min: -Math.PI, max: Math.PI, default: STEPPER.defaultRay.angle },
+    ...marchSchema(STEPPER.march),
+} satisfies Schema;

@@ -3,7 +3,7 @@ import assert from 'node:assert/strict';
 import { composeShader, glslFloat, glslInt } from '../../lib/glsl/compose.ts';
 import { linkShader } from '../../lib/glsl/link.ts';
 import { mapCompileLog } from '../../lib/glsl/log.ts';
-import { marchDefines } from '../../widgets/parts/march-knobs.ts';
+import { marchDefines } from '../../lib/march-knobs.ts';
 
 describe('composing a shader', () => {
     test('the three knobs are set by name, after #version', () => {

@@ -1,5 +1,5 @@
-// A choice knob: a labelled group of radio buttons (arrow keys move between them), for a widget's
-// choice fields such as which shape or which way to paint.
+// A choice knob: a labelled group of radio buttons (arrow keys move between them), or a drop-down
+// where the options are long, for a widget's choice fields such as which shape or which way to paint.
 import { element } from './figure.ts';
 
 export type ChoiceOption<T extends string> = { value: T; label: string };
@@ -25,6 +25,18 @@ export function addChoice<T extends string>(container: HTMLElement, legend: stri
     });
     container.append(fieldset);
     const set = (next: T) => inputs.forEach((input) => (input.checked = input.value === next));
+    set(value);
+    return { set };
+}
+
+export function addSelect<T extends string>(container: HTMLElement, labelText: string, options: ChoiceOption<T>[], value: T, onChange: (value: T) => void): Choice<T> {
+    const label = element('label', 'knob knob-select-row');
+    const select = element('select', 'knob-select');
+    for (const option of options) select.append(new Option(option.label, option.value));
+    select.addEventListener('change', () => onChange(select.value as T));
+    label.append(element('span', 'knob-label', labelText), select);
+    container.append(label);
+    const set = (next: T) => (select.value = next);
     set(value);
     return { set };
 }

@@ -8,7 +8,8 @@ import { raymarchAutoRelaxed, raymarchOverRelaxed } from '../../lib/march-relaxe
 import type { Vec2 } from '../../lib/vec.ts';
 import type { Visit } from './stepper-overlay.ts';
 import { element } from './figure.ts';
-import { type Slider, addSlider, formatFixed } from './knobs.ts';
+import { type Slider, addSlider } from './knobs.ts';
+import { formatFixed } from '../../lib/format.ts';
 
 /** The stepper's ray and its own march, which the plot shows first. */
 export type PlotRay = { map: (q: Vec2) => number; ro: Vec2; rd: Vec2; options: MarchOptions; visits: readonly Visit[]; result: MarchResult };

@@ -3,6 +3,7 @@
 // further), Space or Enter selects the next one. Field coordinates come from lib/plane.ts only.
 import { pointerToPlane } from '../../lib/plane.ts';
 import type { Vec2 } from '../../lib/vec.ts';
+import { GRAB_RADIUS_CSS, SHIFT_FACTOR, arrowDirection, pointerOffset, startDrag } from './input.ts';
 
 export type DragPoint = {
     /** What the point is, for the canvas's spoken label, e.g. "the probe p". */
@@ -13,15 +14,12 @@ export type DragPoint = {
 
 export type DragOptions = {
     halfHeight: number;
-    /** How far one arrow key press moves a point, in field units. */
-    keyStep: number;
+    /** How far one arrow key press moves a point, in field units (0.02 unless given). */
+    keyStep?: number;
     points: DragPoint[];
     /** Called when the selection or focus changes, so the picture can ring the selected point. */
     onSelectionChange(): void;
 };
-
-/** How close, in CSS pixels, a press must be to a point to grab it where it is rather than pull it to the pointer. */
-const GRAB_RADIUS_CSS = 22;
 
 export class DragPoints {
     selected = 0;
@@ -51,15 +49,13 @@ export class DragPoints {
     }
 
     private fieldPoint(event: PointerEvent): Vec2 {
-        const rect = this.canvas.getBoundingClientRect();
-        const offset: Vec2 = [event.clientX - rect.left, event.clientY - rect.top];
-        return pointerToPlane(offset, [rect.width, rect.height], [this.canvas.width, this.canvas.height], this.options.halfHeight);
+        const { offset, size } = pointerOffset(this.canvas, event);
+        return pointerToPlane(offset, size, [this.canvas.width, this.canvas.height], this.options.halfHeight);
     }
 
     private pointerDown(event: PointerEvent): void {
         if (event.button !== 0) return;
-        event.preventDefault();
-        this.canvas.focus({ preventScroll: true });
+        startDrag(this.canvas, event);
         const at = this.fieldPoint(event);
         const distances = this.options.points.map((p) => Math.hypot(p.get()[0] - at[0], p.get()[1] - at[1]));
         const nearest = distances.indexOf(Math.min(...distances));
@@ -67,7 +63,6 @@ export class DragPoints {
         const point = this.options.points[nearest];
         const offset: Vec2 = distances[nearest] <= grabRadius ? [point.get()[0] - at[0], point.get()[1] - at[1]] : [0, 0];
         this.drag = { pointerId: event.pointerId, offset };
-        this.canvas.setPointerCapture(event.pointerId);
         this.select(nearest);
         point.set([at[0] + offset[0], at[1] + offset[1]]);
     }
@@ -79,10 +74,9 @@ export class DragPoints {
     }
 
     private keyDown(event: KeyboardEvent): void {
-        const arrows: Record<string, Vec2> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
-        const direction = arrows[event.key];
+        const direction = arrowDirection(event);
         if (direction) {
-            const step = this.options.keyStep * (event.shiftKey ? 5 : 1);
+            const step = (this.options.keyStep ?? 0.02) * (event.shiftKey ? SHIFT_FACTOR : 1);
             const point = this.options.points[this.selected];
             point.set([point.get()[0] + direction[0] * step, point.get()[1] + direction[1] * step]);
         } else if ((event.key === ' ' || event.key === 'Enter') && this.options.points.length > 1) {

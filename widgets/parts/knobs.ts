@@ -1,6 +1,7 @@
 // Knobs under a picture: real, labelled form controls that show their symbol and value
 // (`ε = 1.0e-3`) in monospace digits. Every value is clamped to the knob's range, so a knob can
 // never hand a widget something unsafe.
+import { clamp } from '../../lib/state.ts';
 import { element } from './figure.ts';
 
 export type SliderSpec = {
@@ -19,10 +20,6 @@ export type SliderSpec = {
 };
 
 export type Slider = { input: HTMLInputElement; set(value: number): void };
-
-export function clamp(x: number, min: number, max: number): number {
-    return Number.isFinite(x) ? Math.min(max, Math.max(min, x)) : min;
-}
 
 export function addSlider(container: HTMLElement, spec: SliderSpec): Slider {
     const log = spec.scale === 'log';
@@ -84,12 +81,4 @@ export function addReadout(container: HTMLElement, description: string): HTMLOut
     output.setAttribute('aria-label', description);
     container.append(output);
     return output;
-}
-
-export function formatExponent(x: number): string {
-    return x.toExponential(1);
-}
-
-export function formatFixed(digits: number): (x: number) => string {
-    return (x) => x.toFixed(digits).replace(/^-(0\.0*)$/, '$1');
 }

@@ -4,12 +4,12 @@
 import { type Vec2, add, scale, sub } from '../../lib/vec.ts';
 import { type PlaneRay, rayDirection2, stepperCanvasPoint, stepperPixelSize, stepperPoint } from '../../lib/scenes/sphere-stepper.ts';
 import { element } from './figure.ts';
+import { GRAB_RADIUS_CSS, arrowDirection, pointerOffset, sizeDrawingBuffer, startDrag } from './input.ts';
 
 /** One evaluation of the march: where along the ray, and the safe radius the field gave there. */
 export type Visit = { t: number; d: number };
 
 const AIM_LENGTH = 0.42; // plane units from the start to the aim handle
-const GRAB_RADIUS = 16; // CSS pixels around the start that grab it rather than aim
 const MOVE_STEP = 0.05;
 const TURN_STEP = Math.PI / 180;
 
@@ -39,13 +39,8 @@ export class StepperOverlay {
 
     /** Draws the ray and the first `shown` visits; sizes itself to the stage at the device's pixel ratio. */
     draw(ray: PlaneRay, visits: readonly Visit[], shown: number): void {
-        const ratio = window.devicePixelRatio || 1;
-        const width = Math.max(1, Math.round(this.canvas.clientWidth * ratio));
-        const height = Math.max(1, Math.round(this.canvas.clientHeight * ratio));
-        if (this.canvas.width !== width || this.canvas.height !== height) {
-            this.canvas.width = width;
-            this.canvas.height = height;
-        }
+        const ratio = sizeDrawingBuffer(this.canvas);
+        const { width, height } = this.canvas;
         const context = this.canvas.getContext('2d');
         if (!context) return;
         context.setTransform(1, 0, 0, 1, 0, 0);
@@ -84,20 +79,15 @@ export class StepperOverlay {
     }
 
     private planePoint(event: PointerEvent): Vec2 {
-        const box = this.canvas.getBoundingClientRect();
-        const x = event.clientX - box.left;
-        const y = event.clientY - box.top;
-        return stepperPoint([x, box.height - y], [box.width, box.height]);
+        const { offset, size } = pointerOffset(this.canvas, event);
+        return stepperPoint([offset[0], size[1] - offset[1]], size);
     }
 
     private pointerDown(event: PointerEvent): void {
-        const box = this.canvas.getBoundingClientRect();
-        const start = stepperCanvasPoint(this.input.ray().origin, [box.width, box.height]);
-        const grabbed = Math.hypot(event.clientX - box.left - start[0], event.clientY - box.top - start[1]) <= GRAB_RADIUS;
-        this.dragging = grabbed ? 'origin' : 'aim';
-        this.canvas.setPointerCapture(event.pointerId);
-        this.canvas.focus({ preventScroll: true });
-        event.preventDefault();
+        const { offset, size } = pointerOffset(this.canvas, event);
+        const start = stepperCanvasPoint(this.input.ray().origin, size);
+        this.dragging = Math.hypot(offset[0] - start[0], offset[1] - start[1]) <= GRAB_RADIUS_CSS ? 'origin' : 'aim';
+        startDrag(this.canvas, event);
         this.pointerMove(event);
     }
 
@@ -116,7 +106,7 @@ export class StepperOverlay {
     private keyDown(event: KeyboardEvent): void {
         const turn = { q: 1, Q: 1, e: -1, E: -1 }[event.key] ??
             (event.shiftKey ? { ArrowLeft: 1, ArrowRight: -1 }[event.key] : undefined);
-        const move = event.shiftKey ? undefined : ({ ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] } as Record<string, Vec2>)[event.key];
+        const move = event.shiftKey ? null : arrowDirection(event);
         const ray = this.input.ray();
         if (turn !== undefined) {
             this.input.onRay({ ...ray, angle: wrapAngle(ray.angle + turn * TURN_STEP) });

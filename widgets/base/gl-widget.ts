@@ -1,0 +1,195 @@
+// The base of every WebGL2 widget: the state and its one set(), knobs bound to its fields, one
+// frame per state change and none while idle or off screen, compile errors shown in the figure,
+// and the twin's still when WebGL2 is missing. A picture-only widget extends FullscreenWidget.
+import { type ComposedShader, type Defines, composeShader } from '../../lib/glsl/compose.ts';
+import type { LinkedShader } from '../../lib/glsl/link.ts';
+import type { Program } from '../../lib/gl/program.ts';
+import { type BooleanField, type ChoiceField, type NumberField, type Schema, type StateOf, defaultState, sanitizePatch } from '../../lib/state.ts';
+import { mountFigure, type FigureParts } from '../parts/figure.ts';
+import { CodePanel } from '../parts/code-panel.ts';
+import { addFigureActions, readPermalink } from '../parts/actions.ts';
+import { Controls, type KeysOf } from '../parts/bind.ts';
+import type { Slider } from '../parts/knobs.ts';
+import type { Choice } from '../parts/choice.ts';
+import { sizeDrawingBuffer } from '../parts/input.ts';
+import { ContextLife } from './context-life.ts';
+import { ProgramCache } from './programs.ts';
+import { type PixelReadback, renderOffscreen } from './offscreen.ts';
+import { paintHalfSize } from './still.ts';
+
+export type WidgetState = 'loading' | 'ready' | 'error' | 'no-webgl2';
+
+/** What a widget compiles: its scene and the defines (knobs and switched-on features) for it now. */
+export type ProgramSpec = { scene: LinkedShader; defines: Defines };
+
+/** The size of what is being drawn: the canvas's drawing buffer, or an offscreen target in tests. */
+export type Target = { width: number; height: number };
+
+export abstract class GLWidget<S extends Schema> {
+    readonly figure: HTMLElement;
+    readonly parts: FigureParts;
+    readonly schema: S;
+    state: StateOf<S>;
+    private readonly codePanel: CodePanel;
+    private readonly controls: Controls<S>;
+    private readonly programs = new ProgramCache();
+    private readonly life: ContextLife;
+    private composed: ComposedShader | null = null;
+    private frameRequested = false;
+    private fallbackContext: CanvasRenderingContext2D | null = null;
+    private pendingDraw = true;
+
+    /** The state starts at the schema's defaults, overridden by a permalink naming this figure. */
+    constructor(figure: HTMLElement, schema: S) {
+        this.figure = figure;
+        this.schema = schema;
+        this.state = { ...defaultState(schema), ...readPermalink(figure, schema) };
+        this.parts = mountFigure(figure);
+        this.codePanel = new CodePanel(this.parts.codePanel);
+        this.controls = new Controls(this);
+        addFigureActions(this);
+        this.setStatus('loading');
+        this.life = new ContextLife(figure, () => this.parts.canvas, {
+            setup: (gl) => this.setup(gl),
+            lost: () => (this.programs.clear(), this.setStatus('loading')),
+            redraw: () => this.invalidate(),
+            shown: () => this.pendingDraw && this.invalidate(),
+            missing: () => this.showFallback(),
+        });
+        // A subclass's own fields exist only once its constructor has returned: the knobs and
+        // readouts first show the state just after.
+        queueMicrotask(() => this.showState());
+    }
+
+    /** Merges a change into the state, each value clamped to its schema, and schedules one frame. */
+    set(patch: Partial<StateOf<S>> | Record<string, unknown>): void {
+        this.state = { ...this.state, ...sanitizePatch(this.schema, patch) };
+        this.showState();
+        if (this.fallbackContext) paintHalfSize(this.fallbackContext, (context, width, height) => this.drawFallback(context, width, height));
+        else this.invalidate();
+    }
+
+    /** Draws a frame now and hands the canvas's picture to `use` while it is still valid. */
+    snapshot(use: (canvas: HTMLCanvasElement) => void): void {
+        if (this.life.live) this.frame(true);
+        use(this.parts.canvas);
+    }
+
+    /** Schedules one frame, if one is not already coming and the figure is on screen. */
+    invalidate(): void {
+        this.pendingDraw = true;
+        if (this.frameRequested || !this.life.visible || !this.life.live) return;
+        this.frameRequested = true;
+        requestAnimationFrame(() => {
+            this.frameRequested = false;
+            this.frame();
+        });
+    }
+
+    /** Draws once into an offscreen target of exactly this size and reads it back (tests, export). */
+    renderPixels(width: number, height: number, options: { float?: boolean; defines?: Defines } = {}): PixelReadback {
+        const gl = this.life.require();
+        try {
+            return renderOffscreen(gl, width, height, options.float === true, () => {
+                const program = this.useProgram(gl, { ...this.programSpec().defines, ...options.defines }, false);
+                gl.viewport(0, 0, width, height);
+                this.draw(gl, program, { width, height });
+            });
+        } finally {
+            this.invalidate();
+        }
+    }
+
+    /** The composed fragment source the widget runs now (what its code panel shows). */
+    get source(): ComposedShader | null { return this.composed; }
+
+    /** What to compile for the current state. */
+    protected abstract programSpec(): ProgramSpec;
+
+    /** Draws the frame; the viewport is already set to the target. */
+    protected abstract draw(gl: WebGL2RenderingContext, program: Program, target: Target): void;
+
+    /** The drawing buffer's size relative to CSS size × devicePixelRatio; a costly scene draws fewer pixels and CSS scales them up. */
+    protected resolutionScale(): number { return 1; }
+
+    /** True while the picture moves on by itself: after each frame the base asks for the next. */
+    protected animating(): boolean { return false; }
+
+    /** Called after every set() and once after construction, once the bound knobs show the state: readouts follow it here. */
+    protected stateChanged(): void {}
+
+    /** Creates what the widget keeps on the GPU besides programs (textures, buffers); runs again after a context loss. */
+    protected setup(_gl: WebGL2RenderingContext): void {}
+
+    /** Whether drawFallback paints a still without WebGL2; without one the figure shows a note only. */
+    protected hasFallback(): boolean { return false; }
+
+    /** Draws a still picture with the float64 twin on a 2D canvas of this size, when WebGL2 is missing. */
+    protected drawFallback(_context: CanvasRenderingContext2D, _width: number, _height: number): void {}
+
+    /** A slider for a number field, labelled, ranged, stepped and formatted as the field says. */
+    protected bindSlider(key: KeysOf<S, NumberField>, container = this.parts.knobs): Slider {
+        return this.controls.slider(key, container);
+    }
+
+    /** A checkbox for a boolean field. */
+    protected bindToggle(key: KeysOf<S, BooleanField>, container = this.parts.knobs): HTMLInputElement {
+        return this.controls.toggle(key, container);
+    }
+
+    /** Radio buttons (or a drop-down) for a choice field, each option labelled by the field's optionLabels. */
+    protected bindChoice(key: KeysOf<S, ChoiceField>, container = this.parts.knobs, kind: 'radio' | 'select' = 'radio'): Choice<string> {
+        return this.controls.choice(key, container, kind);
+    }
+
+    protected setStatus(status: WidgetState): void {
+        this.figure.dataset.state = status;
+    }
+
+    private showState(): void {
+        this.controls.show();
+        this.stateChanged();
+    }
+
+    private frame(force = false): void {
+        const gl = this.life.live;
+        if (!gl || (!this.life.visible && !force)) return;
+        this.pendingDraw = false;
+        sizeDrawingBuffer(this.parts.canvas, this.resolutionScale());
+        try {
+            const program = this.useProgram(gl, this.programSpec().defines, true);
+            gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+            this.draw(gl, program, { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight });
+            this.parts.showError(null);
+            this.setStatus('ready');
+        } catch (error) {
+            this.parts.showError(error instanceof Error ? error.message : String(error));
+            this.setStatus('error');
+        }
+        // The base draws on demand: asking for the next frame is what keeps an animation going.
+        if (this.animating()) this.invalidate();
+    }
+
+    /** Composes, compiles (or takes from the cache) and binds the program for these defines. */
+    private useProgram(gl: WebGL2RenderingContext, defines: Defines, shownInPanel: boolean): Program {
+        const spec = this.programSpec();
+        const composed = composeShader(spec.scene, defines);
+        if (shownInPanel && composed.source !== this.composed?.source) {
+            this.composed = composed;
+            this.codePanel.show(spec.scene, defines, composed.source);
+        }
+        return this.programs.use(gl, composed);
+    }
+
+    private showFallback(): void {
+        this.setStatus('no-webgl2');
+        const context = this.hasFallback() ? this.parts.replaceWithCanvas2D() : null;
+        if (!context) {
+            this.parts.showNoWebGL2();
+            return;
+        }
+        this.fallbackContext = context;
+        paintHalfSize(context, (c, width, height) => this.drawFallback(c, width, height));
+        this.parts.showNoWebGL2(true);
+    }
+}

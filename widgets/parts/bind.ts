@@ -1,0 +1,62 @@
+// One call binds a knob to a field of a widget's state: the control (slider, toggle, radio group
+// or drop-down) takes its label, range, step, scale and format from the schema field, writes
+// through the widget's set() and shows the state again after every change.
+import type { BooleanField, ChoiceField, Field, NumberField, Schema, StateOf } from '../../lib/state.ts';
+import { type Slider, addSlider, addToggle } from './knobs.ts';
+import { type Choice, addChoice, addSelect } from './choice.ts';
+
+/** The keys of a schema whose fields are of kind F. */
+export type KeysOf<S extends Schema, F extends Field> = { [K in keyof S]: S[K] extends F ? K : never }[keyof S] & string;
+
+export type Bindable<S extends Schema> = {
+    readonly schema: S;
+    readonly state: StateOf<S>;
+    set(patch: Record<string, unknown>): void;
+};
+
+export class Controls<S extends Schema> {
+    private readonly shows: (() => void)[] = [];
+
+    constructor(private readonly widget: Bindable<S>) {}
+
+    slider(key: KeysOf<S, NumberField>, container: HTMLElement): Slider {
+        const field = this.field(key) as NumberField;
+        const slider = addSlider(container, {
+            label: field.label ?? key, description: field.description ?? field.label ?? key,
+            min: field.min, max: field.max, step: field.step ?? (field.integer ? 1 : 0.01), scale: field.scale ?? 'linear',
+            value: this.value(key) as number, format: field.format ?? String,
+            onInput: (value) => this.widget.set({ [key]: value }),
+        });
+        this.shows.push(() => slider.set(this.value(key) as number));
+        return slider;
+    }
+
+    toggle(key: KeysOf<S, BooleanField>, container: HTMLElement): HTMLInputElement {
+        const input = addToggle(container, this.field(key).label ?? key, this.value(key) as boolean, (on) => this.widget.set({ [key]: on }));
+        this.shows.push(() => (input.checked = this.value(key) as boolean));
+        return input;
+    }
+
+    /** Radio buttons, or a drop-down (`select`) where the option labels are long. */
+    choice(key: KeysOf<S, ChoiceField>, container: HTMLElement, kind: 'radio' | 'select' = 'radio'): Choice<string> {
+        const field = this.field(key) as ChoiceField;
+        const options = field.options.map((value) => ({ value, label: field.optionLabels?.[value] ?? value }));
+        const add = kind === 'radio' ? addChoice : addSelect;
+        const choice = add(container, field.label ?? key, options, this.value(key) as string, (value) => this.widget.set({ [key]: value }));
+        this.shows.push(() => choice.set(this.value(key) as string));
+        return choice;
+    }
+
+    /** Every bound control shows the state as it is now. */
+    show(): void {
+        for (const show of this.shows) show();
+    }
+
+    private field(key: string): Field {
+        return this.widget.schema[key];
+    }
+
+    private value(key: string): unknown {
+        return (this.widget.state as Record<string, unknown>)[key];
+    }
+}

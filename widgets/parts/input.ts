@@ -1,0 +1,42 @@
+// The reader's hands on a canvas, the same in every widget: which way an arrow key points, how
+// near a press must come to a handle to grab it, pointer capture for a drag, and a canvas's
+// drawing buffer sized to its CSS box at the device's pixel ratio.
+import type { Vec2 } from '../../lib/vec.ts';
+
+/** How close, in CSS pixels, a press must be to a handle to grab it rather than act where it lands. */
+export const GRAB_RADIUS_CSS = 22;
+
+/** Shift with an arrow key goes this many times further. */
+export const SHIFT_FACTOR = 5;
+
+const ARROWS: Readonly<Record<string, Vec2>> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+
+/** The direction (y up) of an arrow key, or null for any other key. */
+export function arrowDirection(event: KeyboardEvent): Vec2 | null {
+    return ARROWS[event.key] ?? null;
+}
+
+/** The pointer's offset from the canvas's top-left corner, in CSS pixels, and the canvas's CSS size. */
+export function pointerOffset(canvas: HTMLCanvasElement, event: MouseEvent): { offset: Vec2; size: Vec2 } {
+    const box = canvas.getBoundingClientRect();
+    return { offset: [event.clientX - box.left, event.clientY - box.top], size: [box.width, box.height] };
+}
+
+/** A press starts a drag: the canvas keeps the pointer and takes the focus, and the page does not scroll. */
+export function startDrag(canvas: HTMLCanvasElement, event: PointerEvent): void {
+    event.preventDefault();
+    canvas.focus({ preventScroll: true });
+    canvas.setPointerCapture(event.pointerId);
+}
+
+/** Sets the drawing buffer to the CSS size × devicePixelRatio × scale (never below one pixel); returns the ratio used. */
+export function sizeDrawingBuffer(canvas: HTMLCanvasElement, scale = 1): number {
+    const ratio = (window.devicePixelRatio || 1) * scale;
+    const width = Math.max(1, Math.round(canvas.clientWidth * ratio));
+    const height = Math.max(1, Math.round(canvas.clientHeight * ratio));
+    if (canvas.width !== width || canvas.height !== height) {
+        canvas.width = width;
+        canvas.height = height;
+    }
+    return ratio;
+}
