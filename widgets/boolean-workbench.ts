@@ -6,7 +6,7 @@ import { formatFixed } from '../lib/format.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/boolean-workbench.frag';
 import { addReadout } from './parts/knobs.ts';
-import { DragPoints } from './parts/drag-points.ts';
+import type { DragPoints } from './parts/drag-points.ts';
 
 const fixed2 = formatFixed(2);
 
@@ -20,14 +20,10 @@ export default class BooleanWorkbench extends FullscreenWidget<typeof WORKBENCH_
         this.bindChoice('op');
         this.result = addReadout(this.parts.knobs, 'the result and where its shapes stand');
         this.honesty = addReadout(this.parts.knobs, 'what kind of field the result is');
-        this.drag = new DragPoints(this.parts.canvas, {
-            halfHeight: WORKBENCH.halfHeight,
-            points: [
-                { name: 'the circle a', get: () => this.circleCentre, set: ([ax, ay]) => this.set({ ax, ay }) },
-                { name: 'the box b', get: () => this.boxCentre, set: ([bx, by]) => this.set({ bx, by }) },
-            ],
-            onSelectionChange: () => this.invalidate(),
-        });
+        this.drag = this.addDragPoints(WORKBENCH.halfHeight, [
+            { name: 'the circle a', get: () => this.circleCentre, set: ([ax, ay]) => this.set({ ax, ay }) },
+            { name: 'the box b', get: () => this.boxCentre, set: ([bx, by]) => this.set({ bx, by }) },
+        ]);
     }
 
     private get circleCentre(): Vec2 {

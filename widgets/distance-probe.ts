@@ -7,7 +7,7 @@ import { formatFixed } from '../lib/format.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/distance-probe.frag';
 import { addReadout } from './parts/knobs.ts';
-import { DragPoints } from './parts/drag-points.ts';
+import type { DragPoints } from './parts/drag-points.ts';
 
 const fixed3 = formatFixed(3);
 
@@ -21,11 +21,7 @@ export default class DistanceProbe extends FullscreenWidget<typeof PROBE_SCHEMA>
         this.bindSlider('radius');
         this.value = addReadout(this.parts.knobs, 'the field at the probe');
         this.ruler = addReadout(this.parts.knobs, 'the ruler to the nearest boundary point');
-        this.drag = new DragPoints(this.parts.canvas, {
-            halfHeight: PROBE.halfHeight,
-            points: [{ name: 'the probe p', get: () => this.probe, set: ([px, py]) => this.set({ px, py }) }],
-            onSelectionChange: () => this.invalidate(),
-        });
+        this.drag = this.addDragPoints(PROBE.halfHeight, [{ name: 'the probe p', get: () => this.probe, set: ([px, py]) => this.set({ px, py }) }]);
     }
 
     private get probe(): Vec2 {

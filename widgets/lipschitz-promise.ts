@@ -6,7 +6,7 @@ import { formatFixed } from '../lib/format.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/lipschitz-promise.frag';
 import { addReadout } from './parts/knobs.ts';
-import { DragPoints } from './parts/drag-points.ts';
+import type { DragPoints } from './parts/drag-points.ts';
 
 const fixed3 = formatFixed(3);
 
@@ -19,14 +19,10 @@ export default class LipschitzPromise extends FullscreenWidget<typeof PROMISE_SC
         super(figure, scene, PROMISE_SCHEMA);
         this.values = addReadout(this.parts.knobs, 'the field at both probes');
         this.promise = addReadout(this.parts.knobs, 'both sides of the Lipschitz promise');
-        this.drag = new DragPoints(this.parts.canvas, {
-            halfHeight: PROMISE.halfHeight,
-            points: [
-                { name: 'the probe p', get: () => this.p, set: ([px, py]) => this.set({ px, py }) },
-                { name: 'the probe q', get: () => this.q, set: ([qx, qy]) => this.set({ qx, qy }) },
-            ],
-            onSelectionChange: () => this.invalidate(),
-        });
+        this.drag = this.addDragPoints(PROMISE.halfHeight, [
+            { name: 'the probe p', get: () => this.p, set: ([px, py]) => this.set({ px, py }) },
+            { name: 'the probe q', get: () => this.q, set: ([qx, qy]) => this.set({ qx, qy }) },
+        ]);
     }
 
     private get p(): Vec2 {

@@ -10,6 +10,7 @@ import type { Schema } from '../../lib/state.ts';
 import type { Vec2 } from '../../lib/vec.ts';
 import { GLWidget, type ProgramSpec, type Target } from './gl-widget.ts';
 import { paintStill } from './still.ts';
+import { type DragPoint, DragPoints } from '../parts/drag-points.ts';
 
 export type Uniforms = Record<string, UniformValue>;
 
@@ -36,6 +37,11 @@ export abstract class FullscreenWidget<S extends Schema> extends GLWidget<S> {
 
     /** Draws whatever lies over the picture (a 2D layer, handles), after the pass and after the still alike. */
     protected drawOverlay(): void {}
+
+    /** Points the reader drags over a flat figure of this half height; the picture redraws to ring the selected one. */
+    protected addDragPoints(halfHeight: number, points: DragPoint[]): DragPoints {
+        return new DragPoints(this.parts.canvas, { halfHeight, points, onSelectionChange: () => this.invalidate() });
+    }
 
     protected programSpec(): ProgramSpec {
         return { scene: this.scene, defines: this.defines() };
