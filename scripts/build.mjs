@@ -1,10 +1,12 @@
-// Builds the static site into dist/: pages with their TeX typeset as MathML, one bundled script
-// (each widget a chunk of its own), styles and images. Every URL is relative.
+// Builds the static site into dist/: pages framed from the site map (site/levels.json) with their
+// TeX typeset as MathML, one bundled script (each widget a chunk of its own), styles and images.
+// Every URL is relative.
 import { build } from 'esbuild';
 import { cpSync, mkdirSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { shaderPlugin } from './shader-plugin.mjs';
+import { framePage, readSiteMap, sitePages } from './site-frame.mjs';
 import { typesetMath } from './typeset.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
@@ -28,9 +30,12 @@ export async function buildSite({ quiet = false } = {}) {
         logLevel: quiet ? 'error' : 'warning',
     });
 
-    const pages = ['index.html', ...readdirSync(join(root, 'levels')).filter((f) => f.endsWith('.html')).map((f) => `levels/${f}`)];
+    const levels = readSiteMap(root);
+    const pages = sitePages(levels);
+    const unlisted = readdirSync(join(root, 'levels')).map((f) => `levels/${f}`).filter((page) => !pages.includes(page));
+    if (unlisted.length) throw new Error(`${unlisted.join(', ')}: not a written level of site/levels.json`);
     for (const page of pages) {
-        const html = readFileSync(join(root, page), 'utf8');
+        const html = framePage(readFileSync(join(root, page), 'utf8'), page, levels);
         writeFileSync(join(dist, page), typesetMath(html, page));
     }
     // One stylesheet: the site's look first, then each part's own file in name order.
