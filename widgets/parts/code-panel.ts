@@ -17,6 +17,10 @@ export class CodePanel {
         const summary = element('summary', '', 'Shader source');
         summary.append(this.summaryNote);
         this.copyButton.type = 'button';
+        // The source scrolls inside its box, so the box takes the keyboard focus to scroll by keys.
+        this.body.tabIndex = 0;
+        this.body.setAttribute('role', 'region');
+        this.body.setAttribute('aria-label', 'Shader source, scrollable');
         this.copyButton.addEventListener('click', () => this.copy());
         details.append(summary, element('div', 'code-toolbar'), this.body);
         details.querySelector('.code-toolbar')!.append(this.copyButton);
