@@ -1,11 +1,10 @@
 // The Boolean workbench on both back ends: the result and both input fields against the twin for
 // every operation, goldens, and the shapes dragged by mouse and keys with honest labels in the readout.
-import { after, before, describe, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { Browser, Page } from 'playwright-core';
-import { BACKENDS, type Backend, type Site, waitForWidgets, closeSite, openWidgetPage } from '../helpers/browser.ts';
-import { TOLERANCE, checkGolden } from '../helpers/images.ts';
-import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
+import { waitForWidgets } from '../helpers/browser.ts';
+import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, mouseDrag, widgetState } from '../helpers/plane.ts';
 import { BOOLEAN_OPS, WORKBENCH, boxField, circleField, workbenchField } from '../../lib/scenes/boolean-workbench.ts';
 import { planePoint } from '../../lib/plane.ts';
@@ -13,67 +12,54 @@ import type { Vec2 } from '../../lib/vec.ts';
 
 const WIDGET = 'boolean-workbench';
 
-for (const backend of Object.keys(BACKENDS) as Backend[]) {
-    describe(`Boolean workbench on ${backend}`, () => {
-        let browser: Browser, site: Site, page: Page;
-        before(async () => ({ browser, site, page } = await openWidgetPage(backend, 'levels/2-algebra.html')));
-        after(() => closeSite({ browser, site }));
-
-        const a: Vec2 = [-0.2, 0.3], b: Vec2 = [0.4, -0.05];
-        for (const op of BOOLEAN_OPS) {
-            test(`${op}: the result and both inputs match the float64 twin at pixel centres`, async () => {
-                await setWidgetState(page, WIDGET, { op, ax: a[0], ay: a[1], bx: b[0], by: b[1] });
-                const at = (c: Vec2, res: Vec2) => planePoint(c, res, WORKBENCH.halfHeight);
-                const result = await compareChannel(page, WIDGET, 128, 64, 0, (c, res) => workbenchField(at(c, res), op, a, b));
-                const circle = await compareChannel(page, WIDGET, 128, 64, 1, (c, res) => circleField(at(c, res), a));
-                const box = await compareChannel(page, WIDGET, 128, 64, 2, (c, res) => boxField(at(c, res), b));
-                for (const report of [result, circle, box]) assert.ok(report.worst < 2e-6, JSON.stringify(report));
-            });
-        }
-
-        for (const [name, state] of [
-            ['union', { op: 'union' }],
-            ['intersection', { op: 'intersection', ax: 0.1, ay: 0.2 }],
-            ['subtraction', { op: 'subtraction', ax: 0.6, ay: 0.2, bx: 0.2, by: 0 }],
-        ] as const) {
-            test(`matches its golden image: ${name}`, async () => {
-                await setWidgetState(page, WIDGET, { ax: -0.35, ay: 0.1, bx: 0.3, by: -0.1, ...state });
-                const image = await renderWidget(page, WIDGET, 320, 160);
-                const result = checkGolden(`${WIDGET}-${name}`, image, TOLERANCE[backend], { canUpdate: backend === 'llvmpipe' });
-                assert.ok(result.ok, result.message);
-            });
-        }
-
-        test('the operation is picked with radio buttons, and the readout says where the result is exact', async () => {
-            await page.reload();
-            await waitForWidgets(page);
-            const figure = page.locator(`[data-widget="${WIDGET}"]`);
-            const honesty = figure.locator('output').nth(1);
-            assert.match(await honesty.textContent() ?? '', /^bound, L = 1: exact outside the result/);
-            await figure.getByLabel('subtraction max(−a, b)').check();
-            assert.match(await honesty.textContent() ?? '', /^bound, L = 1: exact inside the result/);
-            assert.match(await figure.locator('output').first().textContent() ?? '', /^opSubtraction\(a, b\) = max\(−a, b\)/);
+forEachBackend('Boolean workbench', 'levels/2-algebra.html', (session) => {
+    const a: Vec2 = [-0.2, 0.3], b: Vec2 = [0.4, -0.05];
+    for (const op of BOOLEAN_OPS) {
+        test(`${op}: the result and both inputs match the float64 twin at pixel centres`, async () => {
+            await setWidgetState(session.page, WIDGET, { op, ax: a[0], ay: a[1], bx: b[0], by: b[1] });
+            const at = (c: Vec2, res: Vec2) => planePoint(c, res, WORKBENCH.halfHeight);
+            const result = await compareChannel(session.page, WIDGET, 128, 64, 0, (c, res) => workbenchField(at(c, res), op, a, b));
+            const circle = await compareChannel(session.page, WIDGET, 128, 64, 1, (c, res) => circleField(at(c, res), a));
+            const box = await compareChannel(session.page, WIDGET, 128, 64, 2, (c, res) => boxField(at(c, res), b));
+            for (const report of [result, circle, box]) assert.ok(report.worst < 2e-6, JSON.stringify(report));
         });
+    }
 
-        test('the mouse drags the circle by its centre and leaves the box where it was', async () => {
-            const target: Vec2 = [-1.2, -0.5];
-            await mouseDrag(page, WIDGET, [-0.35, 0.1], target, WORKBENCH.halfHeight);
-            const state = await widgetState(page, WIDGET);
-            assert.ok(Math.hypot(Number(state.ax) - target[0], Number(state.ay) - target[1]) < 0.02, JSON.stringify(state));
-            assert.deepEqual([state.bx, state.by], [0.3, -0.1]);
-            assert.match(await page.locator(`[data-widget="${WIDGET}"] output`).first().textContent() ?? '', /circle a at \(-1\.2\d, -0\.(49|50|51)\)/);
-        });
+    goldenTests(session, WIDGET, [
+        ['union', { op: 'union', ax: -0.35, ay: 0.1, bx: 0.3, by: -0.1 }],
+        ['intersection', { op: 'intersection', ax: 0.1, ay: 0.2, bx: 0.3, by: -0.1 }],
+        ['subtraction', { op: 'subtraction', ax: 0.6, ay: 0.2, bx: 0.2, by: 0 }],
+    ]);
 
-        test('on the focused picture, Space selects the other shape and the arrow keys move it', async () => {
-            await page.reload();
-            await waitForWidgets(page);
-            await page.locator(`[data-widget="${WIDGET}"] canvas`).focus();
-            await page.keyboard.press(' ');
-            for (let i = 0; i < 5; i++) await page.keyboard.press('ArrowUp');
-            const state = await widgetState(page, WIDGET);
-            assert.deepEqual([state.ax, state.ay], [-0.35, 0.1]);
-            assert.ok(state.bx === 0.3 && Math.abs(Number(state.by) - 0) < 1e-9, JSON.stringify(state));
-            assert.match(await page.locator(`[data-widget="${WIDGET}"] output`).first().textContent() ?? '', /box b at \(0\.30, 0\.00\)/);
-        });
+    test('the operation is picked with radio buttons, and the readout says where the result is exact', async () => {
+        await session.page.reload();
+        await waitForWidgets(session.page);
+        const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
+        const honesty = figure.locator('output').nth(1);
+        assert.match(await honesty.textContent() ?? '', /^bound, L = 1: exact outside the result/);
+        await figure.getByLabel('subtraction max(−a, b)').check();
+        assert.match(await honesty.textContent() ?? '', /^bound, L = 1: exact inside the result/);
+        assert.match(await figure.locator('output').first().textContent() ?? '', /^opSubtraction\(a, b\) = max\(−a, b\)/);
     });
-}
+
+    test('the mouse drags the circle by its centre and leaves the box where it was', async () => {
+        const target: Vec2 = [-1.2, -0.5];
+        await mouseDrag(session.page, WIDGET, [-0.35, 0.1], target, WORKBENCH.halfHeight);
+        const state = await widgetState(session.page, WIDGET);
+        assert.ok(Math.hypot(Number(state.ax) - target[0], Number(state.ay) - target[1]) < 0.02, JSON.stringify(state));
+        assert.deepEqual([state.bx, state.by], [0.3, -0.1]);
+        assert.match(await session.page.locator(`[data-widget="${WIDGET}"] output`).first().textContent() ?? '', /circle a at \(-1\.2\d, -0\.(49|50|51)\)/);
+    });
+
+    test('on the focused picture, Space selects the other shape and the arrow keys move it', async () => {
+        await session.page.reload();
+        await waitForWidgets(session.page);
+        await session.page.locator(`[data-widget="${WIDGET}"] canvas`).focus();
+        await session.page.keyboard.press(' ');
+        for (let i = 0; i < 5; i++) await session.page.keyboard.press('ArrowUp');
+        const state = await widgetState(session.page, WIDGET);
+        assert.deepEqual([state.ax, state.ay], [-0.35, 0.1]);
+        assert.ok(state.bx === 0.3 && Math.abs(Number(state.by) - 0) < 1e-9, JSON.stringify(state));
+        assert.match(await session.page.locator(`[data-widget="${WIDGET}"] output`).first().textContent() ?? '', /box b at \(0\.30, 0\.00\)/);
+    });
+});

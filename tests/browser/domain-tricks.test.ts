@@ -1,11 +1,11 @@
 // The domain-tricks figure on both back ends: the field and the shader's gradient length against the
 // twin (gradientLength2 in float64), goldens with and without the gradient view, the orange the view
 // shows exactly where the twin says the promise breaks, and the knobs by hand.
-import { after, before, describe, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { Browser, Page } from 'playwright-core';
-import { BACKENDS, type Backend, type Site, waitForWidgets, closeSite, openWidgetPage } from '../helpers/browser.ts';
-import { TOLERANCE, checkGolden, compareImages } from '../helpers/images.ts';
+import { type Backend, waitForWidgets } from '../helpers/browser.ts';
+import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { compareImages } from '../helpers/images.ts';
 import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, twinImage, widgetSource, widgetState } from '../helpers/plane.ts';
 import { DOMAIN, type TrickState, trickField, trickGradient, trickStillColor } from '../../lib/scenes/domain-tricks.ts';
@@ -25,87 +25,74 @@ const CASES: [string, Partial<TrickState>][] = [
 /** SwiftShader's sin is an approximation good to about 1e-5 of its result at the wave's arguments (up to ~10 rad). */
 const FIELD_TOLERANCE: Record<Backend, number> = { llvmpipe: 5e-6, swiftshader: 1e-4 };
 
-for (const backend of Object.keys(BACKENDS) as Backend[]) {
-    describe(`domain tricks on ${backend}`, () => {
-        let browser: Browser, site: Site, page: Page;
-        before(async () => ({ browser, site, page } = await openWidgetPage(backend, 'levels/2-algebra.html')));
-        after(() => closeSite({ browser, site }));
+forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
+    for (const [name, patch] of CASES) {
+        test(`${name}: the field and its gradient length match the float64 twin at pixel centres`, async () => {
+            const state = { ...BASE, ...patch };
+            await setWidgetState(session.page, WIDGET, state);
+            const field = trickField(state);
+            const [width, height] = [160, 80];
+            const values = await compareChannel(session.page, WIDGET, width, height, 0, (c, res) => field(planePoint(c, res, DOMAIN.halfHeight)), 0.2);
+            // Where the field jumps, a central difference straddling the jump depends on which side
+            // each sample falls: the pixels next to one are masked.
+            const gradients = await compareChannel(session.page, WIDGET, width, height, 1, (c, res) => trickGradient(state, c, res), 0.5);
+            assert.ok(values.compared > 0.75 * width * height && values.worst < FIELD_TOLERANCE[session.backend], JSON.stringify(values));
+            assert.ok(gradients.compared > 0.75 * width * height && gradients.worst < 2e-3, JSON.stringify(gradients));
+        });
+    }
 
+    test('the GPU finds slopes above 1 exactly in the cases the twin calls broken', async () => {
+        const steepest: Record<string, number> = {};
         for (const [name, patch] of CASES) {
-            test(`${name}: the field and its gradient length match the float64 twin at pixel centres`, async () => {
-                const state = { ...BASE, ...patch };
-                await setWidgetState(page, WIDGET, state);
-                const field = trickField(state);
-                const [width, height] = [160, 80];
-                const values = await compareChannel(page, WIDGET, width, height, 0, (c, res) => field(planePoint(c, res, DOMAIN.halfHeight)), 0.2);
-                // Where the field jumps, a central difference straddling the jump depends on which side
-                // each sample falls: the pixels next to one are masked.
-                const gradients = await compareChannel(page, WIDGET, width, height, 1, (c, res) => trickGradient(state, c, res), 0.5);
-                assert.ok(values.compared > 0.75 * width * height && values.worst < FIELD_TOLERANCE[backend], JSON.stringify(values));
-                assert.ok(gradients.compared > 0.75 * width * height && gradients.worst < 2e-3, JSON.stringify(gradients));
-            });
+            await setWidgetState(session.page, WIDGET, { ...BASE, ...patch });
+            const raw = await renderRaw(session.page, WIDGET, 160, 80);
+            steepest[name] = Math.max(...raw.data.filter((_, i) => i % 4 === 1));
         }
-
-        test('the GPU finds slopes above 1 exactly in the cases the twin calls broken', async () => {
-            const steepest: Record<string, number> = {};
-            for (const [name, patch] of CASES) {
-                await setWidgetState(page, WIDGET, { ...BASE, ...patch });
-                const raw = await renderRaw(page, WIDGET, 160, 80);
-                steepest[name] = Math.max(...raw.data.filter((_, i) => i % 4 === 1));
-            }
-            assert.ok(steepest['repeat, centred'] < 1.01, JSON.stringify(steepest));
-            assert.ok(steepest['mirror, crossing'] < 1.01, JSON.stringify(steepest));
-            assert.ok(steepest['wave divided by L'] < 1.01, JSON.stringify(steepest));
-            assert.ok(steepest['repeat, shifted'] > 3, JSON.stringify(steepest));
-            assert.ok(steepest.wave > 1.4 && steepest.wave <= waveLipschitz(0.3, DOMAIN.waveFrequency) + 1e-3, JSON.stringify(steepest));
-        });
-
-        for (const [name, state] of [
-            ['default', {}],
-            ['repeat-shifted-gradient', { shift: 0.25, gradientView: true }],
-            ['mirror', { trick: 'mirror', offset: 0.2 }],
-            ['wave-gradient', { trick: 'wave', amplitude: 0.3, gradientView: true }],
-        ] as const) {
-            test(`matches its golden image: ${name}`, async () => {
-                await setWidgetState(page, WIDGET, { ...BASE, gradientView: false, ...state });
-                const image = await renderWidget(page, WIDGET, 320, 160);
-                const result = checkGolden(`${WIDGET}-${name}`, image, TOLERANCE[backend], { canUpdate: backend === 'llvmpipe' });
-                assert.ok(result.ok, result.message);
-            });
-        }
-
-        test('the gradient view matches its float64 twin (the still shown without WebGL2)', async () => {
-            const state = { ...BASE, trick: 'wave' as const, amplitude: 0.3 };
-            await setWidgetState(page, WIDGET, { ...state, gradientView: true });
-            const gpu = await renderWidget(page, WIDGET, 200, 100);
-            const twin = twinImage(200, 100, (c, res) => trickStillColor(c, res, state, true));
-            const result = compareImages(gpu, twin, { channel: 3, outlierShare: 0.01 });
-            assert.ok(result.ok, result.message);
-        });
-
-        test('the trick, its knob and the toggles are form controls, and the readout follows what they do to the promise', async () => {
-            await page.reload();
-            await waitForWidgets(page);
-            const figure = page.locator(`[data-widget="${WIDGET}"]`);
-            const honesty = figure.locator('output').nth(1);
-            assert.match(await honesty.textContent() ?? '', /^exact, L = 1/);
-            assert.equal(await figure.getByLabel('amplitude of the wave').isVisible(), false);
-            await figure.getByLabel('wave (sin)').check();
-            const amplitude = figure.getByLabel('amplitude of the wave');
-            assert.equal(await amplitude.isVisible(), true);
-            assert.equal(await figure.getByLabel("the circle's offset from the centre of its cell").isVisible(), false);
-            assert.match(await honesty.textContent() ?? '', /^not a bound, L = 1\.62:.* 62 %/);
-            await amplitude.focus();
-            await page.keyboard.press('Home');
-            assert.match(await honesty.textContent() ?? '', /^exact, L = 1: no wave/);
-            await page.keyboard.press('End');
-            assert.equal((await widgetState(page, WIDGET)).amplitude, 0.5);
-            await figure.getByLabel('divide by L').check();
-            assert.match(await honesty.textContent() ?? '', /^a bound, L = 1: .* 2\.41/);
-            await figure.getByLabel('gradient length |∇f|').check();
-            await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
-            assert.match(await widgetSource(page, WIDGET), /^#define GRADIENT_VIEW$/m);
-            assert.match(await widgetSource(page, WIDGET), /float gradientLength2\(vec2 p, float h\)/);
-        });
+        assert.ok(steepest['repeat, centred'] < 1.01, JSON.stringify(steepest));
+        assert.ok(steepest['mirror, crossing'] < 1.01, JSON.stringify(steepest));
+        assert.ok(steepest['wave divided by L'] < 1.01, JSON.stringify(steepest));
+        assert.ok(steepest['repeat, shifted'] > 3, JSON.stringify(steepest));
+        assert.ok(steepest.wave > 1.4 && steepest.wave <= waveLipschitz(0.3, DOMAIN.waveFrequency) + 1e-3, JSON.stringify(steepest));
     });
-}
+
+    goldenTests(session, WIDGET, [
+        ['default', { ...BASE, gradientView: false }],
+        ['repeat-shifted-gradient', { ...BASE, shift: 0.25, gradientView: true }],
+        ['mirror', { ...BASE, gradientView: false, trick: 'mirror', offset: 0.2 }],
+        ['wave-gradient', { ...BASE, trick: 'wave', amplitude: 0.3, gradientView: true }],
+    ]);
+
+    test('the gradient view matches its float64 twin (the still shown without WebGL2)', async () => {
+        const state = { ...BASE, trick: 'wave' as const, amplitude: 0.3 };
+        await setWidgetState(session.page, WIDGET, { ...state, gradientView: true });
+        const gpu = await renderWidget(session.page, WIDGET, 200, 100);
+        const twin = twinImage(200, 100, (c, res) => trickStillColor(c, res, state, true));
+        const result = compareImages(gpu, twin, { channel: 3, outlierShare: 0.01 });
+        assert.ok(result.ok, result.message);
+    });
+
+    test('the trick, its knob and the toggles are form controls, and the readout follows what they do to the promise', async () => {
+        await session.page.reload();
+        await waitForWidgets(session.page);
+        const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
+        const honesty = figure.locator('output').nth(1);
+        assert.match(await honesty.textContent() ?? '', /^exact, L = 1/);
+        assert.equal(await figure.getByLabel('amplitude of the wave').isVisible(), false);
+        await figure.getByLabel('wave (sin)').check();
+        const amplitude = figure.getByLabel('amplitude of the wave');
+        assert.equal(await amplitude.isVisible(), true);
+        assert.equal(await figure.getByLabel("the circle's offset from the centre of its cell").isVisible(), false);
+        assert.match(await honesty.textContent() ?? '', /^not a bound, L = 1\.62:.* 62 %/);
+        await amplitude.focus();
+        await session.page.keyboard.press('Home');
+        assert.match(await honesty.textContent() ?? '', /^exact, L = 1: no wave/);
+        await session.page.keyboard.press('End');
+        assert.equal((await widgetState(session.page, WIDGET)).amplitude, 0.5);
+        await figure.getByLabel('divide by L').check();
+        assert.match(await honesty.textContent() ?? '', /^a bound, L = 1: .* 2\.41/);
+        await figure.getByLabel('gradient length |∇f|').check();
+        await session.page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+        assert.match(await widgetSource(session.page, WIDGET), /^#define GRADIENT_VIEW$/m);
+        assert.match(await widgetSource(session.page, WIDGET), /float gradientLength2\(vec2 p, float h\)/);
+    });
+});

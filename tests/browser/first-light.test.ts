@@ -1,18 +1,17 @@
 // First light on both back ends: its hit mask against the float64 twin at pixel centres, the
 // stepper's count equal to first light's at the pixel whose ray it shows, the failure switches
 // doing what the "only a bound" box says, its goldens, and the code panel as compiled.
-import { after, before, describe, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { Browser, Page } from 'playwright-core';
-import { BACKENDS, type Backend, type PageProblems, type Site, closeSite, openWidgetPage } from '../helpers/browser.ts';
-import { TOLERANCE, checkGolden } from '../helpers/images.ts';
+import type { Page } from 'playwright-core';
+import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
 import { type RawPixels, renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
-import { type MarchOptions, type MarchResult, raymarch } from '../../lib/march.ts';
+import { MARCH_STATUS_BY_CODE, type MarchOptions, type MarchResult, raymarch } from '../../lib/march.ts';
 import { type Camera, type FieldMode, cameraRay, firstLightField, screenUv } from '../../lib/scenes/first-light.ts';
 import { STEPPER } from '../../lib/scenes/sphere-stepper.ts';
 import type { Vec2 } from '../../lib/vec.ts';
 
-const STATUS = { 1: 'hit', 2: 'miss', 3: 'out-of-steps' } as Record<number, string>;
 const DEFAULTS = { stepCost: false, field: 'true', ...STEPPER.march };
 const DEFAULT_RAY = { originX: STEPPER.defaultRay.origin[0], originY: STEPPER.defaultRay.origin[1], angle: STEPPER.defaultRay.angle };
 
@@ -64,16 +63,16 @@ function compareHitMask(raw: RawPixels, twin: MarchResult[], epsilon: number) {
         for (let x = 0; x < width; x++) {
             const i = y * width + x;
             const expected = twin[i];
-            const neighbours = [[x - 1, y], [x + 1, y], [x, y - 1], [x, y + 1]].filter(([nx, ny]) => nx >= 0 && ny >= 0 && nx < width && ny < height);
-            if (neighbours.some(([nx, ny]) => twin[ny * width + nx].status !== expected.status)) {
+            if (onBorder(width, height, x, y, (nx, ny) => twin[ny * width + nx].status !== expected.status)) {
                 report.masked++;
                 continue;
             }
             report.compared++;
             const [t, steps, status] = raw.data.slice(i * 4, i * 4 + 3);
-            if ((STATUS[status] === 'hit') !== (expected.status === 'hit')) report.hitDisagreements++;
-            else if (expected.status === 'hit' && Math.abs(t - expected.t) > 2 * epsilon * expected.t + 1e-4) report.depthMismatches++;
-            if (Math.abs(steps - expected.steps) > 1) report.stepsOffByMoreThanOne++;
+            const agrees = marchAgreement(t, steps, status, expected, epsilon);
+            if (!agrees.hit) report.hitDisagreements++;
+            else if (expected.status === 'hit' && !agrees.depth) report.depthMismatches++;
+            if (!agrees.steps) report.stepsOffByMoreThanOne++;
         }
     }
     return report;
@@ -81,194 +80,180 @@ function compareHitMask(raw: RawPixels, twin: MarchResult[], epsilon: number) {
 
 const rawAt = (raw: RawPixels, x: number, y: number) => {
     const [t, steps, status] = raw.data.slice((y * raw.width + x) * 4, (y * raw.width + x) * 4 + 3);
-    return { t, steps, status: STATUS[status] };
+    return { t, steps, status: MARCH_STATUS_BY_CODE[status] };
 };
 
-for (const backend of Object.keys(BACKENDS) as Backend[]) {
-    describe(`first light on ${backend}`, () => {
-        let browser: Browser, site: Site, page: Page, problems: PageProblems;
-        before(async () => ({ browser, site, page, problems } = await openWidgetPage(backend, 'levels/3-march.html')));
-        after(() => closeSite({ browser, site }));
+forEachBackend('first light', 'levels/3-march.html', (session) => {
+    const cameras: [string, Record<string, number>][] = [
+        ['the default camera', {}],
+        ['a camera moved and turned by the stepper', { originX: -1.9, originY: 0.5, angle: -0.35 }],
+    ];
+    for (const [name, ray] of cameras) {
+        test(`its hit mask agrees with the twin on ≥ 99.9 % of pixels away from silhouettes: ${name}`, async () => {
+            await resetRay(session.page, ray);
+            await setWidgetState(session.page, 'first-light', DEFAULTS);
+            const { camera } = await readShared(session.page);
+            const [width, height] = [200, 100];
+            const raw = await renderRaw(session.page, 'first-light', width, height);
+            const report = compareHitMask(raw, twinMarches(camera, width, height, 'true', STEPPER.march), STEPPER.march.epsilon);
+            assert.ok(report.compared > 0.9 * width * height, JSON.stringify(report));
+            assert.ok(report.hitDisagreements <= 0.001 * report.compared, JSON.stringify(report));
+            assert.equal(report.depthMismatches, 0, JSON.stringify(report));
+            assert.ok(report.stepsOffByMoreThanOne <= 0.001 * report.compared, JSON.stringify(report));
+            assert.ok(raw.data.some((_, i) => i % 4 === 2 && raw.data[i] === 1), 'some pixel hits');
+        });
+    }
 
-        const cameras: [string, Record<string, number>][] = [
-            ['the default camera', {}],
-            ['a camera moved and turned by the stepper', { originX: -1.9, originY: 0.5, angle: -0.35 }],
-        ];
-        for (const [name, ray] of cameras) {
-            test(`its hit mask agrees with the twin on ≥ 99.9 % of pixels away from silhouettes: ${name}`, async () => {
-                await resetRay(page, ray);
-                await setWidgetState(page, 'first-light', DEFAULTS);
-                const { camera } = await readShared(page);
-                const [width, height] = [200, 100];
-                const raw = await renderRaw(page, 'first-light', width, height);
-                const report = compareHitMask(raw, twinMarches(camera, width, height, 'true', STEPPER.march), STEPPER.march.epsilon);
-                assert.ok(report.compared > 0.9 * width * height, JSON.stringify(report));
-                assert.ok(report.hitDisagreements <= 0.001 * report.compared, JSON.stringify(report));
-                assert.equal(report.depthMismatches, 0, JSON.stringify(report));
-                assert.ok(report.stepsOffByMoreThanOne <= 0.001 * report.compared, JSON.stringify(report));
-                assert.ok(raw.data.some((_, i) => i % 4 === 2 && raw.data[i] === 1), 'some pixel hits');
-            });
+    test('the stepper’s count for its ray equals first light’s step count at the pixel whose ray it is', async () => {
+        await resetRay(session.page);
+        await setWidgetState(session.page, 'first-light', DEFAULTS);
+        // An odd size puts a pixel centre exactly on the screen's centre, the stepper's own ray.
+        const [width, height] = [161, 81];
+        const raw = await renderRaw(session.page, 'first-light', width, height);
+        const centre = await readShared(session.page);
+        assert.equal(centre.picked, null);
+        assert.equal(centre.stepper.steps, rawAt(raw, 80, 40).steps, 'the centre pixel');
+        assert.equal(centre.stepper.status, rawAt(raw, 80, 40).status);
+        const camera = centre.camera;
+        const twin = twinMarches(camera, width, height, 'true', STEPPER.march);
+        // Head-on, near an edge, in a weld, and in the open: pixels whose neighbours agree in the twin.
+        const pixels: Vec2[] = [[80, 40], [100, 45], [60, 60], [120, 30], [20, 70], [45, 40], [132, 40]];
+        for (const [x, y] of pixels) {
+            await pick(session.page, [x + 0.5, y + 0.5], [width, height]);
+            const shared = await readShared(session.page);
+            assert.deepEqual(shared.camera, camera, 'picking a pixel leaves the camera where it was');
+            const gpu = rawAt(raw, x, y);
+            assert.equal(shared.stepper.steps, gpu.steps, `pixel (${x}, ${y}): stepper ${JSON.stringify(shared.stepper)}, first light ${JSON.stringify(gpu)}`);
+            assert.equal(shared.stepper.status, gpu.status);
+            assert.equal(shared.stepper.steps, twin[y * width + x].steps, 'the 2D march in the slice plane and the 3D march agree');
+            if (y !== 40) assert.match(shared.plane, /tilted \d+\.\d°/);
         }
-
-        test('the stepper’s count for its ray equals first light’s step count at the pixel whose ray it is', async () => {
-            await resetRay(page);
-            await setWidgetState(page, 'first-light', DEFAULTS);
-            // An odd size puts a pixel centre exactly on the screen's centre, the stepper's own ray.
-            const [width, height] = [161, 81];
-            const raw = await renderRaw(page, 'first-light', width, height);
-            const centre = await readShared(page);
-            assert.equal(centre.picked, null);
-            assert.equal(centre.stepper.steps, rawAt(raw, 80, 40).steps, 'the centre pixel');
-            assert.equal(centre.stepper.status, rawAt(raw, 80, 40).status);
-            const camera = centre.camera;
-            const twin = twinMarches(camera, width, height, 'true', STEPPER.march);
-            // Head-on, near an edge, in a weld, and in the open: pixels whose neighbours agree in the twin.
-            const pixels: Vec2[] = [[80, 40], [100, 45], [60, 60], [120, 30], [20, 70], [45, 40], [132, 40]];
-            for (const [x, y] of pixels) {
-                await pick(page, [x + 0.5, y + 0.5], [width, height]);
-                const shared = await readShared(page);
-                assert.deepEqual(shared.camera, camera, 'picking a pixel leaves the camera where it was');
-                const gpu = rawAt(raw, x, y);
-                assert.equal(shared.stepper.steps, gpu.steps, `pixel (${x}, ${y}): stepper ${JSON.stringify(shared.stepper)}, first light ${JSON.stringify(gpu)}`);
-                assert.equal(shared.stepper.status, gpu.status);
-                assert.equal(shared.stepper.steps, twin[y * width + x].steps, 'the 2D march in the slice plane and the 3D march agree');
-                if (y !== 40) assert.match(shared.plane, /tilted \d+\.\d°/);
-            }
-            const counts = pixels.map(([x, y]) => rawAt(raw, x, y).steps);
-            assert.ok(Math.max(...counts) >= 3 * Math.min(...counts), `the pixels chosen span cheap and costly rays: ${counts}`);
-        });
-
-        test('a click on a pixel puts its ray into the stepper, which shows the tilted slice', async () => {
-            await resetRay(page);
-            const canvas = page.locator('[data-widget="first-light"] .stage-canvas');
-            await canvas.scrollIntoViewIfNeeded();
-            const box = (await canvas.boundingBox())!;
-            const size = await canvas.evaluate((c) => [(c as HTMLCanvasElement).width, (c as HTMLCanvasElement).height] as Vec2);
-            // Whole-pixel page coordinates, as a mouse delivers them.
-            const [clickX, clickY] = [Math.round(box.x + box.width * 0.4), Math.round(box.y + box.height * 0.3)];
-            await page.mouse.click(clickX, clickY);
-            const shared = await readShared(page);
-            const [x, y] = [Math.floor(((clickX - box.x) / box.width) * size[0]), Math.floor(((clickY - box.y) / box.height) * size[1])];
-            const expectedUv = screenUv([x + 0.5, size[1] - y - 0.5], size);
-            assert.deepEqual(shared.picked, expectedUv);
-            assert.match(shared.plane, /tilted \d+\.\d° from the horizontal/);
-            const raw = await renderRaw(page, 'first-light', size[0], size[1]);
-            assert.equal(shared.stepper.steps, rawAt(raw, x, size[1] - 1 - y).steps);
-            assert.equal(await page.locator('[data-widget="sphere-stepper"] button', { hasText: 'Level the slice' }).isVisible(), true);
-            await page.locator('[data-widget="sphere-stepper"] button', { hasText: 'Level the slice' }).click();
-            assert.match((await readShared(page)).plane, /horizontal plane/);
-        });
-
-        test('the keyboard picks pixels too: arrow keys move the ringed pixel from the centre', async () => {
-            await resetRay(page);
-            const canvas = page.locator('[data-widget="first-light"] .stage-canvas');
-            await canvas.focus();
-            await page.keyboard.press('ArrowUp');
-            let shared = await readShared(page);
-            assert.deepEqual(shared.picked, [0, 0.02]);
-            await page.keyboard.press('Shift+ArrowLeft');
-            shared = await readShared(page);
-            assert.ok(Math.abs(shared.picked![0] + 0.1) < 1e-12 && Math.abs(shared.picked![1] - 0.02) < 1e-12, `picked ${shared.picked}`);
-            assert.match(shared.plane, /tilted/);
-            const expected = raymarch(firstLightField('true'), shared.camera.eye, cameraRay(shared.camera, shared.picked!), STEPPER.march);
-            assert.equal(shared.stepper.steps, expected.steps);
-            assert.equal(shared.stepper.status, expected.status);
-        });
-
-        test('the overestimating field opens holes well inside the true silhouette', async () => {
-            await resetRay(page);
-            await setWidgetState(page, 'first-light', { ...DEFAULTS, field: 'overestimate' });
-            const { camera } = await readShared(page);
-            const [width, height] = [200, 100];
-            const raw = await renderRaw(page, 'first-light', width, height);
-            const truth = twinMarches(camera, width, height, 'true', STEPPER.march);
-            const deepInside = (x: number, y: number) => [-3, 0, 3].every((dx) => [-3, 0, 3].every((dy) => truth[(y + dy) * width + x + dx]?.status === 'hit'));
-            let holes = 0;
-            for (let y = 3; y < height - 3; y++) for (let x = 3; x < width - 3; x++) if (deepInside(x, y) && rawAt(raw, x, y).status === 'miss') holes++;
-            assert.ok(holes > 100, `${holes} hole pixels`);
-            const report = compareHitMask(raw, twinMarches(camera, width, height, 'overestimate', STEPPER.march), STEPPER.march.epsilon);
-            assert.ok(report.hitDisagreements <= 0.001 * report.compared, `the twin predicts the holes: ${JSON.stringify(report)}`);
-        });
-
-        test('the timid bound runs out of steps at the edges, painted orange-red rather than black, and more steps heal them', async () => {
-            await setWidgetState(page, 'first-light', { ...DEFAULTS, field: 'timid' });
-            const [width, height] = [200, 100];
-            const outOfSteps = (raw: RawPixels) => raw.data.filter((v, i) => i % 4 === 2 && v === 3).length;
-            const raw = await renderRaw(page, 'first-light', width, height);
-            const exhausted = outOfSteps(raw);
-            assert.ok(exhausted > 0.05 * width * height, `${exhausted} pixels ran out of steps`);
-            const colour = await renderWidget(page, 'first-light', width, height);
-            let orange = 0;
-            let exhaustedAwayFromMarker = 0;
-            for (let y = 0; y < height; y++) {
-                for (let x = 0; x < width; x++) {
-                    // The ring around the centre pixel (the stepper's ray) is drawn over the picture.
-                    if (rawAt(raw, x, y).status !== 'out-of-steps' || Math.hypot(x + 0.5 - width / 2, y + 0.5 - height / 2) < 14) continue;
-                    exhaustedAwayFromMarker++;
-                    const i = ((height - 1 - y) * width + x) * 4; // the colour image is top-down
-                    if (colour.data[i] === 255 && colour.data[i + 1] > 80 && colour.data[i + 1] < 105 && colour.data[i + 2] < 60) orange++;
-                }
-            }
-            assert.equal(orange, exhaustedAwayFromMarker, 'every out-of-steps pixel is orange-red');
-            await setWidgetState(page, 'first-light', { maxSteps: 256 });
-            assert.ok(outOfSteps(await renderRaw(page, 'first-light', width, height)) < 0.25 * exhausted, 'MAX_STEPS = 256 heals most of the edge');
-        });
-
-        test('epsilon at its extremes: ε = 0.1 inflates the surface, ε = 1e-5 costs more steps per hit', async () => {
-            const [width, height] = [200, 100];
-            const summary = async (epsilon: number) => {
-                await setWidgetState(page, 'first-light', { ...DEFAULTS, epsilon });
-                const raw = await renderRaw(page, 'first-light', width, height);
-                let hits = 0;
-                let hitSteps = 0;
-                for (let i = 0; i < width * height; i++) if (raw.data[i * 4 + 2] === 1) { hits++; hitSteps += raw.data[i * 4 + 1]; }
-                return { hits, meanSteps: hitSteps / hits };
-            };
-            const loose = await summary(0.1);
-            const usual = await summary(1e-3);
-            const tight = await summary(1e-5);
-            assert.ok(loose.hits > 1.2 * usual.hits, `inflated: ${loose.hits} vs ${usual.hits} hits`);
-            assert.ok(tight.meanSteps > usual.meanSteps + 1, `tight ε: ${tight.meanSteps} vs ${usual.meanSteps} steps per hit`);
-        });
-
-        for (const [name, patch] of [
-            ['default', {}], ['step-cost', { stepCost: true }], ['overestimate', { field: 'overestimate' }], ['timid', { field: 'timid' }],
-        ] as const) {
-            test(`matches its golden image: ${name}`, async () => {
-                await resetRay(page);
-                await setWidgetState(page, 'first-light', { ...DEFAULTS, ...patch });
-                const image = await renderWidget(page, 'first-light', 320, 160);
-                const result = checkGolden(`first-light-${name}`, image, TOLERANCE[backend], { canUpdate: backend === 'llvmpipe' });
-                assert.ok(result.ok, result.message);
-            });
-        }
-
-        test('its code panel shows the library’s raymarch loop, with the step-cost view compiled in only while it is on', async () => {
-            const sourceNow = async (patch: Record<string, unknown>) => {
-                await setWidgetState(page, 'first-light', { ...DEFAULTS, ...patch });
-                return page.evaluate(async () => {
-                    await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
-                    const figure = document.querySelector<HTMLElement>('figure[data-widget="first-light"]')!;
-                    return window.signedDistance.widgets.get(figure)!.source?.source ?? '';
-                });
-            };
-            const plain = await sourceNow({ maxSteps: 100 });
-            assert.match(plain, /March raymarch\(vec3 ro, vec3 rd\)/);
-            assert.match(plain, /#define MAX_STEPS 100\n#define SURFACE_EPSILON 0\.001\n#define FAR_LIMIT 8\.0\n/);
-            assert.doesNotMatch(plain, /#define (STEP_COST_VIEW|FIELD_)/);
-            const cost = await sourceNow({ stepCost: true });
-            assert.match(cost, /#define STEP_COST_VIEW\n/);
-            assert.match(await sourceNow({ field: 'timid' }), /#define FIELD_TIMID\n/);
-            const panel = page.locator('[data-widget="first-light"] details.code-panel');
-            await panel.locator('summary').click();
-            // The panel fills itself on the toggle event, which the browser fires after the click returns.
-            await panel.locator('.code-body', { hasText: 'March raymarch(vec3 ro, vec3 rd)' }).waitFor({ timeout: 5000 });
-            await panel.locator('summary').click();
-        });
-
-        test('nothing reached the console', () => {
-            assert.deepEqual(problems.console, []);
-            assert.deepEqual(problems.foreignRequests, []);
-        });
+        const counts = pixels.map(([x, y]) => rawAt(raw, x, y).steps);
+        assert.ok(Math.max(...counts) >= 3 * Math.min(...counts), `the pixels chosen span cheap and costly rays: ${counts}`);
     });
-}
+
+    test('a click on a pixel puts its ray into the stepper, which shows the tilted slice', async () => {
+        await resetRay(session.page);
+        const canvas = session.page.locator('[data-widget="first-light"] .stage-canvas');
+        await canvas.scrollIntoViewIfNeeded();
+        const box = (await canvas.boundingBox())!;
+        const size = await canvas.evaluate((c) => [(c as HTMLCanvasElement).width, (c as HTMLCanvasElement).height] as Vec2);
+        // Whole-pixel session.page coordinates, as a mouse delivers them.
+        const [clickX, clickY] = [Math.round(box.x + box.width * 0.4), Math.round(box.y + box.height * 0.3)];
+        await session.page.mouse.click(clickX, clickY);
+        const shared = await readShared(session.page);
+        const [x, y] = [Math.floor(((clickX - box.x) / box.width) * size[0]), Math.floor(((clickY - box.y) / box.height) * size[1])];
+        const expectedUv = screenUv([x + 0.5, size[1] - y - 0.5], size);
+        assert.deepEqual(shared.picked, expectedUv);
+        assert.match(shared.plane, /tilted \d+\.\d° from the horizontal/);
+        const raw = await renderRaw(session.page, 'first-light', size[0], size[1]);
+        assert.equal(shared.stepper.steps, rawAt(raw, x, size[1] - 1 - y).steps);
+        assert.equal(await session.page.locator('[data-widget="sphere-stepper"] button', { hasText: 'Level the slice' }).isVisible(), true);
+        await session.page.locator('[data-widget="sphere-stepper"] button', { hasText: 'Level the slice' }).click();
+        assert.match((await readShared(session.page)).plane, /horizontal plane/);
+    });
+
+    test('the keyboard picks pixels too: arrow keys move the ringed pixel from the centre', async () => {
+        await resetRay(session.page);
+        const canvas = session.page.locator('[data-widget="first-light"] .stage-canvas');
+        await canvas.focus();
+        await session.page.keyboard.press('ArrowUp');
+        let shared = await readShared(session.page);
+        assert.deepEqual(shared.picked, [0, 0.02]);
+        await session.page.keyboard.press('Shift+ArrowLeft');
+        shared = await readShared(session.page);
+        assert.ok(Math.abs(shared.picked![0] + 0.1) < 1e-12 && Math.abs(shared.picked![1] - 0.02) < 1e-12, `picked ${shared.picked}`);
+        assert.match(shared.plane, /tilted/);
+        const expected = raymarch(firstLightField('true'), shared.camera.eye, cameraRay(shared.camera, shared.picked!), STEPPER.march);
+        assert.equal(shared.stepper.steps, expected.steps);
+        assert.equal(shared.stepper.status, expected.status);
+    });
+
+    test('the overestimating field opens holes well inside the true silhouette', async () => {
+        await resetRay(session.page);
+        await setWidgetState(session.page, 'first-light', { ...DEFAULTS, field: 'overestimate' });
+        const { camera } = await readShared(session.page);
+        const [width, height] = [200, 100];
+        const raw = await renderRaw(session.page, 'first-light', width, height);
+        const truth = twinMarches(camera, width, height, 'true', STEPPER.march);
+        const deepInside = (x: number, y: number) => [-3, 0, 3].every((dx) => [-3, 0, 3].every((dy) => truth[(y + dy) * width + x + dx]?.status === 'hit'));
+        let holes = 0;
+        for (let y = 3; y < height - 3; y++) for (let x = 3; x < width - 3; x++) if (deepInside(x, y) && rawAt(raw, x, y).status === 'miss') holes++;
+        assert.ok(holes > 100, `${holes} hole pixels`);
+        const report = compareHitMask(raw, twinMarches(camera, width, height, 'overestimate', STEPPER.march), STEPPER.march.epsilon);
+        assert.ok(report.hitDisagreements <= 0.001 * report.compared, `the twin predicts the holes: ${JSON.stringify(report)}`);
+    });
+
+    test('the timid bound runs out of steps at the edges, painted orange-red rather than black, and more steps heal them', async () => {
+        await setWidgetState(session.page, 'first-light', { ...DEFAULTS, field: 'timid' });
+        const [width, height] = [200, 100];
+        const outOfSteps = (raw: RawPixels) => raw.data.filter((v, i) => i % 4 === 2 && v === 3).length;
+        const raw = await renderRaw(session.page, 'first-light', width, height);
+        const exhausted = outOfSteps(raw);
+        assert.ok(exhausted > 0.05 * width * height, `${exhausted} pixels ran out of steps`);
+        const colour = await renderWidget(session.page, 'first-light', width, height);
+        let orange = 0;
+        let exhaustedAwayFromMarker = 0;
+        for (let y = 0; y < height; y++) {
+            for (let x = 0; x < width; x++) {
+                // The ring around the centre pixel (the stepper's ray) is drawn over the picture.
+                if (rawAt(raw, x, y).status !== 'out-of-steps' || Math.hypot(x + 0.5 - width / 2, y + 0.5 - height / 2) < 14) continue;
+                exhaustedAwayFromMarker++;
+                const i = ((height - 1 - y) * width + x) * 4; // the colour image is top-down
+                if (colour.data[i] === 255 && colour.data[i + 1] > 80 && colour.data[i + 1] < 105 && colour.data[i + 2] < 60) orange++;
+            }
+        }
+        assert.equal(orange, exhaustedAwayFromMarker, 'every out-of-steps pixel is orange-red');
+        await setWidgetState(session.page, 'first-light', { maxSteps: 256 });
+        assert.ok(outOfSteps(await renderRaw(session.page, 'first-light', width, height)) < 0.25 * exhausted, 'MAX_STEPS = 256 heals most of the edge');
+    });
+
+    test('epsilon at its extremes: ε = 0.1 inflates the surface, ε = 1e-5 costs more steps per hit', async () => {
+        const [width, height] = [200, 100];
+        const summary = async (epsilon: number) => {
+            await setWidgetState(session.page, 'first-light', { ...DEFAULTS, epsilon });
+            const raw = await renderRaw(session.page, 'first-light', width, height);
+            let hits = 0;
+            let hitSteps = 0;
+            for (let i = 0; i < width * height; i++) if (raw.data[i * 4 + 2] === 1) { hits++; hitSteps += raw.data[i * 4 + 1]; }
+            return { hits, meanSteps: hitSteps / hits };
+        };
+        const loose = await summary(0.1);
+        const usual = await summary(1e-3);
+        const tight = await summary(1e-5);
+        assert.ok(loose.hits > 1.2 * usual.hits, `inflated: ${loose.hits} vs ${usual.hits} hits`);
+        assert.ok(tight.meanSteps > usual.meanSteps + 1, `tight ε: ${tight.meanSteps} vs ${usual.meanSteps} steps per hit`);
+    });
+
+    goldenTests(session, 'first-light', [
+        ['default', DEFAULTS], ['step-cost', { ...DEFAULTS, stepCost: true }], ['overestimate', { ...DEFAULTS, field: 'overestimate' }], ['timid', { ...DEFAULTS, field: 'timid' }],
+    ], () => resetRay(session.page));
+
+    test('its code panel shows the library’s raymarch loop, with the step-cost view compiled in only while it is on', async () => {
+        const sourceNow = async (patch: Record<string, unknown>) => {
+            await setWidgetState(session.page, 'first-light', { ...DEFAULTS, ...patch });
+            return session.page.evaluate(async () => {
+                await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+                const figure = document.querySelector<HTMLElement>('figure[data-widget="first-light"]')!;
+                return window.signedDistance.widgets.get(figure)!.source?.source ?? '';
+            });
+        };
+        const plain = await sourceNow({ maxSteps: 100 });
+        assert.match(plain, /March raymarch\(vec3 ro, vec3 rd\)/);
+        assert.match(plain, /#define MAX_STEPS 100\n#define SURFACE_EPSILON 0\.001\n#define FAR_LIMIT 8\.0\n/);
+        assert.doesNotMatch(plain, /#define (STEP_COST_VIEW|FIELD_)/);
+        const cost = await sourceNow({ stepCost: true });
+        assert.match(cost, /#define STEP_COST_VIEW\n/);
+        assert.match(await sourceNow({ field: 'timid' }), /#define FIELD_TIMID\n/);
+        const panel = session.page.locator('[data-widget="first-light"] details.code-panel');
+        await panel.locator('summary').click();
+        // The panel fills itself on the toggle event, which the browser fires after the click returns.
+        await panel.locator('.code-body', { hasText: 'March raymarch(vec3 ro, vec3 rd)' }).waitFor({ timeout: 5000 });
+        await panel.locator('summary').click();
+    });
+
+    test('nothing reached the console', () => {
+        assert.deepEqual(session.problems.console, []);
+        assert.deepEqual(session.problems.foreignRequests, []);
+    });
+});

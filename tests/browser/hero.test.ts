@@ -1,16 +1,16 @@
 // The landing hero on both back ends: ready on load; its primary march and sunlight against the
 // float64 twin at pixel centres; golden images at two held moments; a permalink that holds one
 // moment; the animation moving, and standing still under prefers-reduced-motion; the pause button.
-import { after, before, describe, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { Browser, Page } from 'playwright-core';
-import { BACKENDS, type Backend, type Site, openPage, waitForWidgets, closeSite, openWidgetPage } from '../helpers/browser.ts';
-import { TOLERANCE, checkGolden, compareImages } from '../helpers/images.ts';
+import type { Page } from 'playwright-core';
+import { openPage, waitForWidgets } from '../helpers/browser.ts';
+import { compareImages } from '../helpers/images.ts';
+import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
 import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { HERO, heroMap, heroPixelRay, heroSunlight } from '../../lib/scenes/hero.ts';
 import { type MarchResult, raymarch } from '../../lib/march.ts';
-
-const STATUS = { 1: 'hit', 2: 'miss', 3: 'out-of-steps' } as Record<number, string>;
 
 type HeroState = { paused: boolean; time: number };
 
@@ -48,20 +48,20 @@ async function compareWithTwin(page: Page, time: number, width: number, height: 
             const i = y * width + x;
             const [t, steps, status, sunlight] = raw.data.slice(i * 4, i * 4 + 4);
             const { ro, rd, march } = twin[i];
-            const neighbours = [[x - 1, y], [x + 1, y], [x, y - 1], [x, y + 1]].filter(([nx, ny]) => nx >= 0 && ny >= 0 && nx < width && ny < height);
-            if (neighbours.some(([nx, ny]) => statusAt(nx, ny) !== march.status)) {
+            if (onBorder(width, height, x, y, (nx, ny) => statusAt(nx, ny) !== march.status)) {
                 report.masked++;
                 continue;
             }
             report.compared++;
-            if (STATUS[status] !== march.status) {
+            const agrees = marchAgreement(t, steps, status, march, HERO.march.epsilon);
+            if (!agrees.status) {
                 report.statusMismatches++;
                 continue;
             }
             if (march.status !== 'hit') continue;
             report.hits++;
-            if (Math.abs(t - march.t) > 2 * HERO.march.epsilon * march.t + 1e-4) report.depthMismatches++;
-            if (Math.abs(steps - march.steps) > 1) report.stepsOffByMoreThanOne++;
+            if (!agrees.depth) report.depthMismatches++;
+            if (!agrees.steps) report.stepsOffByMoreThanOne++;
             const expected = heroSunlight(time, ro as never, rd as never, march.t);
             const off = Math.abs(sunlight - expected);
             report.sunlightWorst = Math.max(report.sunlightWorst, off);
@@ -71,126 +71,115 @@ async function compareWithTwin(page: Page, time: number, width: number, height: 
     return report;
 }
 
-for (const backend of Object.keys(BACKENDS) as Backend[]) {
-    describe(`landing hero on ${backend}`, () => {
-        let browser: Browser, site: Site, page: Page;
-        before(async () => ({ browser, site, page } = await openWidgetPage(backend, 'index.html')));
-        after(() => closeSite({ browser, site }));
-
-        test('the hero is ready and animating on load', async () => {
-            assert.equal(await page.locator('figure[data-widget="hero"]').getAttribute('data-state'), 'ready');
-            assert.equal((await heroState(page)).paused, false);
-        });
-
-        test('the picture changes between two moments while it animates', async () => {
-            await setWidgetState(page, 'hero', { paused: false });
-            const first = await renderWidget(page, 'hero', 160, 80);
-            await page.waitForTimeout(600);
-            const second = await renderWidget(page, 'hero', 160, 80);
-            const comparison = compareImages(second, first, { channel: 2, outlierShare: 0 });
-            assert.ok(comparison.outliers > 100, `only ${comparison.outliers} pixels changed`);
-            const state = await heroState(page);
-            const moment = await heroMoment(page);
-            await page.waitForTimeout(300);
-            assert.deepEqual(await heroState(page), state, 'the state holds still while the picture plays');
-            assert.ok(await heroMoment(page) > moment, 'the moment on screen moves on');
-        });
-
-        for (const [time, width, height] of [[HERO.stillTime, 128, 64], [15, 96, 72]]) {
-            test(`the primary march and its sunlight match the float64 twin at pixel centres (time ${time}, ${width}×${height})`, async (t) => {
-                const report = await compareWithTwin(page, time, width, height);
-                const detail = JSON.stringify(report);
-                t.diagnostic(detail);
-                assert.ok(report.compared > 0.7 * width * height, detail);
-                assert.ok(report.hits > 0.4 * report.compared, detail);
-                assert.equal(report.statusMismatches, 0, detail);
-                assert.equal(report.depthMismatches, 0, detail);
-                assert.ok(report.stepsOffByMoreThanOne <= 0.01 * report.hits, detail);
-                assert.ok(report.sunlightOff <= 0.01 * report.hits, detail);
-            });
-        }
-
-        for (const [name, time, width, height] of [['still', HERO.stillTime, 384, 192], ['apart', 15, 384, 192], ['phone', 21, 240, 180]] as const) {
-            test(`matches its golden image held at time ${time}: ${name}`, async () => {
-                await setWidgetState(page, 'hero', { paused: true, time });
-                const image = await renderWidget(page, 'hero', width, height);
-                const result = checkGolden(`hero-${name}`, image, TOLERANCE[backend], { canUpdate: backend === 'llvmpipe' });
-                assert.ok(result.ok, result.message);
-            });
-        }
-
-        test('a permalink holds one exact moment, still', async () => {
-            const { page: held, problems } = await openPage(browser, `${site.url}index.html#hero?paused=1&time=15`);
-            await waitForWidgets(held);
-            assert.deepEqual(await heroState(held), { paused: true, time: 15 });
-            const first = await renderWidget(held, 'hero', 96, 48);
-            await held.waitForTimeout(400);
-            const second = await renderWidget(held, 'hero', 96, 48);
-            assert.equal(compareImages(second, first, { channel: 0, outlierShare: 0 }).outliers, 0);
-            assert.deepEqual(problems.console, []);
-            await held.close();
-        });
-
-        test('under prefers-reduced-motion it draws one still frame at the chosen moment', async () => {
-            const context = await browser.newContext({ reducedMotion: 'reduce', viewport: { width: 1100, height: 900 } });
-            const still = await context.newPage();
-            await still.goto(`${site.url}index.html`);
-            await waitForWidgets(still);
-            assert.deepEqual(await heroState(still), { paused: true, time: HERO.stillTime });
-            const first = await renderWidget(still, 'hero', 96, 48);
-            await still.waitForTimeout(600);
-            const second = await renderWidget(still, 'hero', 96, 48);
-            assert.equal(compareImages(second, first, { channel: 0, outlierShare: 0 }).outliers, 0);
-            assert.match(await still.locator('[data-widget="hero"] output').textContent() ?? '', /reduced motion/);
-            await context.close();
-        });
-
-        test('turning on reduced motion while it plays stops it at the chosen moment', async () => {
-            await setWidgetState(page, 'hero', { paused: false });
-            // Media query lists hear a change oldest first, so once this new one has heard it the widget's has too.
-            const emulate = async (reducedMotion: 'reduce' | 'no-preference') => {
-                await page.evaluate(() => {
-                    const heard = new Promise((resolve) => matchMedia('(prefers-reduced-motion: reduce)').addEventListener('change', resolve, { once: true }));
-                    Object.assign(window, { motionChangeHeard: heard });
-                });
-                await page.emulateMedia({ reducedMotion });
-                await page.evaluate(() => (window as unknown as { motionChangeHeard: Promise<unknown> }).motionChangeHeard);
-            };
-            await emulate('reduce');
-            assert.deepEqual(await heroState(page), { paused: true, time: HERO.stillTime });
-            await emulate('no-preference');
-            assert.deepEqual(await heroState(page), { paused: true, time: HERO.stillTime }, 'it stays still until the reader presses Play');
-        });
-
-        test('the pause button holds the moment on screen, and Play goes on from it, by pointer and by keyboard', async () => {
-            await setWidgetState(page, 'hero', { paused: false });
-            const button = page.locator('[data-widget="hero"] .knob-button');
-            await button.click();
-            const held = await heroState(page);
-            assert.equal(held.paused, true);
-            assert.match(await button.textContent() ?? '', /Play/);
-            await page.waitForTimeout(300);
-            assert.equal(await heroMoment(page), held.time, 'the picture moved while paused');
-            await button.focus();
-            await page.keyboard.press('Space');
-            assert.deepEqual(await heroState(page), { paused: false, time: held.time }, 'playing starts from the held moment');
-            // A software back end under load may take a while to draw the next frame.
-            await page.waitForFunction((heldTime) => {
-                const figure = document.querySelector<HTMLElement>('figure[data-widget="hero"]')!;
-                return (window.signedDistance.widgets.get(figure) as unknown as { moment(): number }).moment() !== heldTime;
-            }, held.time, { timeout: 10_000 });
-            const resumed = await heroMoment(page);
-            assert.ok(resumed > held.time && resumed < held.time + 5, `resumed at ${resumed} from ${held.time}`);
-            await setWidgetState(page, 'hero', { paused: true });
-        });
-
-        test('the time slider moves the picture by keyboard', async () => {
-            await setWidgetState(page, 'hero', { paused: true, time: 0 });
-            const slider = page.locator('[data-widget="hero"] input[type="range"]');
-            await slider.focus();
-            for (let i = 0; i < 10; i++) await page.keyboard.press('ArrowRight');
-            assert.ok(Math.abs((await heroState(page)).time - 0.5) < 1e-9);
-            assert.match(await page.locator('[data-widget="hero"] .knob-label').textContent() ?? '', /^time = 0\.5 s$/);
-        });
+forEachBackend('landing hero', 'index.html', (session) => {
+    test('the hero is ready and animating on load', async () => {
+        assert.equal(await session.page.locator('figure[data-widget="hero"]').getAttribute('data-state'), 'ready');
+        assert.equal((await heroState(session.page)).paused, false);
     });
-}
+
+    test('the picture changes between two moments while it animates', async () => {
+        await setWidgetState(session.page, 'hero', { paused: false });
+        const first = await renderWidget(session.page, 'hero', 160, 80);
+        await session.page.waitForTimeout(600);
+        const second = await renderWidget(session.page, 'hero', 160, 80);
+        const comparison = compareImages(second, first, { channel: 2, outlierShare: 0 });
+        assert.ok(comparison.outliers > 100, `only ${comparison.outliers} pixels changed`);
+        const state = await heroState(session.page);
+        const moment = await heroMoment(session.page);
+        await session.page.waitForTimeout(300);
+        assert.deepEqual(await heroState(session.page), state, 'the state holds still while the picture plays');
+        assert.ok(await heroMoment(session.page) > moment, 'the moment on screen moves on');
+    });
+
+    for (const [time, width, height] of [[HERO.stillTime, 128, 64], [15, 96, 72]]) {
+        test(`the primary march and its sunlight match the float64 twin at pixel centres (time ${time}, ${width}×${height})`, async (t) => {
+            const report = await compareWithTwin(session.page, time, width, height);
+            const detail = JSON.stringify(report);
+            t.diagnostic(detail);
+            assert.ok(report.compared > 0.7 * width * height, detail);
+            assert.ok(report.hits > 0.4 * report.compared, detail);
+            assert.equal(report.statusMismatches, 0, detail);
+            assert.equal(report.depthMismatches, 0, detail);
+            assert.ok(report.stepsOffByMoreThanOne <= 0.01 * report.hits, detail);
+            assert.ok(report.sunlightOff <= 0.01 * report.hits, detail);
+        });
+    }
+
+    goldenTests(session, 'hero', [
+        ['still', { paused: true, time: HERO.stillTime }, [384, 192]], ['apart', { paused: true, time: 15 }, [384, 192]], ['phone', { paused: true, time: 21 }, [240, 180]],
+    ]);
+
+    test('a permalink holds one exact moment, still', async () => {
+        const { page: held, problems: heldProblems } = await openPage(session.browser, `${session.site.url}index.html#hero?paused=1&time=15`);
+        await waitForWidgets(held);
+        assert.deepEqual(await heroState(held), { paused: true, time: 15 });
+        const first = await renderWidget(held, 'hero', 96, 48);
+        await held.waitForTimeout(400);
+        const second = await renderWidget(held, 'hero', 96, 48);
+        assert.equal(compareImages(second, first, { channel: 0, outlierShare: 0 }).outliers, 0);
+        assert.deepEqual(heldProblems.console, []);
+        await held.close();
+    });
+
+    test('under prefers-reduced-motion it draws one still frame at the chosen moment', async () => {
+        const context = await session.browser.newContext({ reducedMotion: 'reduce', viewport: { width: 1100, height: 900 } });
+        const still = await context.newPage();
+        await still.goto(`${session.site.url}index.html`);
+        await waitForWidgets(still);
+        assert.deepEqual(await heroState(still), { paused: true, time: HERO.stillTime });
+        const first = await renderWidget(still, 'hero', 96, 48);
+        await still.waitForTimeout(600);
+        const second = await renderWidget(still, 'hero', 96, 48);
+        assert.equal(compareImages(second, first, { channel: 0, outlierShare: 0 }).outliers, 0);
+        assert.match(await still.locator('[data-widget="hero"] output').textContent() ?? '', /reduced motion/);
+        await context.close();
+    });
+
+    test('turning on reduced motion while it plays stops it at the chosen moment', async () => {
+        await setWidgetState(session.page, 'hero', { paused: false });
+        // Media query lists hear a change oldest first, so once this new one has heard it the widget's has too.
+        const emulate = async (reducedMotion: 'reduce' | 'no-preference') => {
+            await session.page.evaluate(() => {
+                const heard = new Promise((resolve) => matchMedia('(prefers-reduced-motion: reduce)').addEventListener('change', resolve, { once: true }));
+                Object.assign(window, { motionChangeHeard: heard });
+            });
+            await session.page.emulateMedia({ reducedMotion });
+            await session.page.evaluate(() => (window as unknown as { motionChangeHeard: Promise<unknown> }).motionChangeHeard);
+        };
+        await emulate('reduce');
+        assert.deepEqual(await heroState(session.page), { paused: true, time: HERO.stillTime });
+        await emulate('no-preference');
+        assert.deepEqual(await heroState(session.page), { paused: true, time: HERO.stillTime }, 'it stays still until the reader presses Play');
+    });
+
+    test('the pause button holds the moment on screen, and Play goes on from it, by pointer and by keyboard', async () => {
+        await setWidgetState(session.page, 'hero', { paused: false });
+        const button = session.page.locator('[data-widget="hero"] .knob-button');
+        await button.click();
+        const held = await heroState(session.page);
+        assert.equal(held.paused, true);
+        assert.match(await button.textContent() ?? '', /Play/);
+        await session.page.waitForTimeout(300);
+        assert.equal(await heroMoment(session.page), held.time, 'the picture moved while paused');
+        await button.focus();
+        await session.page.keyboard.press('Space');
+        assert.deepEqual(await heroState(session.page), { paused: false, time: held.time }, 'playing starts from the held moment');
+        // A software back end under load may take a while to draw the next frame.
+        await session.page.waitForFunction((heldTime) => {
+            const figure = document.querySelector<HTMLElement>('figure[data-widget="hero"]')!;
+            return (window.signedDistance.widgets.get(figure) as unknown as { moment(): number }).moment() !== heldTime;
+        }, held.time, { timeout: 10_000 });
+        const resumed = await heroMoment(session.page);
+        assert.ok(resumed > held.time && resumed < held.time + 5, `resumed at ${resumed} from ${held.time}`);
+        await setWidgetState(session.page, 'hero', { paused: true });
+    });
+
+    test('the time slider moves the picture by keyboard', async () => {
+        await setWidgetState(session.page, 'hero', { paused: true, time: 0 });
+        const slider = session.page.locator('[data-widget="hero"] input[type="range"]');
+        await slider.focus();
+        for (let i = 0; i < 10; i++) await session.page.keyboard.press('ArrowRight');
+        assert.ok(Math.abs((await heroState(session.page)).time - 0.5) < 1e-9);
+        assert.match(await session.page.locator('[data-widget="hero"] .knob-label').textContent() ?? '', /^time = 0\.5 s$/);
+    });
+});

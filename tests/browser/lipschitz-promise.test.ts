@@ -1,11 +1,10 @@
 // The Lipschitz figure on both back ends: the box's field against its twin, goldens, the yellow
 // circles never crossing the box in the GPU's own field, and both probes moved by pointer and keys.
-import { after, before, describe, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { Browser, Page } from 'playwright-core';
-import { BACKENDS, type Backend, type Site, waitForWidgets, closeSite, openWidgetPage } from '../helpers/browser.ts';
-import { TOLERANCE, checkGolden } from '../helpers/images.ts';
-import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
+import { waitForWidgets } from '../helpers/browser.ts';
+import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, mouseDrag, widgetState } from '../helpers/plane.ts';
 import { PROMISE, promiseField, promiseSides } from '../../lib/scenes/lipschitz-promise.ts';
 import { planePixel, planePoint } from '../../lib/plane.ts';
@@ -13,76 +12,63 @@ import type { Vec2 } from '../../lib/vec.ts';
 
 const WIDGET = 'lipschitz-promise';
 
-for (const backend of Object.keys(BACKENDS) as Backend[]) {
-    describe(`Lipschitz promise on ${backend}`, () => {
-        let browser: Browser, site: Site, page: Page;
-        before(async () => ({ browser, site, page } = await openWidgetPage(backend, 'levels/1-distance.html')));
-        after(() => closeSite({ browser, site }));
-
-        test('the field matches the float64 twin at pixel centres', async () => {
-            const report = await compareChannel(page, WIDGET, 160, 80, 0, (c, res) => promiseField(planePoint(c, res, PROMISE.halfHeight)));
-            assert.equal(report.compared, 160 * 80);
-            assert.ok(report.worst < 2e-6, JSON.stringify(report));
-        });
-
-        for (const [name, state] of [['default', {}], ['one-inside', { px: 0.2, py: 0.1, qx: 1.3, qy: 0.9 }]] as const) {
-            test(`matches its golden image: ${name}`, async () => {
-                await setWidgetState(page, WIDGET, { px: -1.25, py: 0.55, qx: 0.95, qy: -0.6, ...state });
-                const image = await renderWidget(page, WIDGET, 320, 160);
-                const result = checkGolden(`${WIDGET}-${name}`, image, TOLERANCE[backend], { canUpdate: backend === 'llvmpipe' });
-                assert.ok(result.ok, result.message);
-            });
-        }
-
-        for (const [px, py] of [[-1.25, 0.55], [1.4, -0.9], [0.1, 0.05], [0.75, 0.5]]) {
-            test(`every GPU pixel on the safety circle around (${px}, ${py}) is on the probe's side of the box`, async () => {
-                await setWidgetState(page, WIDGET, { px, py });
-                const [width, height] = [320, 160];
-                const raw = await renderRaw(page, WIDGET, width, height);
-                const pixel = planePixel([width, height], PROMISE.halfHeight);
-                const f = promiseField([px, py]);
-                let onCircle = 0;
-                let wrongSide = 0;
-                for (let y = 0; y < height; y++) {
-                    for (let x = 0; x < width; x++) {
-                        const p = planePoint([x + 0.5, y + 0.5], [width, height], PROMISE.halfHeight);
-                        if (Math.abs(Math.hypot(p[0] - px, p[1] - py) - Math.abs(f)) > 0.5 * pixel) continue;
-                        onCircle++;
-                        // A pixel half a pixel off the circle may be half a pixel over the line.
-                        if (Math.sign(f) * raw.data[(y * width + x) * 4] < -0.5 * pixel) wrongSide++;
-                    }
-                }
-                assert.ok(onCircle > 20, `only ${onCircle} pixels on the circle`);
-                assert.equal(wrongSide, 0);
-            });
-        }
-
-        test('the readout states both sides of the promise, and dragging q with the mouse changes them as the geometry says', async () => {
-            await page.reload();
-            await waitForWidgets(page);
-            const target: Vec2 = [0.2, 0.1];
-            await mouseDrag(page, WIDGET, [0.95, -0.6], target, PROMISE.halfHeight);
-            const state = await widgetState(page, WIDGET);
-            const q: Vec2 = [Number(state.qx), Number(state.qy)];
-            assert.ok(Math.hypot(q[0] - target[0], q[1] - target[1]) < 0.02, JSON.stringify(state));
-            assert.deepEqual([state.px, state.py], [-1.25, 0.55], 'p moved too');
-            const { change, distance } = promiseSides([-1.25, 0.55], q);
-            const readout = await page.locator(`[data-widget="${WIDGET}"] output`).nth(1).textContent();
-            assert.equal(readout, `|f(p) − f(q)| = ${change.toFixed(3)} ≤ |p − q| = ${distance.toFixed(3)}`);
-        });
-
-        test('p starts selected, Space switches to q, and the arrow keys move only the selected probe', async () => {
-            await page.reload();
-            await waitForWidgets(page);
-            await setWidgetState(page, WIDGET, { px: -1, py: 0.5, qx: 1, qy: -0.5 });
-            await page.locator(`[data-widget="${WIDGET}"] canvas`).focus();
-            await page.keyboard.press('ArrowRight');
-            await page.keyboard.press(' ');
-            await page.keyboard.press('ArrowDown');
-            await page.keyboard.press('ArrowDown');
-            const state = await widgetState(page, WIDGET);
-            assert.ok(Math.abs(Number(state.px) + 0.98) < 1e-9 && state.py === 0.5, JSON.stringify(state));
-            assert.ok(state.qx === 1 && Math.abs(Number(state.qy) + 0.54) < 1e-9, JSON.stringify(state));
-        });
+forEachBackend('Lipschitz promise', 'levels/1-distance.html', (session) => {
+    test('the field matches the float64 twin at pixel centres', async () => {
+        const report = await compareChannel(session.page, WIDGET, 160, 80, 0, (c, res) => promiseField(planePoint(c, res, PROMISE.halfHeight)));
+        assert.equal(report.compared, 160 * 80);
+        assert.ok(report.worst < 2e-6, JSON.stringify(report));
     });
-}
+
+    goldenTests(session, WIDGET, [['default', { px: -1.25, py: 0.55, qx: 0.95, qy: -0.6 }], ['one-inside', { px: 0.2, py: 0.1, qx: 1.3, qy: 0.9 }]]);
+
+    for (const [px, py] of [[-1.25, 0.55], [1.4, -0.9], [0.1, 0.05], [0.75, 0.5]]) {
+        test(`every GPU pixel on the safety circle around (${px}, ${py}) is on the probe's side of the box`, async () => {
+            await setWidgetState(session.page, WIDGET, { px, py });
+            const [width, height] = [320, 160];
+            const raw = await renderRaw(session.page, WIDGET, width, height);
+            const pixel = planePixel([width, height], PROMISE.halfHeight);
+            const f = promiseField([px, py]);
+            let onCircle = 0;
+            let wrongSide = 0;
+            for (let y = 0; y < height; y++) {
+                for (let x = 0; x < width; x++) {
+                    const p = planePoint([x + 0.5, y + 0.5], [width, height], PROMISE.halfHeight);
+                    if (Math.abs(Math.hypot(p[0] - px, p[1] - py) - Math.abs(f)) > 0.5 * pixel) continue;
+                    onCircle++;
+                    // A pixel half a pixel off the circle may be half a pixel over the line.
+                    if (Math.sign(f) * raw.data[(y * width + x) * 4] < -0.5 * pixel) wrongSide++;
+                }
+            }
+            assert.ok(onCircle > 20, `only ${onCircle} pixels on the circle`);
+            assert.equal(wrongSide, 0);
+        });
+    }
+
+    test('the readout states both sides of the promise, and dragging q with the mouse changes them as the geometry says', async () => {
+        await session.page.reload();
+        await waitForWidgets(session.page);
+        const target: Vec2 = [0.2, 0.1];
+        await mouseDrag(session.page, WIDGET, [0.95, -0.6], target, PROMISE.halfHeight);
+        const state = await widgetState(session.page, WIDGET);
+        const q: Vec2 = [Number(state.qx), Number(state.qy)];
+        assert.ok(Math.hypot(q[0] - target[0], q[1] - target[1]) < 0.02, JSON.stringify(state));
+        assert.deepEqual([state.px, state.py], [-1.25, 0.55], 'p moved too');
+        const { change, distance } = promiseSides([-1.25, 0.55], q);
+        const readout = await session.page.locator(`[data-widget="${WIDGET}"] output`).nth(1).textContent();
+        assert.equal(readout, `|f(p) − f(q)| = ${change.toFixed(3)} ≤ |p − q| = ${distance.toFixed(3)}`);
+    });
+
+    test('p starts selected, Space switches to q, and the arrow keys move only the selected probe', async () => {
+        await session.page.reload();
+        await waitForWidgets(session.page);
+        await setWidgetState(session.page, WIDGET, { px: -1, py: 0.5, qx: 1, qy: -0.5 });
+        await session.page.locator(`[data-widget="${WIDGET}"] canvas`).focus();
+        await session.page.keyboard.press('ArrowRight');
+        await session.page.keyboard.press(' ');
+        await session.page.keyboard.press('ArrowDown');
+        await session.page.keyboard.press('ArrowDown');
+        const state = await widgetState(session.page, WIDGET);
+        assert.ok(Math.abs(Number(state.px) + 0.98) < 1e-9 && state.py === 0.5, JSON.stringify(state));
+        assert.ok(state.qx === 1 && Math.abs(Number(state.qy) + 0.54) < 1e-9, JSON.stringify(state));
+    });
+});

@@ -3,11 +3,8 @@
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser } from 'playwright-core';
-import { readdirSync } from 'node:fs';
-import { join } from 'node:path';
-import { BACKENDS, type Backend, ROOT, type Site, openPage, rendererOf, waitForWidgets, closeSite, openSite } from '../helpers/browser.ts';
-
-const pages = ['index.html', ...readdirSync(join(ROOT, 'dist/levels')).filter((f) => f.endsWith('.html')).map((f) => `levels/${f}`)];
+import { BACKENDS, type Backend, type Site, openPage, rendererOf, waitForWidgets, closeSite, openSite } from '../helpers/browser.ts';
+import { PAGES } from '../helpers/pages.ts';
 
 for (const backend of Object.keys(BACKENDS) as Backend[]) {
     describe(`every page on ${backend}`, () => {
@@ -22,7 +19,7 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
             await page.close();
         });
 
-        for (const path of pages) {
+        for (const path of PAGES) {
             test(`${path} loads with every widget ready and nothing on the console`, async () => {
                 const { page, problems } = await openPage(browser, site.url + path);
                 await waitForWidgets(page);

@@ -1,19 +1,18 @@
 // The sphere-trace stepper on both back ends: the GPU's own march of the reader's ray ends where
 // the float64 twin's does, its picture is the blob's slice, its goldens hold, and dragging and
 // keyboard aiming change the step count as the geometry says (head-on few, grazing many).
-import { after, before, describe, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { Browser, Page } from 'playwright-core';
+import type { Page } from 'playwright-core';
 import { PNG } from 'pngjs';
-import { BACKENDS, type Backend, type PageProblems, type Site, waitForWidgets, closeSite, openWidgetPage } from '../helpers/browser.ts';
-import { TOLERANCE, checkGolden } from '../helpers/images.ts';
+import { waitForWidgets } from '../helpers/browser.ts';
+import { assertGolden, forEachBackend } from '../helpers/suite.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
-import { type MarchOptions, type MarchResult, raymarch } from '../../lib/march.ts';
+import { MARCH_STATUS_BY_CODE, type MarchOptions, type MarchResult, raymarch } from '../../lib/march.ts';
 import { raymarchAutoRelaxed, raymarchOverRelaxed } from '../../lib/march-relaxed.ts';
 import { type SlicePlane, sliceField } from '../../lib/scenes/blob.ts';
 import { STEPPER, rayDirection2, stepperCanvasPoint, stepperPoint } from '../../lib/scenes/sphere-stepper.ts';
 
-const STATUS = { 1: 'hit', 2: 'miss', 3: 'out-of-steps' } as Record<number, string>;
 const DEGREE = Math.PI / 180;
 
 type StepperView = { plane: SlicePlane; origin: [number, number]; angle: number; options: MarchOptions; result: MarchResult; shown: string; status: string };
@@ -45,213 +44,206 @@ async function stageImage(page: Page) {
     return { width: png.width, height: png.height, data: new Uint8Array(png.data) };
 }
 
-for (const backend of Object.keys(BACKENDS) as Backend[]) {
-    describe(`sphere-trace stepper on ${backend}`, () => {
-        let browser: Browser, site: Site, page: Page, problems: PageProblems;
-        before(async () => ({ browser, site, page, problems } = await openWidgetPage(backend, 'levels/3-march.html')));
-        after(() => closeSite({ browser, site }));
+forEachBackend('sphere-trace stepper', 'levels/3-march.html', (session) => {
+    const rays: [string, Record<string, number>][] = [
+        ['the default ray', {}],
+        ['a head-on ray', { angle: -4.76 * DEGREE }],
+        ['a grazing ray', { angle: -22.45 * DEGREE }],
+        ['a ray that misses', { angle: -40 * DEGREE }],
+        ['a ray from inside the blob', { originX: 0.2, originY: -0.15 }],
+        ['a ray cut short by MAX_STEPS', { angle: -22.45 * DEGREE, maxSteps: 6 }],
+        ['a ray with a loose epsilon', { angle: -22.45 * DEGREE, epsilon: 0.05 }],
+    ];
+    for (const [name, patch] of rays) {
+        test(`the GPU's own march ends where the twin's does: ${name}`, async () => {
+            await setWidgetState(session.page, 'sphere-stepper', { originX: STEPPER.defaultRay.origin[0], originY: STEPPER.defaultRay.origin[1], angle: STEPPER.defaultRay.angle, ...STEPPER.march, ...patch });
+            const view = await readStepper(session.page);
+            const twin = twinMarch(view);
+            assert.deepEqual(view.result, twin, 'the widget marches with the twin');
+            const raw = await renderRaw(session.page, 'sphere-stepper', 64, 32);
+            const [, t, steps, status] = raw.data.slice(0, 4);
+            assert.equal(MARCH_STATUS_BY_CODE[status], twin.status);
+            assert.equal(steps, twin.steps);
+            assert.ok(Math.abs(t - twin.t) <= 1e-5 * (1 + twin.t), `GPU t = ${t}, twin t = ${twin.t}`);
+        });
+    }
 
-        const rays: [string, Record<string, number>][] = [
-            ['the default ray', {}],
-            ['a head-on ray', { angle: -4.76 * DEGREE }],
-            ['a grazing ray', { angle: -22.45 * DEGREE }],
-            ['a ray that misses', { angle: -40 * DEGREE }],
-            ['a ray from inside the blob', { originX: 0.2, originY: -0.15 }],
-            ['a ray cut short by MAX_STEPS', { angle: -22.45 * DEGREE, maxSteps: 6 }],
-            ['a ray with a loose epsilon', { angle: -22.45 * DEGREE, epsilon: 0.05 }],
-        ];
-        for (const [name, patch] of rays) {
-            test(`the GPU's own march ends where the twin's does: ${name}`, async () => {
-                await setWidgetState(page, 'sphere-stepper', { originX: STEPPER.defaultRay.origin[0], originY: STEPPER.defaultRay.origin[1], angle: STEPPER.defaultRay.angle, ...STEPPER.march, ...patch });
-                const view = await readStepper(page);
-                const twin = twinMarch(view);
-                assert.deepEqual(view.result, twin, 'the widget marches with the twin');
-                const raw = await renderRaw(page, 'sphere-stepper', 64, 32);
-                const [, t, steps, status] = raw.data.slice(0, 4);
-                assert.equal(STATUS[status], twin.status);
-                assert.equal(steps, twin.steps);
-                assert.ok(Math.abs(t - twin.t) <= 1e-5 * (1 + twin.t), `GPU t = ${t}, twin t = ${twin.t}`);
-            });
+    test('the picture is the field of the slice at every pixel centre', async () => {
+        const view = await readStepper(session.page);
+        const [width, height] = [160, 80];
+        const raw = await renderRaw(session.page, 'sphere-stepper', width, height);
+        const field = sliceField(view.plane);
+        let worst = 0;
+        for (let y = 0; y < height; y++) {
+            for (let x = 0; x < width; x++) worst = Math.max(worst, Math.abs(raw.data[(y * width + x) * 4] - field(stepperPoint([x + 0.5, y + 0.5], [width, height]))));
         }
-
-        test('the picture is the field of the slice at every pixel centre', async () => {
-            const view = await readStepper(page);
-            const [width, height] = [160, 80];
-            const raw = await renderRaw(page, 'sphere-stepper', width, height);
-            const field = sliceField(view.plane);
-            let worst = 0;
-            for (let y = 0; y < height; y++) {
-                for (let x = 0; x < width; x++) worst = Math.max(worst, Math.abs(raw.data[(y * width + x) * 4] - field(stepperPoint([x + 0.5, y + 0.5], [width, height]))));
-            }
-            assert.ok(worst < 2e-6, `field off by ${worst}`);
-        });
-
-        for (const [name, patch] of [['default', {}], ['grazing', { angle: -22.45 * DEGREE }]] as const) {
-            test(`matches its golden image: ${name}`, async () => {
-                await page.reload();
-                await waitForWidgets(page);
-                await setWidgetState(page, 'sphere-stepper', patch);
-                await page.locator('[data-widget="sphere-stepper"] .stage').scrollIntoViewIfNeeded();
-                const result = checkGolden(`sphere-stepper-${name}`, await stageImage(page), TOLERANCE[backend], { canUpdate: backend === 'llvmpipe' });
-                assert.ok(result.ok, result.message);
-            });
-        }
-
-        test('dragging the start and aiming with the pointer: head-on costs few steps, grazing many', async () => {
-            await page.reload();
-            await waitForWidgets(page);
-            const overlay = page.locator('[data-widget="sphere-stepper"] .stepper-overlay');
-            await overlay.scrollIntoViewIfNeeded();
-            const box = (await overlay.boundingBox())!;
-            const size: [number, number] = [box.width, box.height];
-            const onScreen = (q: [number, number]) => { const c = stepperCanvasPoint(q, size); return [box.x + c[0], box.y + c[1]] as const; };
-            // Drag the start from where it is to (−1.5, 0.2).
-            const from = onScreen([-1.6, 0]);
-            const to = onScreen([-1.5, 0.2]);
-            await page.mouse.move(from[0], from[1]);
-            await page.mouse.down();
-            await page.mouse.move(to[0], to[1], { steps: 6 });
-            await page.mouse.up();
-            let view = await readStepper(page);
-            const pixel = 2 * STEPPER.halfHeight / Math.min(...size);
-            assert.ok(Math.abs(view.origin[0] + 1.5) <= pixel && Math.abs(view.origin[1] - 0.2) <= pixel, `start at ${view.origin}`);
-            assert.ok(Math.abs(view.angle - STEPPER.defaultRay.angle) < 1e-12, 'dragging the start does not turn the ray');
-            // Aim at the big sphere's centre: head-on.
-            const aimAt = async (q: [number, number]) => {
-                const at = onScreen(q);
-                await page.mouse.move(at[0], at[1]);
-                await page.mouse.down();
-                await page.mouse.up();
-                return readStepper(page);
-            };
-            view = await aimAt([0.2, -0.15]);
-            assert.equal(view.result.status, 'hit');
-            assert.deepEqual(view.result, twinMarch(view));
-            const headOn = view.result.steps;
-            assert.ok(headOn <= 4, `head-on took ${headOn} steps`);
-            // Aim along the tangent to the big sphere's lower side, a hair inside it: grazing.
-            const centre: [number, number] = [0.2, -0.15];
-            const toCentre = [centre[0] - view.origin[0], centre[1] - view.origin[1]];
-            const distance = Math.hypot(toCentre[0], toCentre[1]);
-            const tangent = Math.atan2(toCentre[1], toCentre[0]) - Math.asin((0.55 - 0.004) / distance);
-            const far = 1.9; // aim at a point well past the sphere, so one pixel is a small angle
-            view = await aimAt([view.origin[0] + far * Math.cos(tangent), view.origin[1] + far * Math.sin(tangent)]);
-            assert.deepEqual(view.result, twinMarch(view));
-            assert.ok(view.result.steps >= 4 * headOn, `grazing took ${view.result.steps} steps, head-on ${headOn}`);
-            assert.equal(view.shown, `steps = ${view.result.steps}`);
-        });
-
-        test('keyboard aiming: arrow keys move the start, Q and E turn it, and the count follows the geometry', async () => {
-            await page.reload();
-            await waitForWidgets(page);
-            const overlay = page.locator('[data-widget="sphere-stepper"] .stepper-overlay');
-            await overlay.focus();
-            assert.equal(await page.evaluate(() => document.activeElement?.className), 'stepper-overlay');
-            await page.keyboard.press('ArrowUp');
-            await page.keyboard.press('ArrowRight');
-            let view = await readStepper(page);
-            assert.ok(Math.abs(view.origin[0] + 1.55) < 1e-9 && Math.abs(view.origin[1] - 0.05) < 1e-9, `start at ${view.origin}`);
-            await page.keyboard.press('ArrowDown');
-            await page.keyboard.press('ArrowLeft');
-            // From 8.6° to −5.4°: about the direction of the big sphere's centre.
-            for (let i = 0; i < 14; i++) await page.keyboard.press('e');
-            view = await readStepper(page);
-            assert.ok(Math.abs(view.angle - (STEPPER.defaultRay.angle - 14 * DEGREE)) < 1e-9);
-            const headOn = view.result.steps;
-            assert.ok(headOn <= 4 && view.result.status === 'hit', `head-on: ${JSON.stringify(view.result)}`);
-            // 17° further clockwise the ray skims the big sphere's lower side.
-            for (let i = 0; i < 17; i++) await page.keyboard.press(i % 2 ? 'E' : 'Shift+ArrowRight');
-            view = await readStepper(page);
-            assert.deepEqual(view.result, twinMarch(view));
-            assert.ok(view.result.steps >= 4 * headOn, `grazing: ${view.result.steps} steps, head-on ${headOn}`);
-            await page.keyboard.press('q');
-            assert.ok(Math.abs((await readStepper(page)).angle - (STEPPER.defaultRay.angle - 30 * DEGREE)) < 1e-9);
-        });
-
-        test('step, play and reset walk the march, and the status says where it stands', async () => {
-            await page.reload();
-            await waitForWidgets(page);
-            const figure = page.locator('[data-widget="sphere-stepper"]');
-            const button = (name: string) => figure.getByRole('button', { name, exact: true });
-            const total = (await readStepper(page)).result.steps;
-            assert.equal(await figure.locator('.stepper-status').getAttribute('aria-live'), 'polite');
-            await button('Reset').click();
-            let view = await readStepper(page);
-            assert.equal(view.shown, 'steps = 0');
-            assert.match(view.status, /^ready/);
-            await button('Step').click();
-            await button('Step').click();
-            view = await readStepper(page);
-            assert.equal(view.shown, 'steps = 2');
-            assert.equal(view.status, 'marching…');
-            await button('Play').click();
-            // One step about every 300 ms: the count passes through the steps in between.
-            const seen = new Set<string>();
-            for (let polls = 0; polls < 100 && !view.status.startsWith('hit'); polls++) {
-                await page.waitForTimeout(100);
-                view = await readStepper(page);
-                seen.add(view.shown);
-            }
-            assert.ok(seen.size >= 3, `play showed only ${[...seen].join(', ')}`);
-            assert.equal(view.shown, `steps = ${total}`);
-            assert.equal(view.status, `hit at t = ${view.result.t.toFixed(3)}`);
-            await page.emulateMedia({ reducedMotion: 'reduce' });
-            await button('Reset').click();
-            await button('Play').click();
-            view = await readStepper(page);
-            assert.equal(view.shown, `steps = ${total}`, 'with reduced motion, play shows every step at once');
-            await page.emulateMedia({ reducedMotion: 'no-preference' });
-            await setWidgetState(page, 'sphere-stepper', { angle: -40 * DEGREE });
-            assert.match((await readStepper(page)).status, /^miss: t = [\d.]+ passed the far limit 8\.0$/);
-            await setWidgetState(page, 'sphere-stepper', { angle: -22.45 * DEGREE, maxSteps: 5 });
-            assert.match((await readStepper(page)).status, /^out of steps: all MAX_STEPS = 5 used/);
-        });
-
-        test('the convergence box plots the stepper’s ray marched three ways, with the counts the twins give', async () => {
-            await page.reload();
-            await waitForWidgets(page);
-            await page.locator('#convergence summary').click();
-            const box = page.locator('[data-plot="sphere-stepper-convergence"]');
-            const counts = async () => (await box.locator('.convergence-count').allTextContents());
-            for (const [angle, omega] of [[STEPPER.defaultRay.angle, 1.6], [-22.45 * DEGREE, 1.6], [-30 * DEGREE, 1.3]]) {
-                await setWidgetState(page, 'sphere-stepper', { angle });
-                const slider = box.locator('input[type="range"]');
-                await slider.fill(String(omega));
-                const view = await readStepper(page);
-                const map = sliceField(view.plane);
-                const rd = rayDirection2(view.angle);
-                const plain = raymarch(map, view.origin, rd, view.options);
-                const relaxed = raymarchOverRelaxed(map, view.origin, rd, { ...view.options, omega });
-                const auto = raymarchAutoRelaxed(map, view.origin, rd, view.options);
-                const [first, second, third] = await counts();
-                assert.match(first, new RegExp(`^ω = 1 \\(the library\\): ${plain.steps} evaluations`));
-                assert.equal(view.result.steps, plain.steps, 'the stepper itself stays at ω = 1');
-                assert.match(second, new RegExp(`^ω = ${omega.toFixed(2)} with fall-back: ${relaxed.steps} evaluations`));
-                assert.match(third, new RegExp(`^automatic relaxation: ${auto.steps} evaluations`));
-                assert.equal(await box.locator('circle.series-relaxed').count(), relaxed.steps, 'one point per evaluation');
-            }
-        });
-
-        test('its code panel shows the library’s 2D raymarch loop with the knobs as set', async () => {
-            await page.locator('[data-widget="sphere-stepper"]').scrollIntoViewIfNeeded();
-            await setWidgetState(page, 'sphere-stepper', { maxSteps: 40, epsilon: 0.002, far: 6 });
-            // The panel follows the next frame drawn on screen; wait for it rather than for a fixed count of frames.
-            await page.waitForFunction(() => {
-                const figure = document.querySelector<HTMLElement>('figure[data-widget="sphere-stepper"]')!;
-                return window.signedDistance.widgets.get(figure)!.source?.source.includes('#define MAX_STEPS 40') === true;
-            }, null, { timeout: 10_000 });
-            const source = await page.evaluate(() => {
-                const figure = document.querySelector<HTMLElement>('figure[data-widget="sphere-stepper"]')!;
-                return window.signedDistance.widgets.get(figure)!.source?.source ?? '';
-            });
-            assert.match(source, /#define MAX_STEPS 40\n#define SURFACE_EPSILON 0\.002\n#define FAR_LIMIT 6\.0/);
-            assert.match(source, /March raymarch\(vec2 ro, vec2 rd\)/);
-            assert.doesNotMatch(source, /vec3 rd\)/, 'only the 2D march is compiled in');
-        });
-
-        test('nothing reached the console', () => {
-            assert.deepEqual(problems.console, []);
-            assert.deepEqual(problems.foreignRequests, []);
-        });
+        assert.ok(worst < 2e-6, `field off by ${worst}`);
     });
-}
+
+    for (const [name, patch] of [['default', {}], ['grazing', { angle: -22.45 * DEGREE }]] as const) {
+        test(`matches its golden image: ${name}`, async () => {
+            await session.page.reload();
+            await waitForWidgets(session.page);
+            await setWidgetState(session.page, 'sphere-stepper', patch);
+            await session.page.locator('[data-widget="sphere-stepper"] .stage').scrollIntoViewIfNeeded();
+            assertGolden(`sphere-stepper-${name}`, await stageImage(session.page), session.backend);
+        });
+    }
+
+    test('dragging the start and aiming with the pointer: head-on costs few steps, grazing many', async () => {
+        await session.page.reload();
+        await waitForWidgets(session.page);
+        const overlay = session.page.locator('[data-widget="sphere-stepper"] .stepper-overlay');
+        await overlay.scrollIntoViewIfNeeded();
+        const box = (await overlay.boundingBox())!;
+        const size: [number, number] = [box.width, box.height];
+        const onScreen = (q: [number, number]) => { const c = stepperCanvasPoint(q, size); return [box.x + c[0], box.y + c[1]] as const; };
+        // Drag the start from where it is to (−1.5, 0.2).
+        const from = onScreen([-1.6, 0]);
+        const to = onScreen([-1.5, 0.2]);
+        await session.page.mouse.move(from[0], from[1]);
+        await session.page.mouse.down();
+        await session.page.mouse.move(to[0], to[1], { steps: 6 });
+        await session.page.mouse.up();
+        let view = await readStepper(session.page);
+        const pixel = 2 * STEPPER.halfHeight / Math.min(...size);
+        assert.ok(Math.abs(view.origin[0] + 1.5) <= pixel && Math.abs(view.origin[1] - 0.2) <= pixel, `start at ${view.origin}`);
+        assert.ok(Math.abs(view.angle - STEPPER.defaultRay.angle) < 1e-12, 'dragging the start does not turn the ray');
+        // Aim at the big sphere's centre: head-on.
+        const aimAt = async (q: [number, number]) => {
+            const at = onScreen(q);
+            await session.page.mouse.move(at[0], at[1]);
+            await session.page.mouse.down();
+            await session.page.mouse.up();
+            return readStepper(session.page);
+        };
+        view = await aimAt([0.2, -0.15]);
+        assert.equal(view.result.status, 'hit');
+        assert.deepEqual(view.result, twinMarch(view));
+        const headOn = view.result.steps;
+        assert.ok(headOn <= 4, `head-on took ${headOn} steps`);
+        // Aim along the tangent to the big sphere's lower side, a hair inside it: grazing.
+        const centre: [number, number] = [0.2, -0.15];
+        const toCentre = [centre[0] - view.origin[0], centre[1] - view.origin[1]];
+        const distance = Math.hypot(toCentre[0], toCentre[1]);
+        const tangent = Math.atan2(toCentre[1], toCentre[0]) - Math.asin((0.55 - 0.004) / distance);
+        const far = 1.9; // aim at a point well past the sphere, so one pixel is a small angle
+        view = await aimAt([view.origin[0] + far * Math.cos(tangent), view.origin[1] + far * Math.sin(tangent)]);
+        assert.deepEqual(view.result, twinMarch(view));
+        assert.ok(view.result.steps >= 4 * headOn, `grazing took ${view.result.steps} steps, head-on ${headOn}`);
+        assert.equal(view.shown, `steps = ${view.result.steps}`);
+    });
+
+    test('keyboard aiming: arrow keys move the start, Q and E turn it, and the count follows the geometry', async () => {
+        await session.page.reload();
+        await waitForWidgets(session.page);
+        const overlay = session.page.locator('[data-widget="sphere-stepper"] .stepper-overlay');
+        await overlay.focus();
+        assert.equal(await session.page.evaluate(() => document.activeElement?.className), 'stepper-overlay');
+        await session.page.keyboard.press('ArrowUp');
+        await session.page.keyboard.press('ArrowRight');
+        let view = await readStepper(session.page);
+        assert.ok(Math.abs(view.origin[0] + 1.55) < 1e-9 && Math.abs(view.origin[1] - 0.05) < 1e-9, `start at ${view.origin}`);
+        await session.page.keyboard.press('ArrowDown');
+        await session.page.keyboard.press('ArrowLeft');
+        // From 8.6° to −5.4°: about the direction of the big sphere's centre.
+        for (let i = 0; i < 14; i++) await session.page.keyboard.press('e');
+        view = await readStepper(session.page);
+        assert.ok(Math.abs(view.angle - (STEPPER.defaultRay.angle - 14 * DEGREE)) < 1e-9);
+        const headOn = view.result.steps;
+        assert.ok(headOn <= 4 && view.result.status === 'hit', `head-on: ${JSON.stringify(view.result)}`);
+        // 17° further clockwise the ray skims the big sphere's lower side.
+        for (let i = 0; i < 17; i++) await session.page.keyboard.press(i % 2 ? 'E' : 'Shift+ArrowRight');
+        view = await readStepper(session.page);
+        assert.deepEqual(view.result, twinMarch(view));
+        assert.ok(view.result.steps >= 4 * headOn, `grazing: ${view.result.steps} steps, head-on ${headOn}`);
+        await session.page.keyboard.press('q');
+        assert.ok(Math.abs((await readStepper(session.page)).angle - (STEPPER.defaultRay.angle - 30 * DEGREE)) < 1e-9);
+    });
+
+    test('step, play and reset walk the march, and the status says where it stands', async () => {
+        await session.page.reload();
+        await waitForWidgets(session.page);
+        const figure = session.page.locator('[data-widget="sphere-stepper"]');
+        const button = (name: string) => figure.getByRole('button', { name, exact: true });
+        const total = (await readStepper(session.page)).result.steps;
+        assert.equal(await figure.locator('.stepper-status').getAttribute('aria-live'), 'polite');
+        await button('Reset').click();
+        let view = await readStepper(session.page);
+        assert.equal(view.shown, 'steps = 0');
+        assert.match(view.status, /^ready/);
+        await button('Step').click();
+        await button('Step').click();
+        view = await readStepper(session.page);
+        assert.equal(view.shown, 'steps = 2');
+        assert.equal(view.status, 'marching…');
+        await button('Play').click();
+        // One step about every 300 ms: the count passes through the steps in between.
+        const seen = new Set<string>();
+        for (let polls = 0; polls < 100 && !view.status.startsWith('hit'); polls++) {
+            await session.page.waitForTimeout(100);
+            view = await readStepper(session.page);
+            seen.add(view.shown);
+        }
+        assert.ok(seen.size >= 3, `play showed only ${[...seen].join(', ')}`);
+        assert.equal(view.shown, `steps = ${total}`);
+        assert.equal(view.status, `hit at t = ${view.result.t.toFixed(3)}`);
+        await session.page.emulateMedia({ reducedMotion: 'reduce' });
+        await button('Reset').click();
+        await button('Play').click();
+        view = await readStepper(session.page);
+        assert.equal(view.shown, `steps = ${total}`, 'with reduced motion, play shows every step at once');
+        await session.page.emulateMedia({ reducedMotion: 'no-preference' });
+        await setWidgetState(session.page, 'sphere-stepper', { angle: -40 * DEGREE });
+        assert.match((await readStepper(session.page)).status, /^miss: t = [\d.]+ passed the far limit 8\.0$/);
+        await setWidgetState(session.page, 'sphere-stepper', { angle: -22.45 * DEGREE, maxSteps: 5 });
+        assert.match((await readStepper(session.page)).status, /^out of steps: all MAX_STEPS = 5 used/);
+    });
+
+    test('the convergence box plots the stepper’s ray marched three ways, with the counts the twins give', async () => {
+        await session.page.reload();
+        await waitForWidgets(session.page);
+        await session.page.locator('#convergence summary').click();
+        const box = session.page.locator('[data-plot="sphere-stepper-convergence"]');
+        const counts = async () => (await box.locator('.convergence-count').allTextContents());
+        for (const [angle, omega] of [[STEPPER.defaultRay.angle, 1.6], [-22.45 * DEGREE, 1.6], [-30 * DEGREE, 1.3]]) {
+            await setWidgetState(session.page, 'sphere-stepper', { angle });
+            const slider = box.locator('input[type="range"]');
+            await slider.fill(String(omega));
+            const view = await readStepper(session.page);
+            const map = sliceField(view.plane);
+            const rd = rayDirection2(view.angle);
+            const plain = raymarch(map, view.origin, rd, view.options);
+            const relaxed = raymarchOverRelaxed(map, view.origin, rd, { ...view.options, omega });
+            const auto = raymarchAutoRelaxed(map, view.origin, rd, view.options);
+            const [first, second, third] = await counts();
+            assert.match(first, new RegExp(`^ω = 1 \\(the library\\): ${plain.steps} evaluations`));
+            assert.equal(view.result.steps, plain.steps, 'the stepper itself stays at ω = 1');
+            assert.match(second, new RegExp(`^ω = ${omega.toFixed(2)} with fall-back: ${relaxed.steps} evaluations`));
+            assert.match(third, new RegExp(`^automatic relaxation: ${auto.steps} evaluations`));
+            assert.equal(await box.locator('circle.series-relaxed').count(), relaxed.steps, 'one point per evaluation');
+        }
+    });
+
+    test('its code panel shows the library’s 2D raymarch loop with the knobs as set', async () => {
+        await session.page.locator('[data-widget="sphere-stepper"]').scrollIntoViewIfNeeded();
+        await setWidgetState(session.page, 'sphere-stepper', { maxSteps: 40, epsilon: 0.002, far: 6 });
+        // The panel follows the next frame drawn on screen; wait for it rather than for a fixed count of frames.
+        await session.page.waitForFunction(() => {
+            const figure = document.querySelector<HTMLElement>('figure[data-widget="sphere-stepper"]')!;
+            return window.signedDistance.widgets.get(figure)!.source?.source.includes('#define MAX_STEPS 40') === true;
+        }, null, { timeout: 10_000 });
+        const source = await session.page.evaluate(() => {
+            const figure = document.querySelector<HTMLElement>('figure[data-widget="sphere-stepper"]')!;
+            return window.signedDistance.widgets.get(figure)!.source?.source ?? '';
+        });
+        assert.match(source, /#define MAX_STEPS 40\n#define SURFACE_EPSILON 0\.002\n#define FAR_LIMIT 6\.0/);
+        assert.match(source, /March raymarch\(vec2 ro, vec2 rd\)/);
+        assert.doesNotMatch(source, /vec3 rd\)/, 'only the 2D march is compiled in');
+    });
+
+    test('nothing reached the console', () => {
+        assert.deepEqual(session.problems.console, []);
+        assert.deepEqual(session.problems.foreignRequests, []);
+    });
+});

@@ -2,6 +2,7 @@
 // every console message, page error and foreign request collected for the test to assert on.
 import { type Browser, type Page, chromium } from 'playwright-core';
 import { join } from 'node:path';
+import { ROOT } from './root.ts';
 // @ts-expect-error: a plain JavaScript module of the project's scripts.
 import { serve } from '../../scripts/static-server.mjs';
 
@@ -17,7 +18,8 @@ export const BACKENDS: Record<Backend, { flags: string[]; renderer: RegExp }> = 
     swiftshader: { flags: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader'], renderer: /SwiftShader/ },
 };
 
-export const ROOT = process.env.SIGNED_DISTANCE_ROOT ?? process.cwd();
+// Re-exported for the tests that still take it from here; new code imports ./root.ts.
+export { ROOT };
 
 export async function launch(backend: Backend | 'no-webgl', extraFlags: string[] = []): Promise<Browser> {
     const flags = backend === 'no-webgl' ? ['--disable-webgl', '--disable-3d-apis'] : BACKENDS[backend].flags;

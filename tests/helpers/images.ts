@@ -3,7 +3,7 @@
 import { PNG } from 'pngjs';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { ROOT } from './browser.ts';
+import { ROOT } from './root.ts';
 
 export type Rgba = { width: number; height: number; data: Uint8Array };
 

@@ -2,6 +2,7 @@
 // centres, and pointer, touch and keyboard input at field coordinates through lib/plane.ts.
 import type { Page } from 'playwright-core';
 import { renderRaw } from './widgets.ts';
+import { onBorder } from './twin-compare.ts';
 import type { Rgba } from './images.ts';
 import { planeToPointer } from '../../lib/plane.ts';
 import type { Vec2 } from '../../lib/vec.ts';
@@ -24,8 +25,7 @@ export async function compareChannel(
     for (let y = 0; y < height; y++) {
         for (let x = 0; x < width; x++) {
             const i = y * width + x;
-            const neighbours = [[x - 1, y], [x + 1, y], [x, y - 1], [x, y + 1]].filter(([nx, ny]) => nx >= 0 && ny >= 0 && nx < width && ny < height);
-            if (neighbours.some(([nx, ny]) => Math.abs(twin[ny * width + nx] - twin[i]) > jump)) {
+            if (onBorder(width, height, x, y, (nx, ny) => Math.abs(twin[ny * width + nx] - twin[i]) > jump)) {
                 report.masked++;
                 continue;
             }

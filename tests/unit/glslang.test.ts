@@ -10,7 +10,7 @@ import { type Defines, composeShader } from '../../lib/glsl/compose.ts';
 import { linkShader } from '../../lib/glsl/link.ts';
 import { mapCompileLog } from '../../lib/glsl/log.ts';
 import { marchDefines } from '../../widgets/parts/march-knobs.ts';
-import { ROOT } from '../helpers/browser.ts';
+import { ROOT } from '../helpers/root.ts';
 
 const SHADERS = join(ROOT, 'shaders');
 const read = (path: string) => (existsSync(join(SHADERS, path)) ? readFileSync(join(SHADERS, path), 'utf8') : undefined);

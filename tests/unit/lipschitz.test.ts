@@ -9,7 +9,7 @@ import type { FieldLabel } from '../../lib/labels.ts';
 import { operatorLabels } from '../../lib/ops.ts';
 import { primitiveLabels } from '../../lib/sdf.ts';
 import type { Vec } from '../../lib/vec.ts';
-import { ROOT } from '../helpers/browser.ts';
+import { ROOT } from '../helpers/root.ts';
 import { seededRandom } from '../helpers/random.ts';
 
 const SAMPLES = 4000;

@@ -2,17 +2,14 @@
 // no inline script, handler or style, and every internal link and fragment resolves.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync, readFileSync, readdirSync } from 'node:fs';
+import { existsSync, readFileSync } from 'node:fs';
 import { dirname, join, normalize } from 'node:path';
-import { ROOT } from '../helpers/browser.ts';
-
-const DIST = join(ROOT, 'dist');
-const pages = ['index.html', ...readdirSync(join(DIST, 'levels')).filter((f) => f.endsWith('.html')).map((f) => `levels/${f}`)];
+import { DIST, PAGES } from '../helpers/pages.ts';
 const html = (page: string) => readFileSync(join(DIST, page), 'utf8');
 const ids = (text: string) => new Set([...text.matchAll(/\sid="([^"]+)"/g)].map((m) => m[1]));
 
 describe('the built site', () => {
-    for (const page of pages) {
+    for (const page of PAGES) {
         test(`${page}: a CSP whose script policy allows no inline or eval`, () => {
             const csp = /<meta http-equiv="Content-Security-Policy" content="([^"]+)"/.exec(html(page))?.[1];
             assert.ok(csp, 'no CSP meta tag');

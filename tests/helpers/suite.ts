@@ -1,0 +1,44 @@
+// The frame most browser tests share: one describe per software back end around a page of the site
+// opened with every widget ready, and golden-image cases run inside it.
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { BACKENDS, type Backend, type WidgetPage, closeSite, openWidgetPage } from './browser.ts';
+import { type Rgba, TOLERANCE, checkGolden } from './images.ts';
+import { renderWidget, setWidgetState } from './widgets.ts';
+
+export type BackendSession = WidgetPage & { backend: Backend };
+
+/**
+ * Runs `body` once per back end inside `describe("<subject> on <backend>")`, with `path` opened
+ * before its tests and closed after them. The session's fields are set once `before` has run.
+ */
+export function forEachBackend(subject: string, path: string, body: (session: BackendSession) => void): void {
+    for (const backend of Object.keys(BACKENDS) as Backend[]) {
+        describe(`${subject} on ${backend}`, () => {
+            const session = { backend } as BackendSession;
+            before(async () => Object.assign(session, await openWidgetPage(backend, path)));
+            after(() => closeSite(session));
+            body(session);
+        });
+    }
+}
+
+/** Checks an image against golden `name` at the back end's tolerance; only llvmpipe may rewrite it. */
+export function assertGolden(name: string, image: Rgba, backend: Backend): void {
+    const result = checkGolden(name, image, TOLERANCE[backend], { canUpdate: backend === 'llvmpipe' });
+    assert.ok(result.ok, result.message);
+}
+
+/** A golden case: its name, the state it sets and the size it renders at (320 × 160 unless given). */
+export type GoldenCase = readonly [name: string, state: Readonly<Record<string, unknown>>, size?: readonly [number, number]];
+
+/** One test per case: `widget` after the case's state, rendered offscreen, against golden `<widget>-<name>`. */
+export function goldenTests(session: BackendSession, widget: string, cases: readonly GoldenCase[], prepare?: () => Promise<void>): void {
+    for (const [name, state, [width, height] = [320, 160]] of cases) {
+        test(`matches its golden image: ${name}`, async () => {
+            await prepare?.();
+            await setWidgetState(session.page, widget, state);
+            assertGolden(`${widget}-${name}`, await renderWidget(session.page, widget, width, height), session.backend);
+        });
+    }
+}
