@@ -1,9 +1,10 @@
 // Every page for every reader: labelled controls, a visible keyboard focus, text contrast at WCAG AA
 // in the light and the dark theme, and layouts without sideways scrolling from phone to wide desktop.
-import { after, before, describe, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { Browser, Page } from 'playwright-core';
-import { type Site, waitForWidgets, closeSite, openSite } from '../helpers/browser.ts';
+import type { Page } from 'playwright-core';
+import { waitForWidgets } from '../helpers/browser.ts';
+import { describeWithSite } from '../helpers/suite.ts';
 import { PAGES } from '../helpers/pages.ts';
 
 /** Text elements whose contrast against their effective background falls below 4.5:1. */
@@ -34,16 +35,11 @@ function lowContrast(page: Page): Promise<string[]> {
     });
 }
 
-describe('accessibility on llvmpipe', () => {
-    let browser: Browser;
-    let site: Site;
-    before(async () => ({ browser, site } = await openSite('llvmpipe')));
-    after(() => closeSite({ browser, site }));
-
+describeWithSite('accessibility on llvmpipe', 'llvmpipe', (session) => {
     for (const path of PAGES) {
         test(`${path}: every control has an accessible name`, async () => {
-            const page = await browser.newPage();
-            await page.goto(site.url + path);
+            const page = await session.browser.newPage();
+            await page.goto(session.site.url + path);
             await waitForWidgets(page);
             const unnamed = await page.locator('input, button, select, summary, [tabindex]').evaluateAll((nodes) =>
                 nodes.filter((node) => {
@@ -57,8 +53,8 @@ describe('accessibility on llvmpipe', () => {
 
         for (const colorScheme of ['light', 'dark'] as const) {
             test(`${path}: text contrast meets WCAG AA in the ${colorScheme} theme`, async () => {
-                const page = await browser.newPage({ colorScheme });
-                await page.goto(site.url + path);
+                const page = await session.browser.newPage({ colorScheme });
+                await page.goto(session.site.url + path);
                 await waitForWidgets(page);
                 await page.locator('details').evaluateAll((all) => all.forEach((d) => ((d as HTMLDetailsElement).open = true)));
                 assert.deepEqual(await lowContrast(page), []);
@@ -70,8 +66,8 @@ describe('accessibility on llvmpipe', () => {
 
         test(`${path}: no sideways scrolling from a 360 px phone to a 1600 px desktop`, async () => {
             for (const width of [360, 768, 1600]) {
-                const page = await browser.newPage({ viewport: { width, height: 800 } });
-                await page.goto(site.url + path);
+                const page = await session.browser.newPage({ viewport: { width, height: 800 } });
+                await page.goto(session.site.url + path);
                 await waitForWidgets(page);
                 const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
                 assert.ok(overflow <= 0, `${width} px: ${overflow} px too wide`);
@@ -81,8 +77,8 @@ describe('accessibility on llvmpipe', () => {
     }
 
     test('the keyboard focus is visible on links, sliders and buttons', async () => {
-        const page = await browser.newPage();
-        await page.goto(`${site.url}levels/3-march.html`);
+        const page = await session.browser.newPage();
+        await page.goto(`${session.site.url}levels/3-march.html`);
         await waitForWidgets(page);
         const seen = new Set<string>();
         for (let i = 0; i < 40 && seen.size < 3; i++) {

@@ -1,25 +1,20 @@
 // What a reader can do to a page: slam every slider to its ends and hold a key down, share a
 // permalink, paste garbage into the URL, and save a widget's picture as a PNG.
-import { after, before, describe, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { Browser } from 'playwright-core';
 import { readFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
-import { type Site, openPage, waitForWidgets, closeSite, openSite } from '../helpers/browser.ts';
+import { openPage, waitForWidgets } from '../helpers/browser.ts';
+import { describeWithSite } from '../helpers/suite.ts';
 import { PAGES, widgetsOn } from '../helpers/pages.ts';
 
 const BROKEN = /NaN|Infinity|undefined|null/;
 const widgetPages = PAGES.filter((p) => widgetsOn(p).length > 0);
 
-describe('reader input on llvmpipe', () => {
-    let browser: Browser;
-    let site: Site;
-    before(async () => ({ browser, site } = await openSite('llvmpipe')));
-    after(() => closeSite({ browser, site }));
-
+describeWithSite('reader input on llvmpipe', 'llvmpipe', (session) => {
     for (const path of widgetPages) {
         test(`${path}: Home, End and a held key on every slider give finite readouts`, async () => {
-            const { page, problems } = await openPage(browser, site.url + path);
+            const { page, problems } = await openPage(session.browser, session.site.url + path);
             await waitForWidgets(page);
             const sliders = page.locator('figure[data-widget] input[type="range"]');
             for (let i = 0; i < (await sliders.count()); i++) {
@@ -40,7 +35,7 @@ describe('reader input on llvmpipe', () => {
         });
 
         test(`${path}: each widget's state round-trips through its permalink`, async () => {
-            const { page } = await openPage(browser, site.url + path);
+            const { page } = await openPage(session.browser, session.site.url + path);
             await waitForWidgets(page);
             for (const [index, name] of widgetsOn(path).entries()) {
                 const figure = page.locator('figure[data-widget]').nth(index);
@@ -54,7 +49,7 @@ describe('reader input on llvmpipe', () => {
                 const url = page.url();
                 assert.match(url, new RegExp(`#${name}`));
                 const state = await figure.evaluate((f) => JSON.stringify(window.signedDistance.widgets.get(f as HTMLElement)!.state));
-                const shared = await browser.newPage({ viewport: { width: 1100, height: 900 } });
+                const shared = await session.browser.newPage({ viewport: { width: 1100, height: 900 } });
                 await shared.goto(url);
                 await waitForWidgets(shared);
                 const reopened = await shared.locator('figure[data-widget]').nth(index).evaluate((f) => JSON.stringify(window.signedDistance.widgets.get(f as HTMLElement)!.state));
@@ -66,12 +61,12 @@ describe('reader input on llvmpipe', () => {
 
         test(`${path}: garbage, NaN, huge numbers and markup in the URL fall back to defaults`, async () => {
             const [first] = widgetsOn(path);
-            const { page: clean } = await openPage(browser, site.url + path);
+            const { page: clean } = await openPage(session.browser, session.site.url + path);
             await waitForWidgets(clean);
             const defaults = await clean.locator('figure[data-widget]').first().evaluate((f) => JSON.stringify(window.signedDistance.widgets.get(f as HTMLElement)!.state));
             await clean.close();
             for (const hash of [`${first}?%%%`, `${first}?sliceZ=NaN&steps=1e999`, `${first}?x=<img src=x onerror=alert(1)>`, '%E0%A4%A', `${first}?${'a=1&'.repeat(500)}`]) {
-                const { page, problems } = await openPage(browser, `${site.url}${path}#${hash}`);
+                const { page, problems } = await openPage(session.browser, `${session.site.url}${path}#${hash}`);
                 await waitForWidgets(page);
                 const state = await page.locator('figure[data-widget]').first().evaluate((f) => window.signedDistance.widgets.get(f as HTMLElement)!.state as Record<string, unknown>);
                 for (const value of Object.values(state)) assert.ok(typeof value !== 'number' || Number.isFinite(value), `${hash}: ${JSON.stringify(state)}`);
@@ -83,7 +78,7 @@ describe('reader input on llvmpipe', () => {
         });
 
         test(`${path}: every widget's picture can be saved as a PNG`, async () => {
-            const { page } = await openPage(browser, site.url + path);
+            const { page } = await openPage(session.browser, session.site.url + path);
             await waitForWidgets(page);
             for (const [index, name] of widgetsOn(path).entries()) {
                 const figure = page.locator('figure[data-widget]').nth(index);

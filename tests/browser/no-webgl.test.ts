@@ -1,20 +1,15 @@
 // With WebGL switched off (Chromium's --disable-webgl --disable-3d-apis) every lesson stays whole:
 // each widget says so briefly and shows a still picture computed by the float64 twin.
-import { after, before, describe, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { Browser } from 'playwright-core';
-import { type Site, openPage, closeSite, openSite } from '../helpers/browser.ts';
+import { openPage } from '../helpers/browser.ts';
+import { describeWithSite } from '../helpers/suite.ts';
 import { PAGES, widgetsOn } from '../helpers/pages.ts';
 
-describe('without WebGL2', () => {
-    let browser: Browser;
-    let site: Site;
-    before(async () => ({ browser, site } = await openSite('no-webgl')));
-    after(() => closeSite({ browser, site }));
-
+describeWithSite('without WebGL2', 'no-webgl', (session) => {
     for (const path of PAGES) {
         test(`${path}: the text is whole and every widget shows a note and a still from the twin`, async () => {
-            const { page, problems } = await openPage(browser, site.url + path);
+            const { page, problems } = await openPage(session.browser, session.site.url + path);
             assert.ok((await page.locator('main p').count()) >= 2, 'the lesson text is missing');
             for (const [index, name] of widgetsOn(path).entries()) {
                 const figure = page.locator('figure[data-widget]').nth(index);

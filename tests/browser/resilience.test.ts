@@ -1,13 +1,14 @@
 // What a browser can do to a page: lose every widget's context and give it back (same pixels
 // after), hold many widgets on one page (never more than 8 live contexts), and leave the page idle
 // (nothing draws).
-import { after, before, describe, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { Browser, Page } from 'playwright-core';
+import type { Page } from 'playwright-core';
 import { cpSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { type Site, openPage, waitForWidgets, closeSite, openSite } from '../helpers/browser.ts';
+import { openPage, waitForWidgets } from '../helpers/browser.ts';
+import { describeWithSite } from '../helpers/suite.ts';
 import { DIST, PAGES, widgetsOn } from '../helpers/pages.ts';
 import { renderWidget } from '../helpers/widgets.ts';
 // @ts-expect-error: a plain JavaScript module of the project's scripts.
@@ -34,15 +35,10 @@ async function loseAndRestore(page: Page, index: number): Promise<void> {
     await page.waitForFunction((index) => document.querySelectorAll<HTMLElement>('figure[data-widget]')[index].dataset.state === 'ready', index);
 }
 
-describe('resilience on llvmpipe', () => {
-    let browser: Browser;
-    let site: Site;
-    before(async () => ({ browser, site } = await openSite('llvmpipe')));
-    after(() => closeSite({ browser, site }));
-
+describeWithSite('resilience on llvmpipe', 'llvmpipe', (session) => {
     for (const path of PAGES.filter((p) => widgetsOn(p).length > 0)) {
         test(`${path}: every widget recovers from a lost context with the same pixels`, async () => {
-            const { page, problems } = await openPage(browser, site.url + path);
+            const { page, problems } = await openPage(session.browser, session.site.url + path);
             // Animated widgets hold one moment, so the pixels before and after the loss can be compared.
             await page.emulateMedia({ reducedMotion: 'reduce' });
             await waitForWidgets(page);
@@ -68,7 +64,7 @@ describe('resilience on llvmpipe', () => {
         const filler = '<p>Filler text that keeps the figures apart, so only a few are on screen at once.</p>'.repeat(6);
         writeFileSync(join(folder, 'levels/many.html'), level.replace(/<main>[\s\S]*<\/main>/, `<main>${Array(12).fill(figure + filler).join('')}</main>`));
         const manySite = await serve(folder);
-        const page = await browser.newPage({ viewport: { width: 900, height: 700 } });
+        const page = await session.browser.newPage({ viewport: { width: 900, height: 700 } });
         const errors: string[] = [];
         page.on('console', (message) => message.type() === 'error' && errors.push(message.text()));
         // Count the contexts the page itself creates, without creating any.
@@ -102,7 +98,7 @@ describe('resilience on llvmpipe', () => {
 
     for (const path of PAGES) {
         test(`${path}: nothing draws while the page is idle (reduced motion)`, async () => {
-            const page = await browser.newPage({ viewport: { width: 1100, height: 900 }, reducedMotion: 'reduce' });
+            const page = await session.browser.newPage({ viewport: { width: 1100, height: 900 }, reducedMotion: 'reduce' });
             await page.addInitScript(() => {
                 const counter = { draws: 0 };
                 Object.assign(window, { drawCounter: counter });
@@ -112,7 +108,7 @@ describe('resilience on llvmpipe', () => {
                     return original.apply(this, args);
                 };
             });
-            await page.goto(site.url + path);
+            await page.goto(session.site.url + path);
             await waitForWidgets(page);
             await page.waitForTimeout(300);
             const start = await page.evaluate(() => (window as unknown as { drawCounter: { draws: number } }).drawCounter.draws);

@@ -7,8 +7,13 @@ import { readSiteMap, sitePages } from '../../scripts/site-frame.mjs';
 
 export const DIST = join(ROOT, 'dist');
 
-/** The landing page and every written level of the site map (site/levels.json), as the build writes them. */
-export const PAGES: string[] = sitePages(readSiteMap(ROOT));
+export type Level = { number: number; path: string; title: string; difficulty: number; prerequisites: number[]; promise: string; written: boolean };
+
+/** The site map, site/levels.json. */
+export const LEVELS: Level[] = readSiteMap(ROOT);
+
+/** The landing page and every written level, as the build writes them. */
+export const PAGES: string[] = sitePages(LEVELS);
 
 /** The data-widget names on a page, in document order. */
 export function widgetsOn(page: string): string[] {

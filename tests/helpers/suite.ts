@@ -1,8 +1,8 @@
-// The frame most browser tests share: one describe per software back end around a page of the site
-// opened with every widget ready, and golden-image cases run inside it.
+// The frames browser tests share: a describe around a browser and the served site, one per software
+// back end around a page opened with every widget ready, and golden-image cases run inside it.
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { BACKENDS, type Backend, type WidgetPage, closeSite, openWidgetPage } from './browser.ts';
+import { BACKENDS, type Backend, type BrowserSite, type WidgetPage, closeSite, openSite, openWidgetPage } from './browser.ts';
 import { type Rgba, TOLERANCE, checkGolden } from './images.ts';
 import { renderWidget, setWidgetState } from './widgets.ts';
 
@@ -41,4 +41,14 @@ export function goldenTests(session: BackendSession, widget: string, cases: read
             assertGolden(`${widget}-${name}`, await renderWidget(session.page, widget, width, height), session.backend);
         });
     }
+}
+
+/** `describe(title)` around a browser on `backend` and the served site, open for its tests. */
+export function describeWithSite(title: string, backend: Backend | 'no-webgl', body: (session: BrowserSite) => void): void {
+    describe(title, () => {
+        const session = {} as BrowserSite;
+        before(async () => Object.assign(session, await openSite(backend)));
+        after(() => closeSite(session));
+        body(session);
+    });
 }
