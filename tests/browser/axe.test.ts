@@ -1,13 +1,14 @@
 // Every page checked by a standard engine, axe-core, against WCAG 2.0 and 2.1 levels A and AA, in the
 // light and the dark theme, with every widget ready and every code panel and go-deeper box open.
-import { after, before, describe, test } from 'node:test';
+import { before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { type BrowserSite, waitForWidgets, closeSite, openSite } from '../helpers/browser.ts';
+import { waitForWidgets } from '../helpers/browser.ts';
 import { PAGES } from '../helpers/pages.ts';
 import { ROOT } from '../helpers/root.ts';
+import { describeWithSite } from '../helpers/suite.ts';
 
 const AXE = readFileSync(join(ROOT, 'node_modules/axe-core/axe.min.js'), 'utf8');
 const WCAG_A_AA = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'];
@@ -24,16 +25,13 @@ async function axeViolations(page: Page): Promise<string[]> {
 }
 
 for (const colorScheme of ['light', 'dark'] as const) {
-    describe(`axe-core, WCAG 2.1 A and AA, ${colorScheme} theme`, () => {
-        let session: BrowserSite;
+    describeWithSite(`axe-core, WCAG 2.1 A and AA, ${colorScheme} theme`, 'llvmpipe', (session) => {
         let page: Page;
         before(async () => {
-            session = await openSite('llvmpipe');
             // Only this test's context bypasses the CSP, to inject axe; tests/unit/site checks the CSP itself.
             const context = await session.browser.newContext({ colorScheme, bypassCSP: true, viewport: { width: 1100, height: 900 } });
             page = await context.newPage();
         });
-        after(() => closeSite(session));
 
         for (const path of PAGES) {
             test(`${path}: no violations`, async () => {
