@@ -91,7 +91,7 @@ export async function widgetSource(page: Page, widget: string): Promise<string> 
     }, widget);
 }
 
-/** A still painted from a float64 colour function as widgets/parts/fallback.ts paints it, top-down RGBA8. */
+/** A still painted from a float64 colour function as widgets/base/still.ts paints it, top-down RGBA8. */
 export function twinImage(width: number, height: number, colorAt: (fragCoord: Vec2, resolution: Vec2) => readonly number[]): Rgba {
     const data = new Uint8Array(width * height * 4);
     for (let y = 0; y < height; y++) {
