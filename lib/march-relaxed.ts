@@ -3,9 +3,9 @@
 // contract (relative epsilon, camera inside = hit at t = 0, out-of-steps, statuses for a bad
 // direction or field) and never step past a surface raymarch would find: a relaxed step is kept
 // only when the unbounding spheres of its two ends overlap, and otherwise the march backs up to
-// the safe point t_prev + f_prev, the exact back-step. `steps` and `visit` count every evaluation,
-// the rejected ones included.
-import { FLOAT32_RESOLUTION, type MarchOptions, type MarchResult, type MarchVisitor, isFinite32, lipschitzOf } from './march.ts';
+// the safe point t_prev + f_prev, the exact back-step, also when the step lands where the field is
+// not finite. `steps` counts every evaluation, the rejected ones included; `visit` sees every finite one.
+import { type MarchOptions, type MarchResult, type MarchVisitor, isFinite32, lipschitzOf, marchDirectionIsUsable, marchReachedSurface, marchStepLeftGap } from './march.ts';
 import { type Vec, along, dot } from './vec.ts';
 
 export type RelaxedOptions = MarchOptions & {
@@ -23,27 +23,25 @@ export const AUTO_RELAXATION_BETA = 0.3;
  */
 export function raymarchOverRelaxed<V extends Vec>(map: (p: V) => number, ro: V, rd: V, options: RelaxedOptions, visit?: MarchVisitor): MarchResult {
     const maxSteps = Number.isFinite(options.maxSteps) ? Math.max(0, Math.floor(options.maxSteps)) : 0;
-    const threshold = Math.max(options.epsilon, FLOAT32_RESOLUTION);
     const lipschitz = lipschitzOf(options);
     let omega = Number.isFinite(options.omega) ? Math.min(Math.max(options.omega, 1), 1.99) : 1;
     let t = 0;
     let tPrev = 0;
     let dPrev = 0;
     let step = 0;
-    const lengthSquared = dot(rd, rd);
-    if (!(lengthSquared > 0 && isFinite32(lengthSquared))) return { t: 0, steps: 0, status: 'miss' };
+    if (!marchDirectionIsUsable(dot(rd, rd))) return { t: 0, steps: 0, status: 'miss' };
     for (let i = 0; i < maxSteps; i++) {
         const d = map(along(ro, rd, t)) / lipschitz;
-        if (!isFinite32(d)) return { t, steps: i + 1, status: 'miss' };
-        visit?.(t, d);
-        // Only a relaxed step (longer than f_prev) can leave a gap between the two spheres.
-        if (step > dPrev && (d < 0 || step > dPrev + Math.abs(d))) {
+        if (isFinite32(d)) visit?.(t, d);
+        // Retreat before judging d: a relaxed step that lands where the field breaks down backs up.
+        if (marchStepLeftGap(step, dPrev, d)) {
             omega = 1;
             step = dPrev;
             t = tPrev + dPrev;
             continue;
         }
-        if (d <= threshold * t) return { t, steps: i + 1, status: 'hit' };
+        if (!isFinite32(d)) return { t, steps: i + 1, status: 'miss' };
+        if (marchReachedSurface(d, t, options.epsilon)) return { t, steps: i + 1, status: 'hit' };
         // t + d is known to be clear, so a relaxed step may not carry the ray past the far limit.
         if (t + d > options.far) return { t: t + d, steps: i + 1, status: 'miss' };
         tPrev = t;
@@ -63,27 +61,26 @@ export function raymarchOverRelaxed<V extends Vec>(map: (p: V) => number, ro: V,
  */
 export function raymarchAutoRelaxed<V extends Vec>(map: (p: V) => number, ro: V, rd: V, options: MarchOptions, visit?: MarchVisitor): MarchResult {
     const maxSteps = Number.isFinite(options.maxSteps) ? Math.max(0, Math.floor(options.maxSteps)) : 0;
-    const threshold = Math.max(options.epsilon, FLOAT32_RESOLUTION);
     const lipschitz = lipschitzOf(options);
     let slope = -1;
     let t = 0;
     let tPrev = 0;
     let dPrev = 0;
     let step = 0;
-    const lengthSquared = dot(rd, rd);
-    if (!(lengthSquared > 0 && isFinite32(lengthSquared))) return { t: 0, steps: 0, status: 'miss' };
+    if (!marchDirectionIsUsable(dot(rd, rd))) return { t: 0, steps: 0, status: 'miss' };
     for (let i = 0; i < maxSteps; i++) {
         const d = map(along(ro, rd, t)) / lipschitz;
-        if (!isFinite32(d)) return { t, steps: i + 1, status: 'miss' };
-        visit?.(t, d);
-        if (step > dPrev && (d < 0 || step > dPrev + Math.abs(d))) {
+        if (isFinite32(d)) visit?.(t, d);
+        // Retreat before judging d: a relaxed step that lands where the field breaks down backs up.
+        if (marchStepLeftGap(step, dPrev, d)) {
             slope = -1;
             step = dPrev;
             t = tPrev + dPrev;
             continue;
         }
+        if (!isFinite32(d)) return { t, steps: i + 1, status: 'miss' };
         if (i > 0) slope += AUTO_RELAXATION_BETA * ((d - dPrev) / step - slope);
-        if (d <= threshold * t) return { t, steps: i + 1, status: 'hit' };
+        if (marchReachedSurface(d, t, options.epsilon)) return { t, steps: i + 1, status: 'hit' };
         if (t + d > options.far) return { t: t + d, steps: i + 1, status: 'miss' };
         // m → 1 (the field growing as fast as it can) asks for an unbounded step: cap it at the far limit.
         const omega = Math.max(1, 2 / Math.max(1 - slope, 1e-6));

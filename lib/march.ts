@@ -23,23 +23,43 @@ export type MarchOptions = {
 export type MarchVisitor = (t: number, distance: number) => void;
 
 export const FLOAT32_RESOLUTION = 1.1920929e-7;
+/** The smallest normal float32; GPUs flush anything smaller to 0. */
+export const FLOAT32_MIN_NORMAL = 1.17549435e-38;
 
 export function raymarch<V extends Vec>(map: (p: V) => number, ro: V, rd: V, options: MarchOptions, visit?: MarchVisitor): MarchResult {
     const maxSteps = Number.isFinite(options.maxSteps) ? Math.max(0, Math.floor(options.maxSteps)) : 0;
-    const threshold = Math.max(options.epsilon, FLOAT32_RESOLUTION);
     const lipschitz = lipschitzOf(options);
     let t = 0;
-    const lengthSquared = dot(rd, rd);
-    if (!(lengthSquared > 0 && isFinite32(lengthSquared))) return { t: 0, steps: 0, status: 'miss' };
+    if (!marchDirectionIsUsable(dot(rd, rd))) return { t: 0, steps: 0, status: 'miss' };
     for (let i = 0; i < maxSteps; i++) {
         const d = map(along(ro, rd, t)) / lipschitz;
         if (!isFinite32(d)) return { t, steps: i + 1, status: 'miss' };
         visit?.(t, d);
-        if (d <= threshold * t) return { t, steps: i + 1, status: 'hit' };
+        if (marchReachedSurface(d, t, options.epsilon)) return { t, steps: i + 1, status: 'hit' };
         t += d;
         if (t > options.far) return { t, steps: i + 1, status: 'miss' };
     }
     return { t, steps: maxSteps, status: 'out-of-steps' };
+}
+
+/**
+ * marchDirectionIsUsable() of march.glsl: the squared length dot(rd, rd), rounded to float32 as the
+ * GPU computes it, is a normal finite number. |rd| below about 1e-19 squares to a subnormal, which
+ * the GPU flushes to 0 and rejects; so does the twin.
+ */
+export function marchDirectionIsUsable(lengthSquared: number): boolean {
+    const rounded = Math.fround(lengthSquared);
+    return rounded >= FLOAT32_MIN_NORMAL && isFinite32(rounded);
+}
+
+/** marchReachedSurface() of march.glsl: d within the relative band max(ε, 2⁻²³)·t. */
+export function marchReachedSurface(d: number, t: number, epsilon: number): boolean {
+    return d <= Math.max(epsilon, FLOAT32_RESOLUTION) * t;
+}
+
+/** marchStepLeftGap() of march.glsl: a relaxed step not covered by its two spheres, a non-finite d included. */
+export function marchStepLeftGap(step: number, dPrev: number, d: number): boolean {
+    return step > dPrev && (!isFinite32(d) || d < 0 || step > dPrev + d);
 }
 
 // Mirrors marchValueIsFinite() in march.glsl, whose bound is the float32 range.

@@ -1,12 +1,14 @@
-// Twin of shaders/tests/march-rays.frag: its fields (SCENE 1–6) with their uniforms, and its
+// Twin of shaders/tests/march-rays.frag: its fields (SCENE 1–7) with their uniforms, and its
 // marchers (MARCHER 0–2), so the numerics suite can say what each GPU ray must return.
 import { type MarchOptions, type MarchResult, raymarch } from '../march.ts';
 import { raymarchAutoRelaxed, raymarchOverRelaxed } from '../march-relaxed.ts';
 import { sdEllipsoid, sdPlane, sdSphere, sdTorus } from '../sdf.ts';
 import { type Vec3, sub } from '../vec.ts';
 
-export const SCENES = { sphere: 1, sphereGround: 2, torus: 3, ellipsoid: 4, plane: 5, stretchedPlate: 6 } as const;
+export const SCENES = { sphere: 1, sphereGround: 2, torus: 3, ellipsoid: 4, plane: 5, stretchedPlate: 6, brokenBeyond: 7 } as const;
 export const MARCHERS = { plain: 0, overRelaxed: 1, autoRelaxed: 2 } as const;
+/** Scene brokenBeyond is sphere + ground where x ≤ this, NaN beyond. */
+export const BROKEN_BEYOND_X = 0.3;
 /** The stretched plate's field grows 3 × as fast as distance. */
 export const STRETCHED_PLATE_LIPSCHITZ = 3;
 
@@ -27,6 +29,10 @@ export function sceneMap(scene: number, shape: Shape): (p: Vec3) => number {
         case SCENES.torus: return (p) => sdTorus(p, shape.ring, shape.tube);
         case SCENES.ellipsoid: return (p) => sdEllipsoid(p, shape.axes);
         case SCENES.plane: return (p) => sdPlane(p, shape.normal, shape.height);
+        case SCENES.brokenBeyond: {
+            const sphereGround = sceneMap(SCENES.sphereGround, shape);
+            return (p) => (p[0] > BROKEN_BEYOND_X ? Number.NaN : sphereGround(p));
+        }
         default: return (p) => STRETCHED_PLATE_LIPSCHITZ * (Math.abs(p[1]) - shape.tube);
     }
 }

@@ -1,4 +1,5 @@
-// shaders/march/march.glsl — what raymarch() returns, shared by its 3D and 2D forms.
+// shaders/march/march.glsl — what raymarch() returns, shared by its 3D and 2D forms, and the tests
+// every marcher shares: the direction guard, the hit test and the relaxed marchers' back-step test.
 /* use: struct March { float t; int steps; int status; } with status MARCH_HIT, MARCH_MISS or
    MARCH_OUT_OF_STEPS; steps counts evaluations of map(), whose values are divided by MAP_LIPSCHITZ */
 struct March {
@@ -19,8 +20,29 @@ const int MARCH_OUT_OF_STEPS = 3;
 
 // float32 carries 24 significant bits: a threshold below t · 2^-23 cannot be resolved at t.
 const float FLOAT32_RESOLUTION = 1.1920929e-7;
+// The smallest normal float32; GPUs flush anything smaller to 0.
+const float FLOAT32_MIN_NORMAL = 1.17549435e-38;
 
 // True for finite x; written as a comparison, which is false for NaN.
 bool marchValueIsFinite(float x) {
     return abs(x) < 3.0e38;
+}
+
+// A direction the march can follow, from its squared length dot(rd, rd): a normal finite float32.
+// A zero, non-finite or vanishing one (|rd| below about 1e-19, whose square flushes to 0) goes nowhere.
+bool marchDirectionIsUsable(float lengthSquared) {
+    return lengthSquared >= FLOAT32_MIN_NORMAL && marchValueIsFinite(lengthSquared);
+}
+
+// The hit test: the field below the relative band ε·t. At t = 0 the band is 0, so a camera inside
+// a surface (d < 0) is a hit at t = 0.
+bool marchReachedSurface(float d, float t) {
+    return d <= max(SURFACE_EPSILON, FLOAT32_RESOLUTION) * t;
+}
+
+// The relaxed marchers' back-step test: a step longer than dPrev leaves a gap between the spheres
+// of its two ends unless the new value d is finite, not inside, and covers the rest of the step.
+// A non-finite d is a gap too, so a step that lands where the field breaks down retreats first.
+bool marchStepLeftGap(float step, float dPrev, float d) {
+    return step > dPrev && (!marchValueIsFinite(d) || d < 0.0 || step > dPrev + d);
 }

@@ -5,12 +5,11 @@
 
 March raymarch(vec2 ro, vec2 rd) {
     float t = 0.0;
-    float lengthSquared = dot(rd, rd);
-    if (!(lengthSquared > 0.0 && marchValueIsFinite(lengthSquared))) return March(0.0, 0, MARCH_MISS);
+    if (!marchDirectionIsUsable(dot(rd, rd))) return March(0.0, 0, MARCH_MISS);
     for (int i = 0; i < MAX_STEPS; i++) {
         float d = map(ro + t * rd) / MAP_LIPSCHITZ;
         if (!marchValueIsFinite(d)) return March(t, i + 1, MARCH_MISS);
-        if (d <= max(SURFACE_EPSILON, FLOAT32_RESOLUTION) * t) return March(t, i + 1, MARCH_HIT);
+        if (marchReachedSurface(d, t)) return March(t, i + 1, MARCH_HIT);
         t += d;
         if (t > FAR_LIMIT) return March(t, i + 1, MARCH_MISS);
     }

@@ -12,19 +12,19 @@ March raymarchAutoRelaxed(vec3 ro, vec3 rd) {
     float tPrev = 0.0;
     float dPrev = 0.0;
     float step = 0.0;
-    float lengthSquared = dot(rd, rd);
-    if (!(lengthSquared > 0.0 && marchValueIsFinite(lengthSquared))) return March(0.0, 0, MARCH_MISS);
+    if (!marchDirectionIsUsable(dot(rd, rd))) return March(0.0, 0, MARCH_MISS);
     for (int i = 0; i < MAX_STEPS; i++) {
         float d = map(ro + t * rd) / MAP_LIPSCHITZ;
-        if (!marchValueIsFinite(d)) return March(t, i + 1, MARCH_MISS);
-        if (step > dPrev && (d < 0.0 || step > dPrev + abs(d))) {
+        // Retreat before judging d: a relaxed step that lands where the field breaks down backs up.
+        if (marchStepLeftGap(step, dPrev, d)) {
             slope = -1.0;
             step = dPrev;
             t = tPrev + dPrev;
             continue;
         }
+        if (!marchValueIsFinite(d)) return March(t, i + 1, MARCH_MISS);
         if (i > 0) slope += AUTO_RELAXATION_BETA * ((d - dPrev) / step - slope);
-        if (d <= max(SURFACE_EPSILON, FLOAT32_RESOLUTION) * t) return March(t, i + 1, MARCH_HIT);
+        if (marchReachedSurface(d, t)) return March(t, i + 1, MARCH_HIT);
         if (t + d > FAR_LIMIT) return March(t + d, i + 1, MARCH_MISS);
         // m → 1 (the field growing as fast as it can) asks for an unbounded step: cap it at the far limit.
         float omega = max(1.0, 2.0 / max(1.0 - slope, 1e-6));

@@ -10,19 +10,18 @@ March raymarchOverRelaxed(vec3 ro, vec3 rd, float omega) {
     float dPrev = 0.0;
     float step = 0.0;
     omega = clamp(omega, 1.0, 1.99);
-    float lengthSquared = dot(rd, rd);
-    if (!(lengthSquared > 0.0 && marchValueIsFinite(lengthSquared))) return March(0.0, 0, MARCH_MISS);
+    if (!marchDirectionIsUsable(dot(rd, rd))) return March(0.0, 0, MARCH_MISS);
     for (int i = 0; i < MAX_STEPS; i++) {
         float d = map(ro + t * rd) / MAP_LIPSCHITZ;
-        if (!marchValueIsFinite(d)) return March(t, i + 1, MARCH_MISS);
-        // Only a relaxed step (longer than f_prev) can leave a gap between the two spheres.
-        if (step > dPrev && (d < 0.0 || step > dPrev + abs(d))) {
+        // Retreat before judging d: a relaxed step that lands where the field breaks down backs up.
+        if (marchStepLeftGap(step, dPrev, d)) {
             omega = 1.0;
             step = dPrev;
             t = tPrev + dPrev;
             continue;
         }
-        if (d <= max(SURFACE_EPSILON, FLOAT32_RESOLUTION) * t) return March(t, i + 1, MARCH_HIT);
+        if (!marchValueIsFinite(d)) return March(t, i + 1, MARCH_MISS);
+        if (marchReachedSurface(d, t)) return March(t, i + 1, MARCH_HIT);
         // t + d is known to be clear, so a relaxed step may not carry the ray past the far limit.
         if (t + d > FAR_LIMIT) return March(t + d, i + 1, MARCH_MISS);
         tPrev = t;

@@ -31,7 +31,8 @@ uniform float u_height;
 out vec4 fragColor;
 
 // 1 sphere, 2 sphere over the ground y = −u_height, 3 torus, 4 ellipsoid, 5 plane, 6 a plate of
-// half-thickness u_tube whose field is stretched ×3: L = 3, the field a scene gets wrong.
+// half-thickness u_tube whose field is stretched ×3: L = 3, the field a scene gets wrong; 7 scene 2
+// where x ≤ 0.3 and NaN beyond, a field that breaks down part of the way.
 float map(vec3 p) {
 #if SCENE == 1
     return sdSphere(p - u_centre, u_radius);
@@ -43,8 +44,10 @@ float map(vec3 p) {
     return sdEllipsoid(p, u_axes);
 #elif SCENE == 5
     return sdPlane(p, u_normal, u_height);
-#else
+#elif SCENE == 6
     return 3.0 * (abs(p.y) - u_tube);
+#else
+    return p.x > 0.3 ? uintBitsToFloat(0x7fc00000u) : min(sdSphere(p - u_centre, u_radius), sdPlane(p, vec3(0.0, 1.0, 0.0), u_height));
 #endif
 }
 

@@ -13,9 +13,9 @@ import { loadRays, marchRays } from '../helpers/march-rays.ts';
 import { glslFloat, glslInt } from '../../lib/glsl/compose.ts';
 import type { MarchOptions, MarchResult, MarchStatus } from '../../lib/march.ts';
 import { firstRoot } from '../../lib/roots.ts';
-import { DEFAULT_SHAPE, MARCHERS, SCENES, STRETCHED_PLATE_LIPSCHITZ, type Shape, marchWith, sceneMap, shapeUniforms } from '../../lib/scenes/march-rays.ts';
+import { BROKEN_BEYOND_X, DEFAULT_SHAPE, MARCHERS, SCENES, STRETCHED_PLATE_LIPSCHITZ, type Shape, marchWith, sceneMap, shapeUniforms } from '../../lib/scenes/march-rays.ts';
 import { REFERENCE_SCENES, cameraRays } from '../../lib/scenes/reference.ts';
-import { type Vec3, normalize } from '../../lib/vec.ts';
+import { type Vec3, along, normalize } from '../../lib/vec.ts';
 
 const STATUS: Record<number, MarchStatus> = { 1: 'hit', 2: 'miss', 3: 'out-of-steps' };
 const WIDTH = 64;
@@ -184,9 +184,10 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
             }
         });
 
-        test('a zero or non-finite direction and a NaN field give a miss, never a NaN', async () => {
+        test('a zero, non-finite or vanishing direction and a NaN field give a miss, never a NaN, as in the twin', async () => {
             const rays: Ray[] = [
                 { ro: [0, 0, -4], rd: [0, 0, 0] },
+                { ro: [0, 0, -4], rd: [1e-20, 0, 0] }, // its square is a float32 subnormal, flushed to 0
                 { ro: [0, 0, -4], rd: [Number.POSITIVE_INFINITY, 0, 0] },
                 { ro: [0, 0, -4], rd: [Number.NaN, 0, 1] },
                 { ro: [Number.NaN, 0, -4], rd: [0, 0, 1] }, // the field is NaN from the first evaluation
@@ -195,8 +196,9 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
                 const outcomes = await run(page, { scene: SCENES.sphere, options: { maxSteps: 64, epsilon: 1e-3, far: 20 }, ...m, rays });
                 assertNoNaN(outcomes);
                 assert.deepEqual(outcomes.map((o) => o.gpu), [
-                    { t: 0, steps: 0, status: 'miss' }, { t: 0, steps: 0, status: 'miss' }, { t: 0, steps: 0, status: 'miss' }, { t: 0, steps: 1, status: 'miss' },
+                    { t: 0, steps: 0, status: 'miss' }, { t: 0, steps: 0, status: 'miss' }, { t: 0, steps: 0, status: 'miss' }, { t: 0, steps: 0, status: 'miss' }, { t: 0, steps: 1, status: 'miss' },
                 ], m.name);
+                assert.deepEqual(outcomes.map((o) => o.twin), outcomes.map((o) => o.gpu), `${m.name}: the twin disagrees`);
             }
         });
 
@@ -216,6 +218,27 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
                     assert.equal(gpu.status, 'hit', m.name);
                     assert.ok(gpu.t <= rootOf(ray) * (1 + 1e-5) && rootOf(ray) - gpu.t < 1e-3, `${m.name}: t ${gpu.t} against root ${rootOf(ray)}`);
                 }
+            }
+        });
+
+        test(`a field NaN beyond x = ${BROKEN_BEYOND_X}: no relaxed marcher misses a ray raymarch hits on a finite path`, async () => {
+            const scene = REFERENCE_SCENES[1];
+            // The path to the root is a segment: finite when both of its ends lie at x ≤ 0.3.
+            const rays = cameraRays(scene, 128, 96).rays.map(({ ro, rd }) => ({ ro: f32(ro), rd: f32(rd) })).filter((ray) => {
+                const root = firstRoot(scene.polynomials(ray.ro, ray.rd), scene.far);
+                return root !== null && ray.ro[0] <= BROKEN_BEYOND_X && along(ray.ro, ray.rd, root)[0] <= BROKEN_BEYOND_X;
+            });
+            const options = { maxSteps: 256, epsilon: 1e-3, far: scene.far };
+            const plain = await run(page, { scene: SCENES.brokenBeyond, options, marcher: MARCHERS.plain, omega: 1, rays });
+            const found = plain.map(({ gpu }) => gpu.status === 'hit');
+            assert.ok(found.filter(Boolean).length > 0.9 * rays.length, `raymarch hit only ${found.filter(Boolean).length} of ${rays.length}`);
+            for (const m of [...ALL_MARCHERS.slice(1), { name: 'over-relaxed ω = 1.9', marcher: MARCHERS.overRelaxed, omega: 1.9 }]) {
+                const outcomes = await run(page, { scene: SCENES.brokenBeyond, options, ...m, rays });
+                assertNoNaN(outcomes);
+                const falseMisses = outcomes.filter(({ gpu }, i) => found[i] && gpu.status === 'miss').length;
+                const twinMisses = outcomes.filter(({ twin }, i) => plain[i].twin.status === 'hit' && twin.status === 'miss').length;
+                assert.equal(falseMisses, 0, `${m.name}: ${falseMisses} of ${rays.length} rays missed on the GPU`);
+                assert.equal(twinMisses, 0, `${m.name}: ${twinMisses} of ${rays.length} rays missed in the twin`);
             }
         });
 

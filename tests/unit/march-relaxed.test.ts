@@ -91,6 +91,20 @@ describe('relaxed marchers keep the library contract', () => {
             }
         });
 
+        test(`${marcher.name}: a direction too short for float32 (1e-20) is a miss at t = 0, as on the GPU`, () => {
+            assert.deepEqual(marcher.march(unitSphere, [-4, 0, 0], [1e-20, 0, 0], DEFAULTS), { t: 0, steps: 0, status: 'miss' });
+        });
+
+        test(`${marcher.name}: a relaxed step that lands where the field is NaN steps back and finds the wall before it`, () => {
+            // Floor and wall at x = 2.9, the field NaN beyond x = 3: long steps along the floor overshoot the wall into NaN.
+            const broken = (p: Vec3) => (p[0] > 3 ? Number.NaN : Math.min(sdPlane(p, [0, 1, 0], 0), sdPlane(p, [-1, 0, 0], 2.9)));
+            for (const ro of [[-4, 0.5, 0], [-4, 0.3, 0], [-4, 1, 0], [-3.7, 0.5, 0]] as Vec3[]) {
+                const result = marcher.march(broken, ro, [1, 0, 0], DEFAULTS);
+                const root = 2.9 - ro[0];
+                assert.ok(result.status === 'hit' && result.t <= root + 1e-12 && root - result.t <= DEFAULTS.epsilon * root, `from ${ro}: ${JSON.stringify(result)}`);
+            }
+        });
+
         test(`${marcher.name}: a NaN field ends as a miss at a finite t`, () => {
             const result = marcher.march((p: Vec3) => (p[0] > -2 ? Number.NaN : -2 - p[0] + 0.5), [-4, 0, 0], [1, 0, 0], DEFAULTS);
             assert.equal(result.status, 'miss');

@@ -94,6 +94,14 @@ describe('raymarch, the float64 twin', () => {
         }
     });
 
+    test('a direction too short for float32 is a miss, as on the GPU: 1e-20 squares to a subnormal the GPU flushes to 0', () => {
+        assert.deepEqual(raymarch(unitSphere, [-4, 0, 0], [1e-20, 0, 0], DEFAULTS), { t: 0, steps: 0, status: 'miss' });
+        assert.deepEqual(raymarch(unitSphere, [-4, 0, 0], [0, 3e-20, 4e-20], DEFAULTS), { t: 0, steps: 0, status: 'miss' });
+        // 1e-18 squares to a normal float32: that direction is marched (and the ray creeps until it passes the far limit).
+        const short = raymarch(unitSphere, [-4, 0, 0], [1e-18, 0, 0], DEFAULTS);
+        assert.ok(short.steps > 0, JSON.stringify(short));
+    });
+
     test('a NaN field ends the march as a miss at a finite t', () => {
         const result = raymarch((p: Vec3) => (p[0] > -2 ? Number.NaN : -2 - p[0] + 0.5), [-4, 0, 0], [1, 0, 0], DEFAULTS);
         assert.equal(result.status, 'miss');

@@ -1,11 +1,13 @@
 // The stiff and extreme suite on the float64 twin (tests/browser/stiff.test.ts runs it on the GPU):
-// grazing planes, far spheres, an L = 3 field with and without its Lipschitz factor, every marcher.
+// grazing planes, far spheres, an L = 3 field with and without its Lipschitz factor, a field that
+// is NaN beyond x = 0.3, every marcher.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { MarchOptions } from '../../lib/march.ts';
+import { type MarchOptions, raymarch } from '../../lib/march.ts';
 import { firstRoot, spherePolynomial } from '../../lib/roots.ts';
-import { DEFAULT_SHAPE, MARCHERS, SCENES, STRETCHED_PLATE_LIPSCHITZ, marchWith, sceneMap } from '../../lib/scenes/march-rays.ts';
-import { type Vec3, normalize } from '../../lib/vec.ts';
+import { BROKEN_BEYOND_X, DEFAULT_SHAPE, MARCHERS, SCENES, STRETCHED_PLATE_LIPSCHITZ, marchWith, sceneMap } from '../../lib/scenes/march-rays.ts';
+import { REFERENCE_SCENES, cameraRays } from '../../lib/scenes/reference.ts';
+import { type Vec3, along, normalize } from '../../lib/vec.ts';
 
 const ALL_MARCHERS = [
     { name: 'raymarch', marcher: MARCHERS.plain, omega: 1 },
@@ -56,6 +58,25 @@ describe('stiff and extreme marches in the twin', () => {
         for (const m of ALL_MARCHERS) {
             const cured = marchWith(m.marcher, m.omega, plate, [0, 1, 0], straightDown, { ...options, lipschitz: STRETCHED_PLATE_LIPSCHITZ });
             assert.ok(cured.status === 'hit' && cured.t <= 0.99 && 0.99 - cured.t <= 1e-4, `${m.name}: ${JSON.stringify(cured)}`);
+        }
+    });
+
+    test(`a field that is NaN beyond x = ${BROKEN_BEYOND_X}: no relaxed marcher misses a ray raymarch hits on a finite path`, () => {
+        const scene = REFERENCE_SCENES[1];
+        const broken = sceneMap(SCENES.brokenBeyond, DEFAULT_SHAPE);
+        const options: MarchOptions = { maxSteps: 256, epsilon: 1e-3, far: scene.far };
+        // The path to the root is a segment, so it stays finite when both of its ends lie at x ≤ 0.3.
+        const finitePaths = cameraRays(scene, 192, 128).rays.filter(({ ro, rd }) => {
+            const root = firstRoot(scene.polynomials(ro, rd), scene.far);
+            return root !== null && ro[0] <= BROKEN_BEYOND_X && along(ro, rd, root)[0] <= BROKEN_BEYOND_X;
+        });
+        const found = finitePaths.filter(({ ro, rd }) => raymarch(broken, ro, rd, options).status === 'hit');
+        assert.ok(found.length > 5000, `raymarch hit only ${found.length} of ${finitePaths.length} rays`);
+        const relaxed: { name: string; marcher: number; omega: number }[] = [1.2, 1.6, 1.9].map((omega) => ({ name: `over-relaxed ω = ${omega}`, marcher: MARCHERS.overRelaxed, omega }));
+        relaxed.push(ALL_MARCHERS[2]);
+        for (const m of relaxed) {
+            const falseMisses = found.filter(({ ro, rd }) => marchWith(m.marcher, m.omega, broken, ro, rd, options).status === 'miss');
+            assert.equal(falseMisses.length, 0, `${m.name}: ${falseMisses.length} of ${found.length} rays missed`);
         }
     });
 });
