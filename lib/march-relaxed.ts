@@ -5,7 +5,7 @@
 // only when the unbounding spheres of its two ends overlap, and otherwise the march backs up to
 // the safe point t_prev + f_prev, the exact back-step, also when the step lands where the field is
 // not finite. `steps` counts every evaluation, the rejected ones included; `visit` sees every finite one.
-import { type MarchOptions, type MarchResult, type MarchVisitor, isFinite32, lipschitzOf, marchDirectionIsUsable, marchReachedSurface, marchStepLeftGap } from './march.ts';
+import { type MarchOptions, type MarchResult, type MarchVisitor, isFinite32, lipschitzOf, marchDirectionIsUsable, marchReachedSurface, marchStepLeftGap, marchSurfaceDepth } from './march.ts';
 import { type Vec, along, dot } from './vec.ts';
 
 export type RelaxedOptions = MarchOptions & {
@@ -41,7 +41,7 @@ export function raymarchOverRelaxed<V extends Vec>(map: (p: V) => number, ro: V,
             continue;
         }
         if (!isFinite32(d)) return { t, steps: i + 1, status: 'miss' };
-        if (marchReachedSurface(d, t, options.epsilon)) return { t, steps: i + 1, status: 'hit' };
+        if (marchReachedSurface(d, t, options.epsilon)) return { t: marchSurfaceDepth(t, d), steps: i + 1, status: 'hit' };
         // t + d is known to be clear, so a relaxed step may not carry the ray past the far limit.
         if (t + d > options.far) return { t: t + d, steps: i + 1, status: 'miss' };
         tPrev = t;
@@ -80,7 +80,7 @@ export function raymarchAutoRelaxed<V extends Vec>(map: (p: V) => number, ro: V,
         }
         if (!isFinite32(d)) return { t, steps: i + 1, status: 'miss' };
         if (i > 0) slope += AUTO_RELAXATION_BETA * ((d - dPrev) / step - slope);
-        if (marchReachedSurface(d, t, options.epsilon)) return { t, steps: i + 1, status: 'hit' };
+        if (marchReachedSurface(d, t, options.epsilon)) return { t: marchSurfaceDepth(t, d), steps: i + 1, status: 'hit' };
         if (t + d > options.far) return { t: t + d, steps: i + 1, status: 'miss' };
         // m → 1 (the field growing as fast as it can) asks for an unbounded step: cap it at the far limit.
         const omega = Math.max(1, 2 / Math.max(1 - slope, 1e-6));

@@ -35,7 +35,7 @@ export function raymarch<V extends Vec>(map: (p: V) => number, ro: V, rd: V, opt
         const d = map(along(ro, rd, t)) / lipschitz;
         if (!isFinite32(d)) return { t, steps: i + 1, status: 'miss' };
         visit?.(t, d);
-        if (marchReachedSurface(d, t, options.epsilon)) return { t, steps: i + 1, status: 'hit' };
+        if (marchReachedSurface(d, t, options.epsilon)) return { t: marchSurfaceDepth(t, d), steps: i + 1, status: 'hit' };
         t += d;
         if (t > options.far) return { t, steps: i + 1, status: 'miss' };
     }
@@ -55,6 +55,14 @@ export function marchDirectionIsUsable(lengthSquared: number): boolean {
 /** marchReachedSurface() of march.glsl: d within the relative band max(ε, 2⁻²³)·t. */
 export function marchReachedSurface(d: number, t: number, epsilon: number): boolean {
     return d <= Math.max(epsilon, FLOAT32_RESOLUTION) * t;
+}
+
+/**
+ * marchSurfaceDepth() of march.glsl: a hit's t is one sphere step past its last sample, t + d,
+ * which never passes the first root (the proof is beside the GLSL).
+ */
+export function marchSurfaceDepth(t: number, d: number): number {
+    return t + Math.max(d, 0);
 }
 
 /** marchStepLeftGap() of march.glsl: a relaxed step not covered by its two spheres, a non-finite d included. */

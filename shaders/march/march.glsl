@@ -1,5 +1,6 @@
 // shaders/march/march.glsl — what raymarch() returns, shared by its 3D and 2D forms, and the tests
-// every marcher shares: the direction guard, the hit test and the relaxed marchers' back-step test.
+// every marcher shares: the direction guard, the hit test, the hit's depth and the relaxed marchers'
+// back-step test.
 /* use: struct March { float t; int steps; int status; } with status MARCH_HIT, MARCH_MISS or
    MARCH_OUT_OF_STEPS; steps counts evaluations of map(), whose values are divided by MAP_LIPSCHITZ */
 struct March {
@@ -38,6 +39,16 @@ bool marchDirectionIsUsable(float lengthSquared) {
 // a surface (d < 0) is a hit at t = 0.
 bool marchReachedSurface(float d, float t) {
     return d <= max(SURFACE_EPSILON, FLOAT32_RESOLUTION) * t;
+}
+
+// Where a hit puts the surface: one sphere step past the last sample, t + d, at no evaluation.
+// It never passes the first root t*. The march's values are divided by L, so along the unit
+// direction g(s) = map(ro + s·rd) / L changes by at most |s − t|: with g(t) = d ≥ 0, g(s) ≥ d − (s − t)
+// > 0 on [t, t + d), and the march has covered [0, t] with earlier spheres, so t* ≥ t + d. It is the
+// most two samples can prove: g's slope is ≥ −1, so a secant step d / |slope| is ≥ d, and a thin
+// feature can put the root at exactly t + d. A camera inside (d < 0 at t = 0) stays at t = 0.
+float marchSurfaceDepth(float t, float d) {
+    return t + max(d, 0.0);
 }
 
 // The relaxed marchers' back-step test: a step longer than dPrev leaves a gap between the spheres

@@ -9,7 +9,7 @@ March raymarch(vec3 ro, vec3 rd) {
     for (int i = 0; i < MAX_STEPS; i++) {
         float d = map(ro + t * rd) / MAP_LIPSCHITZ;
         if (!marchValueIsFinite(d)) return March(t, i + 1, MARCH_MISS);
-        if (marchReachedSurface(d, t)) return March(t, i + 1, MARCH_HIT);
+        if (marchReachedSurface(d, t)) return March(marchSurfaceDepth(t, d), i + 1, MARCH_HIT);
         t += d;
         if (t > FAR_LIMIT) return March(t, i + 1, MARCH_MISS);
     }

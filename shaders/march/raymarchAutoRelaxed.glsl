@@ -24,7 +24,7 @@ March raymarchAutoRelaxed(vec3 ro, vec3 rd) {
         }
         if (!marchValueIsFinite(d)) return March(t, i + 1, MARCH_MISS);
         if (i > 0) slope += AUTO_RELAXATION_BETA * ((d - dPrev) / step - slope);
-        if (marchReachedSurface(d, t)) return March(t, i + 1, MARCH_HIT);
+        if (marchReachedSurface(d, t)) return March(marchSurfaceDepth(t, d), i + 1, MARCH_HIT);
         if (t + d > FAR_LIMIT) return March(t + d, i + 1, MARCH_MISS);
         // m → 1 (the field growing as fast as it can) asks for an unbounded step: cap it at the far limit.
         float omega = max(1.0, 2.0 / max(1.0 - slope, 1e-6));

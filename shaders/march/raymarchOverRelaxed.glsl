@@ -21,7 +21,7 @@ March raymarchOverRelaxed(vec3 ro, vec3 rd, float omega) {
             continue;
         }
         if (!marchValueIsFinite(d)) return March(t, i + 1, MARCH_MISS);
-        if (marchReachedSurface(d, t)) return March(t, i + 1, MARCH_HIT);
+        if (marchReachedSurface(d, t)) return March(marchSurfaceDepth(t, d), i + 1, MARCH_HIT);
         // t + d is known to be clear, so a relaxed step may not carry the ray past the far limit.
         if (t + d > FAR_LIMIT) return March(t + d, i + 1, MARCH_MISS);
         tPrev = t;

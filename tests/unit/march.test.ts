@@ -1,6 +1,8 @@
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { raymarch, type MarchOptions } from '../../lib/march.ts';
+import { firstRoot } from '../../lib/roots.ts';
+import { REFERENCE_SCENES, cameraRays } from '../../lib/scenes/reference.ts';
 import { sdSphere } from '../../lib/sdf.ts';
 import { type Vec3, along, dot, normalize, sub } from '../../lib/vec.ts';
 import { seededRandom } from '../helpers/random.ts';
@@ -75,13 +77,29 @@ describe('raymarch, the float64 twin', () => {
         }
     });
 
-    test('visits each evaluation in order, ending on the hit', () => {
+    test('visits each evaluation in order; a hit is one sphere step past the last sample', () => {
         const seen: [number, number][] = [];
         const result = raymarch(unitSphere, [-4, 0.5, 0], [1, 0, 0], DEFAULTS, (t, d) => seen.push([t, d]));
         assert.equal(seen.length, result.steps);
         assert.equal(seen[0][0], 0);
         for (let i = 1; i < seen.length; i++) assert.equal(seen[i][0], seen[i - 1][0] + seen[i - 1][1]);
-        assert.equal(seen.at(-1)![0], result.t);
+        assert.equal(result.t, seen.at(-1)![0] + seen.at(-1)![1]);
+    });
+
+    test('on every reference scene a hit lands no further than the analytic root, and nearer to it than its last sample', () => {
+        for (const scene of REFERENCE_SCENES) {
+            let hits = 0;
+            for (const { ro, rd } of cameraRays(scene, 96, 64).rays) {
+                const root = firstRoot(scene.polynomials(ro, rd), scene.far);
+                const seen: number[] = [];
+                const result = raymarch(scene.map, ro, rd, { ...DEFAULTS, epsilon: 1e-3, far: scene.far }, (t) => seen.push(t));
+                if (result.status !== 'hit' || root === null) continue;
+                assert.ok(result.t <= root * (1 + 1e-12), `${scene.name}: t ${result.t} past the root ${root}`);
+                assert.ok(root - result.t <= root - seen.at(-1)!, `${scene.name}: t ${result.t} no nearer than ${seen.at(-1)}`);
+                hits++;
+            }
+            assert.ok(hits > 100, `${scene.name}: only ${hits} hits`);
+        }
     });
 
     test('a camera inside the surface is a hit at t = 0 after one evaluation', () => {
