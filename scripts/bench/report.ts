@@ -2,11 +2,13 @@
 // the float32 extremes, the widgets, and every row.
 import type { Row } from './march-rows.ts';
 import type { FarRow, InsideRow } from './targets.ts';
-import { WIDGET_FRAMES, type WidgetRow } from './widgets.ts';
+import type { HitDepthRow } from './hit-depth.ts';
+import { hitDepthSection, widgetSection, widgetTarget } from './widget-report.ts';
+import type { WidgetRow } from './widgets.ts';
 
 export type BenchResults = {
     date: string; renderer: string; width: number; height: number; frames: number; seconds: number;
-    rows: Row[]; far: FarRow[]; inside: InsideRow[]; widgets: WidgetRow[]; headlineSteps: number;
+    rows: Row[]; far: FarRow[]; inside: InsideRow[]; widgets: WidgetRow[]; hitDepth: HitDepthRow[]; headlineSteps: number;
 };
 
 const PLAIN = 'sphere tracing (ω = 1)';
@@ -54,7 +56,7 @@ map() is expensive; quote the savings as evaluations, not as frame time.`;
 }
 
 export function writeReport(results: BenchResults): string {
-    const { rows, far, inside, widgets, headlineSteps } = results;
+    const { rows, far, inside, widgets, hitDepth, headlineSteps } = results;
     const headline = (marcher: string) => savings(rows, marcher, headlineSteps).find((s) => s.label.startsWith('half pixel'))!;
     const auto = headline(AUTO);
     const keinert = headline(KEINERT);
@@ -65,7 +67,6 @@ export function writeReport(results: BenchResults): string {
     const farMisses = far.reduce((sum, r) => sum + r.falseMisses, 0);
     const insideWorst = Math.max(...inside.map((r) => r.maxEvaluations));
     const firstLight = widgets.find((w) => w.widget === 'first-light');
-    const slowWidgets = widgets.filter((w) => w.ratio > 1.1);
     const verdict = (met: boolean) => (met ? 'met' : '**missed**');
 
     const targets: string[][] = [
@@ -79,8 +80,7 @@ export function writeReport(results: BenchResults): string {
         ['exhausted rays ≤ 0.1 % of first light\'s pixels at default knobs',
             firstLight?.exhaustedShare != null ? pct(firstLight.exhaustedShare) : 'not measured: no first-light widget with a (t, steps, status) RAW_OUTPUT in this build',
             firstLight?.exhaustedShare != null ? verdict(firstLight.exhaustedShare <= 0.001) : '**missed** (not measurable here)'],
-        ['every widget\'s frame within 1.10× of its bare page', widgets.length === 0 ? 'no widgets found' : `worst ${fixed(Math.max(...widgets.map((w) => w.ratio)))}× (${widgets.length} widgets)`,
-            verdict(widgets.length > 0 && slowWidgets.length === 0)],
+        widgetTarget(widgets),
     ];
 
     const speedups = (steps: number) => table(
@@ -116,8 +116,9 @@ How it measures:
 - A **false miss** is a ray with an analytic root before the far limit that the march calls a miss. A **false hit**
   is a hit on a ray with no root where the float64 field at the hit point exceeds twice the epsilon band
   (for the bound ellipsoid the bound, so that count can only be low).
-- **Depth error** is |t − root| in pixel footprints at the root (pixel angle · root), over hits with a root.
-  Grazing rays dominate the maximum: the band f ≤ ε·t lets t stop ε·t / sin θ short of the surface.
+- **Depth error** is |t − root| in pixel footprints at the root (pixel angle · root), over hits with a root; a hit's t
+  is t + f/L of its last sample (see "Where a hit puts the surface"). Grazing rays dominate the maximum: the band
+  f ≤ ε·t lets the last sample stop ε·t / sin θ short of the surface.
 - **GPU ms** is the median of ${results.frames} frames, each a draw followed by a one-texel \`readPixels\` that waits for it
   (wall time with \`performance.now()\`, i.e. \`gl.finish()\` semantics, not the timer query), every row in this one run.
   The four marchers of a (scene, ε, MAX_STEPS) group are timed frame by frame in turn, so a load that comes and
@@ -129,9 +130,7 @@ How it measures:
 ## Targets
 
 ${table(['target', 'measured', 'verdict'], targets)}
-${slowWidgets.length > 0 ? `\nWidgets over 1.10×: ${slowWidgets.map((w) => `${w.widget} ${fixed(w.ratio)}×`).join(', ')}. The widget's frame is its whole \`snapshot()\`: composing the
-shader source for the current defines and looking the program up, setting uniforms and drawing; the bare page only draws.
-Where the shader itself is cheap, that fixed cost per frame is a large share.\n` : ''}${auto.saving < 0.25 ? `\nAutomatic relaxation falls short of 25 % where it does: its gain comes from long runs beside a surface (slope near 0);
+${auto.saving < 0.25 ? `\nAutomatic relaxation falls short of 25 % where it does: its gain comes from long runs beside a surface (slope near 0);
 head-on rays (slope −1) and the few evaluations a hit at a large ε needs leave it nothing to relax.\n` : ''}
 ## Speed-ups on sphere + ground plane
 
@@ -162,14 +161,11 @@ ${table(['case', 'marcher', 'most evaluations on any ray', 'every ray a hit at t
 
 ## Widgets
 
-Every \`figure[data-widget]\` of the built pages, at its canvas size in a 1100 × 900 window; the bare page
-(\`tests/pages/bare.html\`) runs the same composed source (the widget's \`source\`) with the widget's uniform values.
-Frame times are medians of ${WIDGET_FRAMES} frames, the widget's and the bare page's taken in turn (the bare page is a
-second tab of the same browser; a ratio below 1 means that tab was the slower, which is scheduling noise); compile-and-link is one compile of that source with a unique comment
-appended, so no program cache answers.
+${widgetSection(widgets)}
 
-${widgets.length === 0 ? 'No widgets were found.' : table(['page', 'widget', 'size', 'widget ms', 'bare ms', 'ratio', 'compile + link ms', 'composed lines', 'exhausted rays (RAW_OUTPUT)'],
-        widgets.map((w) => [w.page, w.widget, `${w.width} × ${w.height}`, fixed(w.widgetMs), fixed(w.bareMs), `${fixed(w.ratio)}×`, fixed(w.compileMs, 1), w.sourceLines, w.exhaustedShare === null ? '—' : pct(w.exhaustedShare)]))}
+## Where a hit puts the surface
+
+${hitDepthSection(hitDepth)}
 
 ## Every row
 

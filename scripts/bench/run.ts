@@ -9,6 +9,7 @@ import { writeReport } from './report.ts';
 import { measureCameraInside, measureFarSpheres } from './targets.ts';
 import { PAGES } from '../../tests/helpers/pages.ts';
 import { measureWidgets } from './widgets.ts';
+import { measureHitDepth } from './hit-depth.ts';
 
 type Served = { url: string; close(): Promise<void> };
 const HEADLINE_STEPS = 512;
@@ -28,11 +29,13 @@ export async function runBench(root: string, site: Served, pages: Served): Promi
         const inside = await measureCameraInside(page);
         if (problems.console.length > 0) throw new Error(`the march page logged: ${problems.console.join('; ')}`);
         await page.close();
+        log('hit depth in the twin');
+        const hitDepth = measureHitDepth();
         log('widgets');
-        const widgets = await measureWidgets(browser, site.url, pages.url, PAGES, log);
+        const widgets = await measureWidgets(browser, site.url, PAGES, log);
         const results = {
             date: new Date().toISOString().slice(0, 16).replace('T', ' ') + ' UTC', renderer, width: WIDTH, height: HEIGHT, frames: FRAMES,
-            seconds: (Date.now() - started) / 1000, rows, far, inside, widgets, headlineSteps: HEADLINE_STEPS,
+            seconds: (Date.now() - started) / 1000, rows, far, inside, widgets, hitDepth, headlineSteps: HEADLINE_STEPS,
         };
         writeFileSync(join(root, 'bench/REPORT.md'), writeReport(results));
         writeFileSync(join(root, 'bench/error-vs-time.svg'), errorVersusTimePlot(rows, HEADLINE_STEPS));

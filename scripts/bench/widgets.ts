@@ -1,39 +1,38 @@
-// The benchmark's widget rows: every figure[data-widget] of the built pages, its frame time against
-// a bare page (tests/pages/bare.html) running the same composed shader at the same size, its
-// compile-and-link time and composed source lines, and where its RAW_OUTPUT writes (t, steps,
-// status), the share of exhausted rays at its default knobs.
+// The benchmark's widget rows: every figure[data-widget] of the built pages, its whole frame as the
+// reader gets it (after a real input event on a knob, overlays and readouts included) against a
+// bare canvas in the same page replaying its program, uniforms and buffer size (scripts/bench/in-page.ts),
+// interleaved over repeated runs; the suspects of a slow frame timed alone; its compile-and-link
+// time, composed source lines and, where its RAW_OUTPUT writes (t, steps, status), exhausted rays.
 import type { Browser, Locator, Page } from 'playwright-core';
 import { openPage } from '../../tests/helpers/browser.ts';
-import type { BareRequest, UniformSnapshot } from '../../tests/pages/bare.ts';
 import fullscreenVertex from '../../shaders/common/fullscreen.vert';
 import { composeShader } from '../../lib/glsl/compose.ts';
+import { type FrameSample, type UniformSnapshot, installBare, installKnob, timeSuspects, timedFrame } from './in-page.ts';
+import { allocatedBytes } from './allocations.ts';
 
-export const WIDGET_FRAMES = 40;
+export const RUNS = 5;
+export const PAIRS_PER_RUN = 6;
+/** Knob moves over which each suspect and the allocations are timed. */
+export const SUSPECT_MOVES = 8;
+/** A widget frame this much cheaper than its own shader alone means the baseline is broken, not the widget fast. */
+export const BROKEN_BASELINE_RATIO = 0.9;
 
 export type WidgetRow = {
-    page: string; widget: string; width: number; height: number;
-    widgetMs: number; bareMs: number; ratio: number; compileMs: number; sourceLines: number;
+    page: string; widget: string; width: number; height: number; knob: string;
+    widgetMs: number; bareMs: number; ratio: number; ratioLow: number; ratioHigh: number;
+    handlerMs: number; beforeDrawMs: number; forcedLayoutMs: number; cleanReadMs: number; lookupMs: number;
+    /** JS heap bytes allocated per widget frame beyond a bare frame's, from the sampling heap profiler. */
+    bytesPerFrame: number;
+    compileMs: number; sourceLines: number;
     /** Share of out-of-steps rays in the RAW_OUTPUT readback, or null when the widget has none. */
     exhaustedShare: number | null;
 };
 
-const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
+export const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
 
 type Prepared = { name: string; width: number; height: number; fragment: string; uniforms: UniformSnapshot[]; exhaustedShare: number | null };
 
-/** One frame of the widget on its own canvas: a forced frame, then a one-pixel readback that waits for it. */
-function widgetFrame(figure: Locator): Promise<number> {
-    return figure.evaluate((node) => {
-        const widget = window.signedDistance.widgets.get(node as HTMLElement)!;
-        const gl = node.querySelector('canvas')!.getContext('webgl2')!;
-        const pixel = new Uint8Array(4);
-        const start = performance.now();
-        widget.snapshot(() => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel));
-        return performance.now() - start;
-    });
-}
-
-/** Brings the widget on screen and reads what its bare page needs: size, source, uniform values. */
+/** Brings the widget on screen and reads what its bare canvas needs: size, source, uniform values. */
 async function prepareWidget(page: Page, figure: Locator): Promise<Prepared | null> {
     // Off-screen widgets may have handed their context back to the page's budget: bring this one on screen.
     await figure.scrollIntoViewIfNeeded();
@@ -71,11 +70,32 @@ async function prepareWidget(page: Page, figure: Locator): Promise<Prepared | nu
     });
 }
 
-export async function measureWidgets(browser: Browser, siteUrl: string, pagesUrl: string, pages: string[], log: (line: string) => void): Promise<WidgetRow[]> {
+const frame = (page: Page, which: 'widget' | 'bare'): Promise<FrameSample> => page.evaluate(timedFrame, which);
+
+/** RUNS runs of PAIRS_PER_RUN widget and bare frames, the order within a pair alternating. */
+async function interleavedRuns(page: Page): Promise<{ widget: FrameSample[]; bare: FrameSample[]; ratios: number[] }> {
+    const all = { widget: [] as FrameSample[], bare: [] as FrameSample[], ratios: [] as number[] };
+    for (let warm = 0; warm < 3; warm++) {
+        await frame(page, 'widget');
+        await frame(page, 'bare');
+    }
+    for (let run = 0; run < RUNS; run++) {
+        const widget: FrameSample[] = [];
+        const bare: FrameSample[] = [];
+        for (let pair = 0; pair < PAIRS_PER_RUN; pair++) {
+            if (pair % 2 === 0) { widget.push(await frame(page, 'widget')); bare.push(await frame(page, 'bare')); }
+            else { bare.push(await frame(page, 'bare')); widget.push(await frame(page, 'widget')); }
+        }
+        all.ratios.push(median(widget.map((s) => s.frameMs)) / median(bare.map((s) => s.frameMs)));
+        all.widget.push(...widget);
+        all.bare.push(...bare);
+    }
+    return all;
+}
+
+export async function measureWidgets(browser: Browser, siteUrl: string, pages: string[], log: (line: string) => void): Promise<WidgetRow[]> {
     const rows: WidgetRow[] = [];
     const vertex = composeShader(fullscreenVertex).source;
-    const { page: bare } = await openPage(browser, pagesUrl + 'bare.html');
-    await bare.waitForFunction(() => typeof window.bareSetup === 'function');
     for (const path of pages) {
         const { page } = await openPage(browser, siteUrl + path);
         // An animating widget (the landing hero) would draw its own frames between the timed ones; hold it still.
@@ -83,29 +103,25 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pagesUrl
         const figures = page.locator('figure[data-widget]');
         for (let i = 0; i < (await figures.count()); i++) {
             const figure = figures.nth(i);
-            const widget = await prepareWidget(page, figure);
-            if (!widget) continue;
-            const request: BareRequest = { vertex, fragment: widget.fragment, uniforms: widget.uniforms, width: widget.width, height: widget.height };
-            const compileMs = await bare.evaluate((r) => window.bareSetup(r), request);
-            // Widget and bare frames alternate, so a load that comes and goes falls on both alike.
-            const widgetMs: number[] = [];
-            const bareMs: number[] = [];
-            for (let frame = -1; frame < WIDGET_FRAMES; frame++) {
-                const a = await widgetFrame(figure);
-                const b = await bare.evaluate(() => window.bareFrame());
-                if (frame < 0) continue;
-                widgetMs.push(a);
-                bareMs.push(b);
-            }
-            const [w, b] = [median(widgetMs), median(bareMs)];
-            rows.push({
-                page: path, widget: widget.name, width: widget.width, height: widget.height, widgetMs: w, bareMs: b, ratio: w / b,
-                compileMs, sourceLines: widget.fragment.split('\n').length - 1, exhaustedShare: widget.exhaustedShare,
-            });
-            log(`  ${path} ${widget.name}: ${w.toFixed(2)} ms against ${b.toFixed(2)} ms bare`);
+            if (!(await prepareWidget(page, figure))) continue;
+            const knob = await figure.evaluate(installKnob as (node: Element) => string);
+            const widget = (await prepareWidget(page, figure))!;
+            const compileMs = await page.evaluate(installBare, { vertex, fragment: widget.fragment, uniforms: widget.uniforms, width: widget.width, height: widget.height });
+            const { widget: w, bare: b, ratios } = await interleavedRuns(page);
+            const suspects = await page.evaluate(timeSuspects, SUSPECT_MOVES);
+            const bytesPerFrame = Math.max(0, (await allocatedBytes(page, () => frame(page, 'widget'), SUSPECT_MOVES)) - (await allocatedBytes(page, () => frame(page, 'bare'), SUSPECT_MOVES)));
+            const row: WidgetRow = {
+                page: path, widget: widget.name, width: widget.width, height: widget.height, knob,
+                widgetMs: median(w.map((s) => s.frameMs)), bareMs: median(b.map((s) => s.frameMs)),
+                ratio: median(ratios), ratioLow: Math.min(...ratios), ratioHigh: Math.max(...ratios),
+                handlerMs: median(w.map((s) => s.handlerMs)), beforeDrawMs: median(w.map((s) => s.beforeDrawMs)),
+                forcedLayoutMs: median(suspects.forcedLayoutMs), cleanReadMs: median(suspects.cleanReadMs), lookupMs: median(suspects.lookupMs),
+                bytesPerFrame, compileMs, sourceLines: widget.fragment.split('\n').length - 1, exhaustedShare: widget.exhaustedShare,
+            };
+            rows.push(row);
+            log(`  ${path} ${row.widget}: ${row.widgetMs.toFixed(2)} ms against ${row.bareMs.toFixed(2)} ms bare, ${row.ratio.toFixed(2)}× (${row.ratioLow.toFixed(2)}–${row.ratioHigh.toFixed(2)})`);
         }
         await page.close();
     }
-    await bare.close();
     return rows;
 }

@@ -1,0 +1,182 @@
+// The benchmark's code that runs inside a site page (passed to page.evaluate, so each function is
+// self-contained): a bare canvas beside the widget that replays the widget's program, uniforms and
+// buffer size, and the two timed frames, the widget's after a real input event on a knob and the
+// bare canvas's, each paced by an animation frame and ended by a one-texel readback.
+export type UniformSnapshot = { name: string; type: number; value: number[] };
+export type BareRequest = { vertex: string; fragment: string; uniforms: UniformSnapshot[]; width: number; height: number };
+/** One timed frame: the input handler's ms (0 for the bare canvas), the frame's ms from its first
+ * animation-frame callback to the readback's return, and the ms from that callback to the first draw call. */
+export type FrameSample = { handlerMs: number; frameMs: number; beforeDrawMs: number };
+
+type BenchWindow = Window & {
+    benchBare?: { gl: WebGL2RenderingContext; pixel: Uint8Array };
+    benchKnob?: { figure: HTMLElement; input: HTMLInputElement | null; flip: boolean; drawAt: number };
+    benchPress?: () => void;
+};
+
+/** Compiles the widget's source on a new canvas in the same page and sets its uniforms; returns compile-and-link ms. */
+export function installBare(request: BareRequest): number {
+    const w = window as BenchWindow;
+    document.querySelector('canvas[data-bench-bare]')?.remove();
+    const canvas = document.createElement('canvas');
+    canvas.dataset.benchBare = '';
+    canvas.width = request.width;
+    canvas.height = request.height;
+    document.body.append(canvas);
+    const gl = canvas.getContext('webgl2', { antialias: false, premultipliedAlpha: false, preserveDrawingBuffer: false })!;
+    const compile = (fragment: string) => {
+        const program = gl.createProgram();
+        for (const [type, source] of [[gl.VERTEX_SHADER, request.vertex], [gl.FRAGMENT_SHADER, fragment]] as const) {
+            const shader = gl.createShader(type)!;
+            gl.shaderSource(shader, source);
+            gl.compileShader(shader);
+            gl.attachShader(program, shader);
+        }
+        gl.linkProgram(program);
+        if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new Error(`link failed: ${gl.getProgramInfoLog(program)}`);
+        return program;
+    };
+    // A comment unique to this run keeps any program cache from answering for the driver.
+    const start = performance.now();
+    compile(`${request.fragment}// compile ${Math.random()}\n`);
+    const compileMs = performance.now() - start;
+    const program = compile(request.fragment);
+    gl.useProgram(program);
+    for (const { name, type, value: v } of request.uniforms) {
+        const at = gl.getUniformLocation(program, name);
+        if (!at) continue;
+        if (type === gl.FLOAT) gl.uniform1fv(at, v);
+        else if (type === gl.FLOAT_VEC2) gl.uniform2fv(at, v);
+        else if (type === gl.FLOAT_VEC3) gl.uniform3fv(at, v);
+        else if (type === gl.FLOAT_VEC4) gl.uniform4fv(at, v);
+        else if (type === gl.FLOAT_MAT3) gl.uniformMatrix3fv(at, false, v);
+        else if (type === gl.FLOAT_MAT4) gl.uniformMatrix4fv(at, false, v);
+        else if (type === gl.INT_VEC2) gl.uniform2iv(at, v);
+        else if (type === gl.INT_VEC3) gl.uniform3iv(at, v);
+        else if (type === gl.INT_VEC4) gl.uniform4iv(at, v);
+        else gl.uniform1iv(at, v); // int, bool and sampler units
+    }
+    gl.viewport(0, 0, request.width, request.height);
+    w.benchBare = { gl, pixel: new Uint8Array(4) };
+    return compileMs;
+}
+
+/**
+ * Picks the knob the timed frames move: the figure's first slider whose change leaves the composed
+ * source alone (a uniform, so every frame runs the program the bare canvas replays), else its first
+ * slider, else none (the frames then press an arrow key on the canvas). Also notes when the widget's
+ * first draw call of a frame comes.
+ */
+export function installKnob(figure: HTMLElement): string {
+    const w = window as BenchWindow;
+    const widget = window.signedDistance.widgets.get(figure)!;
+    const sliders = [...figure.querySelectorAll<HTMLInputElement>('input[type=range]')];
+    const nudge = (input: HTMLInputElement, up: boolean) => {
+        if (up) input.stepUp(); else input.stepDown();
+        input.dispatchEvent(new Event('input', { bubbles: true }));
+    };
+    let chosen: HTMLInputElement | null = sliders[0] ?? null;
+    for (const input of sliders) {
+        const before = widget.source?.source;
+        const value = input.value;
+        nudge(input, value === input.max ? false : true);
+        widget.snapshot(() => undefined);
+        const same = widget.source?.source === before;
+        input.value = value;
+        input.dispatchEvent(new Event('input', { bubbles: true }));
+        widget.snapshot(() => undefined);
+        if (same) { chosen = input; break; }
+    }
+    const knob = { figure, input: chosen, flip: chosen !== null && chosen.value === chosen.max, drawAt: 0 };
+    const gl = figure.querySelector('canvas')!.getContext('webgl2')! as WebGL2RenderingContext & { benchHooked?: boolean };
+    if (!gl.benchHooked) {
+        for (const name of ['drawArrays', 'drawElements'] as const) {
+            const original = gl[name].bind(gl) as (...args: unknown[]) => void;
+            (gl as unknown as Record<string, unknown>)[name] = (...args: unknown[]) => {
+                if (w.benchKnob && w.benchKnob.drawAt === 0) w.benchKnob.drawAt = performance.now();
+                original(...args);
+            };
+        }
+        gl.benchHooked = true;
+    }
+    w.benchKnob = knob;
+    // The reader's input: the slider one step up or down (alternately), or an arrow key on the canvas.
+    w.benchPress = () => {
+        knob.flip = !knob.flip;
+        if (knob.input) {
+            if (knob.flip) knob.input.stepDown(); else knob.input.stepUp();
+            knob.input.dispatchEvent(new Event('input', { bubbles: true }));
+        } else {
+            const key = knob.flip ? 'ArrowLeft' : 'ArrowRight';
+            figure.querySelector('canvas')!.dispatchEvent(new KeyboardEvent('keydown', { key, bubbles: true }));
+        }
+    };
+    return chosen ? (chosen.getAttribute('aria-label') ?? chosen.name ?? chosen.id ?? 'a slider') : 'arrow keys on the canvas';
+}
+
+/**
+ * One frame as the reader gets it: in an animation frame, the knob moves (its handler timed); in
+ * the next, a marker callback registered before the widget's own starts the clock, the widget
+ * draws, and a callback after it reads one texel back. `which` = 'bare' replays the bare canvas instead.
+ */
+export function timedFrame(which: 'widget' | 'bare'): Promise<FrameSample> {
+    const w = window as BenchWindow;
+    return new Promise((resolve) => requestAnimationFrame(() => {
+        let start = 0;
+        requestAnimationFrame(() => { start = performance.now(); });
+        let handlerMs = 0;
+        if (which === 'widget') {
+            w.benchKnob!.drawAt = 0;
+            const before = performance.now();
+            w.benchPress!();
+            handlerMs = performance.now() - before;
+        }
+        const bare = w.benchBare!;
+        let drawAt = 0;
+        requestAnimationFrame(() => {
+            if (which === 'bare') {
+                drawAt = performance.now();
+                bare.gl.drawArrays(bare.gl.TRIANGLES, 0, 3);
+                bare.gl.readPixels(0, 0, 1, 1, bare.gl.RGBA, bare.gl.UNSIGNED_BYTE, bare.pixel);
+            } else {
+                drawAt = w.benchKnob!.drawAt || performance.now();
+                const gl = w.benchKnob!.figure.querySelector('canvas')!.getContext('webgl2')!;
+                gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, bare.pixel);
+            }
+            const end = performance.now();
+            resolve({ handlerMs, frameMs: handlerMs + end - start, beforeDrawMs: handlerMs + drawAt - start });
+        });
+    }));
+}
+
+/**
+ * The suspects of a slow frame, each timed alone: reading the canvas's clientWidth right after the
+ * knob's handler changed the readouts (a forced style and layout) against reading it again (clean),
+ * and the frame's program lookup (compose the whole source for the current defines, find it in the
+ * cache, bind it), over `count` knob moves.
+ */
+export function timeSuspects(count: number): Promise<{ forcedLayoutMs: number[]; cleanReadMs: number[]; lookupMs: number[] }> {
+    const w = window as BenchWindow;
+    const knob = w.benchKnob!;
+    const canvas = knob.figure.querySelector('canvas')!;
+    // programSpec and useProgram are the frame's own (protected and private in TypeScript).
+    const widget = window.signedDistance.widgets.get(knob.figure) as unknown as { programSpec(): { defines: unknown }; useProgram(defines: unknown, shownInPanel: boolean): void };
+    const result = { forcedLayoutMs: [] as number[], cleanReadMs: [] as number[], lookupMs: [] as number[] };
+    return new Promise((resolve) => {
+        const next = () => requestAnimationFrame(() => {
+            w.benchPress!();
+            const a = performance.now();
+            void canvas.clientWidth;
+            const b = performance.now();
+            void canvas.clientWidth;
+            const c = performance.now();
+            widget.useProgram(widget.programSpec().defines, false);
+            const d = performance.now();
+            result.forcedLayoutMs.push(b - a);
+            result.cleanReadMs.push(c - b);
+            result.lookupMs.push(d - c);
+            if (result.lookupMs.length < count) requestAnimationFrame(next); else requestAnimationFrame(() => resolve(result));
+        });
+        next();
+    });
+}
