@@ -6,7 +6,7 @@ export type UniformSnapshot = { name: string; type: number; value: number[] };
 export type BareRequest = { vertex: string; fragment: string; uniforms: UniformSnapshot[]; width: number; height: number };
 /** One timed frame: the input handler's ms (0 for the bare canvas), the frame's ms from its first
  * animation-frame callback to the readback's return, and the ms from that callback to the first draw call. */
-export type FrameSample = { handlerMs: number; frameMs: number; beforeDrawMs: number };
+export type FrameSample = { handlerMs: number; frameMs: number; beforeDrawMs: number; drew: boolean };
 
 type BenchWindow = Window & {
     benchBare?: { gl: WebGL2RenderingContext; pixel: Uint8Array };
@@ -139,12 +139,13 @@ export function timedFrame(which: 'widget' | 'bare'): Promise<FrameSample> {
                 bare.gl.drawArrays(bare.gl.TRIANGLES, 0, 3);
                 bare.gl.readPixels(0, 0, 1, 1, bare.gl.RGBA, bare.gl.UNSIGNED_BYTE, bare.pixel);
             } else {
-                drawAt = w.benchKnob!.drawAt || performance.now();
+                drawAt = w.benchKnob!.drawAt;
                 const gl = w.benchKnob!.figure.querySelector('canvas')!.getContext('webgl2')!;
                 gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, bare.pixel);
             }
             const end = performance.now();
-            resolve({ handlerMs, frameMs: handlerMs + end - start, beforeDrawMs: handlerMs + drawAt - start });
+            // A knob that did not make the widget draw would time an empty frame: the sample says so.
+            resolve({ handlerMs, frameMs: handlerMs + end - start, beforeDrawMs: handlerMs + (drawAt || end) - start, drew: drawAt > 0 });
         });
     }));
 }

@@ -25,7 +25,7 @@ export function widgetTarget(widgets: WidgetRow[]): string[] {
 
 export function widgetSection(widgets: WidgetRow[]): string {
     if (widgets.length === 0) return 'No widgets were found.';
-    const rows = widgets.map((w) => [w.page, w.widget, `${w.width} × ${w.height}`, w.knob, fixed(w.widgetMs), fixed(w.bareMs),
+    const rows = widgets.map((w) => [w.page, w.widget, `${w.width} × ${w.height}`, w.undrawn > 0 ? `${w.knob} (**${w.undrawn} frames drew nothing**)` : w.knob, fixed(w.widgetMs), fixed(w.bareMs),
         w.ratio < BROKEN_BASELINE_RATIO ? `${fixed(w.ratio)}× **broken baseline**` : `${fixed(w.ratio)}×`, `${fixed(w.ratioLow)}–${fixed(w.ratioHigh)}`,
         fixed(w.handlerMs), fixed(w.beforeDrawMs), fixed(w.forcedLayoutMs, 3), fixed(w.cleanReadMs, 3), fixed(w.lookupMs, 3),
         `${(w.bytesPerFrame / 1024).toFixed(1)} KiB`, fixed(w.compileMs, 1), w.sourceLines, w.exhaustedShare === null ? '—' : pct(w.exhaustedShare)]);

@@ -23,6 +23,8 @@ export type WidgetRow = {
     handlerMs: number; beforeDrawMs: number; forcedLayoutMs: number; cleanReadMs: number; lookupMs: number;
     /** JS heap bytes allocated per widget frame beyond a bare frame's, from the sampling heap profiler. */
     bytesPerFrame: number;
+    /** Timed widget frames in which the knob's input led to no draw call. */
+    undrawn: number;
     compileMs: number; sourceLines: number;
     /** Share of out-of-steps rays in the RAW_OUTPUT readback, or null when the widget has none. */
     exhaustedShare: number | null;
@@ -116,7 +118,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
                 ratio: median(ratios), ratioLow: Math.min(...ratios), ratioHigh: Math.max(...ratios),
                 handlerMs: median(w.map((s) => s.handlerMs)), beforeDrawMs: median(w.map((s) => s.beforeDrawMs)),
                 forcedLayoutMs: median(suspects.forcedLayoutMs), cleanReadMs: median(suspects.cleanReadMs), lookupMs: median(suspects.lookupMs),
-                bytesPerFrame, compileMs, sourceLines: widget.fragment.split('\n').length - 1, exhaustedShare: widget.exhaustedShare,
+                bytesPerFrame, undrawn: w.filter((s) => !s.drew).length, compileMs, sourceLines: widget.fragment.split('\n').length - 1, exhaustedShare: widget.exhaustedShare,
             };
             rows.push(row);
             log(`  ${path} ${row.widget}: ${row.widgetMs.toFixed(2)} ms against ${row.bareMs.toFixed(2)} ms bare, ${row.ratio.toFixed(2)}× (${row.ratioLow.toFixed(2)}–${row.ratioHigh.toFixed(2)})`);
