@@ -3,7 +3,8 @@
 // buffer size, and the two timed frames, the widget's after a real input event on a knob and the
 // bare canvas's, each paced by an animation frame and ended by a one-texel readback.
 export type UniformSnapshot = { name: string; type: number; value: number[] };
-export type BareRequest = { vertex: string; fragment: string; uniforms: UniformSnapshot[]; width: number; height: number };
+/** rect: where the widget's canvas sits in the viewport, so the bare canvas is composited like it. */
+export type BareRequest = { vertex: string; fragment: string; uniforms: UniformSnapshot[]; width: number; height: number; rect: { left: number; top: number; width: number; height: number } };
 /** One timed frame: the input handler's ms (0 for the bare canvas), the frame's ms from its first
  * animation-frame callback to the readback's return, and the ms from that callback to the first draw call. */
 export type FrameSample = { handlerMs: number; frameMs: number; beforeDrawMs: number; drew: boolean };
@@ -22,6 +23,8 @@ export function installBare(request: BareRequest): number {
     canvas.dataset.benchBare = '';
     canvas.width = request.width;
     canvas.height = request.height;
+    // On screen over the widget's canvas (and transparent to the pointer): the compositor draws both alike.
+    Object.assign(canvas.style, { position: 'fixed', left: `${request.rect.left}px`, top: `${request.rect.top}px`, width: `${request.rect.width}px`, height: `${request.rect.height}px`, pointerEvents: 'none', zIndex: '10' });
     document.body.append(canvas);
     const gl = canvas.getContext('webgl2', { antialias: false, premultipliedAlpha: false, preserveDrawingBuffer: false })!;
     const compile = (fragment: string) => {
@@ -64,8 +67,8 @@ export function installBare(request: BareRequest): number {
 /**
  * Picks the knob the timed frames move: the figure's first slider whose change leaves the composed
  * source alone (a uniform, so every frame runs the program the bare canvas replays), else its first
- * slider, else none (the frames then press an arrow key on the canvas). Also notes when the widget's
- * first draw call of a frame comes.
+ * slider, else its first radio group, else none (the frames then press an arrow key on the canvas).
+ * Also notes when the widget's first draw call of a frame comes.
  */
 export function installKnob(figure: HTMLElement): string {
     const w = window as BenchWindow;
@@ -87,6 +90,8 @@ export function installKnob(figure: HTMLElement): string {
         widget.snapshot(() => undefined);
         if (same) { chosen = input; break; }
     }
+    const radios = [...figure.querySelectorAll<HTMLInputElement>('input[type=radio]')];
+    const group = chosen ? [] : radios.filter((radio) => radio.name === radios[0].name);
     const knob = { figure, input: chosen, flip: chosen !== null && chosen.value === chosen.max, drawAt: 0 };
     const gl = figure.querySelector('canvas')!.getContext('webgl2')! as WebGL2RenderingContext & { benchHooked?: boolean };
     if (!gl.benchHooked) {
@@ -106,12 +111,17 @@ export function installKnob(figure: HTMLElement): string {
         if (knob.input) {
             if (knob.flip) knob.input.stepDown(); else knob.input.stepUp();
             knob.input.dispatchEvent(new Event('input', { bubbles: true }));
+        } else if (group.length > 1) {
+            const radio = group[knob.flip ? 1 : 0];
+            radio.checked = true;
+            radio.dispatchEvent(new Event('change', { bubbles: true }));
         } else {
             const key = knob.flip ? 'ArrowLeft' : 'ArrowRight';
             figure.querySelector('canvas')!.dispatchEvent(new KeyboardEvent('keydown', { key, bubbles: true }));
         }
     };
-    return chosen ? (chosen.getAttribute('aria-label') ?? chosen.name ?? chosen.id ?? 'a slider') : 'arrow keys on the canvas';
+    if (chosen) return chosen.getAttribute('aria-label') ?? (chosen.name || 'a slider');
+    return group.length > 1 ? `the radio buttons ${group[0].value} and ${group[1].value}` : 'arrow keys on the canvas';
 }
 
 /**

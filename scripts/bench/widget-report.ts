@@ -30,12 +30,14 @@ export function widgetSection(widgets: WidgetRow[]): string {
         fixed(w.handlerMs), fixed(w.beforeDrawMs), fixed(w.forcedLayoutMs, 3), fixed(w.cleanReadMs, 3), fixed(w.lookupMs, 3),
         `${(w.bytesPerFrame / 1024).toFixed(1)} KiB`, fixed(w.compileMs, 1), w.sourceLines, w.exhaustedShare === null ? '—' : pct(w.exhaustedShare)]);
     return `Every \`figure[data-widget]\` of the built pages, at its canvas size in a 1100 × 900 window. The baseline is a bare
-canvas added to the **same page** (so both run in the front tab under the same conditions) that replays the widget's
-composed program with the widget's uniform values at its drawing-buffer size (\`scripts/bench/in-page.ts\`).
+canvas added to the **same page**, on screen over the widget's canvas (so both run in the front tab and are composited
+alike), that replays the widget's composed program with the widget's uniform values at its drawing-buffer size
+(\`scripts/bench/in-page.ts\`).
 
 - A **widget frame** is the frame as the reader gets it: in one animation frame the bench moves a knob the way a reader
   does (\`stepUp()\`/\`stepDown()\` and an \`input\` event on the figure's first slider whose change leaves the composed source
-  alone; the knob column names it), so the widget's own handler runs (state, readouts, overlays, scheduling); the next
+  alone, else its first slider; without sliders a \`change\` between two radio buttons, else an arrow key on the canvas;
+  the knob column names it), so the widget's own handler runs (state, readouts, overlays, scheduling); the next
   animation frame's callbacks then run in order (a marker that starts the clock, the widget's draw, a one-texel
   \`readPixels\` that waits for the GPU). Its ms are the handler's plus that frame's, up to the readback's return.
 - A **bare frame** is the same: a marker, then a draw of the replayed program and the same one-texel readback.

@@ -7,7 +7,7 @@ import type { Browser, Locator, Page } from 'playwright-core';
 import { openPage } from '../../tests/helpers/browser.ts';
 import fullscreenVertex from '../../shaders/common/fullscreen.vert';
 import { composeShader } from '../../lib/glsl/compose.ts';
-import { type FrameSample, type UniformSnapshot, installBare, installKnob, timeSuspects, timedFrame } from './in-page.ts';
+import { type BareRequest, type FrameSample, type UniformSnapshot, installBare, installKnob, timeSuspects, timedFrame } from './in-page.ts';
 import { allocatedBytes } from './allocations.ts';
 
 export const RUNS = 5;
@@ -32,7 +32,7 @@ export type WidgetRow = {
 
 export const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
 
-type Prepared = { name: string; width: number; height: number; fragment: string; uniforms: UniformSnapshot[]; exhaustedShare: number | null };
+type Prepared = { name: string; width: number; height: number; rect: BareRequest['rect']; fragment: string; uniforms: UniformSnapshot[]; exhaustedShare: number | null };
 
 /** Brings the widget on screen and reads what its bare canvas needs: size, source, uniform values. */
 async function prepareWidget(page: Page, figure: Locator): Promise<Prepared | null> {
@@ -68,7 +68,8 @@ async function prepareWidget(page: Page, figure: Locator): Promise<Prepared | nu
         } catch {
             exhaustedShare = null; // the widget has no RAW_OUTPUT variant
         }
-        return { name: (node as HTMLElement).dataset.widget ?? '', width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, fragment: widget.source?.source ?? '', uniforms, exhaustedShare };
+        const { left, top, width, height } = canvas.getBoundingClientRect();
+        return { name: (node as HTMLElement).dataset.widget ?? '', width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, rect: { left, top, width, height }, fragment: widget.source?.source ?? '', uniforms, exhaustedShare };
     });
 }
 
@@ -108,7 +109,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
             if (!(await prepareWidget(page, figure))) continue;
             const knob = await figure.evaluate(installKnob as (node: Element) => string);
             const widget = (await prepareWidget(page, figure))!;
-            const compileMs = await page.evaluate(installBare, { vertex, fragment: widget.fragment, uniforms: widget.uniforms, width: widget.width, height: widget.height });
+            const compileMs = await page.evaluate(installBare, { vertex, fragment: widget.fragment, uniforms: widget.uniforms, width: widget.width, height: widget.height, rect: widget.rect });
             const { widget: w, bare: b, ratios } = await interleavedRuns(page);
             const suspects = await page.evaluate(timeSuspects, SUSPECT_MOVES);
             const bytesPerFrame = Math.max(0, (await allocatedBytes(page, () => frame(page, 'widget'), SUSPECT_MOVES)) - (await allocatedBytes(page, () => frame(page, 'bare'), SUSPECT_MOVES)));
