@@ -1,0 +1,58 @@
+// The library files the playground links a reader's program against, as text: the sdf/ and ops/
+// files its palette offers and the march, light and camera files of its renderer. The linker reads
+// them through readLibrary, exactly as the build reads shaders/ from disk.
+import type { ReadShader } from '../glsl/link.ts';
+import sdBoxSource from '../../shaders/sdf/sdBox.glsl' with { type: 'text' };
+import sdBox2Source from '../../shaders/sdf/sdBox2.glsl' with { type: 'text' };
+import sdCircleSource from '../../shaders/sdf/sdCircle.glsl' with { type: 'text' };
+import sdEllipseSource from '../../shaders/sdf/sdEllipse.glsl' with { type: 'text' };
+import sdEllipsoidSource from '../../shaders/sdf/sdEllipsoid.glsl' with { type: 'text' };
+import sdEquilateralTriangleSource from '../../shaders/sdf/sdEquilateralTriangle.glsl' with { type: 'text' };
+import sdPlaneSource from '../../shaders/sdf/sdPlane.glsl' with { type: 'text' };
+import sdSegmentSource from '../../shaders/sdf/sdSegment.glsl' with { type: 'text' };
+import sdSphereSource from '../../shaders/sdf/sdSphere.glsl' with { type: 'text' };
+import sdTorusSource from '../../shaders/sdf/sdTorus.glsl' with { type: 'text' };
+import opIntersectionSource from '../../shaders/ops/opIntersection.glsl' with { type: 'text' };
+import opMirrorSource from '../../shaders/ops/opMirror.glsl' with { type: 'text' };
+import opRepeatSource from '../../shaders/ops/opRepeat.glsl' with { type: 'text' };
+import opSmoothUnionSource from '../../shaders/ops/opSmoothUnion.glsl' with { type: 'text' };
+import opSubtractionSource from '../../shaders/ops/opSubtraction.glsl' with { type: 'text' };
+import opUnionSource from '../../shaders/ops/opUnion.glsl' with { type: 'text' };
+import opWaveSource from '../../shaders/ops/opWave.glsl' with { type: 'text' };
+import marchSource from '../../shaders/march/march.glsl' with { type: 'text' };
+import raymarchSource from '../../shaders/march/raymarch.glsl' with { type: 'text' };
+import ambientOcclusionSource from '../../shaders/light/ambientOcclusion.glsl' with { type: 'text' };
+import calcNormalSource from '../../shaders/light/calcNormal.glsl' with { type: 'text' };
+import softShadowSource from '../../shaders/light/softShadow.glsl' with { type: 'text' };
+import pinholeRaySource from '../../shaders/camera/pinholeRay.glsl' with { type: 'text' };
+import playgroundRenderSource from '../../shaders/playground/render.glsl' with { type: 'text' };
+
+/** Every file the playground can link, by its path under shaders/. */
+export const LIBRARY_SOURCES: Readonly<Record<string, string>> = {
+    'sdf/sdBox.glsl': sdBoxSource,
+    'sdf/sdBox2.glsl': sdBox2Source,
+    'sdf/sdCircle.glsl': sdCircleSource,
+    'sdf/sdEllipse.glsl': sdEllipseSource,
+    'sdf/sdEllipsoid.glsl': sdEllipsoidSource,
+    'sdf/sdEquilateralTriangle.glsl': sdEquilateralTriangleSource,
+    'sdf/sdPlane.glsl': sdPlaneSource,
+    'sdf/sdSegment.glsl': sdSegmentSource,
+    'sdf/sdSphere.glsl': sdSphereSource,
+    'sdf/sdTorus.glsl': sdTorusSource,
+    'ops/opIntersection.glsl': opIntersectionSource,
+    'ops/opMirror.glsl': opMirrorSource,
+    'ops/opRepeat.glsl': opRepeatSource,
+    'ops/opSmoothUnion.glsl': opSmoothUnionSource,
+    'ops/opSubtraction.glsl': opSubtractionSource,
+    'ops/opUnion.glsl': opUnionSource,
+    'ops/opWave.glsl': opWaveSource,
+    'march/march.glsl': marchSource,
+    'march/raymarch.glsl': raymarchSource,
+    'light/ambientOcclusion.glsl': ambientOcclusionSource,
+    'light/calcNormal.glsl': calcNormalSource,
+    'light/softShadow.glsl': softShadowSource,
+    'camera/pinholeRay.glsl': pinholeRaySource,
+    'playground/render.glsl': playgroundRenderSource,
+};
+
+export const readLibrary: ReadShader = (path) => (Object.hasOwn(LIBRARY_SOURCES, path) ? LIBRARY_SOURCES[path] : undefined);

@@ -1,0 +1,64 @@
+// The reader's program: their code (a float map(vec3 p) and whatever it needs) wrapped into an
+// entry the linker links with the library. The reader writes no includes: each library function
+// their code calls is included for them, and nothing else, so only what it calls is compiled.
+import { type LinkedShader, type ReadShader, LinkError, linkShader } from '../glsl/link.ts';
+import { readLibrary } from './library.ts';
+import { PALETTE } from './palette.ts';
+
+/** The reader's code and the entry around it, as paths under shaders/. */
+export const READER_FILE = 'playground/reader.glsl';
+export const ENTRY_FILE = 'playground/scene.frag';
+
+/** The entry's own lines around the reader's code: `head` after #version and before the
+ * includes, `tail` after the reader's code (it may #include "render.glsl"). */
+export type ProgramFrame = { head: string[]; tail: string[] };
+
+/** The playground's picture: the reader's map lit by shaders/playground/render.glsl. */
+export const RENDER_FRAME: ProgramFrame = {
+    head: ['precision highp float;', 'uniform vec2 u_resolution;', 'uniform float u_time;'],
+    tail: [
+        '#include "render.glsl"',
+        'uniform vec3 u_eye;',
+        'uniform vec3 u_target;',
+        'out vec4 fragColor;',
+        'void main() {',
+        '    fragColor = vec4(playgroundPixel(gl_FragCoord.xy, u_resolution, u_eye, u_target), 1.0);',
+        '}',
+    ],
+};
+
+/** GLSL with its comments blanked out, so a name in a comment is not a call. */
+export function withoutComments(source: string): string {
+    return source.replace(/\/\*[\s\S]*?(\*\/|$)|\/\/[^\n]*/g, (comment) => comment.replace(/[^\n]/g, ' '));
+}
+
+/** The library files the reader's code calls, in palette order; a function they define themselves is theirs. */
+export function calledLibraryFiles(source: string): string[] {
+    const code = withoutComments(source);
+    return PALETTE.filter(({ name }) => new RegExp(`\\b${name}\\s*\\(`).test(code) && !new RegExp(`\\b\\w+\\s+${name}\\s*\\([^;{]*\\)\\s*\\{`).test(code))
+        .map((entry) => entry.file);
+}
+
+export type ProgramLink = { ok: true; linked: LinkedShader } | { ok: false; line: number | null; message: string };
+
+export function linkProgram(source: string, frame: ProgramFrame = RENDER_FRAME, read: ReadShader = readLibrary): ProgramLink {
+    if (!/\bfloat\s+map\s*\(\s*(in\s+)?vec3\s+\w+\s*\)\s*\{/.test(withoutComments(source))) {
+        return { ok: false, line: null, message: 'the renderer marches float map(vec3 p) { … }: define it in your code' };
+    }
+    const entry = [
+        '#version 300 es',
+        ...frame.head,
+        ...calledLibraryFiles(source).map((file) => `#include "../${file}"`),
+        `#include "${READER_FILE.split('/').pop()}"`,
+        ...frame.tail,
+    ].join('\n');
+    const files: Record<string, string> = { [ENTRY_FILE]: entry, [READER_FILE]: source };
+    try {
+        return { ok: true, linked: linkShader(ENTRY_FILE, (path) => (Object.hasOwn(files, path) ? files[path] : read(path))) };
+    } catch (error) {
+        if (!(error instanceof LinkError)) throw error;
+        const where = new RegExp(`^shaders/${READER_FILE}:(\\d+): `).exec(error.message);
+        const message = error.message.slice(where ? where[0].length : 0);
+        return { ok: false, line: where ? Number(where[1]) : null, message: /#version/.test(message) ? 'leave out #version: the playground writes it' : message };
+    }
+}

@@ -1,0 +1,52 @@
+// The reader's program for Shadertoy: one self-contained mainImage with the library functions it
+// uses inlined by the linker, u_time and u_resolution as iTime and iResolution.xy, each slider a
+// const at its current value and the camera where the reader left it.
+import { type Defines, defineLines, glslFloat } from '../glsl/compose.ts';
+import type { ReadShader } from '../glsl/link.ts';
+import { shaderPath } from '../glsl/link.ts';
+import type { Vec3 } from '../vec.ts';
+import { readLibrary } from './library.ts';
+import { ENTRY_FILE, type ProgramLink, linkProgram } from './program.ts';
+import { clampSlider, parseSliders } from './sliders.ts';
+
+export type ShadertoySettings = {
+    /** The march knobs as defines (MAX_STEPS, SURFACE_EPSILON, FAR_LIMIT). */
+    defines: Defines;
+    /** Slider values by name; a missing or unreadable one is the slider's default. */
+    sliders: Record<string, number>;
+    camera: { eye: Vec3; target: Vec3 };
+};
+
+const vec3Literal = (v: Vec3) => `vec3(${v.map(glslFloat).join(', ')})`;
+
+/** The reader's code with each slider line a const at its value and the frame's uniforms as Shadertoy's inputs. */
+export function shadertoySource(source: string, values: Record<string, number>): string {
+    const { sliders } = parseSliders(source);
+    const lines = source.split(/\r\n?|\n/);
+    for (const slider of sliders) {
+        lines[slider.line - 1] = `const float ${slider.name} = ${glslFloat(clampSlider(slider, values[slider.name]))};`;
+    }
+    return lines.join('\n').replace(/\bu_time\b/g, 'iTime').replace(/\bu_resolution\b/g, 'iResolution.xy');
+}
+
+export function exportShadertoy(source: string, settings: ShadertoySettings, read: ReadShader = readLibrary): { ok: true; code: string } | Exclude<ProgramLink, { ok: true }> {
+    const { eye, target } = settings.camera;
+    const link = linkProgram(shadertoySource(source, settings.sliders), {
+        head: [`const vec3 CAMERA_EYE = ${vec3Literal(eye)};`, `const vec3 CAMERA_TARGET = ${vec3Literal(target)};`],
+        tail: [
+            '#include "render.glsl"',
+            'void mainImage(out vec4 fragColor, in vec2 fragCoord) {',
+            '    fragColor = vec4(playgroundPixel(fragCoord, iResolution.xy, CAMERA_EYE, CAMERA_TARGET), 1.0);',
+            '}',
+        ],
+    }, read);
+    if (!link.ok) return link;
+    const out = ['// Made in the Signed Distance playground: paste into a new Shadertoy shader.', ...defineLines(settings.defines)];
+    let previous = '';
+    for (const segment of link.linked.segments) {
+        if (segment.path !== previous && segment.path !== ENTRY_FILE) out.push('', `// ${shaderPath(segment.path)}`);
+        previous = segment.path;
+        out.push(...segment.lines);
+    }
+    return { ok: true, code: out.join('\n') + '\n' };
+}

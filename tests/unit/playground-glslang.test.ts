@@ -1,0 +1,111 @@
+// The playground's programs through glslangValidator: every preset and every palette insert,
+// linked by the reader's-program wrapper with the renderer, and each one's Shadertoy export
+// inside Shadertoy's own prelude; and compile errors mapped back to the reader's lines.
+import { describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { composeShader } from '../../lib/glsl/compose.ts';
+import { programIssues } from '../../lib/playground/issues.ts';
+import { PALETTE } from '../../lib/playground/palette.ts';
+import { PRESETS } from '../../lib/playground/presets.ts';
+import { linkProgram } from '../../lib/playground/program.ts';
+import { exportShadertoy } from '../../lib/playground/shadertoy.ts';
+import { marchDefines } from '../../widgets/parts/march-knobs.ts';
+
+const work = mkdtempSync(join(tmpdir(), 'playground-glslang-'));
+const knobs = marchDefines({ maxSteps: 128, epsilon: 1e-3, far: 30 });
+
+function validate(source: string): { ok: boolean; log: string } {
+    const file = join(work, 'shader.frag');
+    writeFileSync(file, source);
+    try {
+        execFileSync('glslangValidator', [file], { encoding: 'utf8' });
+        return { ok: true, log: '' };
+    } catch (error) {
+        return { ok: false, log: String((error as { stdout?: string }).stdout ?? error) };
+    }
+}
+
+/** Compiles the reader's code in the playground's renderer; returns the mapped issues (none when it compiles). */
+function compileProgram(source: string) {
+    const link = linkProgram(source);
+    assert.ok(link.ok, link.ok ? '' : link.message);
+    const composed = composeShader(link.linked, knobs);
+    const result = validate(composed.source);
+    return { result, issues: result.ok ? [] : programIssues(result.log, composed.files) };
+}
+
+const SHADERTOY_PRELUDE = [
+    '#version 300 es', 'precision highp float;', 'precision highp int;',
+    'uniform vec3 iResolution;', 'uniform float iTime;', 'uniform float iTimeDelta;', 'uniform int iFrame;', 'uniform vec4 iMouse;',
+].join('\n');
+const SHADERTOY_MAIN = 'out vec4 fragColor_;\nvoid main() { mainImage(fragColor_, gl_FragCoord.xy); }\n';
+
+function paletteProgram(insert: string): string {
+    const use = insert.endsWith(';') ? `    ${insert}\n    float d = sdSphere(p, 0.5);` : `    float d = ${insert};`;
+    return `float map(vec3 p) {\n    float a = sdSphere(p, 0.5);\n    float b = sdBox(p - vec3(0.3), vec3(0.3));\n${use}\n    return d;\n}\n`;
+}
+
+describe('the playground’s programs compile', () => {
+    for (const preset of PRESETS) {
+        test(`preset ${preset.id} compiles in the playground's renderer`, () => {
+            const { result, issues } = compileProgram(preset.source);
+            assert.ok(result.ok, JSON.stringify(issues));
+        });
+        test(`preset ${preset.id}'s Shadertoy export compiles inside Shadertoy's prelude`, () => {
+            const exported = exportShadertoy(preset.source, { defines: knobs, sliders: {}, camera: { eye: [0, 1, 4], target: [0, 0, 0] } });
+            assert.ok(exported.ok, exported.ok ? '' : exported.message);
+            assert.doesNotMatch(exported.code, /#version|#include|#line|\buniform\b|\bu_(time|resolution)\b|precision/);
+            const result = validate(`${SHADERTOY_PRELUDE}\n${exported.code}\n${SHADERTOY_MAIN}`);
+            assert.ok(result.ok, result.log);
+        });
+    }
+
+    for (const entry of PALETTE) {
+        test(`palette ${entry.name}: its insert compiles in a map`, () => {
+            const { result, issues } = compileProgram(paletteProgram(entry.insert));
+            assert.ok(result.ok, JSON.stringify(issues));
+        });
+    }
+});
+
+describe('compile errors in the reader’s code map to their lines, in words', () => {
+    test('an undeclared name is reported on the reader’s line', () => {
+        const { result, issues } = compileProgram('float map(vec3 p) {\n    float r = 1.0;\n    return sdSphere(p, radius);\n}\n');
+        assert.equal(result.ok, false);
+        assert.equal(issues[0].line, 3);
+        assert.equal(issues[0].where, 'line 3');
+        assert.equal(issues[0].message, 'radius is not declared here: a typo, or something defined further down?');
+    });
+
+    test('a missing semicolon is a parse error on its line or the next', () => {
+        const { issues } = compileProgram('float map(vec3 p) {\n    float r = 1.0\n    return sdSphere(p, r);\n}\n');
+        assert.ok(issues.length > 0);
+        assert.ok([2, 3].includes(issues[0].line ?? 0), JSON.stringify(issues));
+        assert.match(issues[0].message, /does not parse/);
+    });
+
+    test('a library call with the wrong arguments says so', () => {
+        const { issues } = compileProgram('float map(vec3 p) {\n    return sdSphere(p);\n}\n');
+        assert.equal(issues[0].line, 2);
+        assert.match(issues[0].message, /^no form of sdSphere takes these arguments/);
+    });
+
+    test('a float where a vector belongs says so', () => {
+        const { issues } = compileProgram('float map(vec3 p) {\n    vec3 q = 1.0;\n    return length(q) - 1.0;\n}\n');
+        assert.equal(issues[0].line, 2);
+        assert.equal(issues[0].message, 'a float cannot be stored in a vec3');
+    });
+
+    test('a clash with the library is reported at the library file and line', () => {
+        const { issues } = compileProgram('const int MARCH_HIT = 5;\nfloat map(vec3 p) {\n    return sdSphere(p, 1.0);\n}\n');
+        const march = issues.find((issue) => issue.where.startsWith('shaders/'));
+        assert.ok(march, JSON.stringify(issues));
+        assert.equal(march.line, null);
+        assert.match(march.where, /^shaders\/march\/march\.glsl:\d+$/);
+        assert.equal(march.message, 'MARCH_HIT is defined twice');
+    });
+});
