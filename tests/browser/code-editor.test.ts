@@ -1,0 +1,156 @@
+// The playground's editor in Chromium, on its own test page: highlighting as text nodes, line
+// numbers, Tab and Shift-Tab with undo, insertAtCursor, issue markers wired for assistive
+// technology, the change sent once typing stops, and a layout that fits a phone.
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import type { Browser, Page } from 'playwright-core';
+// @ts-expect-error: a plain JavaScript module of the project's scripts.
+import { serve } from '../../scripts/static-server.mjs';
+// @ts-expect-error: a plain JavaScript module of the project's scripts.
+import { bundleTestPages } from '../../scripts/test-pages.mjs';
+import { type PageProblems, type Site, ROOT, launch, openPage } from '../helpers/browser.ts';
+
+describe('the playground’s editor', () => {
+    let browser: Browser;
+    let pages: Site;
+    let page: Page;
+    let problems: PageProblems;
+    before(async () => {
+        [browser, pages] = await Promise.all([launch('llvmpipe'), bundleTestPages(ROOT).then((dir: string) => serve(dir))]);
+        ({ page, problems } = await openPage(browser, `${pages.url}code-editor.html`));
+        await page.waitForFunction(() => window.editor !== undefined);
+    });
+    after(async () => {
+        await browser?.close();
+        await pages?.close();
+    });
+
+    const textarea = () => page.locator('textarea.code-editor-input');
+    const reset = (text: string) => page.evaluate((value) => {
+        window.editor.value = value;
+        window.changes = [];
+    }, text);
+
+    test('the textarea is labelled, described and draws the highlighted text as spans of text', async () => {
+        assert.equal(await textarea().getAttribute('aria-label'), 'Your scene’s GLSL');
+        const described = (await textarea().getAttribute('aria-describedby'))!.split(' ');
+        for (const id of described) assert.equal(await page.locator(`#${id}`).count(), 1, id);
+        assert.equal(await page.locator('.code-editor-highlight .tok-call', { hasText: 'sdSphere' }).count(), 1);
+        const lines = (await textarea().inputValue()).split('\n').length;
+        assert.equal(await page.locator('.code-editor-number').count(), lines);
+        assert.equal(await page.locator('.code-editor-highlight').getAttribute('aria-hidden'), 'true');
+    });
+
+    test('markup typed into the editor stays text', async () => {
+        await reset('float map(vec3 p) { return 0.0; }\n');
+        await textarea().focus();
+        await page.keyboard.press('Control+End');
+        await page.keyboard.type('// <img src=x onerror=alert(1)><b>bold</b>');
+        assert.equal(await page.locator('.code-editor img, .code-editor b').count(), 0);
+        assert.match(await page.locator('.code-editor-highlight').innerText(), /<img src=x onerror=alert\(1\)><b>bold<\/b>/);
+    });
+
+    test('Tab indents the selected lines, Shift-Tab takes it back, and Ctrl-Z undoes each', async () => {
+        const original = 'float map(vec3 p) {\nreturn sdSphere(p, 1.0);\n}\n';
+        await reset(original);
+        await textarea().focus();
+        await textarea().evaluate((node: HTMLTextAreaElement) => node.setSelectionRange(0, 40));
+        await page.keyboard.press('Tab');
+        assert.equal(await textarea().inputValue(), '    float map(vec3 p) {\n    return sdSphere(p, 1.0);\n}\n');
+        await page.keyboard.press('Shift+Tab');
+        assert.equal(await textarea().inputValue(), original);
+        await page.keyboard.press('Control+z');
+        assert.equal(await textarea().inputValue(), '    float map(vec3 p) {\n    return sdSphere(p, 1.0);\n}\n');
+        await page.keyboard.press('Control+z');
+        assert.equal(await textarea().inputValue(), original);
+        // Tab keeps focus in the editor until Esc; then it moves on.
+        assert.ok(await textarea().evaluate((node) => node === document.activeElement));
+        await page.keyboard.press('Escape');
+        await page.keyboard.press('Tab');
+        assert.ok(await textarea().evaluate((node) => node !== document.activeElement));
+        assert.equal(await textarea().inputValue(), original);
+    });
+
+    test('insertAtCursor types at the caret, and undo takes it back', async () => {
+        await reset('float map(vec3 p) {\n    return ;\n}\n');
+        await textarea().evaluate((node: HTMLTextAreaElement) => node.setSelectionRange(31, 31));
+        await page.evaluate(() => window.editor.insertAtCursor('sdBox(p, vec3(0.4))'));
+        assert.equal(await textarea().inputValue(), 'float map(vec3 p) {\n    return sdBox(p, vec3(0.4));\n}\n');
+        assert.equal(await page.locator('.code-editor-highlight .tok-call', { hasText: 'sdBox' }).count(), 1);
+        await page.keyboard.press('Control+z');
+        assert.equal(await textarea().inputValue(), 'float map(vec3 p) {\n    return ;\n}\n');
+    });
+
+    test('one change is sent about 300 ms after typing stops, with the text', async () => {
+        await reset('float map(vec3 p) { return length(p) - 1.0; }\n');
+        await textarea().focus();
+        await page.keyboard.press('Control+End');
+        const started = await page.evaluate(() => performance.now());
+        await page.keyboard.type('// five', { delay: 60 });
+        const typed = await page.evaluate(() => performance.now());
+        await page.waitForTimeout(700);
+        const changes = await page.evaluate(() => window.changes);
+        assert.equal(changes.length, 1, JSON.stringify(changes));
+        assert.ok(changes[0].source.endsWith('// five'));
+        assert.ok(changes[0].at - typed >= 250 && changes[0].at - typed < 650, `${changes[0].at - typed} ms after the last key`);
+        assert.ok(changes[0].at - started > 300);
+    });
+
+    test('issues mark their lines and are read out from a live region the textarea points to', async () => {
+        await reset('float map(vec3 p) {\n    return sdSphere(p);\n}\n');
+        await page.evaluate(() => window.editor.setIssues([
+            { line: 2, where: 'line 2', message: 'no form of sdSphere takes these arguments' },
+            { line: null, where: 'shaders/march/march.glsl:11', message: 'MARCH_HIT is defined twice' },
+        ]));
+        assert.deepEqual(await page.locator('.code-editor-number.has-issue').allInnerTexts(), ['2']);
+        assert.equal(await page.locator('.code-editor-line.has-issue').count(), 1);
+        assert.equal(await textarea().getAttribute('aria-invalid'), 'true');
+        const list = page.locator('.code-editor-issues');
+        assert.equal(await list.getAttribute('aria-live'), 'polite');
+        assert.ok((await textarea().getAttribute('aria-describedby'))!.includes((await list.getAttribute('id'))!));
+        assert.deepEqual(await page.locator('.code-editor-issue').allInnerTexts(), [
+            'line 2 no form of sdSphere takes these arguments', 'shaders/march/march.glsl:11 MARCH_HIT is defined twice',
+        ]);
+        await page.evaluate(() => window.editor.setIssues([]));
+        assert.equal(await page.locator('.code-editor-number.has-issue, .code-editor-issue').count(), 0);
+        assert.equal(await textarea().getAttribute('aria-invalid'), 'false');
+    });
+
+    test('the highlighted layer follows the textarea when it scrolls', async () => {
+        await reset(Array.from({ length: 80 }, (_, i) => `float line${i} = ${i}.0; // ${'x'.repeat(120)}`).join('\n'));
+        await textarea().evaluate((node) => node.scrollTo(200, 600));
+        await page.waitForTimeout(100);
+        const [areaTop, line, gutterLine] = await page.evaluate(() => {
+            const input = document.querySelector('textarea')!;
+            const top = input.getBoundingClientRect().top;
+            const row = document.querySelectorAll('.code-editor-line')[25].getBoundingClientRect();
+            const number = document.querySelectorAll('.code-editor-number')[25].getBoundingClientRect();
+            return [top, row.top, number.top];
+        });
+        // Line 26 starts 25 lines (24 px each) below the padding, less the 600 px scrolled.
+        assert.ok(Math.abs(line - (areaTop + 8 + 25 * 24 - 600)) <= 2, `line at ${line}, textarea at ${areaTop}`);
+        assert.ok(Math.abs(gutterLine - line) <= 2);
+    });
+
+    test('the focus is visible and the editor fits a 390 px phone without sideways scrolling', async () => {
+        await textarea().focus();
+        const outline = await page.locator('.code-editor-area').evaluate((node) => getComputedStyle(node).outlineStyle);
+        assert.notEqual(outline, 'none');
+        await page.setViewportSize({ width: 390, height: 800 });
+        await page.evaluate(() => (window.editor.value = document.querySelector('textarea')!.value));
+        const [pageWidth, editorRight, fontSize] = await page.evaluate(() => [
+            document.documentElement.scrollWidth,
+            document.querySelector('.code-editor')!.getBoundingClientRect().right,
+            getComputedStyle(document.querySelector('textarea')!).fontSize,
+        ]);
+        assert.ok(pageWidth <= 390 && editorRight <= 390, `page ${pageWidth} px, editor to ${editorRight} px`);
+        assert.equal(fontSize, '16px');
+        await page.screenshot({ path: '/tmp/playground-editor-phone.png' });
+        await page.setViewportSize({ width: 1100, height: 900 });
+        await page.screenshot({ path: '/tmp/playground-editor-desktop.png' });
+    });
+
+    test('no console errors or foreign requests', () => {
+        assert.deepEqual(problems, { console: [], foreignRequests: [] });
+    });
+});
