@@ -29,7 +29,7 @@ const FACES: number[][] = [0, 1, 2].flatMap((axis) => {
 });
 
 /** The triangles of one case (bit c set: corner c is inside), outward-facing toward the outside corners. */
-function caseTriangles(inside: number): CubeCase {
+function caseTriangles(inside: number): number[] {
     const isIn = (c: number) => ((inside >> c) & 1) === 1;
     // next[e]: the edge the surface's boundary goes to from edge e, walking with the inside on the left.
     const next = new Map<number, number>();
@@ -45,7 +45,7 @@ function caseTriangles(inside: number): CubeCase {
             next.set(exit, entry);
         }
     }
-    const cut: CubeCase = { triangles: [], centres: [] };
+    const triangles: number[] = [];
     const seen = new Set<number>();
     for (const start of next.keys()) {
         if (seen.has(start)) continue;
@@ -54,9 +54,9 @@ function caseTriangles(inside: number): CubeCase {
             seen.add(e);
             loop.push(e);
         }
-        triangulate(loop, cut);
+        triangles.push(...fan(loop));
     }
-    return cut;
+    return triangles;
 }
 
 function shareAFace(e: number, f: number): boolean {
@@ -66,23 +66,16 @@ function shareAFace(e: number, f: number): boolean {
 
 // The loop turns counter-clockwise around the inside corners, so it is fanned the other way round.
 // A fan's diagonal must not join two points on one face: the cube beside it could join them too,
-// and the edge would have four triangles. A loop with no such fan gets a centre point instead.
-function triangulate(loop: number[], cut: CubeCase): void {
+// and the edge would have four triangles. Some corner of every loop of the 256 cases has such a fan.
+function fan(loop: number[]): number[] {
     const k = loop.length;
     for (let first = 0; first < k; first++) {
         const v = (i: number) => loop[(first + i) % k];
-        const diagonals = Array.from({ length: Math.max(k - 3, 0) }, (_, i) => v(i + 2));
-        if (diagonals.some((e) => shareAFace(v(0), e))) continue;
-        for (let i = 1; i + 1 < k; i++) cut.triangles.push(v(0), v(i + 1), v(i));
-        return;
+        if (Array.from({ length: Math.max(k - 3, 0) }, (_, i) => v(i + 2)).some((e) => shareAFace(v(0), e))) continue;
+        return Array.from({ length: k - 2 }, (_, i) => [v(0), v(i + 2), v(i + 1)]).flat();
     }
-    const centre = 12 + cut.centres.length;
-    cut.centres.push(loop);
-    for (let i = 0; i < k; i++) cut.triangles.push(centre, loop[(i + 1) % k], loop[i]);
+    throw new Error(`no fan of the loop ${loop.join(' ')} keeps its diagonals off the faces`);
 }
 
-/** A case's triangles as triples of vertex numbers: 0–11 the edges' crossings, 12 + j the centre of centres[j]'s crossings. */
-export type CubeCase = { triangles: number[]; centres: number[][] };
-
-/** CASES[inside]: the surface through a cube whose inside corners are the bits of `inside`. */
-export const CASES: readonly CubeCase[] = Array.from({ length: 256 }, (_, inside) => caseTriangles(inside));
+/** CASES[inside]: the surface through a cube whose inside corners are the bits of `inside`, three edge numbers per triangle. */
+export const CASES: readonly (readonly number[])[] = Array.from({ length: 256 }, (_, inside) => caseTriangles(inside));

@@ -43,6 +43,7 @@ export function marchingCubes(grid: FieldGrid): Mesh {
     const vertexOf = new Map<number, number>();
     const px = nx + 2, py = ny + 2;
     const corner = new Float64Array(8);
+    // This cell's vertex on each crossed edge, shared with the cells around that edge.
     const edgeVertices = (i: number, j: number, k: number): number[] => EDGES.map(([from, to], e) => {
         if ((corner[from] < 0) === (corner[to] < 0)) return -1;
         const axis = e >> 2;
@@ -70,15 +71,9 @@ export function marchingCubes(grid: FieldGrid): Mesh {
                     if (corner[c] < 0) inside |= 1 << c;
                 }
                 const cut = CASES[inside];
-                if (cut.triangles.length === 0) continue;
-                // This cell's vertices: each crossed edge's, shared with its neighbours, then its own loop centres.
+                if (cut.length === 0) continue;
                 const cellVertex = edgeVertices(i, j, k);
-                for (const loop of cut.centres) {
-                    const centre = [0, 1, 2].map((a) => loop.reduce((sum, e) => sum + positions[cellVertex[e] * 3 + a], 0) / loop.length);
-                    cellVertex.push(positions.length / 3);
-                    positions.push(...centre);
-                }
-                for (const v of cut.triangles) triangles.push(cellVertex[v]);
+                for (const e of cut) triangles.push(cellVertex[e]);
             }
         }
     }

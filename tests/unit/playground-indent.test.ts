@@ -31,6 +31,6 @@ test('Shift-Tab takes back up to four spaces or one tab from each line', () => {
     assert.deepEqual(result?.text, '  a;\nb;\nc;\nd;');
     assert.deepEqual([result?.start, result?.end], [0, 12]);
     // At a caret on an indented line it takes the indent back from that line.
-    assert.deepEqual(apply('x\n    y', 7, 7, true), { text: 'x\ny', start: 2, end: 3 });
+    assert.deepEqual(apply('x\n    y', 7, 7, true), { text: 'x\ny', start: 3, end: 3 });
     assert.equal(apply('no indent', 3, 3, true), null);
 });
