@@ -85,15 +85,17 @@ describe('the playground’s editor', () => {
         await reset('float map(vec3 p) { return length(p) - 1.0; }\n');
         await textarea().focus();
         await page.keyboard.press('Control+End');
-        const started = await page.evaluate(() => performance.now());
+        const lastInput = textarea().evaluate((node) => new Promise<number>((resolve) => {
+            let last = 0;
+            node.addEventListener('input', () => (last = performance.now()));
+            setTimeout(() => resolve(last), 1200);
+        }));
         await page.keyboard.type('// five', { delay: 60 });
-        const typed = await page.evaluate(() => performance.now());
-        await page.waitForTimeout(700);
+        const typed = await lastInput;
         const changes = await page.evaluate(() => window.changes);
         assert.equal(changes.length, 1, JSON.stringify(changes));
         assert.ok(changes[0].source.endsWith('// five'));
-        assert.ok(changes[0].at - typed >= 250 && changes[0].at - typed < 650, `${changes[0].at - typed} ms after the last key`);
-        assert.ok(changes[0].at - started > 300);
+        assert.ok(changes[0].at - typed >= 295 && changes[0].at - typed < 600, `${changes[0].at - typed} ms after the last key`);
     });
 
     test('issues mark their lines and are read out from a live region the textarea points to', async () => {
@@ -116,20 +118,22 @@ describe('the playground’s editor', () => {
         assert.equal(await textarea().getAttribute('aria-invalid'), 'false');
     });
 
-    test('the highlighted layer follows the textarea when it scrolls', async () => {
+    test('the highlighted layer and the numbers follow the textarea when it scrolls', async () => {
         await reset(Array.from({ length: 80 }, (_, i) => `float line${i} = ${i}.0; // ${'x'.repeat(120)}`).join('\n'));
-        await textarea().evaluate((node) => node.scrollTo(200, 600));
-        await page.waitForTimeout(100);
-        const [areaTop, line, gutterLine] = await page.evaluate(() => {
-            const input = document.querySelector('textarea')!;
-            const top = input.getBoundingClientRect().top;
+        const where = () => page.evaluate(() => {
             const row = document.querySelectorAll('.code-editor-line')[25].getBoundingClientRect();
             const number = document.querySelectorAll('.code-editor-number')[25].getBoundingClientRect();
-            return [top, row.top, number.top];
+            const input = document.querySelector('textarea')!;
+            return { top: row.top, left: row.left, number: number.top, scrollTop: input.scrollTop, scrollLeft: input.scrollLeft };
         });
-        // Line 26 starts 25 lines (24 px each) below the padding, less the 600 px scrolled.
-        assert.ok(Math.abs(line - (areaTop + 8 + 25 * 24 - 600)) <= 2, `line at ${line}, textarea at ${areaTop}`);
-        assert.ok(Math.abs(gutterLine - line) <= 2);
+        const before = await where();
+        await textarea().evaluate((node) => node.scrollTo(200, 600));
+        await page.waitForTimeout(100);
+        const after = await where();
+        assert.ok(after.scrollTop > 500 && after.scrollLeft > 150, JSON.stringify(after));
+        assert.ok(Math.abs(before.top - after.top - after.scrollTop) <= 1, `moved ${before.top - after.top} px for ${after.scrollTop}`);
+        assert.ok(Math.abs(before.left - after.left - after.scrollLeft) <= 1, `moved ${before.left - after.left} px for ${after.scrollLeft}`);
+        assert.ok(Math.abs(before.number - after.number - after.scrollTop) <= 1);
     });
 
     test('the focus is visible and the editor fits a 390 px phone without sideways scrolling', async () => {
@@ -137,7 +141,10 @@ describe('the playground’s editor', () => {
         const outline = await page.locator('.code-editor-area').evaluate((node) => getComputedStyle(node).outlineStyle);
         assert.notEqual(outline, 'none');
         await page.setViewportSize({ width: 390, height: 800 });
-        await page.evaluate(() => (window.editor.value = document.querySelector('textarea')!.value));
+        await page.evaluate(() => {
+            window.editor.value = 'uniform float radius; // slider 0.2 1.5 1.0\n\nfloat map(vec3 p) {\n    return sdSphere(p, radius) + 0.0 * sdBox(p, vec3(0.4, 0.3, 0.2));\n}\n';
+            window.editor.setIssues([{ line: 4, where: 'line 4', message: 'no form of sdBox takes these arguments: check their number and types' }]);
+        });
         const [pageWidth, editorRight, fontSize] = await page.evaluate(() => [
             document.documentElement.scrollWidth,
             document.querySelector('.code-editor')!.getBoundingClientRect().right,

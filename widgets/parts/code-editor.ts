@@ -46,8 +46,11 @@ export function mountCodeEditor(parent: HTMLElement, options: EditorOptions): Co
     issueList.id = `${id}-issues`;
     issueList.setAttribute('aria-live', 'polite');
     textarea.setAttribute('aria-describedby', `${hint.id} ${issueList.id}`);
+    // The highlighted copy scrolls inside a window of its own, so it never slides under the numbers.
+    const view = element('div', 'code-editor-view');
+    view.append(highlight);
     const area = element('div', 'code-editor-area');
-    area.append(gutter, highlight, textarea);
+    area.append(gutter, view, textarea);
     root.append(area, hint, issueList);
     parent.append(root);
 
