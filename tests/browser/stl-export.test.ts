@@ -1,0 +1,45 @@
+// The STL export in Chromium: a large grid goes to the worker (bundled as its own module script,
+// under the page's CSP) and comes back as the same file the main thread writes; a small one stays.
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import type { Browser, Page } from 'playwright-core';
+// @ts-expect-error: a plain JavaScript module of the project's scripts.
+import { serve } from '../../scripts/static-server.mjs';
+// @ts-expect-error: a plain JavaScript module of the project's scripts.
+import { bundleTestPages } from '../../scripts/test-pages.mjs';
+import { type PageProblems, type Site, ROOT, launch, openPage } from '../helpers/browser.ts';
+
+let browser: Browser;
+let pages: Site;
+let page: Page;
+let problems: PageProblems;
+before(async () => {
+    [browser, pages] = await Promise.all([launch('llvmpipe'), bundleTestPages(ROOT).then((dir: string) => serve(dir))]);
+    ({ page, problems } = await openPage(browser, `${pages.url}stl.html`));
+    await page.waitForFunction(() => window.sphereStl !== undefined);
+});
+after(async () => {
+    await browser?.close();
+    await pages?.close();
+});
+
+test('a 72³ grid is meshed in the worker into the same STL the main thread writes', async () => {
+    const inWorker = await page.evaluate(() => window.sphereStl(72, true));
+    const inPlace = await page.evaluate(() => window.sphereStl(72, false));
+    assert.equal(inWorker.workers, 1);
+    assert.equal(inWorker.detached, true);
+    assert.equal(inPlace.workers, 0);
+    assert.ok(inWorker.length > 84 + 50 * 10_000, `${inWorker.length} bytes`);
+    assert.equal(inWorker.length, inPlace.length);
+    assert.deepEqual(inWorker.bytes, inPlace.bytes);
+});
+
+test('a small grid is meshed in place even when a worker is offered', async () => {
+    const small = await page.evaluate(() => window.sphereStl(32, true));
+    assert.equal(small.workers, 0);
+    assert.equal(small.detached, false);
+});
+
+test('no console errors or foreign requests', () => {
+    assert.deepEqual(problems, { console: [], foreignRequests: [] });
+});
