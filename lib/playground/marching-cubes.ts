@@ -30,12 +30,11 @@ export function marchingCubes(grid: FieldGrid): Mesh {
     checkGrid(grid);
     const [nx, ny, nz] = grid.size;
     const step = [0, 1, 2].map((a) => (grid.max[a] - grid.min[a]) / (grid.size[a] - 1));
-    // The padding is one cell outside and counts as outside by about a cell; NaN counts as outside too.
+    // The padding is one cell outside and counts as outside by about a cell; so does NaN.
     const outside = Math.min(...step);
     const sample = (i: number, j: number, k: number) => {
         if (i < 0 || j < 0 || k < 0 || i >= nx || j >= ny || k >= nz) return outside;
-        const v = grid.values[(k * ny + j) * nx + i];
-        return v === v ? v : outside;
+        return grid.values[(k * ny + j) * nx + i];
     };
     const positions: number[] = [];
     const triangles: number[] = [];
@@ -61,14 +60,18 @@ export function marchingCubes(grid: FieldGrid): Mesh {
         return vertex;
     });
 
+    // Corner c of the cell at node n is node n + offset[c]; cells on the padding ask sample() instead.
+    const offset = CORNERS.map(([dx, dy, dz]) => (dz * ny + dy) * nx + dx);
     for (let k = -1; k < nz; k++) {
         for (let j = -1; j < ny; j++) {
             for (let i = -1; i < nx; i++) {
+                const padded = i < 0 || j < 0 || k < 0 || i === nx - 1 || j === ny - 1 || k === nz - 1;
+                const node = (k * ny + j) * nx + i;
                 let inside = 0;
                 for (let c = 0; c < 8; c++) {
-                    const [dx, dy, dz] = CORNERS[c];
-                    corner[c] = sample(i + dx, j + dy, k + dz);
-                    if (corner[c] < 0) inside |= 1 << c;
+                    const v = padded ? sample(i + CORNERS[c][0], j + CORNERS[c][1], k + CORNERS[c][2]) : grid.values[node + offset[c]];
+                    corner[c] = v === v ? v : outside;
+                    if (v < 0) inside |= 1 << c;
                 }
                 const cut = CASES[inside];
                 if (cut.length === 0) continue;

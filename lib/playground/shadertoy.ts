@@ -6,7 +6,7 @@ import type { ReadShader } from '../glsl/link.ts';
 import { shaderPath } from '../glsl/link.ts';
 import type { Vec3 } from '../vec.ts';
 import { readLibrary } from './library.ts';
-import { ENTRY_FILE, type ProgramLink, linkProgram } from './program.ts';
+import { ENTRY_FILE, READER_FILE, type ProgramLink, linkProgram } from './program.ts';
 import { clampSlider, parseSliders } from './sliders.ts';
 
 export type ShadertoySettings = {
@@ -44,7 +44,7 @@ export function exportShadertoy(source: string, settings: ShadertoySettings, rea
     const out = ['// Made in the Signed Distance playground: paste into a new Shadertoy shader.', ...defineLines(settings.defines)];
     let previous = '';
     for (const segment of link.linked.segments) {
-        if (segment.path !== previous && segment.path !== ENTRY_FILE) out.push('', `// ${shaderPath(segment.path)}`);
+        if (segment.path !== previous && segment.path !== ENTRY_FILE) out.push('', `// ${segment.path === READER_FILE ? 'your code' : shaderPath(segment.path)}`);
         previous = segment.path;
         out.push(...segment.lines);
     }

@@ -4,7 +4,7 @@ import { type FieldGrid, checkGrid, marchingCubes } from './marching-cubes.ts';
 import { binaryStl } from './stl.ts';
 import type { StlAnswer } from './stl-worker.ts';
 
-/** Grids of up to this many nodes are meshed in place: about 0.1 s in Node (see bench/STL.md). */
+/** Grids of up to this many nodes are meshed in place: about 0.15 s of CPU in Node (bench/STL.md). */
 export const IN_PLACE_NODES = 64 ** 3;
 
 /** The STL of the grid's surface. A grid sent to the worker gives it its buffer: `grid.values` is empty afterwards. */
