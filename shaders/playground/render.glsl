@@ -31,7 +31,7 @@ vec3 playgroundPixel(vec2 fragCoord, vec2 resolution, vec3 eye, vec3 target) {
         if (sun > 0.0) sun *= softShadow(lifted, PLAYGROUND_SUN, 0.02, 8.0, 12.0);
         float open = ambientOcclusion(p, n);
         vec3 albedo = vec3(0.72, 0.66, 0.58);
-        color = albedo * (vec3(1.0, 0.9, 0.75) * 1.8 * sun + vec3(0.35, 0.45, 0.65) * (0.6 + 0.4 * n.y) * open);
+        color = albedo * (vec3(1.0, 0.9, 0.75) * 1.2 * sun + vec3(0.3, 0.38, 0.55) * (0.6 + 0.4 * n.y) * open);
         // Fog: far surfaces sink into the sky before the march gives up at the far limit.
         color = mix(sky, color, exp(-0.002 * m.t * m.t));
     }
