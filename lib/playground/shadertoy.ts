@@ -42,11 +42,12 @@ export function exportShadertoy(source: string, settings: ShadertoySettings, rea
     }, read);
     if (!link.ok) return link;
     const out = ['// Made in the Signed Distance playground: paste into a new Shadertoy shader.', ...defineLines(settings.defines)];
-    let previous = '';
-    for (const segment of link.linked.segments) {
-        if (segment.path !== previous && segment.path !== ENTRY_FILE) out.push('', `// ${segment.path === READER_FILE ? 'your code' : shaderPath(segment.path)}`);
-        previous = segment.path;
+    link.linked.segments.forEach((segment, index) => {
+        if (index > 0) out.push('');
+        // Each library file opens with its own name; the reader's code and a file resumed after its includes get one.
+        const name = segment.path === READER_FILE ? 'your code' : `${shaderPath(segment.path)}, continued`;
+        if (segment.path !== ENTRY_FILE && !segment.lines[0]?.startsWith(`// ${shaderPath(segment.path)}`)) out.push(`// ${name}`);
         out.push(...segment.lines);
-    }
+    });
     return { ok: true, code: out.join('\n') + '\n' };
 }
