@@ -3,27 +3,20 @@
 // technology, the change sent once typing stops, and a layout that fits a phone.
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { Browser, Page } from 'playwright-core';
-// @ts-expect-error: a plain JavaScript module of the project's scripts.
-import { serve } from '../../scripts/static-server.mjs';
-// @ts-expect-error: a plain JavaScript module of the project's scripts.
-import { bundleTestPages } from '../../scripts/test-pages.mjs';
-import { type PageProblems, type Site, ROOT, launch, openPage } from '../helpers/browser.ts';
+import type { Page } from 'playwright-core';
+import type { PageProblems } from '../helpers/browser.ts';
+import { type TestPage, openTestPage } from '../helpers/test-pages.ts';
 
 describe('the playground’s editor', () => {
-    let browser: Browser;
-    let pages: Site;
+    let opened: TestPage;
     let page: Page;
     let problems: PageProblems;
     before(async () => {
-        [browser, pages] = await Promise.all([launch('llvmpipe'), bundleTestPages(ROOT).then((dir: string) => serve(dir))]);
-        ({ page, problems } = await openPage(browser, `${pages.url}code-editor.html`));
+        opened = await openTestPage('code-editor.html');
+        ({ page, problems } = opened);
         await page.waitForFunction(() => window.editor !== undefined);
     });
-    after(async () => {
-        await browser?.close();
-        await pages?.close();
-    });
+    after(() => opened?.close());
 
     const textarea = () => page.locator('textarea.code-editor-input');
     const reset = (text: string) => page.evaluate((value) => {

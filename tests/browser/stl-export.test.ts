@@ -2,26 +2,19 @@
 // under the page's CSP) and comes back as the same file the main thread writes; a small one stays.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { Browser, Page } from 'playwright-core';
-// @ts-expect-error: a plain JavaScript module of the project's scripts.
-import { serve } from '../../scripts/static-server.mjs';
-// @ts-expect-error: a plain JavaScript module of the project's scripts.
-import { bundleTestPages } from '../../scripts/test-pages.mjs';
-import { type PageProblems, type Site, ROOT, launch, openPage } from '../helpers/browser.ts';
+import type { Page } from 'playwright-core';
+import type { PageProblems } from '../helpers/browser.ts';
+import { type TestPage, openTestPage } from '../helpers/test-pages.ts';
 
-let browser: Browser;
-let pages: Site;
+let opened: TestPage;
 let page: Page;
 let problems: PageProblems;
 before(async () => {
-    [browser, pages] = await Promise.all([launch('llvmpipe'), bundleTestPages(ROOT).then((dir: string) => serve(dir))]);
-    ({ page, problems } = await openPage(browser, `${pages.url}stl.html`));
+    opened = await openTestPage('stl.html');
+    ({ page, problems } = opened);
     await page.waitForFunction(() => window.sphereStl !== undefined);
 });
-after(async () => {
-    await browser?.close();
-    await pages?.close();
-});
+after(() => opened?.close());
 
 test('a 72³ grid is meshed in the worker into the same STL the main thread writes', async () => {
     const inWorker = await page.evaluate(() => window.sphereStl(72, true));

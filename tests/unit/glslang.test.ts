@@ -2,31 +2,17 @@
 // knobs set and with each of its optional features switched on in turn.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, readdirSync, writeFileSync, existsSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { readFileSync, readdirSync, existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { type Defines, composeShader } from '../../lib/glsl/compose.ts';
 import { linkShader } from '../../lib/glsl/link.ts';
 import { mapCompileLog } from '../../lib/glsl/log.ts';
 import { marchDefines } from '../../widgets/parts/march-knobs.ts';
 import { ROOT } from '../helpers/browser.ts';
+import { validate } from '../helpers/glslang.ts';
 
 const SHADERS = join(ROOT, 'shaders');
 const read = (path: string) => (existsSync(join(SHADERS, path)) ? readFileSync(join(SHADERS, path), 'utf8') : undefined);
-const work = mkdtempSync(join(tmpdir(), 'glslang-'));
-
-function validate(source: string, stage: 'frag' | 'vert'): { ok: boolean; log: string } {
-    const file = join(work, `shader.${stage}`);
-    writeFileSync(file, source);
-    try {
-        execFileSync('glslangValidator', [file], { encoding: 'utf8' });
-        return { ok: true, log: '' };
-    } catch (error) {
-        return { ok: false, log: String((error as { stdout?: string }).stdout ?? error) };
-    }
-}
-
 const entries = [
     ...readdirSync(join(SHADERS, 'scenes')).map((f) => `scenes/${f}`),
     ...readdirSync(join(SHADERS, 'tests')).map((f) => `tests/${f}`),

@@ -3,10 +3,6 @@
 // inside Shadertoy's own prelude; and compile errors mapped back to the reader's lines.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { mkdtempSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
 import { composeShader } from '../../lib/glsl/compose.ts';
 import { programIssues } from '../../lib/playground/issues.ts';
 import { PALETTE } from '../../lib/playground/palette.ts';
@@ -14,27 +10,16 @@ import { PRESETS } from '../../lib/playground/presets.ts';
 import { linkProgram } from '../../lib/playground/program.ts';
 import { exportShadertoy } from '../../lib/playground/shadertoy.ts';
 import { marchDefines } from '../../widgets/parts/march-knobs.ts';
+import { validate } from '../helpers/glslang.ts';
 
-const work = mkdtempSync(join(tmpdir(), 'playground-glslang-'));
 const knobs = marchDefines({ maxSteps: 128, epsilon: 1e-3, far: 30 });
-
-function validate(source: string): { ok: boolean; log: string } {
-    const file = join(work, 'shader.frag');
-    writeFileSync(file, source);
-    try {
-        execFileSync('glslangValidator', [file], { encoding: 'utf8' });
-        return { ok: true, log: '' };
-    } catch (error) {
-        return { ok: false, log: String((error as { stdout?: string }).stdout ?? error) };
-    }
-}
 
 /** Compiles the reader's code in the playground's renderer; returns the mapped issues (none when it compiles). */
 function compileProgram(source: string) {
     const link = linkProgram(source);
     assert.ok(link.ok, link.ok ? '' : link.message);
     const composed = composeShader(link.linked, knobs);
-    const result = validate(composed.source);
+    const result = validate(composed.source, 'frag');
     return { result, issues: result.ok ? [] : programIssues(result.log, composed.files) };
 }
 
@@ -59,7 +44,7 @@ describe('the playground’s programs compile', () => {
             const exported = exportShadertoy(preset.source, { defines: knobs, sliders: {}, camera: { eye: [0, 1, 4], target: [0, 0, 0] } });
             assert.ok(exported.ok, exported.ok ? '' : exported.message);
             assert.doesNotMatch(exported.code, /#version|#include|#line|\buniform\b|\bu_(time|resolution)\b|precision/);
-            const result = validate(`${SHADERTOY_PRELUDE}\n${exported.code}\n${SHADERTOY_MAIN}`);
+            const result = validate(`${SHADERTOY_PRELUDE}\n${exported.code}\n${SHADERTOY_MAIN}`, 'frag');
             assert.ok(result.ok, result.log);
         });
     }
