@@ -10,7 +10,7 @@ export type EditorIssue = { line: number | null; where: string; message: string 
 export type CodeEditor = {
     root: HTMLElement;
     textarea: HTMLTextAreaElement;
-    /** The text; setting it starts a new undo history and sends no change. */
+    /** The text; setting it replaces the text outright (not as an undoable edit) and sends no change. */
     value: string;
     /** Types text at the caret (replacing the selection) as the reader would, undoable. */
     insertAtCursor(text: string): void;
