@@ -6,6 +6,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { shaderPlugin } from './shader-plugin.mjs';
 import { typesetMath } from './typeset.mjs';
+import { writeServiceWorker } from './offline.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const dist = join(root, 'dist');
@@ -38,6 +39,7 @@ export async function buildSite({ quiet = false } = {}) {
     mkdirSync(join(dist, 'styles'));
     writeFileSync(join(dist, 'styles/site.css'), sheets.map((f) => `/* styles/${f} */\n${readFileSync(join(root, 'styles', f), 'utf8')}`).join('\n'));
     cpSync(join(root, 'images'), join(dist, 'images'), { recursive: true });
+    await writeServiceWorker(dist);
     if (!quiet) console.log(`built ${pages.length} pages into dist/`);
     return { dist, pages };
 }

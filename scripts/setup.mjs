@@ -10,6 +10,7 @@ const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const SYSTEM_TOOLS = [
     { command: '/usr/bin/chromium', pkg: 'chromium' },
     { command: '/usr/bin/glslangValidator', pkg: 'glslang-tools' },
+    { command: '/usr/bin/pdftotext', pkg: 'poppler-utils' },
 ];
 
 function run(command, args) {

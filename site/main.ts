@@ -2,6 +2,8 @@
 // only on pages that show it.
 import type { GLWidget } from '../lib/widget.ts';
 import type { Schema } from '../lib/state.ts';
+import { keepCourseOffline } from './offline.ts';
+import { type PrintHooks, printable } from './print.ts';
 
 type AnyWidget = GLWidget<Schema>;
 type WidgetModule = { default: new (figure: HTMLElement) => AnyWidget };
@@ -9,12 +11,13 @@ type WidgetModule = { default: new (figure: HTMLElement) => AnyWidget };
 declare global {
     interface Window {
         /** Every mounted widget, for tests and the curious reader's console. */
-        signedDistance: { widgets: Map<HTMLElement, AnyWidget> };
+        signedDistance: { widgets: Map<HTMLElement, AnyWidget> } & PrintHooks;
     }
 }
 
 const widgets = new Map<HTMLElement, AnyWidget>();
-window.signedDistance = { widgets };
+window.signedDistance = { widgets, ...printable(widgets) };
+keepCourseOffline();
 
 for (const figure of document.querySelectorAll<HTMLElement>('figure[data-widget]')) {
     const name = figure.dataset.widget ?? '';
