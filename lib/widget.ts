@@ -65,6 +65,8 @@ export abstract class GLWidget<S extends Schema> {
 
     /** Draws a frame now and hands the canvas's picture to `use` while it is still valid. */
     snapshot(use: (canvas: HTMLCanvasElement) => void): void {
+        // A figure never scrolled near has no context yet; printing the page still needs its picture.
+        if (!this.gl && !this.fallbackContext) this.createContext();
         if (this.gl && !this.gl.isContextLost()) this.frame(true);
         use(this.parts.canvas);
     }
