@@ -12,7 +12,7 @@ import type { Browser, Page } from 'playwright-core';
 import { type Site, closeSite, openPage, openSite, waitForWidgets } from '../helpers/browser.ts';
 import { PAGES } from '../helpers/pages.ts';
 
-type PrintedFigure = { name: string; stills: number; colours: number; knobs: string; stageShown: boolean };
+type PrintedFigure = { name: string; stills: number; colours: number; knobs: string; controls: number; stageShown: boolean };
 
 /** What print media shows of each figure: its still image, the image's colours, its knob line, whether the live stage still shows. */
 function printedFigures(page: Page): Promise<PrintedFigure[]> {
@@ -32,9 +32,19 @@ function printedFigures(page: Page): Promise<PrintedFigure[]> {
             stills: stills.length,
             colours: seen.size,
             knobs: figure.querySelector('.print-knobs')?.textContent ?? '',
+            controls: figure.querySelectorAll('.knobs input, .knobs select').length,
             stageShown: figure.querySelector<HTMLElement>('.stage')?.checkVisibility() ?? false,
         };
     }));
+}
+
+/** The page hears of print media at its next rendering update: waits until it has put its stills in and they have decoded. */
+async function printMedia(page: Page): Promise<void> {
+    await page.emulateMedia({ media: 'print' });
+    await page.waitForFunction(() => {
+        const stills = [...document.querySelectorAll<HTMLImageElement>('img.print-still')];
+        return stills.length > 0 && stills.every((still) => still.complete);
+    });
 }
 
 /** Controls that print media still displays (their own computed display is not none). */
@@ -67,18 +77,20 @@ describe('printing', () => {
             await waitForWidgets(page);
             await page.locator('details.code-panel').first().evaluate((panel: HTMLDetailsElement) => (panel.open = true));
             const before = await openBoxes(page);
-            await page.emulateMedia({ media: 'print' });
+            await printMedia(page);
             for (const figure of await printedFigures(page)) {
                 assert.equal(figure.stills, 1, `${figure.name}: stills`);
                 assert.ok(figure.colours > 2, `${figure.name}: the printed picture is blank (${figure.colours} colours)`);
                 assert.equal(figure.stageShown, false, `${figure.name}: the live stage still prints`);
-                assert.match(figure.knobs, /^Set to: \S/, `${figure.name}: knobs not written out`);
+                // A figure driven only by dragging (the Lipschitz probes) has no knobs to write out.
+                if (figure.controls > 0) assert.match(figure.knobs, /^Set to: \S/, `${figure.name}: knobs not written out`);
+                else assert.equal(figure.knobs, '', `${figure.name}: a knob line without knobs`);
             }
             assert.deepEqual(await displayedControls(page), []);
             assert.deepEqual(await openBoxes(page), { deeperClosed: 0, codeOpen: 0 });
 
             await page.emulateMedia({ media: 'screen' });
-            assert.equal(await page.locator('img.print-still, .print-knobs').count(), 0, 'print-only elements left behind');
+            await page.waitForFunction(() => document.querySelectorAll('img.print-still, .print-knobs').length === 0);
             assert.deepEqual(await openBoxes(page), before, 'the boxes were not put back');
             assert.deepEqual(problems.console, []);
             await page.close();
@@ -115,7 +127,7 @@ describe('printing', () => {
         await page.evaluate(() => scrollTo(0, 0));
         const captions = await page.locator('figure[data-widget] figcaption strong').allTextContents();
         const pdf = join(folder, 'level3.pdf');
-        await page.emulateMedia({ media: 'print' });
+        await printMedia(page);
         await page.pdf({ path: pdf, format: 'A4' });
         await page.close();
 
@@ -141,7 +153,7 @@ describe('printing without WebGL2', () => {
         const { page, problems } = await openPage(browser, site.url + 'levels/3-march.html');
         // Mounted but never scrolled to: printing must draw the figures the reader has not reached.
         await page.waitForFunction(() => window.signedDistance.widgets.size === document.querySelectorAll('figure[data-widget]').length);
-        await page.emulateMedia({ media: 'print' });
+        await printMedia(page);
         for (const figure of await printedFigures(page)) {
             assert.equal(figure.stills, 1, figure.name);
             assert.ok(figure.colours > 16, `${figure.name}: the printed still is blank (${figure.colours} colours)`);
