@@ -97,11 +97,11 @@ describe('printing', () => {
         });
     }
 
-    test('the stepper prints with its drawing layer over the field', async () => {
+    test('Level 3: the stepper prints with its drawing layer; as a PDF, a sensible length with every caption and a picture per figure', async () => {
         const { page } = await openPage(browser, site.url + 'levels/3-march.html');
         await waitForWidgets(page);
         // Pixels where the printed still differs from the field canvas alone: the ray, its circles and handles.
-        const differing = await page.evaluate(() => {
+        const differing = await page.evaluate(async () => {
             const figure = document.querySelector<HTMLElement>('figure[data-widget="sphere-stepper"]')!;
             const pixels = (source: CanvasImageSource, width: number, height: number) => {
                 const context = Object.assign(document.createElement('canvas'), { width, height }).getContext('2d')!;
@@ -111,19 +111,15 @@ describe('printing', () => {
             let field = new Uint8ClampedArray();
             window.signedDistance.widgets.get(figure)!.snapshot((canvas) => (field = pixels(canvas, 200, 100)));
             window.signedDistance.preparePrint();
-            const printed = pixels(figure.querySelector('img.print-still')!, 200, 100);
+            const still = figure.querySelector<HTMLImageElement>('img.print-still')!;
+            await still.decode();
+            const printed = pixels(still, 200, 100);
             window.signedDistance.finishPrint();
             let count = 0;
             for (let i = 0; i < field.length; i += 4) if (Math.abs(field[i] - printed[i]) + Math.abs(field[i + 1] - printed[i + 1]) > 48) count++;
             return count;
         });
         assert.ok(differing > 100, `only ${differing} of 20000 pixels show the drawing layer`);
-        await page.close();
-    });
-
-    test('Level 3 as a PDF: a sensible length, every caption in the text, a picture per figure', async () => {
-        const { page } = await openPage(browser, site.url + 'levels/3-march.html');
-        await waitForWidgets(page);
         await page.evaluate(() => scrollTo(0, 0));
         const captions = await page.locator('figure[data-widget] figcaption strong').allTextContents();
         const pdf = join(folder, 'level3.pdf');
