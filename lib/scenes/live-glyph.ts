@@ -75,19 +75,33 @@ export function texelPixels(height: number, zoom: number, size: number): number 
     return (height * zoom) / size;
 }
 
+/** Which panel a pointer `x` CSS pixels from the canvas's left edge is over (0 bitmap, 1 distance). */
+export function panelAt(x: number, cssWidth: number): 0 | 1 {
+    return x < 0.5 * cssWidth ? 0 : 1;
+}
+
 /**
- * The texture point under a pointer at `offset` CSS pixels from the canvas's top-left corner, in
- * whichever panel it is over; both panels show the same view.
+ * The texture point under a pointer at `offset` CSS pixels from the canvas's top-left corner, as seen
+ * in `panel` (by default the one it is over; a pinch keeps its first finger's panel for both).
  */
-export function pointerToGlyph(offset: Vec2, cssSize: Vec2, view: GlyphView): Vec2 {
+export function pointerToGlyph(offset: Vec2, cssSize: Vec2, view: GlyphView, panel = panelAt(offset[0], cssSize[0])): Vec2 {
     const half = 0.5 * cssSize[0];
-    const x = offset[0] < half ? offset[0] : offset[0] - half;
     const scale = 1 / (cssSize[1] * view.zoom);
-    return [view.center[0] + (x - 0.5 * half) * scale, view.center[1] - (offset[1] - 0.5 * cssSize[1]) * scale];
+    return [view.center[0] + (offset[0] - panel * half - 0.5 * half) * scale, view.center[1] - (offset[1] - 0.5 * cssSize[1]) * scale];
 }
 
 /** The view zoomed to `zoom` with the texture point `anchor` kept under the same spot of the screen. */
 export function zoomAbout(view: GlyphView, anchor: Vec2, zoom: number): GlyphView {
     const keep = view.zoom / zoom;
     return { zoom, center: [anchor[0] + (view.center[0] - anchor[0]) * keep, anchor[1] + (view.center[1] - anchor[1]) * keep] };
+}
+
+/** What the chosen effect reads from the distance d (in texture widths), for the readout. */
+export function describeEffect(effect: GlyphEffect): string {
+    switch (effect) {
+        case 'plain': return 'ink where d < 0';
+        case 'outline': return `ink where d < 0, blue where 0 < d < ${OUTLINE_WIDTH}`;
+        case 'glow': return `orange fading out from d = 0 to d = ${GLOW_RADIUS}`;
+        case 'shadow': return `ink over a shadow: d read again ${SHADOW_OFFSET[0]} right and ${-SHADOW_OFFSET[1]} down, softened over ±${SHADOW_SOFTNESS}`;
+    }
 }
