@@ -10,7 +10,7 @@ precision highp float;
 uniform vec2 u_resolution;
 uniform vec2 u_center;   // the texture point (0–1) at the middle of each panel
 uniform float u_zoom;    // 1: the texture's height fills a panel's height
-uniform sampler2D u_glyph;
+uniform highp usampler2D u_glyph; // two bytes a texel: distance, bitmap
 out vec4 fragColor;
 
 const vec3 BACKGROUND = vec3(0.11, 0.12, 0.15);

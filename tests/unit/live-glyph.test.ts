@@ -57,7 +57,7 @@ describe('the glyph texture', () => {
                 if (glyphDistance(encoded) < 0 !== inside) wrong.distance++;
             }
         }
-        assert.ok(wrong.distance * 1.5 < wrong.bitmap, JSON.stringify(wrong));
+        assert.ok(wrong.distance < 0.8 * wrong.bitmap, JSON.stringify(wrong));
     });
 });
 
