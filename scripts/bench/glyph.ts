@@ -2,7 +2,7 @@
 // texture size and magnification, bitmap against distance, on the float64 twin in Node (no browser).
 // The glyph is the built-in ring (lib/glyph/ring-glyph.ts), whose exact field is the reference.
 import { performance } from 'node:perf_hooks';
-import { type GlyphSource, type GlyphTexture, buildGlyphTexture, glyphDistance, glyphSource, sampleGlyph } from '../../lib/glyph/glyph-texture.ts';
+import { GLYPH_SPREAD, type GlyphSource, type GlyphTexture, buildGlyphTexture, glyphDistance, glyphSource, sampleGlyph } from '../../lib/glyph/glyph-texture.ts';
 import { maskFromField, ringGlyphField } from '../../lib/glyph/ring-glyph.ts';
 import { LIVE_GLYPH } from '../../lib/scenes/live-glyph.ts';
 
@@ -82,7 +82,9 @@ export function glyphSection({ rows, transformMs }: ReturnType<typeof measureGly
         'classified both ways and compared with the true sign. *Mean* is the misclassified area divided by the outline\'s length (the mean',
         'gap between the two outlines), *max* the farthest misclassified pixel from the true outline, both in screen pixels at',
         'magnification M (texels × M). A GPU pays the same for both channels (four texel reads), so the run time that differs is the',
-        'texture\'s build on the CPU, measured here in Node.',
+        'texture\'s build on the CPU, measured here in Node (wall-clock, on a shared machine).',
+        `One distance byte steps by ${fixed((2 * GLYPH_SPREAD) / 255, 5)} texture widths: ${fixed((2 * GLYPH_SPREAD * 128) / 255, 2)} of a texel at 128², so the largest`,
+        'texture is limited by its 8 bits as much as by its size, and a finer mask does not help it.',
         '',
         `Distance transform of the mask (Felzenszwalb–Huttenlocher, both signs): ${Object.entries(transformMs).map(([r, ms]) => `${fixed(ms, 0)} ms at ${r} × ${r}`).join(', ')}.`,
         '',

@@ -84,6 +84,18 @@ async function canvasBox(page: Page) {
     return { ...box, size: [box.width, box.height] as [number, number] };
 }
 
+/**
+ * Sets the zoom, centres the view and moves the mouse to a whole page pixel (wheel events carry
+ * whole-pixel coordinates) at `share` of the canvas; returns the canvas and the texture point there.
+ */
+async function aimAt(page: Page, zoom: number, share: [number, number]) {
+    await setWidgetState(page, WIDGET, { zoom, cx: 0.5, cy: 0.5 });
+    const box = await canvasBox(page);
+    const offset: [number, number] = [Math.round(box.x + box.width * share[0]) - box.x, Math.round(box.y + box.height * share[1]) - box.y];
+    await page.mouse.move(box.x + offset[0], box.y + offset[1]);
+    return { box, offset, point: pointerToGlyph(offset, box.size, viewOf(await widgetState(page, WIDGET))) };
+}
+
 describe('live glyph input on llvmpipe', () => {
     let session: BrowserSite, page: Page, problems: PageProblems, consoleAtLoad: number;
     before(async () => {
@@ -127,12 +139,7 @@ describe('live glyph input on llvmpipe', () => {
     });
 
     test('the wheel zooms about the pointer, which keeps the same texture point under it', async () => {
-        await setWidgetState(page, WIDGET, { zoom: 2, cx: 0.5, cy: 0.5 });
-        const box = await canvasBox(page);
-        // Wheel events carry whole-pixel coordinates, so the pointer goes to a whole page pixel.
-        const offset: [number, number] = [Math.round(box.x + box.width * 0.8) - box.x, Math.round(box.y + box.height * 0.3) - box.y];
-        const before = pointerToGlyph(offset, box.size, viewOf(await widgetState(page, WIDGET)));
-        await page.mouse.move(box.x + offset[0], box.y + offset[1]);
+        const { box, offset, point: before } = await aimAt(page, 2, [0.8, 0.3]);
         await page.mouse.wheel(0, -200);
         await page.waitForFunction((sel) => window.signedDistance.widgets.get(document.querySelector<HTMLElement>(sel)!)!.state.zoom !== 2, figure);
         const state = await widgetState(page, WIDGET);
@@ -142,11 +149,7 @@ describe('live glyph input on llvmpipe', () => {
     });
 
     test('a mouse drag moves the picture with the pointer', async () => {
-        await setWidgetState(page, WIDGET, { zoom: 4, cx: 0.5, cy: 0.5 });
-        const box = await canvasBox(page);
-        const from: [number, number] = [Math.round(box.x + box.width * 0.3) - box.x, Math.round(box.y + box.height * 0.5) - box.y];
-        const grabbed = pointerToGlyph(from, box.size, viewOf(await widgetState(page, WIDGET)));
-        await page.mouse.move(box.x + from[0], box.y + from[1]);
+        const { box, offset: from, point: grabbed } = await aimAt(page, 4, [0.3, 0.5]);
         await page.mouse.down();
         await page.mouse.move(box.x + from[0] - 40, box.y + from[1] + 30, { steps: 5 });
         await page.mouse.up();
@@ -233,7 +236,8 @@ describe('live glyph without WebGL2', () => {
             return { width: canvas.width, height: canvas.height, data: Array.from(data) };
         });
         const view: GlyphView = { center: [0.6, 0.7], zoom: 3 };
-        const twin = twinImage(still.width, still.height, (c, res) => liveGlyphColor(c, res, view, buildGlyphTexture(ring, 64), 'outline'));
+        const texture = buildGlyphTexture(ring, 64);
+        const twin = twinImage(still.width, still.height, (c, res) => liveGlyphColor(c, res, view, texture, 'outline'));
         const result = compareImages({ ...still, data: Uint8Array.from(still.data) }, twin, { channel: 1, outlierShare: 0 });
         assert.ok(result.ok, result.message);
         assert.ok(new Set(still.data.filter((_, i) => i % 4 === 0)).size > 16, 'the still is blank');
