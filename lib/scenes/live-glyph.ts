@@ -3,6 +3,8 @@
 // distance. Also the one mapping between the reader's pointer and texture coordinates.
 import { type GlyphTexture, glyphDistance, sampleGlyph } from '../glyph/glyph-texture.ts';
 import { type Rgb, fract, mixRgb, smoothstep } from '../color.ts';
+import { formatFixed } from '../format.ts';
+import type { Schema } from '../state.ts';
 import type { Vec2 } from '../vec.ts';
 
 export const GLYPH_EFFECTS = ['plain', 'outline', 'glow', 'shadow'] as const;
@@ -17,6 +19,24 @@ export const LIVE_GLYPH = {
     /** The define that switches each effect's lines into the shader. */
     effectDefines: { plain: null, outline: 'EFFECT_OUTLINE', glow: 'EFFECT_GLOW', shadow: 'EFFECT_SHADOW' } as Record<GlyphEffect, string | null>,
 };
+
+const fixed1 = formatFixed(1);
+
+/** The widget's state: the view (zoom, and the texture point at each panel's centre), the effect, the texture's size and the letter. */
+export const LIVE_GLYPH_SCHEMA = {
+    zoom: {
+        kind: 'number', min: LIVE_GLYPH.zoomRange[0], max: LIVE_GLYPH.zoomRange[1], default: 1.25,
+        label: 'zoom', description: 'magnification of both textures', step: 0.01, scale: 'log', format: (zoom: number) => `${fixed1(zoom)}×`,
+    },
+    cx: { kind: 'number', min: 0, max: 1, default: 0.5 },
+    cy: { kind: 'number', min: 0, max: 1, default: 0.5 },
+    effect: { kind: 'choice', options: GLYPH_EFFECTS, default: 'plain' as GlyphEffect, label: 'effect' },
+    size: {
+        kind: 'choice', options: LIVE_GLYPH.sizes, default: '64' as (typeof LIVE_GLYPH.sizes)[number], label: 'texture size',
+        optionLabels: { 16: '16²', 32: '32²', 64: '64²', 128: '128²' },
+    },
+    letter: { kind: 'choice', options: LIVE_GLYPH.letters, default: 'g' as (typeof LIVE_GLYPH.letters)[number], label: 'letter' },
+} satisfies Schema;
 
 export type GlyphView = { center: Vec2; zoom: number };
 

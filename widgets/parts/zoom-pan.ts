@@ -1,8 +1,11 @@
 // Zooming and panning a magnified picture (Level 5's live glyph): drag to move, the wheel or a
 // two-finger pinch to zoom about the pointer, and on the focused canvas + and − to zoom and the
-// arrow keys to move. Texture coordinates come from lib/scenes/live-glyph.ts only.
+// arrow keys to move. Texture coordinates come from lib/scenes/live-glyph.ts only; the pointer and
+// the arrow keys are read as everywhere else (./input.ts). It keeps its own part because no other
+// widget zooms: two pointers pinch here rather than drag two handles.
 import { type GlyphView, panelAt, pointerToGlyph, zoomAbout } from '../../lib/scenes/live-glyph.ts';
 import type { Vec2 } from '../../lib/vec.ts';
+import { arrowDirection, pointerOffset, startDrag } from './input.ts';
 
 export type ZoomPanOptions = {
     get(): GlyphView;
@@ -29,14 +32,13 @@ export class ZoomPan {
         canvas.addEventListener('keydown', (event) => this.keyDown(event));
     }
 
-    private offset(event: { clientX: number; clientY: number }): Vec2 {
-        const rect = this.canvas.getBoundingClientRect();
-        return [event.clientX - rect.left, event.clientY - rect.top];
+    private offset(event: MouseEvent): Vec2 {
+        return pointerOffset(this.canvas, event).offset;
     }
 
     private get cssSize(): Vec2 {
-        const rect = this.canvas.getBoundingClientRect();
-        return [rect.width, rect.height];
+        const box = this.canvas.getBoundingClientRect();
+        return [box.width, box.height];
     }
 
     private clampZoom(zoom: number): number {
@@ -45,9 +47,7 @@ export class ZoomPan {
 
     private pointerDown(event: PointerEvent): void {
         if (event.pointerType === 'mouse' && event.button !== 0) return;
-        event.preventDefault();
-        this.canvas.focus({ preventScroll: true });
-        this.canvas.setPointerCapture(event.pointerId);
+        startDrag(this.canvas, event);
         this.pointers.set(event.pointerId, this.offset(event));
         if (this.pointers.size === 1) this.pinchPanel = panelAt(this.offset(event)[0], this.cssSize[0]);
     }
@@ -91,9 +91,8 @@ export class ZoomPan {
 
     private keyDown(event: KeyboardEvent): void {
         const view = this.options.get();
-        const arrows: Record<string, Vec2> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
         const zooms: Record<string, number> = { '+': KEY_ZOOM, '=': KEY_ZOOM, '-': 1 / KEY_ZOOM, '−': 1 / KEY_ZOOM };
-        const direction = arrows[event.key];
+        const direction = arrowDirection(event);
         if (direction) {
             const step = KEY_PAN / view.zoom;
             this.options.set({ zoom: view.zoom, center: [view.center[0] + direction[0] * step, view.center[1] + direction[1] * step] });
