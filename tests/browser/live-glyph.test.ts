@@ -2,11 +2,12 @@
 // machine: its texture byte for byte as the twin builds it, the filtered channels and the colours
 // against the twin at pixel centres, goldens, zoom by slider, wheel, pinch and keys, labels and the
 // announced readout, no idle draws, a lost context, permalinks and a clean console.
-import { after, before, describe, test } from 'node:test';
+import { before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
-import { BACKENDS, type Backend, type BrowserSite, type PageProblems, closeSite, openSite, rendererOf } from '../helpers/browser.ts';
-import { TOLERANCE, checkGolden, compareImages } from '../helpers/images.ts';
+import type { PageProblems } from '../helpers/browser.ts';
+import { compareImages } from '../helpers/images.ts';
+import { describeWithSite, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, twinImage, widgetState } from '../helpers/plane.ts';
 import { GLYPH_EFFECTS, type GlyphView, glyphPixel, liveGlyphColor, pointerToGlyph } from '../../lib/scenes/live-glyph.ts';
@@ -19,65 +20,55 @@ const ring = glyphSource(RING_MASK);
 const figure = `figure[data-widget="${WIDGET}"]`;
 const viewOf = (state: Record<string, unknown>): GlyphView => ({ center: [Number(state.cx), Number(state.cy)], zoom: Number(state.zoom) });
 
-for (const backend of Object.keys(BACKENDS) as Backend[]) {
-    describe(`live glyph on ${backend}`, () => {
-        let session: BrowserSite, page: Page;
-        before(async () => {
-            session = await openSite(backend);
-            ({ page } = await openLiveGlyph(session));
-            assert.match(await rendererOf(page), BACKENDS[backend].renderer);
-            await useRingGlyph(page);
-        });
-        after(() => closeSite(session));
+forEachBackend('live glyph', 'levels/5-worlds.html', (session) => {
+    let page: Page;
+    before(async () => {
+        ({ page } = session);
+        await useRingGlyph(page);
+    });
 
-        test('the texture the page builds from the ring glyph is the twin\'s, byte for byte', async () => {
-            for (const size of ['16', '128', '64']) {
-                await setWidgetState(page, WIDGET, { size });
-                const bytes = await page.locator(figure).evaluate((f) => Array.from((window.signedDistance.widgets.get(f as HTMLElement)! as unknown as { glyphTexture: { data: Uint8Array } }).glyphTexture.data));
-                assert.deepEqual(bytes, Array.from(buildGlyphTexture(ring, Number(size)).data), `size ${size}`);
-            }
-        });
-
-        for (const [size, view] of [[64, { center: [0.5, 0.5], zoom: 1.25 }], [16, { center: [0.62, 0.7], zoom: 7 }], [128, { center: [0.3, 0.3], zoom: 20 }]] as const) {
-            test(`the filtered distance and bitmap match the twin at pixel centres (${size}², zoom ${view.zoom})`, async () => {
-                await setWidgetState(page, WIDGET, { size: String(size), zoom: view.zoom, cx: view.center[0], cy: view.center[1], effect: 'plain' });
-                const texture = buildGlyphTexture(ring, size);
-                const at = (c: Vec2, res: Vec2) => sampleGlyph(texture, glyphPixel(c, res, { center: [...view.center], zoom: view.zoom }).uv);
-                const distance = await compareChannel(page, WIDGET, 160, 80, 0, (c, res) => glyphDistance(at(c, res)[0]));
-                const coverage = await compareChannel(page, WIDGET, 160, 80, 1, (c, res) => at(c, res)[1]);
-                const panels = await compareChannel(page, WIDGET, 160, 80, 2, (c, res) => glyphPixel(c, res, { center: [...view.center], zoom: view.zoom }).panel);
-                assert.equal(panels.worst, 0, JSON.stringify(panels));
-                assert.ok(distance.worst < 2e-5, JSON.stringify(distance));
-                assert.ok(coverage.worst < 1e-4, JSON.stringify(coverage));
-            });
-        }
-
-        for (const effect of GLYPH_EFFECTS) {
-            test(`the colours match the twin's (${effect}, zoomed onto a corner)`, async () => {
-                const view: GlyphView = { center: [0.66, 0.76], zoom: 6 };
-                await setWidgetState(page, WIDGET, { size: '32', effect, zoom: view.zoom, cx: view.center[0], cy: view.center[1] });
-                const texture = buildGlyphTexture(ring, 32);
-                const gpu = await renderWidget(page, WIDGET, 240, 120);
-                const twin = twinImage(240, 120, (c, res) => liveGlyphColor(c, res, view, texture, effect));
-                // The one-pixel ink ramp is steep: a float32 rounding may move a pixel on it by a few levels.
-                const result = compareImages(gpu, twin, { channel: 3, outlierShare: 0.01 });
-                assert.ok(result.ok, result.message);
-            });
-        }
-
-        for (const [name, state] of [
-            ['plain', { effect: 'plain' }], ['outline', { effect: 'outline' }], ['glow', { effect: 'glow' }], ['shadow', { effect: 'shadow' }],
-            ['corner-zoom', { effect: 'plain', zoom: 12, cx: 0.68, cy: 0.79 }], ['size-16', { effect: 'outline', size: '16', zoom: 2 }],
-        ] as const) {
-            test(`matches its golden image: ${name}`, async () => {
-                await setWidgetState(page, WIDGET, { size: '64', zoom: 1.25, cx: 0.5, cy: 0.5, ...state });
-                const image = await renderWidget(page, WIDGET, 320, 160);
-                const result = checkGolden(`${WIDGET}-${name}`, image, TOLERANCE[backend], { canUpdate: backend === 'llvmpipe' });
-                assert.ok(result.ok, result.message);
-            });
+    test('the texture the page builds from the ring glyph is the twin\'s, byte for byte', async () => {
+        for (const size of ['16', '128', '64']) {
+            await setWidgetState(page, WIDGET, { size });
+            const bytes = await page.locator(figure).evaluate((f) => Array.from((window.signedDistance.widgets.get(f as HTMLElement)! as unknown as { glyphTexture: { data: Uint8Array } }).glyphTexture.data));
+            assert.deepEqual(bytes, Array.from(buildGlyphTexture(ring, Number(size)).data), `size ${size}`);
         }
     });
-}
+
+    for (const [size, view] of [[64, { center: [0.5, 0.5], zoom: 1.25 }], [16, { center: [0.62, 0.7], zoom: 7 }], [128, { center: [0.3, 0.3], zoom: 20 }]] as const) {
+        test(`the filtered distance and bitmap match the twin at pixel centres (${size}², zoom ${view.zoom})`, async () => {
+            await setWidgetState(page, WIDGET, { size: String(size), zoom: view.zoom, cx: view.center[0], cy: view.center[1], effect: 'plain' });
+            const texture = buildGlyphTexture(ring, size);
+            const at = (c: Vec2, res: Vec2) => sampleGlyph(texture, glyphPixel(c, res, { center: [...view.center], zoom: view.zoom }).uv);
+            const distance = await compareChannel(page, WIDGET, 160, 80, 0, (c, res) => glyphDistance(at(c, res)[0]));
+            const coverage = await compareChannel(page, WIDGET, 160, 80, 1, (c, res) => at(c, res)[1]);
+            const panels = await compareChannel(page, WIDGET, 160, 80, 2, (c, res) => glyphPixel(c, res, { center: [...view.center], zoom: view.zoom }).panel);
+            assert.equal(panels.worst, 0, JSON.stringify(panels));
+            assert.ok(distance.worst < 2e-5, JSON.stringify(distance));
+            assert.ok(coverage.worst < 1e-4, JSON.stringify(coverage));
+        });
+    }
+
+    for (const effect of GLYPH_EFFECTS) {
+        test(`the colours match the twin's (${effect}, zoomed onto a corner)`, async () => {
+            const view: GlyphView = { center: [0.66, 0.76], zoom: 6 };
+            await setWidgetState(page, WIDGET, { size: '32', effect, zoom: view.zoom, cx: view.center[0], cy: view.center[1] });
+            const texture = buildGlyphTexture(ring, 32);
+            const gpu = await renderWidget(page, WIDGET, 240, 120);
+            const twin = twinImage(240, 120, (c, res) => liveGlyphColor(c, res, view, texture, effect));
+            // The one-pixel ink ramp is steep: a float32 rounding may move a pixel on it by a few levels.
+            const result = compareImages(gpu, twin, { channel: 3, outlierShare: 0.01 });
+            assert.ok(result.ok, result.message);
+        });
+    }
+
+    // Each case starts from the default view at 64², whatever the tests before it left.
+    const start = { size: '64', zoom: 1.25, cx: 0.5, cy: 0.5 };
+    goldenTests(session, WIDGET, ([
+        ['plain', { effect: 'plain' }], ['outline', { effect: 'outline' }], ['glow', { effect: 'glow' }], ['shadow', { effect: 'shadow' }],
+        ['corner-zoom', { effect: 'plain', zoom: 12, cx: 0.68, cy: 0.79 }], ['size-16', { effect: 'outline', size: '16', zoom: 2 }],
+    ] as const).map(([name, state]) => [name, { ...start, ...state }] as const));
+});
 
 async function canvasBox(page: Page) {
     const box = (await page.locator(`${figure} canvas`).boundingBox())!;
@@ -96,13 +87,9 @@ async function aimAt(page: Page, zoom: number, share: [number, number]) {
     return { box, offset, point: pointerToGlyph(offset, box.size, viewOf(await widgetState(page, WIDGET))) };
 }
 
-describe('live glyph input on llvmpipe', () => {
-    let session: BrowserSite, page: Page, problems: PageProblems, consoleAtLoad: number;
-    before(async () => {
-        session = await openSite('llvmpipe');
-        ({ page, problems, consoleAtLoad } = await openLiveGlyph(session));
-    });
-    after(() => closeSite(session));
+describeWithSite('live glyph input on llvmpipe', 'llvmpipe', (session) => {
+    let page: Page, problems: PageProblems, consoleAtLoad: number;
+    before(async () => ({ page, problems, consoleAtLoad } = await openLiveGlyph(session)));
 
     test('every knob is labelled, the panels say what they hold, and the readout announces the texel size and the effect', async () => {
         assert.match(await page.locator(`${figure} canvas`).getAttribute('aria-label') ?? '', /^A live glyph: drag to move, wheel or pinch to zoom/);
@@ -221,11 +208,7 @@ describe('live glyph input on llvmpipe', () => {
     });
 });
 
-describe('live glyph without WebGL2', () => {
-    let session: BrowserSite;
-    before(async () => (session = await openSite('no-webgl')));
-    after(() => closeSite(session));
-
+describeWithSite('live glyph without WebGL2', 'no-webgl', (session) => {
     test('the figure shows a note and the twin\'s still, pixel for pixel', async () => {
         const { page, problems, consoleAtLoad } = await openLiveGlyph(session, '#live-glyph?effect=outline&zoom=3&cx=0.6&cy=0.7');
         assert.equal(await page.locator(figure).getAttribute('data-state'), 'no-webgl2');
