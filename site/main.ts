@@ -16,16 +16,24 @@ declare global {
 const widgets = new Map<HTMLElement, AnyWidget>();
 window.signedDistance = { widgets };
 
+/**
+ * Starts one figure's widget; a figure whose module is missing or whose widget fails says so and
+ * fails alone. (The bundle's lookup of a name it lacks throws at once, not as a rejected import.)
+ */
+async function mount(figure: HTMLElement, name: string): Promise<void> {
+    try {
+        const module = (await import(`../widgets/${name}.ts`)) as WidgetModule;
+        widgets.set(figure, new module.default(figure));
+    } catch (error: unknown) {
+        figure.dataset.state = 'error';
+        figure.append(Object.assign(document.createElement('p'), {
+            className: 'stage-message stage-error',
+            textContent: `This figure failed to start: ${error instanceof Error ? error.message : String(error)}`,
+        }));
+    }
+}
+
 for (const figure of document.querySelectorAll<HTMLElement>('figure[data-widget]')) {
     const name = figure.dataset.widget ?? '';
-    if (!/^[a-z0-9-]+$/.test(name)) continue;
-    import(`../widgets/${name}.ts`)
-        .then((module: WidgetModule) => widgets.set(figure, new module.default(figure)))
-        .catch((error: unknown) => {
-            figure.dataset.state = 'error';
-            figure.append(Object.assign(document.createElement('p'), {
-                className: 'stage-message stage-error',
-                textContent: `This figure failed to start: ${error instanceof Error ? error.message : String(error)}`,
-            }));
-        });
+    if (/^[a-z0-9-]+$/.test(name)) void mount(figure, name);
 }
