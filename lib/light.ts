@@ -1,21 +1,42 @@
 // Float64 twins of shaders/light/: the normal, soft shadow and ambient occlusion that Level 4 asks
 // of a field, and the landing hero uses. Each loop is its GLSL loop, line for line.
 import { FLOAT32_RESOLUTION } from './march.ts';
-import { type Vec3, along, length, scale } from './vec.ts';
+import { type Vec3, add, along, length, scale, sub } from './vec.ts';
 
 export type Field3 = (p: Vec3) => number;
 
 /** shaders/light/calcNormal.glsl — the tetrahedral 4-sample normal at a hit p reached at ray distance t. */
 export function calcNormal(map: Field3, p: Vec3, t: number): Vec3 {
-    const h = Math.max(1e-3 * t, 1024 * FLOAT32_RESOLUTION * Math.max(length(p), 1));
-    const corners: Vec3[] = [[1, -1, -1], [-1, -1, 1], [-1, 1, -1], [1, 1, 1]];
+    return calcNormalTetrahedral(map, p, Math.max(1e-3 * t, 1024 * FLOAT32_RESOLUTION * Math.max(length(p), 1)));
+}
+
+const TETRAHEDRON: Vec3[] = [[1, -1, -1], [-1, -1, 1], [-1, 1, -1], [1, 1, 1]];
+
+/** shaders/light/calcNormalTetrahedral.glsl — the unit normal from four samples h away on a tetrahedron's corners. */
+export function calcNormalTetrahedral(map: Field3, p: Vec3, h: number): Vec3 {
     const g = [0, 0, 0];
-    for (const k of corners) {
+    for (const k of TETRAHEDRON) {
         const d = map(along(p, k, h));
         for (let i = 0; i < 3; i++) g[i] += k[i] * d;
     }
+    return unitOrZero(g as unknown as Vec3);
+}
+
+/** shaders/light/calcNormalCentral.glsl — the unit normal from samples ±h along each axis (6 evaluations). */
+export function calcNormalCentral(map: Field3, p: Vec3, h: number): Vec3 {
+    const axis = (i: number) => [0, 1, 2].map((j) => (j === i ? h : 0)) as unknown as Vec3;
+    return unitOrZero([0, 1, 2].map((i) => map(add(p, axis(i))) - map(sub(p, axis(i)))) as unknown as Vec3);
+}
+
+/** shaders/light/calcNormalForward.glsl — the unit normal from the centre and one sample h along each axis (4 evaluations). */
+export function calcNormalForward(map: Field3, p: Vec3, h: number): Vec3 {
+    const centre = map(p);
+    return unitOrZero([0, 1, 2].map((i) => map(add(p, [0, 1, 2].map((j) => (j === i ? h : 0)) as unknown as Vec3)) - centre) as unknown as Vec3);
+}
+
+function unitOrZero(g: Vec3): Vec3 {
     const len = length(g);
-    return len > 0 ? scale(g as unknown as Vec3, 1 / len) : [0, 0, 0];
+    return len > 0 ? scale(g, 1 / len) : [0, 0, 0];
 }
 
 export const SOFT_SHADOW_STEPS = 48;
