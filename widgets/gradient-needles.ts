@@ -1,0 +1,110 @@
+// widgets/gradient-needles.ts — Level 4: the gradient of a distance field estimated on the GPU at a
+// lattice of needles, with the offset h and the estimator to choose; the readout scores the GPU's own
+// float32 estimates (read back) against the exact gradient, so it always describes the picture.
+import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
+import type { Program } from '../lib/gl/program.ts';
+import { setUniforms } from '../lib/gl/program.ts';
+import { ESTIMATORS, EVALUATIONS, type Estimator, NEEDLES, type NeedleSummary, cellCentre, estimateGradient, needleStillColor, summarizeNeedles, visibleCells } from '../lib/scenes/gradient-needles.ts';
+import type { Schema } from '../lib/state.ts';
+import type { Vec2 } from '../lib/vec.ts';
+import scene from '../shaders/scenes/gradient-needles.frag';
+import { paintPixels } from './parts/fallback.ts';
+import { FloatReadback } from './parts/float-readback.ts';
+import { type Slider, addReadout, addSlider, formatExponent } from './parts/knobs.ts';
+import { type Choice, addChoice } from './parts/choice.ts';
+
+const SCHEMA = {
+    estimator: { kind: 'choice', options: ESTIMATORS, default: 'central' as Estimator },
+    h: { kind: 'number', min: NEEDLES.hRange[0], max: NEEDLES.hRange[1], default: 1e-3 },
+} satisfies Schema;
+
+const ESTIMATOR_LABELS: Record<Estimator, string> = {
+    forward: 'forward differences',
+    central: 'central differences',
+    simplex: 'tetrahedral (a triangle in 2D)',
+};
+const NO_RING: Vec2 = [1e6, 1e6];
+
+export default class GradientNeedles extends GLWidget<typeof SCHEMA> {
+    private readonly estimatorChoice: Choice<Estimator>;
+    private readonly hSlider: Slider;
+    private readonly readout: HTMLOutputElement;
+    private readback: FloatReadback | null = null;
+    private summary: { key: string; result: NeedleSummary | null } = { key: '', result: null };
+
+    constructor(figure: HTMLElement) {
+        super(figure, SCHEMA);
+        const knobs = this.parts.knobs;
+        this.estimatorChoice = addChoice(knobs, 'estimator', ESTIMATORS.map((value) => ({ value, label: ESTIMATOR_LABELS[value] })), this.state.estimator, (estimator) => this.set({ estimator }));
+        this.hSlider = addSlider(knobs, {
+            label: 'h', description: 'the offset h between the samples', ...SCHEMA.h, step: 0.05, scale: 'log',
+            value: this.state.h, format: formatExponent, onInput: (h) => this.set({ h }),
+        });
+        this.readout = addReadout(knobs, 'how far the estimated gradients are from the exact ones');
+        this.stateChanged();
+    }
+
+    /** The last readout's numbers (tests compare them with the picture). */
+    get lastSummary(): NeedleSummary | null {
+        return this.summary.result;
+    }
+
+    protected override stateChanged(): void {
+        this.estimatorChoice.set(this.state.estimator);
+        this.hSlider.set(this.state.h);
+    }
+
+    protected override setup(gl: WebGL2RenderingContext): void {
+        this.readback = new FloatReadback(gl, scene);
+        this.summary = { key: '', result: null };
+    }
+
+    protected programSpec(): ProgramSpec {
+        return { scene, defines: { ESTIMATOR_FORWARD: this.state.estimator === 'forward', ESTIMATOR_SIMPLEX: this.state.estimator === 'simplex' } };
+    }
+
+    protected draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
+        const summary = this.measure(program, [target.width, target.height]);
+        setUniforms(gl, program, { u_resolution: [target.width, target.height], u_h: this.state.h, u_ringed: summary?.worstCell ?? NO_RING });
+        gl.drawArrays(gl.TRIANGLES, 0, 3);
+    }
+
+    protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {
+        const { estimator, h } = this.state;
+        const summary = summarizeNeedles((cell) => estimateGradient(estimator, cellCentre(cell), h), [width, height]);
+        paintPixels(context, width, height, (fragCoord) => needleStillColor(fragCoord, [width, height], estimator, h, summary.worstCell));
+        this.show(summary, 'in float64 on the CPU');
+    }
+
+    /** Reads the GPU's estimate at every visible needle back and scores it; once per state and aspect. */
+    private measure(program: Program, resolution: Vec2): NeedleSummary | null {
+        const cells = visibleCells(resolution);
+        const key = `${this.state.estimator} ${this.state.h} ${cells.first} ${cells.columns} ${cells.rows}`;
+        if (key === this.summary.key) return this.summary.result;
+        let result: NeedleSummary | null = null;
+        if (this.readback?.available) {
+            const defines = { ...this.programSpec().defines, NEEDLE_READBACK: true };
+            const data = this.readback.read(defines, { u_h: this.state.h, u_firstCell: cells.first }, cells.columns, cells.rows, program);
+            result = summarizeNeedles((cell) => {
+                const i = ((cell[1] - cells.first[1]) * cells.columns + (cell[0] - cells.first[0])) * 4;
+                return [data[i], data[i + 1]];
+            }, resolution);
+        }
+        this.summary = { key, result };
+        this.show(result, 'on the GPU in float32');
+        return result;
+    }
+
+    private show(summary: NeedleSummary | null, where: string): void {
+        const { estimator } = this.state;
+        if (!summary) {
+            this.readout.textContent = `${EVALUATIONS[estimator]} evaluations per needle. This GPU cannot hand its float estimates back, so they are not scored.`;
+            return;
+        }
+        const degrees = (x: number) => `${x < 0.01 ? x.toExponential(1) : x.toPrecision(3)}°`;
+        this.readout.textContent =
+            `${EVALUATIONS[estimator]} evaluations per needle, estimated ${where}. ` +
+            `${summary.trueLength} of ${summary.needles} needles have length within 5 % of 1. ` +
+            `Angle to the exact gradient: mean ${degrees(summary.meanError)}, worst ${degrees(summary.worstError)} (ringed).`;
+    }
+}
