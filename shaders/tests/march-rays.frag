@@ -4,14 +4,8 @@
 // MARCHER, with (t, steps, status) written to a float target. Twin: lib/scenes/march-rays.ts.
 precision highp float;
 precision highp sampler2D;
-#include "../sdf/sdSphere.glsl"
-#include "../sdf/sdPlane.glsl"
-#include "../sdf/sdTorus.glsl"
-#include "../sdf/sdEllipsoid.glsl"
+#include "../fields/referenceScenes.glsl"
 
-#ifndef SCENE
-#define SCENE 1
-#endif
 #ifndef MARCHER
 #define MARCHER 0
 #endif
@@ -21,32 +15,7 @@ precision highp sampler2D;
 
 uniform sampler2D u_origins;
 uniform sampler2D u_directions;
-uniform vec3 u_centre;
-uniform float u_radius;
-uniform float u_ring;
-uniform float u_tube;
-uniform vec3 u_axes;
-uniform vec3 u_normal;
-uniform float u_height;
 out vec4 fragColor;
-
-// 1 sphere, 2 sphere over the ground y = −u_height, 3 torus, 4 ellipsoid, 5 plane, 6 a plate of
-// half-thickness u_tube whose field is stretched ×3: L = 3, the field a scene gets wrong.
-float map(vec3 p) {
-#if SCENE == 1
-    return sdSphere(p - u_centre, u_radius);
-#elif SCENE == 2
-    return min(sdSphere(p - u_centre, u_radius), sdPlane(p, vec3(0.0, 1.0, 0.0), u_height));
-#elif SCENE == 3
-    return sdTorus(p, u_ring, u_tube);
-#elif SCENE == 4
-    return sdEllipsoid(p, u_axes);
-#elif SCENE == 5
-    return sdPlane(p, u_normal, u_height);
-#else
-    return 3.0 * (abs(p.y) - u_tube);
-#endif
-}
 
 #include "../march/raymarch.glsl"
 #include "../march/raymarchOverRelaxed.glsl"
