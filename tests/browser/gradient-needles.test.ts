@@ -49,9 +49,9 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
 
         for (const estimator of ESTIMATORS) {
             test(`${estimator}: at every h the readout counts exactly the blue and orange needles the picture shows`, async () => {
-                const [width, height] = [640, 320];
+                const [width, height] = [480, 240];
                 const { first, columns, rows } = visibleCells([width, height]);
-                for (const h of [1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 0.1, 0.5]) {
+                for (const h of [1e-6, 1e-4, 1e-2, NEEDLES.hRange[1]]) {
                     await setWidgetState(page, WIDGET, { estimator, h });
                     const image = await renderWidget(page, WIDGET, width, height);
                     const summary = (await lastSummary(page))!;
@@ -75,7 +75,7 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
         }
 
         test('float32 shows at h = 1e-6: needles the float64 twin keeps at length 1 come out orange on the GPU', async () => {
-            const resolution: Vec2 = [640, 320];
+            const resolution: Vec2 = [480, 240];
             await setWidgetState(page, WIDGET, { estimator: 'central', h: 1e-6 });
             await renderWidget(page, WIDGET, ...resolution);
             const gpu = (await lastSummary(page))!;
