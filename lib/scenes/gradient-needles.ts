@@ -17,8 +17,9 @@ export const NEEDLES = {
     spacing: 0.125,
     circle: { centre: [-0.55, 0.07] as Vec2, radius: 0.5 },
     box: { centre: [0.58, -0.13] as Vec2, halfSize: [0.46, 0.36] as Vec2 },
-    /** h in field units, the picture being 2 units tall; the top is 10^−0.3 ≈ 0.5, so the log slider's steps of 0.05 reach it. */
-    hRange: [1e-6, 10 ** -0.3] as const,
+    /** h in field units, the picture being 2 units tall. The top is a hair above 10^−0.3 ≈ 0.5, so that the log
+     *  slider's last step of 0.05 lands on it despite rounding. */
+    hRange: [1e-6, 0.50119] as const,
     /** An estimate is called true to a distance when its length is within this share of 1. */
     lengthTolerance: 0.05,
 };

@@ -27,13 +27,18 @@ export type NormalsRow = { estimator: string; evaluations: number; h: number; gp
 
 type Prepared = { glslScene: number; map: (p: Vec3) => number; points: Vec3[]; exact: Vec3[] };
 
-/** Each hit point rounded to float32, as the GPU sees it, with the field's gradient there from float64 central differences at h = 1e-5. */
+/**
+ * Each hit on the scene's curved surface (its first polynomial: sphere, torus or ellipsoid; the ground
+ * plane is left out, since every estimator is exact on a plane) rounded to float32 as the GPU sees it,
+ * with the field's gradient there from float64 central differences at h = 1e-5.
+ */
 function prepare(): Prepared[] {
     return REFERENCE_SCENES.map((scene) => {
         const points: Vec3[] = [];
         for (const { ro, rd } of cameraRays(scene, WIDTH, HEIGHT).rays) {
-            const t = firstRoot(scene.polynomials(ro, rd), scene.far);
-            if (t !== null) points.push(along(ro, rd, t).map(Math.fround) as unknown as Vec3);
+            const polynomials = scene.polynomials(ro, rd);
+            const t = firstRoot(polynomials, scene.far);
+            if (t !== null && t === firstRoot(polynomials.slice(0, 1), scene.far)) points.push(along(ro, rd, t).map(Math.fround) as unknown as Vec3);
         }
         return { glslScene: scene.glslScene, map: scene.map, points, exact: points.map((p) => calcNormalCentral(scene.map, p, 1e-5)) };
     });
@@ -83,7 +88,7 @@ export function normalsSection(rows: NormalsRow[], renderer: string): string {
     const lines = [
         '## Normals: error against cost',
         '',
-        `Angular error of the estimated normal, in degrees, at the analytic hit points of the four reference scenes (${rows[0].points} points, ${WIDTH} × ${HEIGHT} rays each),`,
+        `Angular error of the estimated normal, in degrees, at the analytic hit points on the curved surfaces of the four reference scenes (${rows[0].points} points from ${WIDTH} × ${HEIGHT} rays each; the ground plane left out, as every estimator is exact on a plane),`,
         'against the field\'s gradient from float64 central differences at h = 1e-5. GPU: float32 on ' + renderer + '; twin: the same estimator in float64.',
         'GPU ms is the median time of one pass over all points of one scene.',
         '',

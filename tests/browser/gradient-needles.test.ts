@@ -127,7 +127,8 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
             assert.equal((await widgetState(page, WIDGET)).h, NEEDLES.hRange[0]);
             assert.equal(await slider.getAttribute('aria-valuetext'), 'h = 1.0e-6');
             await page.keyboard.press('End');
-            assert.equal((await widgetState(page, WIDGET)).h, NEEDLES.hRange[1]);
+            assert.ok(Math.abs((await widgetState(page, WIDGET)).h as number / NEEDLES.hRange[1] - 1) < 1e-5);
+            assert.equal(await slider.getAttribute('aria-valuetext'), 'h = 5.0e-1');
             await page.waitForFunction((w) => / of \d+ needles/.test(document.querySelector(`[data-widget="${w}"] output`)?.textContent ?? ''), WIDGET);
             assert.equal(await readout.getAttribute('aria-label'), 'how far the estimated gradients are from the exact ones');
         });
