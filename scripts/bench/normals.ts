@@ -81,7 +81,7 @@ export async function measureNormals(page: Page): Promise<NormalsRow[]> {
     return rows;
 }
 
-const angle = (x: number) => (x < 0.01 ? x.toExponential(1) : x.toPrecision(3));
+const angle = (x: number) => (x < 1e-6 ? '< 1e-6' : x < 0.01 ? x.toExponential(1) : x.toPrecision(3));
 
 /** The markdown section: one row per estimator and h. */
 export function normalsSection(rows: NormalsRow[], renderer: string): string {
@@ -90,7 +90,7 @@ export function normalsSection(rows: NormalsRow[], renderer: string): string {
         '',
         `Angular error of the estimated normal, in degrees, at the analytic hit points on the curved surfaces of the four reference scenes (${rows[0].points} points from ${WIDTH} × ${HEIGHT} rays each; the ground plane left out, as every estimator is exact on a plane),`,
         'against the field\'s gradient from float64 central differences at h = 1e-5. GPU: float32 on ' + renderer + '; twin: the same estimator in float64.',
-        'GPU ms is the median time of one pass over all points of one scene.',
+        'GPU ms is the median time of one pass over all points of one scene (on a shared machine, so only roughly comparable); the cost to compare is the evaluations.',
         '',
         '| estimator | evaluations | h | GPU p50 | GPU p99 | twin p50 | twin p99 | GPU ms |',
         '| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |',
