@@ -44,7 +44,7 @@ export default class LookAtCamera extends GLWidget<typeof SCHEMA> {
         this.readout = addReadout(this.parts.knobs, 'the camera');
         addOrbitDrag(this.parts.canvas, {
             turn: ([azimuth, elevation]) => this.move({ azimuth: wrapDegrees(this.state.azimuth + azimuth), elevation: this.state.elevation + elevation }),
-            point: (offset, size) => this.set(this.pickAt(offset, size)),
+            point: (offset, size) => this.move(this.pickAt(offset, size)),
         });
         this.stateChanged();
     }
@@ -57,8 +57,8 @@ export default class LookAtCamera extends GLWidget<typeof SCHEMA> {
         return [this.state.pickX, this.state.pickY];
     }
 
-    /** A change that moves the picture: the governor may draw it at a lower resolution until it rests. */
-    private move(patch: Partial<Orbit>): void {
+    /** A change from continuous input (a drag, a hover, a slider): the governor may draw it smaller until it rests. */
+    private move(patch: Partial<Orbit> | { pickX: number; pickY: number }): void {
         this.governor.moved();
         this.set(patch);
     }
