@@ -4,7 +4,7 @@
 import type { NormalsRow } from './normals.ts';
 
 const COLOURS: Record<string, string> = { forward: '#d62728', central: '#1f77b4', tetrahedral: '#2ca02c' };
-const BOX = { width: 560, height: 340, left: 70, right: 150, top: 36, bottom: 50 };
+const BOX = { width: 640, height: 340, left: 70, right: 200, top: 36, bottom: 50 };
 
 export function normalsPlot(rows: NormalsRow[]): string {
     const w = BOX.width - BOX.left - BOX.right, h = BOX.height - BOX.top - BOX.bottom;
