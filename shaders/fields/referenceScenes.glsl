@@ -1,7 +1,8 @@
 // shaders/fields/referenceScenes.glsl — the numerics suite's and the benchmark's scenes, chosen by SCENE.
 /* use: float map(vec3 p) — SCENE 1 sphere, 2 sphere over the ground y = −u_height, 3 torus, 4 ellipsoid,
    5 plane, 6 a plate of half-thickness u_tube whose field is stretched ×3 (L = 3, the field a scene gets
-   wrong); the shapes' sizes are uniforms. Twin: sceneMap in lib/scenes/march-rays.ts */
+   wrong), 7 scene 2 where x ≤ 0.3 and NaN beyond (a field that breaks down part of the way); the
+   shapes' sizes are uniforms. Twin: sceneMap in lib/scenes/march-rays.ts */
 #include "../sdf/sdSphere.glsl"
 #include "../sdf/sdPlane.glsl"
 #include "../sdf/sdTorus.glsl"
@@ -30,7 +31,9 @@ float map(vec3 p) {
     return sdEllipsoid(p, u_axes);
 #elif SCENE == 5
     return sdPlane(p, u_normal, u_height);
-#else
+#elif SCENE == 6
     return 3.0 * (abs(p.y) - u_tube);
+#else
+    return p.x > 0.3 ? uintBitsToFloat(0x7fc00000u) : min(sdSphere(p - u_centre, u_radius), sdPlane(p, vec3(0.0, 1.0, 0.0), u_height));
 #endif
 }
