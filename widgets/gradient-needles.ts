@@ -1,57 +1,32 @@
 // widgets/gradient-needles.ts — Level 4: the gradient of a distance field estimated on the GPU at a
 // lattice of needles, with the offset h and the estimator to choose; the readout scores the GPU's own
 // float32 estimates (read back) against the exact gradient, so it always describes the picture.
-import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
-import type { Program } from '../lib/gl/program.ts';
-import { setUniforms } from '../lib/gl/program.ts';
-import { ESTIMATORS, EVALUATIONS, type Estimator, NEEDLES, type NeedleSummary, cellCentre, estimateGradient, needleStillColor, summarizeNeedles, visibleCells } from '../lib/scenes/gradient-needles.ts';
-import type { Schema } from '../lib/state.ts';
+import { GLWidget, type ProgramSpec, type Target } from './base/gl-widget.ts';
+import { type Program, setUniforms } from '../lib/gl/program.ts';
+import { EVALUATIONS, GRADIENT_NEEDLES_SCHEMA, type NeedleSummary, cellCentre, estimateGradient, needleStillColor, summarizeNeedles, visibleCells } from '../lib/scenes/gradient-needles.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/gradient-needles.frag';
-import { paintPixels } from './parts/fallback.ts';
+import { paintPixels } from './base/still.ts';
 import { FloatReadback } from './parts/float-readback.ts';
-import { type Slider, addReadout, addSlider, formatExponent } from './parts/knobs.ts';
-import { type Choice, addChoice } from './parts/choice.ts';
+import { addReadout } from './parts/knobs.ts';
 
-const SCHEMA = {
-    estimator: { kind: 'choice', options: ESTIMATORS, default: 'central' as Estimator },
-    h: { kind: 'number', min: NEEDLES.hRange[0], max: NEEDLES.hRange[1], default: 1e-3 },
-} satisfies Schema;
-
-const ESTIMATOR_LABELS: Record<Estimator, string> = {
-    forward: 'forward differences',
-    central: 'central differences',
-    simplex: 'tetrahedral (a triangle in 2D)',
-};
 const NO_RING: Vec2 = [1e6, 1e6];
 
-export default class GradientNeedles extends GLWidget<typeof SCHEMA> {
-    private readonly estimatorChoice: Choice<Estimator>;
-    private readonly hSlider: Slider;
+export default class GradientNeedles extends GLWidget<typeof GRADIENT_NEEDLES_SCHEMA> {
     private readonly readout: HTMLOutputElement;
     private readback: FloatReadback | null = null;
     private summary: { key: string; result: NeedleSummary | null } = { key: '', result: null };
 
     constructor(figure: HTMLElement) {
-        super(figure, SCHEMA);
-        const knobs = this.parts.knobs;
-        this.estimatorChoice = addChoice(knobs, 'estimator', ESTIMATORS.map((value) => ({ value, label: ESTIMATOR_LABELS[value] })), this.state.estimator, (estimator) => this.set({ estimator }));
-        this.hSlider = addSlider(knobs, {
-            label: 'h', description: 'the offset h between the samples', ...SCHEMA.h, step: 0.05, scale: 'log',
-            value: this.state.h, format: formatExponent, onInput: (h) => this.set({ h }),
-        });
-        this.readout = addReadout(knobs, 'how far the estimated gradients are from the exact ones');
-        this.stateChanged();
+        super(figure, GRADIENT_NEEDLES_SCHEMA);
+        this.bindChoice('estimator');
+        this.bindSlider('h');
+        this.readout = addReadout(this.parts.knobs, 'how far the estimated gradients are from the exact ones');
     }
 
     /** The last readout's numbers (tests compare them with the picture). */
     get lastSummary(): NeedleSummary | null {
         return this.summary.result;
-    }
-
-    protected override stateChanged(): void {
-        this.estimatorChoice.set(this.state.estimator);
-        this.hSlider.set(this.state.h);
     }
 
     protected override setup(gl: WebGL2RenderingContext): void {
@@ -67,6 +42,10 @@ export default class GradientNeedles extends GLWidget<typeof SCHEMA> {
         const summary = this.measure(program, [target.width, target.height]);
         setUniforms(gl, program, { u_resolution: [target.width, target.height], u_h: this.state.h, u_ringed: summary?.worstCell ?? NO_RING });
         gl.drawArrays(gl.TRIANGLES, 0, 3);
+    }
+
+    protected override hasFallback(): boolean {
+        return true;
     }
 
     protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {

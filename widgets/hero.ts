@@ -7,10 +7,8 @@ import { marchDefines } from '../lib/march-knobs.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/hero.frag';
 import { type Slider, addButton, addReadout } from './parts/knobs.ts';
+import { FrameGovernor } from './parts/frame-governor.ts';
 
-// Shadows and a second march per pixel are costly on a software rasterizer: draw a quarter of the
-// pixels and let CSS scale them up; the soft, glowing scene loses little.
-const RESOLUTION_SCALE = 0.5;
 // Without WebGL2 the twin paints the still on the CPU: about this many pixels, scaled up.
 const FALLBACK_PIXELS = 6_000;
 
@@ -21,6 +19,8 @@ export default class Hero extends FullscreenWidget<typeof HERO_SCHEMA> {
     private readonly reducedMotion = matchMedia('(prefers-reduced-motion: reduce)');
     /** performance.now() when the state last changed: playing shows state.time plus the seconds since. */
     private playedFrom = 0;
+    /** Shadows and a second march per pixel are costly on a software rasterizer: while it plays, fewer pixels, scaled up by CSS. */
+    private readonly governor = new FrameGovernor(() => this.invalidate());
 
     constructor(figure: HTMLElement) {
         super(figure, scene, HERO_SCHEMA);
@@ -36,8 +36,10 @@ export default class Hero extends FullscreenWidget<typeof HERO_SCHEMA> {
         });
     }
 
+    /** While it plays, each frame is motion; paused, the governor's rest draws one frame at full resolution. */
     protected override resolutionScale(): number {
-        return RESOLUTION_SCALE;
+        if (!this.state.paused) this.governor.moved();
+        return this.governor.frameScale();
     }
 
     protected override animating(): boolean {

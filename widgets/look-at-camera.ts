@@ -2,51 +2,39 @@
 // look-at basis, with its focal length to choose; beside the picture, the scene from outside with
 // the camera, its frustum and a sparse grid of its rays marching to where they land. While it is
 // dragged the frame-time governor draws fewer pixels; at rest it draws them all.
-import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
+import { GLWidget, type ProgramSpec, type Target } from './base/gl-widget.ts';
 import { type Program, setUniforms } from '../lib/gl/program.ts';
-import { LOOK, type Orbit, fieldOfView, lookColor, orbitEye, ringWeight } from '../lib/scenes/look-at-camera.ts';
+import { LOOK, LOOK_AT_SCHEMA, type Orbit, fieldOfView, lookColor, orbitEye, ringWeight } from '../lib/scenes/look-at-camera.ts';
 import { screenUv } from '../lib/scenes/first-light.ts';
 import { mixRgb } from '../lib/color.ts';
-import type { Schema } from '../lib/state.ts';
+import { formatFixed } from '../lib/format.ts';
+import { marchDefines } from '../lib/march-knobs.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/look-at-camera.frag';
-import { paintPixels } from './parts/fallback.ts';
-import { marchDefines } from './parts/march-knobs.ts';
-import { type Slider, addReadout, addSlider, formatFixed } from './parts/knobs.ts';
+import { paintPixels } from './base/still.ts';
+import { addReadout } from './parts/knobs.ts';
 import { addOrbitDrag } from './parts/orbit-drag.ts';
 import { OutsideView } from './parts/outside-view.ts';
 import { FrameGovernor } from './parts/frame-governor.ts';
 
-const SCHEMA = {
-    azimuth: { kind: 'number', min: LOOK.azimuthRange[0], max: LOOK.azimuthRange[1], default: 35 },
-    elevation: { kind: 'number', min: LOOK.elevationRange[0], max: LOOK.elevationRange[1], default: 20 },
-    focal: { kind: 'number', min: LOOK.focalRange[0], max: LOOK.focalRange[1], default: 1.8 },
-    pickX: { kind: 'number', min: -3, max: 3, default: 0 },
-    pickY: { kind: 'number', min: -3, max: 3, default: -0.2 },
-} satisfies Schema;
-
 const fixed2 = formatFixed(2);
 const wrapDegrees = (a: number) => ((((a + 180) % 360) + 360) % 360) - 180;
 
-export default class LookAtCamera extends GLWidget<typeof SCHEMA> {
-    private readonly focalSlider: Slider;
+export default class LookAtCamera extends GLWidget<typeof LOOK_AT_SCHEMA> {
     private readonly readout: HTMLOutputElement;
     private readonly outside: OutsideView;
     private readonly governor = new FrameGovernor(() => this.invalidate());
 
     constructor(figure: HTMLElement) {
-        super(figure, SCHEMA);
+        super(figure, LOOK_AT_SCHEMA);
         this.outside = new OutsideView(this.parts.stage, (step) => this.set({ pickX: this.state.pickX + step[0], pickY: this.state.pickY + step[1] }));
-        this.focalSlider = addSlider(this.parts.knobs, {
-            label: 'f', description: 'focal length', ...SCHEMA.focal, step: 0.05,
-            value: this.state.focal, format: fixed2, onInput: (focal) => this.move({ focal }),
-        });
+        // Dragging the slider is motion too (the slider's own listener has set the state by now).
+        this.bindSlider('focal').input.addEventListener('input', () => this.governor.moved());
         this.readout = addReadout(this.parts.knobs, 'the camera');
         addOrbitDrag(this.parts.canvas, {
             turn: ([azimuth, elevation]) => this.move({ azimuth: wrapDegrees(this.state.azimuth + azimuth), elevation: this.state.elevation + elevation }),
             point: (offset, size) => this.move(this.pickAt(offset, size)),
         });
-        this.stateChanged();
     }
 
     private get orbit(): Orbit {
@@ -69,14 +57,13 @@ export default class LookAtCamera extends GLWidget<typeof SCHEMA> {
     }
 
     protected override stateChanged(): void {
-        this.focalSlider.set(this.state.focal);
         const eye = orbitEye(this.orbit).map(fixed2).join(', ');
         this.readout.textContent = `Field of view ${fieldOfView(this.state.focal).toFixed(0)}° across the shorter side. ` +
             `The camera stands at (${eye}), azimuth ${this.state.azimuth.toFixed(0)}°, elevation ${this.state.elevation.toFixed(0)}°, looking at the target.`;
     }
 
     protected override resolutionScale(): number {
-        return this.governor.scale;
+        return this.governor.frameScale();
     }
 
     protected override setup(gl: WebGL2RenderingContext): void {
@@ -96,6 +83,10 @@ export default class LookAtCamera extends GLWidget<typeof SCHEMA> {
         gl.drawArrays(gl.TRIANGLES, 0, 3);
         this.governor.end(gl);
         this.outside.draw(this.orbit, this.parts.canvas.clientWidth / Math.max(1, this.parts.canvas.clientHeight), this.picked);
+    }
+
+    protected override hasFallback(): boolean {
+        return true;
     }
 
     protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {

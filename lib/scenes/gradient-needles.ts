@@ -8,6 +8,8 @@ import { planePixel, planePoint } from '../plane.ts';
 import { type Rgb, distanceColor, mixRgb } from '../color.ts';
 import { drawLine } from '../draw.ts';
 import type { Vec2 } from '../vec.ts';
+import type { Schema } from '../state.ts';
+import { formatExponent } from '../format.ts';
 
 export const ESTIMATORS = ['forward', 'central', 'simplex'] as const;
 export type Estimator = (typeof ESTIMATORS)[number];
@@ -23,6 +25,17 @@ export const NEEDLES = {
     /** An estimate is called true to a distance when its length is within this share of 1. */
     lengthTolerance: 0.05,
 };
+
+export const GRADIENT_NEEDLES_SCHEMA = {
+    estimator: {
+        kind: 'choice', options: ESTIMATORS, default: 'central' as Estimator, label: 'estimator',
+        optionLabels: { forward: 'forward differences', central: 'central differences', simplex: 'tetrahedral (a triangle in 2D)' },
+    },
+    h: {
+        kind: 'number', min: NEEDLES.hRange[0], max: NEEDLES.hRange[1], default: 1e-3,
+        label: 'h', description: 'the offset h between the samples', step: 0.05, scale: 'log', format: formatExponent,
+    },
+} satisfies Schema;
 
 /** Field evaluations per needle, in 2D (in 3D they are 4, 6 and 4). */
 export const EVALUATIONS: Record<Estimator, number> = { forward: 3, central: 4, simplex: 3 };

@@ -7,6 +7,8 @@ import { glslMod, opUnion } from '../ops.ts';
 import { sdBox, sdPlane, sdSphere } from '../sdf.ts';
 import { type Rgb, mixRgb, smoothstep } from '../color.ts';
 import { type Vec2, type Vec3, add, along, dot, scale, sub } from '../vec.ts';
+import type { Schema } from '../state.ts';
+import { formatFixed } from '../format.ts';
 
 export const LOOK = {
     target: [0.2, 0.35, 0.15] as Vec3,
@@ -22,6 +24,15 @@ export const LOOK = {
     elevationRange: [3, 80] as const,
     focalRange: [0.6, 4] as const,
 };
+
+/** The orbit and the focal length; pickX, pickY: the screen point (uv) whose ray the outside view follows. */
+export const LOOK_AT_SCHEMA = {
+    azimuth: { kind: 'number', min: LOOK.azimuthRange[0], max: LOOK.azimuthRange[1], default: 35 },
+    elevation: { kind: 'number', min: LOOK.elevationRange[0], max: LOOK.elevationRange[1], default: 20 },
+    focal: { kind: 'number', min: LOOK.focalRange[0], max: LOOK.focalRange[1], default: 1.8, label: 'f', description: 'focal length', step: 0.05, format: formatFixed(2) },
+    pickX: { kind: 'number', min: -3, max: 3, default: 0 },
+    pickY: { kind: 'number', min: -3, max: 3, default: -0.2 },
+} satisfies Schema;
 
 const UP: Vec3 = [0, 1, 0];
 

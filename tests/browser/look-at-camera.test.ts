@@ -14,6 +14,7 @@ import { project, rayEnd } from '../../lib/scenes/outside-view.ts';
 import { screenUv } from '../../lib/scenes/first-light.ts';
 import { MARCH_STATUS_BY_CODE } from '../../lib/march.ts';
 import type { Vec2 } from '../../lib/vec.ts';
+import { SHIFT_FACTOR } from '../../widgets/parts/input.ts';
 
 const WIDGET = 'look-at-camera';
 const PAGE = 'levels/4-light.html';
@@ -100,7 +101,7 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
             await canvas(page).focus();
             await page.keyboard.press('ArrowLeft');
             await page.keyboard.press('Shift+ArrowUp');
-            assert.deepEqual(await widgetState(page, WIDGET), { ...DEFAULTS, azimuth: 40, elevation: 35 });
+            assert.deepEqual(await widgetState(page, WIDGET), { ...DEFAULTS, azimuth: 40, elevation: 20 + SHIFT_FACTOR * 5 });
             for (let i = 0; i < 20; i++) await page.keyboard.press('Shift+ArrowUp');
             assert.equal((await widgetState(page, WIDGET)).elevation, LOOK.elevationRange[1]);
             await setWidgetState(page, WIDGET, { azimuth: 178 });

@@ -1,7 +1,7 @@
 // Measures a moving widget's frames and tells lib/frame-governor.ts about them: the GPU time of each
-// draw where the browser has EXT_disjoint_timer_query_webgl2, the interval between consecutive
-// frames otherwise. When no motion has come for REST_MS the picture is at rest, and one frame at
-// full resolution follows if the last one was drawn smaller.
+// draw where the widget times it and the browser has EXT_disjoint_timer_query_webgl2, the interval
+// between consecutive frames otherwise. When no motion has come for REST_MS the picture is at rest,
+// and one frame at full resolution follows if the last one was drawn smaller.
 import { FrameBudget } from '../../lib/frame-governor.ts';
 
 const REST_MS = 150;
@@ -22,12 +22,19 @@ export class FrameGovernor {
     /** `redraw` schedules a frame (the widget's invalidate). */
     constructor(private readonly redraw: () => void) {}
 
-    /** The drawing buffer's scale for the next frame: the widget's resolutionScale(). */
-    get scale(): number {
-        return this.budget.scale;
+    /**
+     * The drawing buffer's scale for the frame being drawn now: a widget's resolutionScale(), which
+     * the base calls once a frame. Without a GPU timer the time since the last frame is its cost.
+     */
+    frameScale(): number {
+        const now = performance.now();
+        if (!this.timer && this.lastFrameAt > 0 && now - this.lastFrameAt < LONGEST_INTERVAL_MS) this.budget.measured(now - this.lastFrameAt);
+        this.lastFrameAt = now;
+        this.drawnScale = this.budget.scale;
+        return this.drawnScale;
     }
 
-    /** Called by a widget on its context (again after a loss): finds the timer query if the browser has one. */
+    /** Called by a widget that times its draw (begin/end), on its context and again after a loss: finds the timer query. */
     attach(gl: WebGL2RenderingContext): void {
         this.timer = gl.getExtension('EXT_disjoint_timer_query_webgl2') as TimerQuery | null;
         this.pending = [];
@@ -41,13 +48,9 @@ export class FrameGovernor {
         this.restTimer = setTimeout(() => this.rest(), REST_MS);
     }
 
-    /** Around the draw call of a frame. */
+    /** Around the draw call of a frame, where the widget owns its draw: times it on the GPU if the browser can. */
     begin(gl: WebGL2RenderingContext): void {
         this.collect(gl);
-        const now = performance.now();
-        if (!this.timer && this.lastFrameAt > 0 && now - this.lastFrameAt < LONGEST_INTERVAL_MS) this.budget.measured(now - this.lastFrameAt);
-        this.lastFrameAt = now;
-        this.drawnScale = this.budget.scale;
         if (this.timer && this.pending.length < 4) {
             this.active = gl.createQuery();
             gl.beginQuery(this.timer.TIME_ELAPSED_EXT, this.active);

@@ -1,7 +1,9 @@
 // Orbiting a camera by hand: a drag on the picture (mouse, touch or pen, through pointer events)
-// turns it round its target, as do the arrow keys on the focused picture (Shift: three times
-// further). A press that does not move, or a mouse hovering, points at a pixel instead.
+// turns it round its target, as do the arrow keys on the focused picture (Shift: further). A press
+// that does not move, or a mouse hovering, points at a pixel instead; a flat figure's handle drag
+// (drag-points.ts) has neither the orbit nor the hover, hence this gesture of its own.
 import type { Vec2 } from '../../lib/vec.ts';
+import { SHIFT_FACTOR, arrowDirection, pointerOffset, startDrag } from './input.ts';
 
 export type OrbitHandlers = {
     /** Turns the camera by these many degrees of azimuth and elevation. */
@@ -18,23 +20,17 @@ const TAP_SLOP = 4;
 
 export function addOrbitDrag(canvas: HTMLCanvasElement, handlers: OrbitHandlers): void {
     let drag: { pointerId: number; last: Vec2; travelled: number } | null = null;
-    const offsetOf = (event: PointerEvent): { offset: Vec2; size: Vec2 } => {
-        const box = canvas.getBoundingClientRect();
-        return { offset: [event.clientX - box.left, event.clientY - box.top], size: [box.width, box.height] };
-    };
     canvas.tabIndex = 0;
     canvas.setAttribute('aria-label', `${canvas.getAttribute('aria-label') ?? ''}: drag, or use the arrow keys, to orbit the camera; point at a pixel to show its ray`);
     canvas.addEventListener('pointerdown', (event) => {
         if (event.button !== 0) return;
-        event.preventDefault();
-        canvas.focus({ preventScroll: true });
-        canvas.setPointerCapture(event.pointerId);
+        startDrag(canvas, event);
         drag = { pointerId: event.pointerId, last: [event.clientX, event.clientY], travelled: 0 };
     });
     canvas.addEventListener('pointermove', (event) => {
         if (!drag) {
             if (event.pointerType === 'mouse') {
-                const { offset, size } = offsetOf(event);
+                const { offset, size } = pointerOffset(canvas, event);
                 handlers.point(offset, size);
             }
             return;
@@ -48,7 +44,7 @@ export function addOrbitDrag(canvas: HTMLCanvasElement, handlers: OrbitHandlers)
     canvas.addEventListener('pointerup', (event) => {
         if (drag?.pointerId !== event.pointerId) return;
         if (drag.travelled < TAP_SLOP) {
-            const { offset, size } = offsetOf(event);
+            const { offset, size } = pointerOffset(canvas, event);
             handlers.point(offset, size);
         }
         drag = null;
@@ -59,10 +55,11 @@ export function addOrbitDrag(canvas: HTMLCanvasElement, handlers: OrbitHandlers)
         });
     }
     canvas.addEventListener('keydown', (event) => {
-        const direction = ({ ArrowLeft: [1, 0], ArrowRight: [-1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] } as Record<string, Vec2>)[event.key];
+        const direction = arrowDirection(event);
         if (!direction) return;
         event.preventDefault();
-        const step = DEGREES_PER_KEY * (event.shiftKey ? 3 : 1);
-        handlers.turn([direction[0] * step, direction[1] * step]);
+        // The camera turns the other way from the arrow, so the scene seems to turn with it.
+        const step = DEGREES_PER_KEY * (event.shiftKey ? SHIFT_FACTOR : 1);
+        handlers.turn([-direction[0] * step, direction[1] * step]);
     });
 }
