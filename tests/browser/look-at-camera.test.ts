@@ -2,12 +2,13 @@
 // twin, goldens, the orbit by mouse, touch and keys, the focal slider and its field of view, the
 // highlighted ray in the outside view where the twin says it lands, the full-resolution frame after
 // a drag, and the permalink.
-import { after, before, describe, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { Browser, Page } from 'playwright-core';
-import { BACKENDS, type Backend, type PageProblems, type Site, closeSite, openPage, openWidgetPage, waitForWidgets } from '../helpers/browser.ts';
-import { TOLERANCE, checkGolden } from '../helpers/images.ts';
-import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
+import type { Page } from 'playwright-core';
+import { openPage, waitForWidgets } from '../helpers/browser.ts';
+import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
+import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
 import { widgetState } from '../helpers/plane.ts';
 import { LOOK, type Orbit, lambertOf, rayPath } from '../../lib/scenes/look-at-camera.ts';
 import { project, rayEnd } from '../../lib/scenes/outside-view.ts';
@@ -33,137 +34,128 @@ async function touchDrag(page: Page, from: Vec2, to: Vec2): Promise<void> {
     await session.detach();
 }
 
-for (const backend of Object.keys(BACKENDS) as Backend[]) {
-    describe(`look-at camera on ${backend}`, () => {
-        let browser: Browser, site: Site, page: Page, problems: PageProblems;
-        before(async () => ({ browser, site, page, problems } = await openWidgetPage(backend, PAGE)));
-        after(() => closeSite({ browser, site }));
-
-        for (const [name, orbit] of [
-            ['the default camera', { azimuth: 35, elevation: 20, focal: 1.8 }],
-            ['a high camera with a wide lens', { azimuth: -120, elevation: 55, focal: 0.8 }],
-        ] as [string, Orbit][]) {
-            test(`every pixel's march and Lambert term agree with the twin away from silhouettes: ${name}`, async () => {
-                await setWidgetState(page, WIDGET, orbit);
-                const [width, height] = [160, 120];
-                const raw = await renderRaw(page, WIDGET, width, height);
-                const twin = Array.from({ length: width * height }, (_, i) => rayPath(orbit, screenUv([(i % width) + 0.5, Math.floor(i / width) + 0.5], [width, height])));
-                const report = { compared: 0, hitDisagreements: 0, depthMismatches: 0, worstLambert: 0 };
-                for (let y = 1; y < height - 1; y++) {
-                    for (let x = 1; x < width - 1; x++) {
-                        const i = y * width + x;
-                        const around = [i - 1, i + 1, i - width, i + width];
-                        // Masked: silhouettes, and pixels where the twin's march lands near another surface (a different albedo or normal).
-                        if (around.some((j) => twin[j].march.status !== twin[i].march.status || Math.abs(twin[j].march.t - twin[i].march.t) > 0.05 * twin[i].march.t)) continue;
-                        report.compared++;
-                        const [t, , status, lambert] = raw.data.slice(i * 4, i * 4 + 4);
-                        const hit = MARCH_STATUS_BY_CODE[status] === 'hit';
-                        if (hit !== (twin[i].march.status === 'hit')) report.hitDisagreements++;
-                        else if (hit && Math.abs(t - twin[i].march.t) > 2 * LOOK.march.epsilon * twin[i].march.t + 1e-4) report.depthMismatches++;
-                        else if (hit) report.worstLambert = Math.max(report.worstLambert, Math.abs(lambert - lambertOf(twin[i])));
-                    }
+forEachBackend('look-at camera', PAGE, (session) => {
+    for (const [name, orbit] of [
+        ['the default camera', { azimuth: 35, elevation: 20, focal: 1.8 }],
+        ['a high camera with a wide lens', { azimuth: -120, elevation: 55, focal: 0.8 }],
+    ] as [string, Orbit][]) {
+        test(`every pixel's march and Lambert term agree with the twin away from silhouettes: ${name}`, async () => {
+            await setWidgetState(session.page, WIDGET, orbit);
+            const [width, height] = [160, 120];
+            const raw = await renderRaw(session.page, WIDGET, width, height);
+            const twin = Array.from({ length: width * height }, (_, i) => rayPath(orbit, screenUv([(i % width) + 0.5, Math.floor(i / width) + 0.5], [width, height])));
+            const report = { compared: 0, hitDisagreements: 0, depthMismatches: 0, worstLambert: 0 };
+            for (let y = 1; y < height - 1; y++) {
+                for (let x = 1; x < width - 1; x++) {
+                    const i = y * width + x;
+                    // Masked: silhouettes, and pixels where the twin's march lands near another surface (a different albedo or normal).
+                    const march = twin[i].march;
+                    if (onBorder(width, height, x, y, (nx, ny) => {
+                        const other = twin[ny * width + nx].march;
+                        return other.status !== march.status || Math.abs(other.t - march.t) > 0.05 * march.t;
+                    })) continue;
+                    report.compared++;
+                    const [t, steps, status, lambert] = raw.data.slice(i * 4, i * 4 + 4);
+                    const agreement = marchAgreement(t, steps, status, march, LOOK.march.epsilon);
+                    const hit = MARCH_STATUS_BY_CODE[status] === 'hit';
+                    if (!agreement.hit) report.hitDisagreements++;
+                    else if (hit && !agreement.depth) report.depthMismatches++;
+                    else if (hit) report.worstLambert = Math.max(report.worstLambert, Math.abs(lambert - lambertOf(twin[i])));
                 }
-                assert.ok(report.compared > 0.7 * width * height, JSON.stringify(report));
-                assert.ok(report.hitDisagreements <= 0.001 * report.compared, JSON.stringify(report));
-                assert.equal(report.depthMismatches, 0, JSON.stringify(report));
-                assert.ok(report.worstLambert < 2e-3, JSON.stringify(report));
-            });
-        }
-
-        for (const [name, state] of [
-            ['default', {}],
-            ['high-wide', { azimuth: -120, elevation: 55, focal: 0.8, pickX: 0.4, pickY: 0.1 }],
-        ] as const) {
-            test(`matches its golden image: ${name}`, async () => {
-                await setWidgetState(page, WIDGET, { ...DEFAULTS, ...state });
-                const image = await renderWidget(page, WIDGET, 240, 180);
-                const result = checkGolden(`${WIDGET}-${name}`, image, TOLERANCE[backend], { canUpdate: backend === 'llvmpipe' });
-                assert.ok(result.ok, result.message);
-            });
-        }
-
-        test('a mouse drag, a touch drag and the arrow keys orbit the camera; the elevation stays in its range', async () => {
-            await setWidgetState(page, WIDGET, DEFAULTS);
-            const box = (await canvas(page).boundingBox())!;
-            const centre: Vec2 = [box.x + box.width / 2, box.y + box.height / 2];
-            await page.mouse.move(...centre);
-            await page.mouse.down();
-            await page.mouse.move(centre[0] - 50, centre[1] + 25, { steps: 5 });
-            await page.mouse.up();
-            let state = await widgetState(page, WIDGET);
-            assert.ok(Math.abs((state.azimuth as number) - (35 + 50 * 0.4)) < 2.5, JSON.stringify(state));
-            assert.ok(Math.abs((state.elevation as number) - (20 + 25 * 0.4)) < 2.5, JSON.stringify(state));
-            await setWidgetState(page, WIDGET, DEFAULTS);
-            await touchDrag(page, centre, [centre[0] + 40, centre[1]]);
-            state = await widgetState(page, WIDGET);
-            assert.ok(Math.abs((state.azimuth as number) - (35 - 40 * 0.4)) < 2.5, JSON.stringify(state));
-            await setWidgetState(page, WIDGET, DEFAULTS);
-            await canvas(page).focus();
-            await page.keyboard.press('ArrowLeft');
-            await page.keyboard.press('Shift+ArrowUp');
-            assert.deepEqual(await widgetState(page, WIDGET), { ...DEFAULTS, azimuth: 40, elevation: 20 + SHIFT_FACTOR * 5 });
-            for (let i = 0; i < 20; i++) await page.keyboard.press('Shift+ArrowUp');
-            assert.equal((await widgetState(page, WIDGET)).elevation, LOOK.elevationRange[1]);
-            await setWidgetState(page, WIDGET, { azimuth: 178 });
-            await page.keyboard.press('ArrowLeft');
-            assert.equal((await widgetState(page, WIDGET)).azimuth, -177);
+            }
+            assert.ok(report.compared > 0.7 * width * height, JSON.stringify(report));
+            assert.ok(report.hitDisagreements <= 0.001 * report.compared, JSON.stringify(report));
+            assert.equal(report.depthMismatches, 0, JSON.stringify(report));
+            assert.ok(report.worstLambert < 2e-3, JSON.stringify(report));
         });
+    }
 
-        test('pointing at a pixel picks it, and the outside view draws its ray landing where the twin says', async () => {
-            await setWidgetState(page, WIDGET, DEFAULTS);
-            const box = (await canvas(page).boundingBox())!;
-            await page.mouse.move(box.x + 0.3 * box.width, box.y + 0.8 * box.height);
-            const state = await widgetState(page, WIDGET);
-            const expected = screenUv([0.3 * box.width, 0.2 * box.height], [box.width, box.height]);
-            assert.ok(Math.abs((state.pickX as number) - expected[0]) < 1e-6 && Math.abs((state.pickY as number) - expected[1]) < 1e-6, JSON.stringify(state));
-            const path = rayPath(DEFAULTS, [state.pickX as number, state.pickY as number]);
-            assert.equal(path.march.status, 'hit');
-            await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
-            const landing = project(rayEnd(path))!.at;
-            const colour = await page.locator(`[data-widget="${WIDGET}"] canvas.outside-view`).evaluate((view: HTMLCanvasElement, at) => {
-                const unit = Math.min(view.width, view.height) / 2;
-                const [x, y] = [Math.round(view.width / 2 + at[0] * unit), Math.round(view.height / 2 - at[1] * unit)];
-                return Array.from(view.getContext('2d')!.getImageData(x, y, 1, 1).data);
-            }, landing);
-            assert.ok(colour[1] > 200 && colour[0] < 180, `the highlighted ray's landing point is ${colour}`);
-            // The pointer leaves the picture, so that scrolling to the outside view does not hover a new pixel.
-            await page.mouse.move(1, 1);
-            await page.locator(`[data-widget="${WIDGET}"] canvas.outside-view`).focus();
-            const before = await widgetState(page, WIDGET);
-            await page.keyboard.press('ArrowRight');
-            await page.keyboard.press('Shift+ArrowUp');
-            const moved = await widgetState(page, WIDGET);
-            assert.ok(Math.abs((moved.pickX as number) - (before.pickX as number) - 0.05) < 1e-9 && Math.abs((moved.pickY as number) - (before.pickY as number) - 0.25) < 1e-9, JSON.stringify({ before, moved }));
-        });
+    goldenTests(session, WIDGET, [
+        ['default', DEFAULTS, [240, 180]],
+        ['high-wide', { ...DEFAULTS, azimuth: -120, elevation: 55, focal: 0.8, pickX: 0.4, pickY: 0.1 }, [240, 180]],
+    ]);
 
-        test('the focal slider shows its field of view; after a drag the picture is drawn at full resolution', async () => {
-            await setWidgetState(page, WIDGET, DEFAULTS);
-            const figure = page.locator(`[data-widget="${WIDGET}"]`);
-            const slider = figure.getByLabel('focal length');
-            await slider.focus();
-            await page.keyboard.press('End');
-            assert.equal((await widgetState(page, WIDGET)).focal, LOOK.focalRange[1]);
-            assert.match(await figure.locator('output').textContent() ?? '', /^Field of view 28° across the shorter side/);
-            const box = (await canvas(page).boundingBox())!;
-            await page.mouse.move(box.x + 100, box.y + 100);
-            await page.mouse.down();
-            for (let i = 0; i < 12; i++) await page.mouse.move(box.x + 100 + 10 * i, box.y + 100);
-            await page.mouse.up();
-            // The frame after the motion stops is drawn at full resolution, however small the moving ones were.
-            await page.waitForFunction(() => {
-                const c = document.querySelector<HTMLCanvasElement>('[data-widget="look-at-camera"] canvas.stage-canvas')!;
-                return c.width === Math.round(c.clientWidth * devicePixelRatio) && c.height === Math.round(c.clientHeight * devicePixelRatio);
-            }, undefined, { timeout: 10_000 });
-        });
-
-        test('a permalink restores the orbit, the focal length and the highlighted pixel; nothing went to the console', async () => {
-            const hash = `#${WIDGET}?azimuth=-90&elevation=40&focal=2.5&pickX=0.25&pickY=0.1`;
-            const { page: linked, problems: linkedProblems } = await openPage(browser, `${site.url}${PAGE}${hash}`);
-            await waitForWidgets(linked);
-            assert.deepEqual(await widgetState(linked, WIDGET), { azimuth: -90, elevation: 40, focal: 2.5, pickX: 0.25, pickY: 0.1 });
-            await linked.close();
-            assert.deepEqual(linkedProblems.console, []);
-            assert.deepEqual(problems.console, []);
-        });
+    test('a mouse drag, a touch drag and the arrow keys orbit the camera; the elevation stays in its range', async () => {
+        await setWidgetState(session.page, WIDGET, DEFAULTS);
+        const box = (await canvas(session.page).boundingBox())!;
+        const centre: Vec2 = [box.x + box.width / 2, box.y + box.height / 2];
+        await session.page.mouse.move(...centre);
+        await session.page.mouse.down();
+        await session.page.mouse.move(centre[0] - 50, centre[1] + 25, { steps: 5 });
+        await session.page.mouse.up();
+        let state = await widgetState(session.page, WIDGET);
+        assert.ok(Math.abs((state.azimuth as number) - (35 + 50 * 0.4)) < 2.5, JSON.stringify(state));
+        assert.ok(Math.abs((state.elevation as number) - (20 + 25 * 0.4)) < 2.5, JSON.stringify(state));
+        await setWidgetState(session.page, WIDGET, DEFAULTS);
+        await touchDrag(session.page, centre, [centre[0] + 40, centre[1]]);
+        state = await widgetState(session.page, WIDGET);
+        assert.ok(Math.abs((state.azimuth as number) - (35 - 40 * 0.4)) < 2.5, JSON.stringify(state));
+        await setWidgetState(session.page, WIDGET, DEFAULTS);
+        await canvas(session.page).focus();
+        await session.page.keyboard.press('ArrowLeft');
+        await session.page.keyboard.press('Shift+ArrowUp');
+        assert.deepEqual(await widgetState(session.page, WIDGET), { ...DEFAULTS, azimuth: 40, elevation: 20 + SHIFT_FACTOR * 5 });
+        for (let i = 0; i < 20; i++) await session.page.keyboard.press('Shift+ArrowUp');
+        assert.equal((await widgetState(session.page, WIDGET)).elevation, LOOK.elevationRange[1]);
+        await setWidgetState(session.page, WIDGET, { azimuth: 178 });
+        await session.page.keyboard.press('ArrowLeft');
+        assert.equal((await widgetState(session.page, WIDGET)).azimuth, -177);
     });
-}
+
+    test('pointing at a pixel picks it, and the outside view draws its ray landing where the twin says', async () => {
+        await setWidgetState(session.page, WIDGET, DEFAULTS);
+        const box = (await canvas(session.page).boundingBox())!;
+        await session.page.mouse.move(box.x + 0.3 * box.width, box.y + 0.8 * box.height);
+        const state = await widgetState(session.page, WIDGET);
+        const expected = screenUv([0.3 * box.width, 0.2 * box.height], [box.width, box.height]);
+        assert.ok(Math.abs((state.pickX as number) - expected[0]) < 1e-6 && Math.abs((state.pickY as number) - expected[1]) < 1e-6, JSON.stringify(state));
+        const path = rayPath(DEFAULTS, [state.pickX as number, state.pickY as number]);
+        assert.equal(path.march.status, 'hit');
+        await session.page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+        const landing = project(rayEnd(path))!.at;
+        const colour = await session.page.locator(`[data-widget="${WIDGET}"] canvas.outside-view`).evaluate((view: HTMLCanvasElement, at) => {
+            const unit = Math.min(view.width, view.height) / 2;
+            const [x, y] = [Math.round(view.width / 2 + at[0] * unit), Math.round(view.height / 2 - at[1] * unit)];
+            return Array.from(view.getContext('2d')!.getImageData(x, y, 1, 1).data);
+        }, landing);
+        assert.ok(colour[1] > 200 && colour[0] < 180, `the highlighted ray's landing point is ${colour}`);
+        // The pointer leaves the picture, so that scrolling to the outside view does not hover a new pixel.
+        await session.page.mouse.move(1, 1);
+        await session.page.locator(`[data-widget="${WIDGET}"] canvas.outside-view`).focus();
+        const before = await widgetState(session.page, WIDGET);
+        await session.page.keyboard.press('ArrowRight');
+        await session.page.keyboard.press('Shift+ArrowUp');
+        const moved = await widgetState(session.page, WIDGET);
+        assert.ok(Math.abs((moved.pickX as number) - (before.pickX as number) - 0.05) < 1e-9 && Math.abs((moved.pickY as number) - (before.pickY as number) - 0.25) < 1e-9, JSON.stringify({ before, moved }));
+    });
+
+    test('the focal slider shows its field of view; after a drag the picture is drawn at full resolution', async () => {
+        await setWidgetState(session.page, WIDGET, DEFAULTS);
+        const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
+        const slider = figure.getByLabel('focal length');
+        await slider.focus();
+        await session.page.keyboard.press('End');
+        assert.equal((await widgetState(session.page, WIDGET)).focal, LOOK.focalRange[1]);
+        assert.match(await figure.locator('output').textContent() ?? '', /^Field of view 28° across the shorter side/);
+        const box = (await canvas(session.page).boundingBox())!;
+        await session.page.mouse.move(box.x + 100, box.y + 100);
+        await session.page.mouse.down();
+        for (let i = 0; i < 12; i++) await session.page.mouse.move(box.x + 100 + 10 * i, box.y + 100);
+        await session.page.mouse.up();
+        // The frame after the motion stops is drawn at full resolution, however small the moving ones were.
+        await session.page.waitForFunction(() => {
+            const c = document.querySelector<HTMLCanvasElement>('[data-widget="look-at-camera"] canvas.stage-canvas')!;
+            return c.width === Math.round(c.clientWidth * devicePixelRatio) && c.height === Math.round(c.clientHeight * devicePixelRatio);
+        }, undefined, { timeout: 10_000 });
+    });
+
+    test('a permalink restores the orbit, the focal length and the highlighted pixel; nothing went to the console', async () => {
+        const hash = `#${WIDGET}?azimuth=-90&elevation=40&focal=2.5&pickX=0.25&pickY=0.1`;
+        const { page: linked, problems: linkedProblems } = await openPage(session.browser, `${session.site.url}${PAGE}${hash}`);
+        await waitForWidgets(linked);
+        assert.deepEqual(await widgetState(linked, WIDGET), { azimuth: -90, elevation: 40, focal: 2.5, pickX: 0.25, pickY: 0.1 });
+        await linked.close();
+        assert.deepEqual(linkedProblems.console, []);
+        assert.deepEqual(session.problems.console, []);
+    });
+});
