@@ -23,7 +23,11 @@ import marchSource from '../../shaders/march/march.glsl' with { type: 'text' };
 import raymarchSource from '../../shaders/march/raymarch.glsl' with { type: 'text' };
 import ambientOcclusionSource from '../../shaders/light/ambientOcclusion.glsl' with { type: 'text' };
 import calcNormalSource from '../../shaders/light/calcNormal.glsl' with { type: 'text' };
+import calcNormalCentralSource from '../../shaders/light/calcNormalCentral.glsl' with { type: 'text' };
+import calcNormalForwardSource from '../../shaders/light/calcNormalForward.glsl' with { type: 'text' };
+import calcNormalTetrahedralSource from '../../shaders/light/calcNormalTetrahedral.glsl' with { type: 'text' };
 import softShadowSource from '../../shaders/light/softShadow.glsl' with { type: 'text' };
+import lookAtSource from '../../shaders/camera/lookAt.glsl' with { type: 'text' };
 import pinholeRaySource from '../../shaders/camera/pinholeRay.glsl' with { type: 'text' };
 import playgroundRenderSource from '../../shaders/playground/render.glsl' with { type: 'text' };
 
@@ -50,7 +54,11 @@ export const LIBRARY_SOURCES: Readonly<Record<string, string>> = {
     'march/raymarch.glsl': raymarchSource,
     'light/ambientOcclusion.glsl': ambientOcclusionSource,
     'light/calcNormal.glsl': calcNormalSource,
+    'light/calcNormalCentral.glsl': calcNormalCentralSource,
+    'light/calcNormalForward.glsl': calcNormalForwardSource,
+    'light/calcNormalTetrahedral.glsl': calcNormalTetrahedralSource,
     'light/softShadow.glsl': softShadowSource,
+    'camera/lookAt.glsl': lookAtSource,
     'camera/pinholeRay.glsl': pinholeRaySource,
     'playground/render.glsl': playgroundRenderSource,
 };
