@@ -1,12 +1,14 @@
 // shaders/light/softShadow.glsl — Level 4: what stands between a point and the light.
 /* use: float softShadow(vec3 ro, vec3 rd, float tmin, float tmax, float k) — march map() from ro toward
-   the light along unit rd over [tmin, tmax]: 1 in the open, 0 when blocked, between in the penumbra (larger k, harder edge) */
-const int SOFT_SHADOW_STEPS = 48;
+   the light along unit rd over [tmin, tmax]: 1 in the open, 0 when blocked, between in the penumbra (larger k, harder edge). Steps: SHADOW_STEPS (48 unless defined) */
+#ifndef SHADOW_STEPS
+#define SHADOW_STEPS 48
+#endif
 
 float softShadow(vec3 ro, vec3 rd, float tmin, float tmax, float k) {
     float light = 1.0;
     float t = tmin;
-    for (int i = 0; i < SOFT_SHADOW_STEPS; i++) {
+    for (int i = 0; i < SHADOW_STEPS; i++) {
         float d = map(ro + t * rd);
         // The closest miss so far, as an angle seen from ro: a ray that grazes an occluder darkens.
         light = min(light, k * d / t);
