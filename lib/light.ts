@@ -1,7 +1,8 @@
-// Float64 twins of shaders/light/: the normal, soft shadow and ambient occlusion that Level 4 asks
-// of a field, and the landing hero uses. Each loop is its GLSL loop, line for line.
+// Float64 twins of shaders/light/ and the light stages of shaders/render/: the normal, Lambert's
+// law, hard and soft shadows and ambient occlusion that Level 4 asks of a field, and the landing
+// hero uses. Each loop is its GLSL loop, line for line.
 import { FLOAT32_RESOLUTION } from './march.ts';
-import { type Vec3, along, length, scale } from './vec.ts';
+import { type Vec3, along, dot, length, scale } from './vec.ts';
 
 export type Field3 = (p: Vec3) => number;
 
@@ -18,20 +19,65 @@ export function calcNormal(map: Field3, p: Vec3, t: number): Vec3 {
     return len > 0 ? scale(g as unknown as Vec3, 1 / len) : [0, 0, 0];
 }
 
+/** SHADOW_STEPS unless a scene defines it: the shadow march's evaluations at most. */
 export const SOFT_SHADOW_STEPS = 48;
 
+/**
+ * Called once per evaluation of a shadow march with the parameter, the field value there and the
+ * closest miss it implies, as the ratio of distance to t that the penumbra is made from (the probe draws these).
+ */
+export type ShadowVisitor = (t: number, distance: number, missRatio: number) => void;
+
 /** shaders/light/softShadow.glsl — 1 in the open, 0 when blocked, the penumbra from the closest miss. */
-export function softShadow(map: Field3, ro: Vec3, rd: Vec3, tmin: number, tmax: number, k: number): number {
+export function softShadow(map: Field3, ro: Vec3, rd: Vec3, tmin: number, tmax: number, k: number, steps = SOFT_SHADOW_STEPS, visit?: ShadowVisitor): number {
     let light = 1;
     let t = tmin;
-    for (let i = 0; i < SOFT_SHADOW_STEPS; i++) {
+    for (let i = 0; i < steps; i++) {
         const d = map(along(ro, rd, t));
+        visit?.(t, d, d / t);
         light = Math.min(light, (k * d) / t);
         if (light <= 0) return 0;
         t += Math.min(Math.max(d, 0.02), 0.4);
         if (t > tmax) break;
     }
     return light * light * (3 - 2 * light);
+}
+
+/** shaders/light/softShadowImproved.glsl — the closest miss estimated between two samples (Aaltonen 2018). */
+export function softShadowImproved(map: Field3, ro: Vec3, rd: Vec3, tmin: number, tmax: number, k: number, steps = SOFT_SHADOW_STEPS, visit?: ShadowVisitor): number {
+    let light = 1;
+    let t = tmin;
+    let previous = 1e10;
+    for (let i = 0; i < steps; i++) {
+        const d = map(along(ro, rd, t));
+        const y = (d * d) / (2 * previous);
+        const closest = Math.sqrt(Math.max(d * d - y * y, 0));
+        visit?.(t, d, closest / Math.max(t - y, 1e-6));
+        light = Math.min(light, (k * closest) / Math.max(t - y, 1e-6));
+        if (light <= 0) return 0;
+        previous = d;
+        t += Math.min(Math.max(d, 0.02), 0.4);
+        if (t > tmax) break;
+    }
+    return light * light * (3 - 2 * light);
+}
+
+/** shaders/render/hardShadow.glsl — 0 if the march toward the light meets a surface before tmax, else 1. */
+export function hardShadow(map: Field3, ro: Vec3, rd: Vec3, tmin: number, tmax: number, steps = SOFT_SHADOW_STEPS, visit?: ShadowVisitor): number {
+    let t = tmin;
+    for (let i = 0; i < steps; i++) {
+        const d = map(along(ro, rd, t));
+        visit?.(t, d, d / t);
+        if (d < 1e-3 * t) return 0;
+        t += d;
+        if (t > tmax) break;
+    }
+    return 1;
+}
+
+/** shaders/render/lambert.glsl — Lambert's cosine law: n·l, and 0 facing away. */
+export function lambert(n: Vec3, l: Vec3): number {
+    return Math.max(dot(n, l), 0);
 }
 
 /** shaders/light/ambientOcclusion.glsl — 1 where the space above p along n is open, less where it is crowded. */

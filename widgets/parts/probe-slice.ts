@@ -1,0 +1,126 @@
+// The renderer's probe, drawn flat: the field in the plane that holds the probed pixel's ray and
+// the direction toward the sun, the primary march's yellow safety circles, the shadow march's
+// circles from the hit, its closest approach ringed, and the cone of sunlight that sets the penumbra.
+import { distanceColor } from '../../lib/color.ts';
+import type { Probe } from '../../lib/render/probe.ts';
+import { probePlane } from '../../lib/render/probe.ts';
+import { HERO, heroMap } from '../../lib/scenes/hero.ts';
+import { planeCoordinates, planePoint } from '../../lib/scenes/blob.ts';
+import { type Vec2, add, along, scale } from '../../lib/vec.ts';
+import { element } from './figure.ts';
+import { paintPixels } from './fallback.ts';
+
+const FIELD_PIXELS = 14_000; // the painted field, scaled up: enough to read the shapes
+const YELLOW = '#f5d547';
+const SUNLIT = '#fff1c9';
+
+export class ProbeSlice {
+    readonly canvas = element('canvas', 'probe-slice');
+    private readonly field = element('canvas');
+
+    constructor(container: HTMLElement) {
+        this.canvas.setAttribute('role', 'img');
+        container.append(this.canvas);
+    }
+
+    draw(probe: Probe, k: number): void {
+        const ratio = window.devicePixelRatio || 1;
+        const size: Vec2 = [Math.max(1, this.canvas.clientWidth), Math.max(1, this.canvas.clientHeight)];
+        this.canvas.width = Math.round(size[0] * ratio);
+        this.canvas.height = Math.round(size[1] * ratio);
+        const context = this.canvas.getContext('2d');
+        if (!context) return;
+        const plane = probePlane(probe);
+        const shadow = probe.hit?.shadow ?? null;
+        const hitQ = planeCoordinates(plane, along(probe.ro, probe.rd, probe.march.t));
+        const sun = planeCoordinates(plane, add(plane.origin, HERO.sunDirection));
+        const shadowStart = shadow ? planeCoordinates(plane, shadow.origin) : hitQ;
+        const shadowEnd = shadow ? add(shadowStart, scale(sun, shadow.visits.at(-1)?.t ?? 0)) : hitQ;
+        // The view: the eye, the hit and the shadow march's end, with a margin, at the canvas's aspect.
+        const xs = [0, Math.min(hitQ[0], HERO.march.far), shadowEnd[0]];
+        const ys = [0, hitQ[1], shadowEnd[1]];
+        const centre: Vec2 = [(Math.min(...xs) + Math.max(...xs)) / 2, (Math.min(...ys) + Math.max(...ys)) / 2];
+        const span = Math.max((Math.max(...xs) - Math.min(...xs) + 0.8) / size[0], (Math.max(...ys) - Math.min(...ys) + 0.8) / size[1]);
+        const toCanvas = (q: Vec2): Vec2 => [size[0] / 2 + (q[0] - centre[0]) / span, size[1] / 2 - (q[1] - centre[1]) / span];
+
+        this.paintField(plane, centre, span, size);
+        context.setTransform(1, 0, 0, 1, 0, 0);
+        context.imageSmoothingQuality = 'high';
+        context.drawImage(this.field, 0, 0, this.canvas.width, this.canvas.height);
+        context.setTransform(ratio, 0, 0, ratio, 0, 0);
+
+        context.lineWidth = 1.5;
+        context.strokeStyle = 'rgba(255, 255, 255, 0.6)';
+        context.setLineDash([5, 5]);
+        line(context, toCanvas([0, 0]), toCanvas(hitQ));
+        context.setLineDash([]);
+        circles(context, probe.visits.map((v) => ({ centre: toCanvas([v.t, 0]), radius: Math.max(v.d, 0) / span })), YELLOW);
+
+        if (shadow) {
+            const cone = Math.atan(1 / k); // sunlight arrives from within this angle of the sun's direction
+            const start = toCanvas(shadowStart);
+            const reach = (shadow.visits.at(-1)?.t ?? 0) / span;
+            const angle = Math.atan2(-sun[1], sun[0]);
+            context.fillStyle = 'rgba(255, 241, 201, 0.16)';
+            context.beginPath();
+            context.moveTo(start[0], start[1]);
+            context.arc(start[0], start[1], reach, angle - cone, angle + cone);
+            context.closePath();
+            context.fill();
+            context.strokeStyle = 'rgba(255, 241, 201, 0.7)';
+            line(context, start, toCanvas(shadowEnd));
+            circles(context, shadow.visits.map((v) => ({ centre: toCanvas(add(shadowStart, scale(sun, v.t))), radius: Math.max(v.d, 0) / span })), SUNLIT);
+            if (shadow.closest) {
+                const at = toCanvas(add(shadowStart, scale(sun, shadow.closest.t)));
+                context.lineWidth = 3;
+                context.strokeStyle = '#ffffff';
+                context.beginPath();
+                context.arc(at[0], at[1], Math.max(shadow.closest.d / span, 3), 0, 2 * Math.PI);
+                context.stroke();
+                context.lineWidth = 1.5;
+            }
+        }
+        dot(context, toCanvas([0, 0]), 5, '#ffffff');
+        if (probe.hit) dot(context, toCanvas(hitQ), 5, '#ffffff');
+    }
+
+    private paintField(plane: ReturnType<typeof probePlane>, centre: Vec2, span: number, size: Vec2): void {
+        const scaleDown = Math.min(1, Math.sqrt(FIELD_PIXELS / (size[0] * size[1])));
+        this.field.width = Math.max(1, Math.round(size[0] * scaleDown));
+        this.field.height = Math.max(1, Math.round(size[1] * scaleDown));
+        const context = this.field.getContext('2d');
+        if (!context) return;
+        const map = heroMap(HERO.stillTime);
+        const unit = span / scaleDown; // plane units per field pixel
+        paintPixels(context, this.field.width, this.field.height, ([x, y]) => {
+            const q: Vec2 = [centre[0] + (x - this.field.width / 2) * unit, centre[1] + (y - this.field.height / 2) * unit];
+            return distanceColor(map(planePoint(plane, q)), unit).map((c) => 0.55 * c) as [number, number, number];
+        });
+    }
+}
+
+function circles(context: CanvasRenderingContext2D, list: { centre: Vec2; radius: number }[], color: string): void {
+    context.strokeStyle = color;
+    for (const { centre, radius } of list) {
+        context.globalAlpha = 0.85;
+        context.beginPath();
+        context.arc(centre[0], centre[1], radius, 0, 2 * Math.PI);
+        context.stroke();
+        context.globalAlpha = 1;
+        dot(context, centre, 2.5, color);
+    }
+}
+
+function line(context: CanvasRenderingContext2D, from: Vec2, to: Vec2): void {
+    context.beginPath();
+    context.moveTo(from[0], from[1]);
+    context.lineTo(to[0], to[1]);
+    context.stroke();
+}
+
+function dot(context: CanvasRenderingContext2D, at: Vec2, radius: number, fill: string): void {
+    context.fillStyle = fill;
+    context.beginPath();
+    context.arc(at[0], at[1], radius, 0, 2 * Math.PI);
+    context.fill();
+}
