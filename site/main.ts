@@ -19,7 +19,9 @@ window.signedDistance = { widgets };
 for (const figure of document.querySelectorAll<HTMLElement>('figure[data-widget]')) {
     const name = figure.dataset.widget ?? '';
     if (!/^[a-z0-9-]+$/.test(name)) continue;
-    import(`../widgets/${name}.ts`)
+    // Inside then(): a module missing from the bundle throws at once, and must fail only its own figure.
+    Promise.resolve()
+        .then(() => import(`../widgets/${name}.ts`))
         .then((module: WidgetModule) => widgets.set(figure, new module.default(figure)))
         .catch((error: unknown) => {
             figure.dataset.state = 'error';

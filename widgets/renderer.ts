@@ -27,6 +27,7 @@ export default class Renderer extends GLWidget<typeof RENDERER_SCHEMA> {
     private readonly switches: StageSwitches;
     private readonly shadowKnobs: ShadowKnobs;
     private readonly legend: CostLegend;
+    private readonly legendBox: HTMLElement;
     private readonly costBar: CostBar;
     private readonly slice: ProbeSlice;
     private readonly picker: ProbePicker;
@@ -46,7 +47,9 @@ export default class Renderer extends GLWidget<typeof RENDERER_SCHEMA> {
         this.costBar = new CostBar(side);
         this.switches = new StageSwitches(this.parts.knobs, (stages) => this.set(stages));
         this.shadowKnobs = new ShadowKnobs(this.parts.knobs, this.state, (patch) => this.set(patch));
-        this.legend = new CostLegend(this.parts.knobs);
+        this.legendBox = element('div', 'renderer-legend');
+        this.parts.knobs.append(this.legendBox);
+        this.legend = new CostLegend(this.legendBox);
         this.picker = new ProbePicker(this.parts.stage, () => [this.state.probeX, this.state.probeY], (probeX, probeY) => this.set({ probeX, probeY }));
         this.stateChanged();
     }
@@ -64,6 +67,7 @@ export default class Renderer extends GLWidget<typeof RENDERER_SCHEMA> {
         this.switches.show(this.state);
         this.shadowKnobs.show(this.state);
         this.legend.show(this.state.costView, HERO.march.maxSteps);
+        this.legendBox.hidden = !this.state.costView; // the key of hit, miss and out of steps is first light's, not this picture's
         this.picker.show([this.state.probeX, this.state.probeY]);
         const resolution = bufferSize(this.parts.canvas, RESOLUTION_SCALE);
         this.probeTarget = { fragCoord: probeFragCoord(this.state, resolution), resolution };

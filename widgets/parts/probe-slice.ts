@@ -13,6 +13,7 @@ import { paintPixels } from './fallback.ts';
 const FIELD_PIXELS = 14_000; // the painted field, scaled up: enough to read the shapes
 const YELLOW = '#f5d547';
 const SUNLIT = '#fff1c9';
+const VIEW_APPROACH = 1.6; // plane units of the primary ray shown before its hit
 
 export class ProbeSlice {
     readonly canvas = element('canvas', 'probe-slice');
@@ -36,11 +37,12 @@ export class ProbeSlice {
         const sun = planeCoordinates(plane, add(plane.origin, HERO.sunDirection));
         const shadowStart = shadow ? planeCoordinates(plane, shadow.origin) : hitQ;
         const shadowEnd = shadow ? add(shadowStart, scale(sun, shadow.visits.at(-1)?.t ?? 0)) : hitQ;
-        // The view: the eye, the hit and the shadow march's end, with a margin, at the canvas's aspect.
-        const xs = [0, Math.min(hitQ[0], HERO.march.far), shadowEnd[0]];
+        // The view: the end of the primary march, its hit and the whole shadow march, with a margin, at the canvas's aspect.
+        const approach = probe.hit ? Math.max(0, probe.march.t - VIEW_APPROACH) : 0;
+        const xs = [approach, Math.min(hitQ[0], HERO.march.far), shadowEnd[0]];
         const ys = [0, hitQ[1], shadowEnd[1]];
         const centre: Vec2 = [(Math.min(...xs) + Math.max(...xs)) / 2, (Math.min(...ys) + Math.max(...ys)) / 2];
-        const span = Math.max((Math.max(...xs) - Math.min(...xs) + 0.8) / size[0], (Math.max(...ys) - Math.min(...ys) + 0.8) / size[1]);
+        const span = Math.max((Math.max(...xs) - Math.min(...xs) + 0.6) / size[0], (Math.max(...ys) - Math.min(...ys) + 0.6) / size[1]);
         const toCanvas = (q: Vec2): Vec2 => [size[0] / 2 + (q[0] - centre[0]) / span, size[1] / 2 - (q[1] - centre[1]) / span];
 
         this.paintField(plane, centre, span, size);
@@ -94,7 +96,7 @@ export class ProbeSlice {
         const unit = span / scaleDown; // plane units per field pixel
         paintPixels(context, this.field.width, this.field.height, ([x, y]) => {
             const q: Vec2 = [centre[0] + (x - this.field.width / 2) * unit, centre[1] + (y - this.field.height / 2) * unit];
-            return distanceColor(map(planePoint(plane, q)), unit).map((c) => 0.55 * c) as [number, number, number];
+            return distanceColor(map(planePoint(plane, q)), unit).map((c) => 0.38 * c) as [number, number, number];
         });
     }
 }

@@ -14,9 +14,9 @@ export const RENDERER_SCHEMA = {
     shadowSteps: { kind: 'number', min: 4, max: 128, default: 48, integer: true },
     shadowOffset: { kind: 'number', min: 0, max: 3, default: 1 },
     costView: { kind: 'boolean', default: false },
-    // A point on the floor in the torus's penumbra: the soft shadow's story in one pixel.
-    probeX: { kind: 'number', min: -2.5, max: 2.5, default: 0.42 },
-    probeY: { kind: 'number', min: -1, max: 1, default: -0.38 },
+    // A point on the floor half in the shapes' penumbra: the soft shadow's story in one pixel.
+    probeX: { kind: 'number', min: -2.5, max: 2.5, default: 0.34 },
+    probeY: { kind: 'number', min: -1, max: 1, default: -0.54 },
 } satisfies Schema;
 
 export type RendererState = StateOf<typeof RENDERER_SCHEMA>;
