@@ -47,16 +47,25 @@ export function softShadow(map: Field3, ro: Vec3, rd: Vec3, tmin: number, tmax: 
 export function softShadowImproved(map: Field3, ro: Vec3, rd: Vec3, tmin: number, tmax: number, k: number, steps = SOFT_SHADOW_STEPS, visit?: ShadowVisitor): number {
     let light = 1;
     let t = tmin;
-    let previous = 1e10;
+    let previous = -1;
+    let stride = 0;
     for (let i = 0; i < steps; i++) {
         const d = map(along(ro, rd, t));
-        const y = (d * d) / (2 * previous);
-        const closest = Math.sqrt(Math.max(d * d - y * y, 0));
-        visit?.(t, d, closest / Math.max(t - y, 1e-6));
-        light = Math.min(light, (k * closest) / Math.max(t - y, 1e-6));
+        let closest = d;
+        let at = t;
+        if (previous > 0) {
+            const y = (stride * stride + d * d - previous * previous) / (2 * stride);
+            if (y > 0 && y < Math.min(d, stride)) {
+                closest = Math.sqrt(d * d - y * y);
+                at = t - y;
+            }
+        }
+        visit?.(t, d, closest / at);
+        light = Math.min(light, (k * closest) / at);
         if (light <= 0) return 0;
         previous = d;
-        t += Math.min(Math.max(d, 0.02), 0.4);
+        stride = Math.min(Math.max(d, 0.02), 0.4);
+        t += stride;
         if (t > tmax) break;
     }
     return light * light * (3 - 2 * light);

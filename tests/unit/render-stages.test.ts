@@ -7,7 +7,7 @@ import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, writeFileSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { composeShader } from '../../lib/glsl/compose.ts';
+import { type Defines, composeShader } from '../../lib/glsl/compose.ts';
 import { linkShader } from '../../lib/glsl/link.ts';
 import { pruneFeatures } from '../../lib/glsl/prune.ts';
 import { STAGES, type Stage, dependants, stageProgram, withNeeds } from '../../lib/render/stages.ts';
@@ -47,7 +47,8 @@ describe('the renderer\'s stages', () => {
     test('a stage\'s functions are absent from the composed source while it is off, and present while on', () => {
         for (const [stage, functions] of Object.entries(STAGE_FUNCTIONS) as [Stage, string[]][]) {
             const without = compose(STAGES.filter((s) => s !== stage && !dependants(stage).includes(s))).source;
-            const withIt = compose([...STAGES]).source;
+            // The soft shadow replaces the hard one's march, so each is checked with nothing above it.
+            const withIt = compose(stage === 'hardShadow' ? [...withNeeds([stage])] : [...STAGES]).source;
             for (const name of functions) {
                 assert.ok(!without.includes(name), `${stage} off, yet ${name} is in the source`);
                 assert.ok(withIt.includes(name), `${stage} on, yet ${name} is missing`);
@@ -105,7 +106,7 @@ describe('the renderer\'s stages', () => {
         ['the silhouette, cost view', [], 'classic', true],
     ];
     for (const [name, on, penumbra, costView] of combos) {
-        for (const debug of [{}, { RAW_OUTPUT: true }, { RAW_OUTPUT: true, OCCLUSION_OUTPUT: true }, { COST_OUTPUT: true }]) {
+        for (const debug of [{}, { RAW_OUTPUT: true }, { RAW_OUTPUT: true, OCCLUSION_OUTPUT: true }, { COST_OUTPUT: true }] as Defines[]) {
             test(`glslangValidator accepts the pruned program: ${name} ${Object.keys(debug).join(' ') || ''}`, () => {
                 const program = stageProgram(scene, on, { penumbra, costView });
                 const source = composeShader(program.scene, { ...marchDefines(HERO.march), ...program.defines, ...debug }).source;
