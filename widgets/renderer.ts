@@ -109,10 +109,15 @@ export default class Renderer extends GLWidget<typeof RENDERER_SCHEMA> {
             const canvas = this.parts.canvas;
             const width = Math.max(8, Math.round(canvas.width * COST_SAMPLE));
             const height = Math.max(4, Math.round(canvas.height * COST_SAMPLE));
-            const { data } = this.renderPixels(width, height, { float: true, defines: { COST_OUTPUT: true } });
-            const sums = [0, 0, 0, 0];
-            for (let i = 0; i < data.length; i++) sums[i % 4] += data[i];
-            this.costBar.show(sums.map((sum) => sum / (width * height)), 2 * HERO.march.maxSteps);
+            try {
+                const { data } = this.renderPixels(width, height, { float: true, defines: { COST_OUTPUT: true } });
+                const sums = [0, 0, 0, 0];
+                for (let i = 0; i < data.length; i++) sums[i % 4] += data[i];
+                this.costBar.show(sums.map((sum) => sum / (width * height)), 2 * HERO.march.maxSteps);
+            } catch (error) {
+                // Without float targets the counts cannot be read back; the picture does not need them.
+                this.costBar.unavailable(error instanceof Error ? error.message : String(error));
+            }
         }, 0);
     }
 

@@ -20,9 +20,9 @@ const FRAMES = 3;
 const DISC_SAMPLES = 48;
 const REFERENCE_STEPS = 256;
 
-type ShadowRow = { penumbra: Penumbra; steps: number; meanError: number; worstShare: number; ms: number };
+type ShadowRow = { penumbra: Penumbra; steps: number; meanError: number; penumbraError: number; worstShare: number; exhausted: number; ms: number };
 type StageRow = { stage: string; evaluations: number[]; ms: number };
-export type LightResults = { shadows: ShadowRow[]; stages: StageRow[]; scored: number };
+export type LightResults = { shadows: ShadowRow[]; stages: StageRow[]; scored: number; inPenumbra: number };
 
 /** Directions spread evenly (a sunflower spiral) over the disc of angular radius 1/k around the sun. */
 function discDirections(): Vec3[] {
@@ -81,19 +81,23 @@ export async function measureLight(browser: Browser, pagesUrl: string, log: (lin
     log('light: the area-light reference');
     const reference = areaLightReference();
     const scored = reference.filter((r) => !Number.isNaN(r)).length;
+    const inPenumbra = reference.filter((r) => r > 0.02 && r < 0.98).length;
     const shadows: ShadowRow[] = [];
     for (const penumbra of PENUMBRAS) {
         for (const steps of LIGHT_STEPS) {
             const raw = await page.evaluate((r) => window.readLight(r), request({ penumbra, shadowSteps: steps, debug: ['RAW_OUTPUT'] }));
-            let sum = 0, bad = 0;
+            const counts = await page.evaluate((r) => window.readLight(r), request({ penumbra, shadowSteps: steps, debug: ['COST_OUTPUT'] }));
+            let sum = 0, bad = 0, penumbraSum = 0, exhausted = 0;
             reference.forEach((r, i) => {
                 if (Number.isNaN(r)) return;
                 const error = Math.abs(raw[i * 4 + 3] - r);
                 sum += error;
                 if (error > 0.25) bad++;
+                if (r > 0.02 && r < 0.98) penumbraSum += error;
+                if (counts[i * 4 + 2] >= steps) exhausted++;
             });
             const times = await page.evaluate(({ r, frames }) => window.timeLight(r, frames), { r: request({ ...FRAME, penumbra, shadowSteps: steps, stages: ['softShadow', 'gamma'] }), frames: FRAMES });
-            shadows.push({ penumbra, steps, meanError: sum / scored, worstShare: bad / scored, ms: median(times) });
+            shadows.push({ penumbra, steps, meanError: sum / scored, penumbraError: penumbraSum / inPenumbra, worstShare: bad / scored, exhausted: exhausted / scored, ms: median(times) });
             log(`light: ${penumbra} ${steps} steps`);
         }
     }
@@ -107,7 +111,7 @@ export async function measureLight(browser: Browser, pagesUrl: string, log: (lin
     }
     if (problems.console.length > 0) throw new Error(`the light page logged: ${problems.console.join('; ')}`);
     await page.close();
-    return { shadows, stages, scored };
+    return { shadows, stages, scored, inPenumbra };
 }
 
 export function lightSection(results: LightResults, renderer: string): string {
@@ -116,9 +120,11 @@ export function lightSection(results: LightResults, renderer: string): string {
         '',
         `Level 4's renderer on ${renderer}, the hero's still moment. Soft shadows: the shadow value of every sun-facing hit at ${SCORE.width} × ${SCORE.height} (${results.scored} pixels) against an area light, ${DISC_SAMPLES} hard shadows of ${REFERENCE_STEPS} steps averaged over a disc of angular radius 1/k around the sun (k = ${K}), in float64; ms per frame of the renderer up to the soft shadow at ${FRAME.width} × ${FRAME.height} (median of ${FRAMES}).`,
         '',
-        '| penumbra | shadow steps | mean error | pixels off by > 0.25 | ms / frame |',
-        '| --- | ---: | ---: | ---: | ---: |',
-        ...results.shadows.map((r) => `| ${r.penumbra} | ${r.steps} | ${r.meanError.toFixed(4)} | ${(100 * r.worstShare).toFixed(2)} % | ${r.ms.toFixed(0)} |`),
+        `Mean error over all of them, and over the ${results.inPenumbra} the area light leaves in penumbra (between 2 % and 98 % lit); the share off by more than 0.25; the share whose shadow march used every step.`,
+        '',
+        '| penumbra | shadow steps | mean error | in the penumbra | off by > 0.25 | out of steps | ms / frame |',
+        '| --- | ---: | ---: | ---: | ---: | ---: | ---: |',
+        ...results.shadows.map((r) => `| ${r.penumbra} | ${r.steps} | ${r.meanError.toFixed(4)} | ${r.penumbraError.toFixed(3)} | ${(100 * r.worstShare).toFixed(2)} % | ${(100 * r.exhausted).toFixed(2)} % | ${r.ms.toFixed(0)} |`),
         '',
         `The renderer's map() evaluations per pixel, as the GPU counted them, and ms per frame, with the stages switched on in order, at ${FRAME.width} × ${FRAME.height}:`,
         '',

@@ -42,4 +42,9 @@ export class CostBar {
             ...means.flatMap((mean, i) => [element('span', `cost-swatch cost-part-${i}`), `${COST_PARTS[i]} ${mean.toFixed(1)} `]),
         );
     }
+
+    unavailable(reason: string): void {
+        this.segments.forEach((segment) => segment.setAttribute('width', '0'));
+        this.key.textContent = `The evaluation counts could not be read back: ${reason}`;
+    }
 }
