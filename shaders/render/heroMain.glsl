@@ -21,22 +21,28 @@ void main() {
     if (m.status == MARCH_HIT) {
         vec3 p = EYE + m.t * rd;
         vec3 n = calcNormal(p, m.t);
-#if defined(OCCLUSION_OUTPUT) && defined(STAGE_OCCLUSION)
+#ifdef OCCLUSION_OUTPUT
+#ifdef STAGE_OCCLUSION
         received = ambientOcclusion(p, n);
-#elif defined(STAGE_HARD_SHADOW) && !defined(OCCLUSION_OUTPUT)
+#endif
+#else
+#ifdef STAGE_HARD_SHADOW
         received = shadow(p, n, m.t);
+#endif
 #endif
     }
     fragColor = vec4(m.t, float(m.steps), float(m.status), received);
 #else
     vec3 color = render(EYE, rd);
-#if defined(COST_OUTPUT)
+#ifdef COST_OUTPUT
     fragColor = evaluations;
-#elif defined(COST_VIEW)
+#else
+#ifdef COST_VIEW
     // The cost view: every evaluation this pixel asked of map(), on the step-cost colour map.
     fragColor = vec4(viridis(dot(evaluations, vec4(1.0)) / float(MAX_STEPS)), 1.0);
 #else
     fragColor = vec4(finish(color), 1.0);
+#endif
 #endif
 #endif
 }

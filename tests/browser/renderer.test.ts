@@ -127,7 +127,8 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
 
         // Picked pixels in screen coordinates: the penumbra on the floor, a shape, the sky (a miss), the far floor.
         const picks: [number, number][] = [[0.34, -0.54], [0.05, 0.2], [-1.5, 0.8], [1.2, -0.2], [-0.6, -0.75]];
-        for (const penumbra of ['classic', 'improved'] as const) {
+        // Each pick reads three full frames back: the cross-check back end checks one penumbra.
+        for (const penumbra of backend === 'llvmpipe' ? ['classic', 'improved'] as const : ['classic'] as const) {
             test(`the probe's t, steps, shadow and occlusion equal the GPU's at picked pixels (${penumbra} penumbra)`, async () => {
                 let misses = 0;
                 for (const [probeX, probeY] of picks) {

@@ -28,9 +28,9 @@ function compose(on: Stage[], penumbra: 'classic' | 'improved' = 'classic', cost
 /** The functions each stage's own files define, which must be absent while it is off. */
 const STAGE_FUNCTIONS: Partial<Record<Stage, string[]>> = {
     lambert: ['float lambert('],
-    hardShadow: ['float hardShadow(', 'float shadow('],
+    hardShadow: ['float hardShadow(', 'float shadow(', 'shadow(p, n, m.t)'],
     softShadow: ['float softShadow('],
-    occlusion: ['float ambientOcclusion('],
+    occlusion: ['float ambientOcclusion(', 'ambientOcclusion(p, n)'],
     materials: ['vec3 albedo(', 'float highlight('],
     reflection: ['vec3 reflection('],
     skyFog: ['vec3 fog(vec3 color, vec3 rd, float t) {\n    float haze'],
