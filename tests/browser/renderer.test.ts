@@ -9,7 +9,7 @@ import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { BACKENDS, type Backend, ROOT, type WidgetPage, closeSite, openPage, waitForWidgets, openWidgetPage } from '../helpers/browser.ts';
 import { GOLDEN_DIR, TOLERANCE, checkGolden, compareImages, readPng } from '../helpers/images.ts';
-import { type RawPixels, renderWidget, setWidgetState } from '../helpers/widgets.ts';
+import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { STAGES, type Stage } from '../../lib/render/stages.ts';
 import { type RenderKnobs, plainStageColor } from '../../lib/render/shading.ts';
 import { type Probe, probePixel } from '../../lib/render/probe.ts';
@@ -33,11 +33,14 @@ function view(page: Page): Promise<RendererView> {
     });
 }
 
-function renderRawWith(page: Page, width: number, height: number, defines: Record<string, boolean>): Promise<RawPixels> {
-    return page.evaluate(({ width, height, defines }) => {
+/** Renders a debug output into a float target of this size and returns one pixel's four channels (GL rows, bottom-up). */
+function rawPixelWith(page: Page, width: number, height: number, pixel: [number, number], defines: Record<string, boolean>): Promise<number[]> {
+    return page.evaluate(({ width, height, pixel, defines }) => {
         const figure = document.querySelector<HTMLElement>('figure[data-widget="renderer"]')!;
-        return { width, height, data: Array.from(window.signedDistance.widgets.get(figure)!.renderPixels(width, height, { float: true, defines }).data) };
-    }, { width, height, defines });
+        const { data } = window.signedDistance.widgets.get(figure)!.renderPixels(width, height, { float: true, defines });
+        const i = (pixel[1] * width + pixel[0]) * 4;
+        return Array.from(data.slice(i, i + 4));
+    }, { width, height, pixel, defines });
 }
 
 function knobsOf(stages: Stage[], patch: Partial<RenderKnobs> = {}): RenderKnobs {
@@ -127,8 +130,7 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
 
         // Picked pixels in screen coordinates: the penumbra on the floor, a shape, the sky (a miss), the far floor.
         const picks: [number, number][] = [[0.34, -0.54], [0.05, 0.2], [-1.5, 0.8], [1.2, -0.2], [-0.6, -0.75]];
-        // Each pick reads three full frames back: the cross-check back end checks one penumbra.
-        for (const penumbra of backend === 'llvmpipe' ? ['classic', 'improved'] as const : ['classic'] as const) {
+        for (const penumbra of ['classic', 'improved'] as const) {
             test(`the probe's t, steps, shadow and occlusion equal the GPU's at picked pixels (${penumbra} penumbra)`, async () => {
                 let misses = 0;
                 for (const [probeX, probeY] of picks) {
@@ -136,10 +138,10 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
                     const { probe, probeTarget } = await view(page);
                     const [width, height] = probeTarget.resolution;
                     const [fx, fy] = probeTarget.fragCoord;
-                    const at = (raw: RawPixels) => raw.data.slice(((fy - 0.5) * width + (fx - 0.5)) * 4, ((fy - 0.5) * width + (fx - 0.5)) * 4 + 4);
-                    const [t, steps, status, shadow] = at(await renderRawWith(page, width, height, { RAW_OUTPUT: true }));
-                    const occlusion = at(await renderRawWith(page, width, height, { RAW_OUTPUT: true, OCCLUSION_OUTPUT: true }))[3];
-                    const counts = at(await renderRawWith(page, width, height, { COST_OUTPUT: true }));
+                    const pixel: [number, number] = [fx - 0.5, fy - 0.5];
+                    const [t, steps, status, shadow] = await rawPixelWith(page, width, height, pixel, { RAW_OUTPUT: true });
+                    const occlusion = (await rawPixelWith(page, width, height, pixel, { RAW_OUTPUT: true, OCCLUSION_OUTPUT: true }))[3];
+                    const counts = await rawPixelWith(page, width, height, pixel, { COST_OUTPUT: true });
                     const where = `(${probeX}, ${probeY})`;
                     assert.equal(MARCH_STATUS_BY_CODE[status], probe.march.status, where);
                     assert.equal(steps, probe.march.steps, where);
