@@ -74,6 +74,14 @@ float shapes(vec3 p) {
     return opSmoothUnion(opSmoothUnion(d.x, d.y, BLEND), d.z, BLEND);
 }
 
+// The cost view and the cost readback count map()'s evaluations.
+#ifdef COST_VIEW
+#define COUNT_EVALUATIONS
+#else
+#ifdef COST_OUTPUT
+#define COUNT_EVALUATIONS
+#endif
+#endif
 #ifdef COUNT_EVALUATIONS
 // The renderer's cost readback: map() evaluations per pixel, tallied by the stage that asked.
 vec4 evaluations = vec4(0.0); // primary and reflection marches, normals, shadow march, occlusion taps

@@ -4,6 +4,9 @@
    primary march (t, steps, status) and the sun's shadow at its hit (OCCLUSION_OUTPUT: the occlusion);
    COST_OUTPUT writes map() evaluations by stage (marches, normals, shadow, occlusion), COST_VIEW paints their sum */
 #include "../camera/pinholeRay.glsl"
+#ifdef COST_VIEW
+#include "../color/viridis.glsl"
+#endif
 
 uniform vec2 u_resolution;
 uniform float u_time;

@@ -10,16 +10,6 @@ uniform float u_shadowOffset;
 #define SHADOW_K u_shadowK
 #define SHADOW_STEPS u_shadowSteps
 #define SHADOW_OFFSET u_shadowOffset
-#ifdef COST_VIEW
-#define COUNT_EVALUATIONS
-#else
-#ifdef COST_OUTPUT
-#define COUNT_EVALUATIONS
-#endif
-#endif
 #include "../fields/heroField.glsl"
 #include "../render/heroShading.glsl"
-#ifdef COST_VIEW
-#include "../color/viridis.glsl"
-#endif
 #include "../render/heroMain.glsl"
