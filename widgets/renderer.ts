@@ -1,31 +1,31 @@
 // widgets/renderer.ts — Level 4's showpiece: the landing hero held still and assembled stage by
 // stage. Only the stages switched on are compiled in (lib/render/stages.ts); a cost bar shows the
 // map() evaluations per pixel the GPU counted by stage; a probe picks a pixel and draws its marches.
-import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
-import { type Program, setUniforms } from '../lib/gl/program.ts';
+import { FullscreenWidget } from './base/fullscreen-widget.ts';
+import type { ProgramSpec } from './base/gl-widget.ts';
 import { HERO, heroStillColor } from '../lib/scenes/hero.ts';
+import { RENDERER_SCHEMA, stagesOf } from '../lib/scenes/renderer.ts';
 import { stageProgram } from '../lib/render/stages.ts';
 import { type RenderKnobs, plainStageColor } from '../lib/render/shading.ts';
 import { type Probe, probePixel } from '../lib/render/probe.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/renderer.frag';
-import { marchDefines } from './parts/march-knobs.ts';
+import { marchDefines } from '../lib/march-knobs.ts';
 import { CostLegend } from './parts/cost-legend.ts';
 import { CostBar } from './parts/cost-bar.ts';
 import { ProbeSlice } from './parts/probe-slice.ts';
 import { StageSwitches } from './parts/stage-switches.ts';
-import { ShadowKnobs } from './parts/shadow-knobs.ts';
 import { ProbePicker } from './parts/probe-picker.ts';
-import { RENDERER_SCHEMA, bufferSize, probeFragCoord, probeReadout, stagesOf } from './parts/renderer-state.ts';
-import { paintPixels } from './parts/fallback.ts';
+import { probeFragCoord, probeReadout } from './parts/renderer-state.ts';
+import { sizeDrawingBuffer } from './parts/input.ts';
 import { element } from './parts/figure.ts';
 
 const RESOLUTION_SCALE = 0.5; // as the hero: a quarter of the pixels, scaled up by CSS
 const COST_SAMPLE = 0.25; // the cost readback draws this share of the width and height
+const STILL_PIXELS = 6_000; // without WebGL2 the twin paints about this many pixels, scaled up
 
-export default class Renderer extends GLWidget<typeof RENDERER_SCHEMA> {
+export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
     private readonly switches: StageSwitches;
-    private readonly shadowKnobs: ShadowKnobs;
     private readonly legend: CostLegend;
     private readonly legendBox: HTMLElement;
     private readonly costBar: CostBar;
@@ -33,12 +33,13 @@ export default class Renderer extends GLWidget<typeof RENDERER_SCHEMA> {
     private readonly picker: ProbePicker;
     private readonly readout = element('p', 'probe-readout');
     private costPending = false;
+    private gl: WebGL2RenderingContext | null = null; // the cost is read back only where a context already exists
     /** The probed pixel's marches (the twin's), and the pixel and drawing buffer they are for. */
     probe: Probe | null = null;
     probeTarget: { fragCoord: Vec2; resolution: Vec2 } | null = null;
 
     constructor(figure: HTMLElement) {
-        super(figure, RENDERER_SCHEMA);
+        super(figure, scene, RENDERER_SCHEMA);
         const side = element('div', 'renderer-side');
         this.parts.stage.after(side);
         this.slice = new ProbeSlice(side);
@@ -46,12 +47,15 @@ export default class Renderer extends GLWidget<typeof RENDERER_SCHEMA> {
         side.append(this.readout);
         this.costBar = new CostBar(side);
         this.switches = new StageSwitches(this.parts.knobs, (stages) => this.set(stages));
-        this.shadowKnobs = new ShadowKnobs(this.parts.knobs, this.state, (patch) => this.set(patch));
+        const row = element('div', 'shadow-knobs');
+        this.parts.knobs.append(row);
+        for (const key of ['k', 'shadowSteps', 'shadowOffset'] as const) this.bindSlider(key, row);
+        this.bindChoice('penumbra', row);
+        this.bindToggle('costView', row);
         this.legendBox = element('div', 'renderer-legend');
         this.parts.knobs.append(this.legendBox);
         this.legend = new CostLegend(this.legendBox);
         this.picker = new ProbePicker(this.parts.stage, () => [this.state.probeX, this.state.probeY], (probeX, probeY) => this.set({ probeX, probeY }));
-        this.stateChanged();
     }
 
     get knobs(): RenderKnobs {
@@ -65,11 +69,12 @@ export default class Renderer extends GLWidget<typeof RENDERER_SCHEMA> {
 
     protected override stateChanged(): void {
         this.switches.show(this.state);
-        this.shadowKnobs.show(this.state);
         this.legend.show(this.state.costView, HERO.march.maxSteps);
         this.legendBox.hidden = !this.state.costView; // the key of hit, miss and out of steps is first light's, not this picture's
         this.picker.show([this.state.probeX, this.state.probeY]);
-        const resolution = bufferSize(this.parts.canvas, RESOLUTION_SCALE);
+        const canvas = this.parts.canvas;
+        sizeDrawingBuffer(canvas, RESOLUTION_SCALE);
+        const resolution: Vec2 = [canvas.width, canvas.height];
         this.probeTarget = { fragCoord: probeFragCoord(this.state, resolution), resolution };
         const probe = probePixel(this.probeTarget.fragCoord, resolution, this.knobs);
         this.probe = probe;
@@ -79,24 +84,19 @@ export default class Renderer extends GLWidget<typeof RENDERER_SCHEMA> {
         this.scheduleCost();
     }
 
-    protected override setup(): void {
+    protected override setup(gl: WebGL2RenderingContext): void {
+        this.gl = gl;
         this.scheduleCost();
     }
 
-    protected programSpec(): ProgramSpec {
+    /** The scene pruned to the stages that are on: a stage switched off leaves no line behind. */
+    protected override programSpec(): ProgramSpec {
         const { scene: pruned, defines } = stageProgram(scene, stagesOf(this.state), { penumbra: this.state.penumbra, costView: this.state.costView });
         return { scene: pruned, defines: { ...marchDefines(HERO.march), ...defines } };
     }
 
-    protected draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
-        setUniforms(gl, program, {
-            u_resolution: [target.width, target.height],
-            u_time: HERO.stillTime,
-            u_shadowK: this.state.k,
-            u_shadowOffset: this.state.shadowOffset,
-            u_shadowSteps: this.state.shadowSteps,
-        });
-        gl.drawArrays(gl.TRIANGLES, 0, 3);
+    protected uniforms() {
+        return { u_time: HERO.stillTime, u_shadowK: this.state.k, u_shadowOffset: this.state.shadowOffset, u_shadowSteps: this.state.shadowSteps };
     }
 
     /** After a change, once: the GPU counts every pixel's evaluations by stage on a smaller frame. */
@@ -121,18 +121,13 @@ export default class Renderer extends GLWidget<typeof RENDERER_SCHEMA> {
         }, 0);
     }
 
-    protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {
+    /** Without WebGL2: the twin's picture of the stages that are on, the hero's own once materials are. */
+    protected override stillColor(fragCoord: Vec2, resolution: Vec2) {
         const knobs = this.knobs;
-        const small = Math.min(1, Math.sqrt(6_000 / (width * height)));
-        const w = Math.max(1, Math.round(width * small));
-        const h = Math.max(1, Math.round(height * small));
-        const canvas = element('canvas');
-        [canvas.width, canvas.height] = [w, h];
-        const smallContext = canvas.getContext('2d');
-        if (!smallContext) return;
-        const full = knobs.stages.has('materials');
-        paintPixels(smallContext, w, h, (fragCoord) => (full ? heroStillColor(fragCoord, [w, h], HERO.stillTime) : plainStageColor(fragCoord, [w, h], knobs)));
-        context.imageSmoothingQuality = 'high';
-        context.drawImage(canvas, 0, 0, width, height);
+        return knobs.stages.has('materials') ? heroStillColor(fragCoord, resolution, HERO.stillTime) : plainStageColor(fragCoord, resolution, knobs);
+    }
+
+    protected override stillPixels(): number {
+        return STILL_PIXELS;
     }
 }

@@ -5,7 +5,7 @@ import { composeShader } from '../../lib/glsl/compose.ts';
 import { type Program, createProgram, setUniforms } from '../../lib/gl/program.ts';
 import { type Penumbra, type Stage, stageProgram } from '../../lib/render/stages.ts';
 import { HERO } from '../../lib/scenes/hero.ts';
-import { marchDefines } from '../../widgets/parts/march-knobs.ts';
+import { marchDefines } from '../../lib/march-knobs.ts';
 import rendererScene from '../../shaders/scenes/renderer.frag';
 import fullscreenVertex from '../../shaders/common/fullscreen.vert';
 

@@ -11,7 +11,7 @@ import { type Defines, composeShader } from '../../lib/glsl/compose.ts';
 import { linkShader } from '../../lib/glsl/link.ts';
 import { pruneFeatures } from '../../lib/glsl/prune.ts';
 import { STAGES, type Stage, dependants, stageProgram, withNeeds } from '../../lib/render/stages.ts';
-import { marchDefines } from '../../widgets/parts/march-knobs.ts';
+import { marchDefines } from '../../lib/march-knobs.ts';
 import { HERO } from '../../lib/scenes/hero.ts';
 import { ROOT } from '../helpers/browser.ts';
 

@@ -22,11 +22,11 @@ export function pointerOffset(canvas: HTMLCanvasElement, event: MouseEvent): { o
     return { offset: [event.clientX - box.left, event.clientY - box.top], size: [box.width, box.height] };
 }
 
-/** A press starts a drag: the canvas keeps the pointer and takes the focus, and the page does not scroll. */
-export function startDrag(canvas: HTMLCanvasElement, event: PointerEvent): void {
+/** A press starts a drag: the target (a canvas, or a figure's stage) keeps the pointer and takes the focus, and the page does not scroll. */
+export function startDrag(target: HTMLElement, event: PointerEvent): void {
     event.preventDefault();
-    canvas.focus({ preventScroll: true });
-    canvas.setPointerCapture(event.pointerId);
+    target.focus({ preventScroll: true });
+    target.setPointerCapture(event.pointerId);
 }
 
 /** Sets the drawing buffer to the CSS size × devicePixelRatio × scale (never below one pixel); returns the ratio used. */

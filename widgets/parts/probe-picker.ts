@@ -2,10 +2,11 @@
 // with a ring over the picture marking the pixel (SVG, placed by attributes: the page's CSP allows no inline style).
 import type { Vec2 } from '../../lib/vec.ts';
 import { roundScreen } from './renderer-state.ts';
+import { SHIFT_FACTOR, arrowDirection, startDrag } from './input.ts';
 
 const SVG = 'http://www.w3.org/2000/svg';
 
-const KEY_STEP = 0.02; // screen units per arrow key press; Shift moves five times as far
+const KEY_STEP = 0.02; // screen units per arrow key press
 
 export class ProbePicker {
     private readonly layer = document.createElementNS(SVG, 'svg');
@@ -25,9 +26,7 @@ export class ProbePicker {
         stage.setAttribute('aria-label', 'The renderer’s picture: click or drag to probe a pixel; arrow keys move the probe, Shift for larger steps');
         stage.addEventListener('pointerdown', (event) => {
             this.dragging = true;
-            stage.setPointerCapture(event.pointerId);
-            stage.focus({ preventScroll: true });
-            event.preventDefault();
+            startDrag(stage, event);
             this.pickAt(event);
         });
         stage.addEventListener('pointermove', (event) => this.dragging && this.pickAt(event));
@@ -59,11 +58,11 @@ export class ProbePicker {
     }
 
     private keyDown(event: KeyboardEvent): void {
-        const move = ({ ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] } as Record<string, Vec2>)[event.key];
+        const move = arrowDirection(event);
         if (!move) return;
         event.preventDefault();
         const [x, y] = this.current();
-        const step = event.shiftKey ? 5 * KEY_STEP : KEY_STEP;
+        const step = event.shiftKey ? SHIFT_FACTOR * KEY_STEP : KEY_STEP;
         this.onPick(roundScreen(x + move[0] * step), roundScreen(y + move[1] * step));
     }
 }

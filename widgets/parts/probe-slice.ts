@@ -8,7 +8,7 @@ import { HERO, heroMap } from '../../lib/scenes/hero.ts';
 import { planeCoordinates, planePoint } from '../../lib/scenes/blob.ts';
 import { type Vec2, add, along, scale } from '../../lib/vec.ts';
 import { element } from './figure.ts';
-import { paintPixels } from './fallback.ts';
+import { paintPixels } from '../base/still.ts';
 
 const FIELD_PIXELS = 14_000; // the painted field, scaled up: enough to read the shapes
 const YELLOW = '#f5d547';

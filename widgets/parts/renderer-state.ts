@@ -1,39 +1,11 @@
-// The renderer's state: which stages are on, the shadow knobs, the cost view and the probed pixel
-// (in screen coordinates, so a permalink finds the same spot at any size), and the probe's readout.
-import { STAGES, type Stage } from '../../lib/render/stages.ts';
+// The renderer's probed pixel: from screen coordinates to a pixel centre and back, and its readout.
 import type { Probe } from '../../lib/render/probe.ts';
-import type { Schema, StateOf } from '../../lib/state.ts';
+import type { RendererState } from '../../lib/scenes/renderer.ts';
 import type { Vec2 } from '../../lib/vec.ts';
-
-const stageFields = Object.fromEntries(STAGES.map((stage) => [stage, { kind: 'boolean', default: false }])) as Record<Stage, { kind: 'boolean'; default: boolean }>;
-
-export const RENDERER_SCHEMA = {
-    ...stageFields,
-    penumbra: { kind: 'choice', options: ['classic', 'improved'] as const, default: 'classic' as 'classic' | 'improved' },
-    k: { kind: 'number', min: 2, max: 128, default: 10 },
-    shadowSteps: { kind: 'number', min: 4, max: 128, default: 48, integer: true },
-    shadowOffset: { kind: 'number', min: 0, max: 3, default: 1 },
-    costView: { kind: 'boolean', default: false },
-    // A point on the floor half in the shapes' penumbra: the soft shadow's story in one pixel.
-    probeX: { kind: 'number', min: -2.5, max: 2.5, default: 0.34 },
-    probeY: { kind: 'number', min: -1, max: 1, default: -0.54 },
-} satisfies Schema;
-
-export type RendererState = StateOf<typeof RENDERER_SCHEMA>;
-
-export function stagesOf(state: RendererState): Set<Stage> {
-    return new Set(STAGES.filter((stage) => state[stage]));
-}
 
 /** Screen coordinates kept to 1e-4: a value a hair from zero is written as zero. */
 export function roundScreen(x: number): number {
     return Math.round(x * 1e4) / 1e4 || 0;
-}
-
-/** The drawing buffer's size for this canvas and scale, as the base sizes it. */
-export function bufferSize(canvas: HTMLCanvasElement, resolutionScale: number): Vec2 {
-    const ratio = (window.devicePixelRatio || 1) * resolutionScale;
-    return [Math.max(1, Math.round((canvas.clientWidth || 850) * ratio)), Math.max(1, Math.round((canvas.clientHeight || 426) * ratio))];
 }
 
 /** The centre of the pixel nearest the probed point on a drawing buffer of this size (GL convention, y up). */
