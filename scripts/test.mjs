@@ -27,7 +27,8 @@ if (typecheck.status !== 0) {
 }
 
 const filter = process.argv.slice(2).filter((arg) => !arg.startsWith('--'));
-const tests = findTests(join(root, 'tests')).filter((file) => filter.length === 0 || filter.some((f) => file.includes(f)));
+// Matched against the path inside tests/, so the checkout's own folder name never matches.
+const tests = findTests(join(root, 'tests')).filter((file) => filter.length === 0 || filter.some((f) => relative(join(root, 'tests'), file).includes(f)));
 rmSync(out, { recursive: true, force: true });
 await build({
     entryPoints: tests,

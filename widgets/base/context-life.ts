@@ -59,6 +59,11 @@ export class ContextLife implements ContextHolder {
         this.loseContextExtension?.loseContext();
     }
 
+    /** Creates the context now if there is none yet: printing needs the picture of a figure never scrolled near. */
+    ensure(): void {
+        if (!this.gl) this.create();
+    }
+
     /** The context, created now if there is none yet (a test may read pixels before the figure was on screen). */
     require(): WebGL2RenderingContext {
         if (!this.gl) this.create();

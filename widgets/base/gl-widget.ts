@@ -71,6 +71,7 @@ export abstract class GLWidget<S extends Schema> {
 
     /** Draws a frame now and hands the canvas's picture to `use` while it is still valid. */
     snapshot(use: (canvas: HTMLCanvasElement) => void): void {
+        if (!this.fallbackContext) this.life.ensure();
         if (this.life.live) this.frame(true);
         use(this.parts.canvas);
     }
