@@ -2,14 +2,15 @@
 // early stages against the float64 twin at pixel centres; a golden per stage; the probe's marches
 // equal the GPU's at picked pixels (hits and misses), and its evaluation counts the GPU's tally;
 // only the stages on are compiled; probe by mouse, touch and keys; permalink, context loss, idle.
-import { after, before, describe, test } from 'node:test';
+import { before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
-import { BACKENDS, type Backend, ROOT, type WidgetPage, closeSite, openPage, waitForWidgets, openWidgetPage } from '../helpers/browser.ts';
-import { GOLDEN_DIR, TOLERANCE, checkGolden, compareImages, readPng } from '../helpers/images.ts';
+import { openPage, waitForWidgets } from '../helpers/browser.ts';
+import { GOLDEN_DIR, TOLERANCE, compareImages, readPng } from '../helpers/images.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
+import { type GoldenCase, forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
 import { STAGES, type Stage } from '../../lib/render/stages.ts';
 import { type RenderKnobs, plainStageColor } from '../../lib/render/shading.ts';
 import { type Probe, probePixel } from '../../lib/render/probe.ts';
@@ -20,8 +21,6 @@ const PAGE = 'levels/4-light.html';
 const ALL = Object.fromEntries(STAGES.map((s) => [s, true]));
 const NONE = Object.fromEntries(STAGES.map((s) => [s, false]));
 const DEFAULT_KNOBS = { penumbra: 'classic', k: 10, shadowSteps: 48, shadowOffset: 1, costView: false };
-// Figures of this page built on other branches; until they are merged their modules are missing.
-const ELSEWHERE = ['gradient-needles', 'look-at-camera'].filter((name) => !existsSync(join(ROOT, `widgets/${name}.ts`)));
 
 type RendererView = { state: Record<string, unknown>; probe: Probe; probeTarget: { fragCoord: [number, number]; resolution: [number, number] }; source: string };
 
@@ -47,238 +46,224 @@ function knobsOf(stages: Stage[], patch: Partial<RenderKnobs> = {}): RenderKnobs
     return { stages: new Set(stages), penumbra: 'classic', k: 10, shadowSteps: 48, shadowOffset: 1, ...patch };
 }
 
-function consoleProblems(problems: string[]): string[] {
-    return problems.filter((p) => !ELSEWHERE.some((name) => p.includes(`widgets/${name}.ts`)));
-}
+/** Stage i's golden: the silhouette and the first i stages on, at the default knobs. */
+const STAGE_GOLDENS: GoldenCase[] = [...Array(STAGES.length + 1).keys()].map((i) => [
+    `${i}-${i === 0 ? 'silhouette' : STAGES[i - 1]}`,
+    { ...NONE, ...DEFAULT_KNOBS, ...Object.fromEntries(STAGES.slice(0, i).map((s) => [s, true])) },
+    [192, 96],
+]);
 
-for (const backend of Object.keys(BACKENDS) as Backend[]) {
-    describe(`the renderer on ${backend}`, () => {
-        let session: WidgetPage;
-        let page: Page;
-        before(async () => {
-            session = await openWidgetPage(backend, PAGE);
-            page = session.page;
-            await page.locator('#renderer').scrollIntoViewIfNeeded();
-        });
-        after(() => closeSite(session));
+forEachBackend('the renderer', PAGE, (session) => {
+    const { backend } = session;
+    let page: Page;
+    before(async () => {
+        page = session.page;
+        await page.locator('#renderer').scrollIntoViewIfNeeded();
+    });
 
-        test('it is ready, with no console problems of its own', async () => {
-            assert.equal(await page.locator('#renderer').getAttribute('data-state'), 'ready');
-            assert.deepEqual(consoleProblems(session.problems.console), []);
-            assert.deepEqual(session.problems.foreignRequests, []);
-        });
+    test('it is ready, with no console problems of its own', async () => {
+        assert.equal(await page.locator('#renderer').getAttribute('data-state'), 'ready');
+        assert.deepEqual(session.problems.console, []);
+        assert.deepEqual(session.problems.foreignRequests, []);
+    });
 
-        test('with every stage on at the hero\'s still moment it is the hero\'s picture', async () => {
-            await setWidgetState(page, 'renderer', { ...ALL, ...DEFAULT_KNOBS });
-            const image = await renderWidget(page, 'renderer', 384, 192);
-            const hero = readPng(join(GOLDEN_DIR, 'hero-still.png'));
-            const comparison = compareImages(image, hero, TOLERANCE[backend]);
-            assert.ok(comparison.ok, comparison.message);
-        });
+    test('with every stage on at the hero\'s still moment it is the hero\'s picture', async () => {
+        await setWidgetState(page, 'renderer', { ...ALL, ...DEFAULT_KNOBS });
+        const image = await renderWidget(page, 'renderer', 384, 192);
+        const hero = readPng(join(GOLDEN_DIR, 'hero-still.png'));
+        const comparison = compareImages(image, hero, TOLERANCE[backend]);
+        assert.ok(comparison.ok, comparison.message);
+    });
 
-        const twinCases: [string, Stage[], Partial<RenderKnobs>][] = [
-            ['silhouette', [], {}],
-            ['normals', ['normals'], {}],
-            ['Lambert, gamma', ['lambert', 'gamma'], {}],
-            ['hard shadow', ['hardShadow', 'gamma'], {}],
-            ['soft shadow, classic', ['softShadow', 'gamma'], {}],
-            ['soft shadow, improved, k = 32', ['softShadow', 'gamma'], { penumbra: 'improved', k: 32 }],
-            ['occlusion, sky and fog', ['softShadow', 'occlusion', 'skyFog', 'gamma'], {}],
-        ];
-        for (const [name, stages, patch] of twinCases) {
-            test(`${name}: matches the float64 twin at pixel centres`, async (t) => {
-                const [width, height] = [120, 60];
-                const knobs = knobsOf(stages, patch);
-                await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, ...Object.fromEntries(stages.map((s) => [s, true])), ...patch });
-                const image = await renderWidget(page, 'renderer', width, height);
-                const map = heroMap(HERO.stillTime);
-                const status = (x: number, y: number) => raymarch(map, heroPixelRay([x + 0.5, y + 0.5], [width, height]).ro, heroPixelRay([x + 0.5, y + 0.5], [width, height]).rd, HERO.march).status;
-                let compared = 0, off = 0, worst = 0;
-                for (let y = 1; y < height - 1; y++) {
-                    for (let x = 1; x < width - 1; x++) {
-                        const own = status(x, y);
-                        if ([[x - 1, y], [x + 1, y], [x, y - 1], [x, y + 1]].some(([nx, ny]) => status(nx, ny) !== own)) continue;
-                        compared++;
-                        const expected = plainStageColor([x + 0.5, y + 0.5], [width, height], knobs);
-                        const row = height - 1 - y; // the image is top-down
-                        const error = Math.max(...expected.map((c, i) => Math.abs(image.data[(row * width + x) * 4 + i] / 255 - Math.min(1, Math.max(0, c)))));
-                        worst = Math.max(worst, error);
-                        if (error > 3 / 255) off++;
-                    }
+    const twinCases: [string, Stage[], Partial<RenderKnobs>][] = [
+        ['silhouette', [], {}],
+        ['normals', ['normals'], {}],
+        ['Lambert, gamma', ['lambert', 'gamma'], {}],
+        ['hard shadow', ['hardShadow', 'gamma'], {}],
+        ['soft shadow, classic', ['softShadow', 'gamma'], {}],
+        ['soft shadow, improved, k = 32', ['softShadow', 'gamma'], { penumbra: 'improved', k: 32 }],
+        ['occlusion, sky and fog', ['softShadow', 'occlusion', 'skyFog', 'gamma'], {}],
+    ];
+    for (const [name, stages, patch] of twinCases) {
+        test(`${name}: matches the float64 twin at pixel centres`, async (t) => {
+            const [width, height] = [120, 60];
+            const knobs = knobsOf(stages, patch);
+            await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, ...Object.fromEntries(stages.map((s) => [s, true])), ...patch });
+            const image = await renderWidget(page, 'renderer', width, height);
+            const map = heroMap(HERO.stillTime);
+            const status = (x: number, y: number) => raymarch(map, heroPixelRay([x + 0.5, y + 0.5], [width, height]).ro, heroPixelRay([x + 0.5, y + 0.5], [width, height]).rd, HERO.march).status;
+            let compared = 0, off = 0, worst = 0;
+            for (let y = 1; y < height - 1; y++) {
+                for (let x = 1; x < width - 1; x++) {
+                    const own = status(x, y);
+                    if (onBorder(width, height, x, y, (nx, ny) => status(nx, ny) !== own)) continue;
+                    compared++;
+                    const expected = plainStageColor([x + 0.5, y + 0.5], [width, height], knobs);
+                    const row = height - 1 - y; // the image is top-down
+                    const error = Math.max(...expected.map((c, i) => Math.abs(image.data[(row * width + x) * 4 + i] / 255 - Math.min(1, Math.max(0, c)))));
+                    worst = Math.max(worst, error);
+                    if (error > 3 / 255) off++;
                 }
-                t.diagnostic(JSON.stringify({ compared, off, worst }));
-                assert.ok(compared > 0.8 * width * height);
-                assert.ok(off <= 0.01 * compared, `${off} of ${compared} pixels off by more than 3/255 (worst ${worst})`);
-            });
-        }
-
-        for (let i = 0; i <= STAGES.length; i++) {
-            const name = i === 0 ? 'silhouette' : STAGES[i - 1];
-            test(`stage ${i} (${name}) matches its golden image`, async () => {
-                await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, ...Object.fromEntries(STAGES.slice(0, i).map((s) => [s, true])) });
-                const image = await renderWidget(page, 'renderer', 192, 96);
-                const result = checkGolden(`renderer-${i}-${name}`, image, TOLERANCE[backend], { canUpdate: backend === 'llvmpipe' });
-                assert.ok(result.ok, result.message);
-            });
-        }
-        test('the cost view matches its golden image', async () => {
-            await setWidgetState(page, 'renderer', { ...ALL, ...DEFAULT_KNOBS, costView: true });
-            const image = await renderWidget(page, 'renderer', 192, 96);
-            const result = checkGolden('renderer-cost-view', image, TOLERANCE[backend], { canUpdate: backend === 'llvmpipe' });
-            assert.ok(result.ok, result.message);
-        });
-
-        // Picked pixels in screen coordinates: the penumbra on the floor, a shape, the sky (a miss), the far floor.
-        const picks: [number, number][] = [[0.34, -0.54], [0.05, 0.2], [-1.5, 0.8], [1.2, -0.2], [-0.6, -0.75]];
-        for (const penumbra of ['classic', 'improved'] as const) {
-            test(`the probe's t, steps, shadow and occlusion equal the GPU's at picked pixels (${penumbra} penumbra)`, async () => {
-                let misses = 0;
-                for (const [probeX, probeY] of picks) {
-                    await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, softShadow: true, occlusion: true, penumbra, k: 16, probeX, probeY });
-                    const { probe, probeTarget } = await view(page);
-                    const [width, height] = probeTarget.resolution;
-                    const [fx, fy] = probeTarget.fragCoord;
-                    const pixel: [number, number] = [fx - 0.5, fy - 0.5];
-                    const [t, steps, status, shadow] = await rawPixelWith(page, width, height, pixel, { RAW_OUTPUT: true });
-                    const occlusion = (await rawPixelWith(page, width, height, pixel, { RAW_OUTPUT: true, OCCLUSION_OUTPUT: true }))[3];
-                    const counts = await rawPixelWith(page, width, height, pixel, { COST_OUTPUT: true });
-                    const where = `(${probeX}, ${probeY})`;
-                    assert.equal(MARCH_STATUS_BY_CODE[status], probe.march.status, where);
-                    assert.equal(steps, probe.march.steps, where);
-                    assert.equal(counts[0], probe.march.steps, `${where}: the primary march's evaluations`);
-                    if (!probe.hit) {
-                        misses++;
-                        assert.deepEqual([...counts.slice(1)], [0, 0, 0], where);
-                        continue;
-                    }
-                    assert.ok(Math.abs(t - probe.march.t) <= 2 * HERO.march.epsilon * probe.march.t + 1e-4, `${where}: t ${t} vs ${probe.march.t}`);
-                    assert.ok(Math.abs(shadow - probe.hit.shadow!.value) < 0.02, `${where}: shadow ${shadow} vs ${probe.hit.shadow!.value}`);
-                    assert.ok(Math.abs(occlusion - probe.hit.occlusion!) < 0.01, `${where}: occlusion ${occlusion} vs ${probe.hit.occlusion}`);
-                    const sunFacing = probe.hit.n[0] * HERO.sunDirection[0] + probe.hit.n[1] * HERO.sunDirection[1] + probe.hit.n[2] * HERO.sunDirection[2] > 0;
-                    assert.deepEqual([...counts.slice(1)], [4, sunFacing ? probe.hit.shadow!.visits.length : 0, 5], `${where}: normal, shadow and occlusion evaluations`);
-                }
-                assert.equal(misses, 1, 'one picked pixel is sky');
-                // The twin in the page is the twin here: the probe is what lib/render/probe.ts says.
-                const { probe, probeTarget } = await view(page);
-                assert.deepEqual(probe.march, probePixel(probeTarget.fragCoord, probeTarget.resolution, knobsOf(['softShadow', 'occlusion'], { penumbra, k: 16 })).march);
-            });
-        }
-
-        test('only the stages on are compiled: the panel\'s line count grows as they are switched on', async () => {
-            const lines: number[] = [];
-            for (let i = 0; i <= STAGES.length; i++) {
-                await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, ...Object.fromEntries(STAGES.slice(0, i).map((s) => [s, true])) });
-                await page.waitForFunction((i) => {
-                    const figure = document.querySelector<HTMLElement>('figure[data-widget="renderer"]')!;
-                    const source = window.signedDistance.widgets.get(figure)!.source?.source ?? '';
-                    return (source.match(/#define STAGE_/g) ?? []).length === i;
-                }, i);
-                const note = await page.locator('#renderer .code-summary-note').textContent() ?? '';
-                lines.push(Number(/(\d+) lines/.exec(note)?.[1]));
-                const { source } = await view(page);
-                if (i < 4) assert.ok(!source.includes('softShadow('), `stage ${i}: the soft shadow is compiled in`);
-                if (i < 5) assert.ok(!source.includes('ambientOcclusion('), `stage ${i}: occlusion is compiled in`);
             }
-            for (let i = 1; i < lines.length; i++) assert.ok(lines[i] > lines[i - 1], `line counts ${lines}`);
+            t.diagnostic(JSON.stringify({ compared, off, worst }));
+            assert.ok(compared > 0.8 * width * height);
+            assert.ok(off <= 0.01 * compared, `${off} of ${compared} pixels off by more than 3/255 (worst ${worst})`);
+        });
+    }
+
+    goldenTests(session, 'renderer', [...STAGE_GOLDENS, ['cost-view', { ...ALL, ...DEFAULT_KNOBS, costView: true }, [192, 96]]]);
+
+    // Picked pixels in screen coordinates: the penumbra on the floor, a shape, the sky (a miss), the far floor.
+    const picks: [number, number][] = [[0.34, -0.54], [0.05, 0.2], [-1.5, 0.8], [1.2, -0.2], [-0.6, -0.75]];
+    for (const penumbra of ['classic', 'improved'] as const) {
+        test(`the probe's t, steps, shadow and occlusion equal the GPU's at picked pixels (${penumbra} penumbra)`, async () => {
+            let misses = 0;
+            for (const [probeX, probeY] of picks) {
+                await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, softShadow: true, occlusion: true, penumbra, k: 16, probeX, probeY });
+                const { probe, probeTarget } = await view(page);
+                const [width, height] = probeTarget.resolution;
+                const [fx, fy] = probeTarget.fragCoord;
+                const pixel: [number, number] = [fx - 0.5, fy - 0.5];
+                const [t, steps, status, shadow] = await rawPixelWith(page, width, height, pixel, { RAW_OUTPUT: true });
+                const occlusion = (await rawPixelWith(page, width, height, pixel, { RAW_OUTPUT: true, OCCLUSION_OUTPUT: true }))[3];
+                const counts = await rawPixelWith(page, width, height, pixel, { COST_OUTPUT: true });
+                const where = `(${probeX}, ${probeY})`;
+                const agreement = marchAgreement(t, steps, status, probe.march, HERO.march.epsilon);
+                assert.ok(agreement.status, `${where}: status ${MARCH_STATUS_BY_CODE[status]} vs ${probe.march.status}`);
+                assert.equal(steps, probe.march.steps, where);
+                assert.equal(counts[0], probe.march.steps, `${where}: the primary march's evaluations`);
+                if (!probe.hit) {
+                    misses++;
+                    assert.deepEqual([...counts.slice(1)], [0, 0, 0], where);
+                    continue;
+                }
+                assert.ok(agreement.depth, `${where}: t ${t} vs ${probe.march.t}`);
+                assert.ok(Math.abs(shadow - probe.hit.shadow!.value) < 0.02, `${where}: shadow ${shadow} vs ${probe.hit.shadow!.value}`);
+                assert.ok(Math.abs(occlusion - probe.hit.occlusion!) < 0.01, `${where}: occlusion ${occlusion} vs ${probe.hit.occlusion}`);
+                const sunFacing = probe.hit.n[0] * HERO.sunDirection[0] + probe.hit.n[1] * HERO.sunDirection[1] + probe.hit.n[2] * HERO.sunDirection[2] > 0;
+                assert.deepEqual([...counts.slice(1)], [4, sunFacing ? probe.hit.shadow!.visits.length : 0, 5], `${where}: normal, shadow and occlusion evaluations`);
+            }
+            assert.equal(misses, 1, 'one picked pixel is sky');
+            // The twin in the page is the twin here: the probe is what lib/render/probe.ts says.
+            const { probe, probeTarget } = await view(page);
+            assert.deepEqual(probe.march, probePixel(probeTarget.fragCoord, probeTarget.resolution, knobsOf(['softShadow', 'occlusion'], { penumbra, k: 16 })).march);
+        });
+    }
+
+    test('only the stages on are compiled: the panel\'s line count grows as they are switched on', async () => {
+        const lines: number[] = [];
+        for (let i = 0; i <= STAGES.length; i++) {
+            await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, ...Object.fromEntries(STAGES.slice(0, i).map((s) => [s, true])) });
+            await page.waitForFunction((i) => {
+                const figure = document.querySelector<HTMLElement>('figure[data-widget="renderer"]')!;
+                const source = window.signedDistance.widgets.get(figure)!.source?.source ?? '';
+                return (source.match(/#define STAGE_/g) ?? []).length === i;
+            }, i);
+            const note = await page.locator('#renderer .code-summary-note').textContent() ?? '';
+            lines.push(Number(/(\d+) lines/.exec(note)?.[1]));
+            const { source } = await view(page);
+            if (i < 4) assert.ok(!source.includes('softShadow('), `stage ${i}: the soft shadow is compiled in`);
+            if (i < 5) assert.ok(!source.includes('ambientOcclusion('), `stage ${i}: occlusion is compiled in`);
+        }
+        for (let i = 1; i < lines.length; i++) assert.ok(lines[i] > lines[i - 1], `line counts ${lines}`);
+    });
+
+    test('the probe follows a click, a finger and the arrow keys, and says what it found', async () => {
+        await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, softShadow: true, probeX: 0, probeY: 0 });
+        const stage = page.locator('#renderer .stage');
+        const box = (await stage.boundingBox())!;
+        const expected = (x: number, y: number) => [(2 * x - box.width) / box.height, (box.height - 2 * y) / box.height];
+        await stage.click({ position: { x: box.width * 0.7, y: box.height * 0.8 } });
+        let state = (await view(page)).state;
+        const [ex, ey] = expected(box.width * 0.7, box.height * 0.8);
+        assert.ok(Math.abs((state.probeX as number) - ex) < 2e-3 && Math.abs((state.probeY as number) - ey) < 2e-3, JSON.stringify(state));
+        const session = await page.context().newCDPSession(page);
+        const touch = { x: box.x + box.width * 0.3, y: box.y + box.height * 0.6 };
+        await session.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [touch] });
+        await session.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+        await session.detach();
+        state = (await view(page)).state;
+        const [tx, ty] = expected(box.width * 0.3, box.height * 0.6);
+        assert.ok(Math.abs((state.probeX as number) - tx) < 2e-3 && Math.abs((state.probeY as number) - ty) < 2e-3, JSON.stringify(state));
+        await stage.focus();
+        await page.keyboard.press('ArrowRight');
+        await page.keyboard.press('Shift+ArrowUp');
+        state = (await view(page)).state;
+        assert.ok(Math.abs((state.probeX as number) - (tx + 0.02)) < 2e-3 && Math.abs((state.probeY as number) - (ty + 0.1)) < 2e-3, JSON.stringify(state));
+        assert.match(await page.locator('#renderer .probe-readout').textContent() ?? '', /Hit at t = [\d.]+ after \d+ steps\. Shadow march: \d+ steps/);
+        assert.equal(await page.locator('#renderer .probe-readout').getAttribute('aria-live'), 'polite');
+    });
+
+    test('every stage switch is a labelled checkbox the keyboard can flip, and a stage brings what it needs', async () => {
+        await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS });
+        const soft = page.getByRole('checkbox', { name: 'soft shadow' });
+        await soft.focus();
+        await page.keyboard.press('Space');
+        const { state } = await view(page);
+        assert.deepEqual(STAGES.filter((s) => state[s]), ['normals', 'lambert', 'hardShadow', 'softShadow']);
+        await page.getByRole('checkbox', { name: 'Lambert light' }).uncheck();
+        const after = (await view(page)).state;
+        assert.deepEqual(STAGES.filter((s) => after[s]), ['normals']);
+        await page.getByRole('button', { name: 'Next stage ▸' }).click();
+        assert.equal((await view(page)).state.lambert, true);
+        assert.match(await page.locator('#renderer .cost-bar-key').textContent() ?? '', /per pixel/);
+    });
+
+    if (backend === 'llvmpipe') {
+        test('a permalink restores the stages, k, the penumbra and the probed pixel; garbage gives defaults', async () => {
+            const { page: linked, problems } = await openPage(session.browser, `${session.site.url}${PAGE}#renderer?normals=1&lambert=1&hardShadow=1&softShadow=1&k=32&penumbra=improved&probeX=0.1&probeY=-0.25`);
+            await waitForWidgets(linked);
+            const { state } = await view(linked);
+            assert.deepEqual([STAGES.filter((s) => state[s]), state.k, state.penumbra, state.probeX, state.probeY], [['normals', 'lambert', 'hardShadow', 'softShadow'], 32, 'improved', 0.1, -0.25]);
+            await linked.goto(`${session.site.url}${PAGE}#renderer?k=NaN&probeX=1e300&penumbra=<b>&shadowSteps=-4`);
+            await linked.reload();
+            await waitForWidgets(linked);
+            const garbage = (await view(linked)).state;
+            assert.deepEqual([garbage.k, garbage.probeX, garbage.penumbra, garbage.shadowSteps], [10, 2.5, 'classic', 4]);
+            assert.deepEqual(problems.console, []);
+            await linked.close();
         });
 
-        test('the probe follows a click, a finger and the arrow keys, and says what it found', async () => {
-            await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, softShadow: true, probeX: 0, probeY: 0 });
+        test('a picked pixel a hair from the centre is written as zero in the permalink', async () => {
+            await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, probeX: 0.3, probeY: -0.4 });
             const stage = page.locator('#renderer .stage');
             const box = (await stage.boundingBox())!;
-            const expected = (x: number, y: number) => [(2 * x - box.width) / box.height, (box.height - 2 * y) / box.height];
-            await stage.click({ position: { x: box.width * 0.7, y: box.height * 0.8 } });
-            let state = (await view(page)).state;
-            const [ex, ey] = expected(box.width * 0.7, box.height * 0.8);
-            assert.ok(Math.abs((state.probeX as number) - ex) < 2e-3 && Math.abs((state.probeY as number) - ey) < 2e-3, JSON.stringify(state));
-            const session = await page.context().newCDPSession(page);
-            const touch = { x: box.x + box.width * 0.3, y: box.y + box.height * 0.6 };
-            await session.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [touch] });
-            await session.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
-            await session.detach();
-            state = (await view(page)).state;
-            const [tx, ty] = expected(box.width * 0.3, box.height * 0.6);
-            assert.ok(Math.abs((state.probeX as number) - tx) < 2e-3 && Math.abs((state.probeY as number) - ty) < 2e-3, JSON.stringify(state));
-            await stage.focus();
-            await page.keyboard.press('ArrowRight');
-            await page.keyboard.press('Shift+ArrowUp');
-            state = (await view(page)).state;
-            assert.ok(Math.abs((state.probeX as number) - (tx + 0.02)) < 2e-3 && Math.abs((state.probeY as number) - (ty + 0.1)) < 2e-3, JSON.stringify(state));
-            assert.match(await page.locator('#renderer .probe-readout').textContent() ?? '', /Hit at t = [\d.]+ after \d+ steps\. Shadow march: \d+ steps/);
-            assert.equal(await page.locator('#renderer .probe-readout').getAttribute('aria-live'), 'polite');
+            await stage.click({ position: { x: box.width / 2 + 1e-3, y: box.height / 2 } });
+            await page.locator('#renderer .action-button', { hasText: 'Copy link' }).click();
+            assert.match(new URL(page.url()).hash, /probeX=0(&|$)|^(?!.*probeX)/);
+            assert.doesNotMatch(page.url(), /e-\d/);
         });
 
-        test('every stage switch is a labelled checkbox the keyboard can flip, and a stage brings what it needs', async () => {
-            await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS });
-            const soft = page.getByRole('checkbox', { name: 'soft shadow' });
-            await soft.focus();
-            await page.keyboard.press('Space');
-            const { state } = await view(page);
-            assert.deepEqual(STAGES.filter((s) => state[s]), ['normals', 'lambert', 'hardShadow', 'softShadow']);
-            await page.getByRole('checkbox', { name: 'Lambert light' }).uncheck();
-            const after = (await view(page)).state;
-            assert.deepEqual(STAGES.filter((s) => after[s]), ['normals']);
-            await page.getByRole('button', { name: 'Next stage ▸' }).click();
-            assert.equal((await view(page)).state.lambert, true);
-            assert.match(await page.locator('#renderer .cost-bar-key').textContent() ?? '', /per pixel/);
+        test('a lost context comes back with the same pixels; nothing draws while idle', async () => {
+            await setWidgetState(page, 'renderer', { ...ALL, ...DEFAULT_KNOBS, k: 24 });
+            const before = await renderWidget(page, 'renderer', 96, 48);
+            await page.evaluate(async () => {
+                const canvas = document.querySelector<HTMLCanvasElement>('#renderer canvas.stage-canvas')!;
+                const lose = canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+                const lost = new Promise((resolve) => canvas.addEventListener('webglcontextlost', resolve, { once: true }));
+                lose.loseContext();
+                await lost;
+                await new Promise((resolve) => setTimeout(resolve, 0));
+                const restored = new Promise((resolve) => canvas.addEventListener('webglcontextrestored', resolve, { once: true }));
+                lose.restoreContext();
+                await restored;
+            });
+            await page.waitForFunction(() => document.querySelector('#renderer')!.getAttribute('data-state') === 'ready');
+            assert.deepEqual((await renderWidget(page, 'renderer', 96, 48)).data, before.data);
+            await page.evaluate(() => {
+                const counter = { draws: 0 };
+                Object.assign(window, { rendererDraws: counter });
+                const original = WebGL2RenderingContext.prototype.drawArrays;
+                WebGL2RenderingContext.prototype.drawArrays = function (...args) {
+                    counter.draws++;
+                    return original.apply(this, args);
+                };
+            });
+            await page.waitForTimeout(500);
+            const start = await page.evaluate(() => (window as unknown as { rendererDraws: { draws: number } }).rendererDraws.draws);
+            await page.waitForTimeout(1000);
+            const end = await page.evaluate(() => (window as unknown as { rendererDraws: { draws: number } }).rendererDraws.draws);
+            assert.equal(end - start, 0);
         });
-
-        if (backend === 'llvmpipe') {
-            test('a permalink restores the stages, k, the penumbra and the probed pixel; garbage gives defaults', async () => {
-                const { page: linked, problems } = await openPage(session.browser, `${session.site.url}${PAGE}#renderer?normals=1&lambert=1&hardShadow=1&softShadow=1&k=32&penumbra=improved&probeX=0.1&probeY=-0.25`);
-                await waitForWidgets(linked);
-                const { state } = await view(linked);
-                assert.deepEqual([STAGES.filter((s) => state[s]), state.k, state.penumbra, state.probeX, state.probeY], [['normals', 'lambert', 'hardShadow', 'softShadow'], 32, 'improved', 0.1, -0.25]);
-                await linked.goto(`${session.site.url}${PAGE}#renderer?k=NaN&probeX=1e300&penumbra=<b>&shadowSteps=-4`);
-                await linked.reload();
-                await waitForWidgets(linked);
-                const garbage = (await view(linked)).state;
-                assert.deepEqual([garbage.k, garbage.probeX, garbage.penumbra, garbage.shadowSteps], [10, 2.5, 'classic', 4]);
-                assert.deepEqual(consoleProblems(problems.console), []);
-                await linked.close();
-            });
-
-            test('a picked pixel a hair from the centre is written as zero in the permalink', async () => {
-                await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, probeX: 0.3, probeY: -0.4 });
-                const stage = page.locator('#renderer .stage');
-                const box = (await stage.boundingBox())!;
-                await stage.click({ position: { x: box.width / 2 + 1e-3, y: box.height / 2 } });
-                await page.locator('#renderer .action-button', { hasText: 'Copy link' }).click();
-                assert.match(new URL(page.url()).hash, /probeX=0(&|$)|^(?!.*probeX)/);
-                assert.doesNotMatch(page.url(), /e-\d/);
-            });
-
-            test('a lost context comes back with the same pixels; nothing draws while idle', async () => {
-                await setWidgetState(page, 'renderer', { ...ALL, ...DEFAULT_KNOBS, k: 24 });
-                const before = await renderWidget(page, 'renderer', 96, 48);
-                await page.evaluate(async () => {
-                    const canvas = document.querySelector<HTMLCanvasElement>('#renderer canvas.stage-canvas')!;
-                    const lose = canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
-                    const lost = new Promise((resolve) => canvas.addEventListener('webglcontextlost', resolve, { once: true }));
-                    lose.loseContext();
-                    await lost;
-                    await new Promise((resolve) => setTimeout(resolve, 0));
-                    const restored = new Promise((resolve) => canvas.addEventListener('webglcontextrestored', resolve, { once: true }));
-                    lose.restoreContext();
-                    await restored;
-                });
-                await page.waitForFunction(() => document.querySelector('#renderer')!.getAttribute('data-state') === 'ready');
-                assert.deepEqual((await renderWidget(page, 'renderer', 96, 48)).data, before.data);
-                await page.evaluate(() => {
-                    const counter = { draws: 0 };
-                    Object.assign(window, { rendererDraws: counter });
-                    const original = WebGL2RenderingContext.prototype.drawArrays;
-                    WebGL2RenderingContext.prototype.drawArrays = function (...args) {
-                        counter.draws++;
-                        return original.apply(this, args);
-                    };
-                });
-                await page.waitForTimeout(500);
-                const start = await page.evaluate(() => (window as unknown as { rendererDraws: { draws: number } }).rendererDraws.draws);
-                await page.waitForTimeout(1000);
-                const end = await page.evaluate(() => (window as unknown as { rendererDraws: { draws: number } }).rendererDraws.draws);
-                assert.equal(end - start, 0);
-            });
-        }
-    });
-}
+    }
+});
