@@ -8,6 +8,7 @@ import { HERO } from '../../lib/scenes/hero.ts';
 import { marchDefines } from '../../lib/march-knobs.ts';
 import rendererScene from '../../shaders/scenes/renderer.frag';
 import fullscreenVertex from '../../shaders/common/fullscreen.vert';
+import { renderOffscreen } from '../../widgets/base/offscreen.ts';
 
 export type LightRequest = {
     width: number;
@@ -54,30 +55,16 @@ function bind(request: LightRequest): void {
     });
 }
 
-function withTarget<T>(width: number, height: number, use: () => T): T {
-    const texture = gl.createTexture();
-    gl.bindTexture(gl.TEXTURE_2D, texture);
-    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, width, height);
-    const framebuffer = gl.createFramebuffer();
-    gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
-    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
-    gl.viewport(0, 0, width, height);
-    try {
-        return use();
-    } finally {
-        gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-        gl.deleteFramebuffer(framebuffer);
-        gl.deleteTexture(texture);
-    }
+/** Draws into an RGBA32F target of the request's size; the target is read back whole when `draw` returns. */
+function drawLight(request: LightRequest, draw: () => void): Float32Array {
+    return renderOffscreen(gl, request.width, request.height, true, () => {
+        gl.viewport(0, 0, request.width, request.height);
+        bind(request);
+        draw();
+    }).data as Float32Array;
 }
 
-window.readLight = (request) => withTarget(request.width, request.height, () => {
-    bind(request);
-    gl.drawArrays(gl.TRIANGLES, 0, 3);
-    const data = new Float32Array(request.width * request.height * 4);
-    gl.readPixels(0, 0, request.width, request.height, gl.RGBA, gl.FLOAT, data);
-    return Array.from(data);
-});
+window.readLight = (request) => Array.from(drawLight(request, () => gl.drawArrays(gl.TRIANGLES, 0, 3)));
 
 /** The four channels' means over the target (COST_OUTPUT: evaluations per pixel by stage). */
 window.meanLight = (request) => {
@@ -88,8 +75,7 @@ window.meanLight = (request) => {
 };
 
 /** Milliseconds per frame, each frame waited for by a one-texel readback; the first (compile) frame is not counted. */
-window.timeLight = (request, frames) => withTarget(request.width, request.height, () => {
-    bind(request);
+window.timeLight = (request, frames) => {
     const texel = new Float32Array(4);
     const frame = () => {
         const start = performance.now();
@@ -97,6 +83,10 @@ window.timeLight = (request, frames) => withTarget(request.width, request.height
         gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.FLOAT, texel);
         return performance.now() - start;
     };
-    frame();
-    return Array.from({ length: frames }, frame);
-});
+    let times: number[] = [];
+    drawLight(request, () => {
+        frame();
+        times = Array.from({ length: frames }, frame);
+    });
+    return times;
+};
