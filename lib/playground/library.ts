@@ -24,6 +24,7 @@ import raymarchSource from '../../shaders/march/raymarch.glsl' with { type: 'tex
 import ambientOcclusionSource from '../../shaders/light/ambientOcclusion.glsl' with { type: 'text' };
 import calcNormalSource from '../../shaders/light/calcNormal.glsl' with { type: 'text' };
 import softShadowSource from '../../shaders/light/softShadow.glsl' with { type: 'text' };
+import softShadowImprovedSource from '../../shaders/light/softShadowImproved.glsl' with { type: 'text' };
 import pinholeRaySource from '../../shaders/camera/pinholeRay.glsl' with { type: 'text' };
 import playgroundRenderSource from '../../shaders/playground/render.glsl' with { type: 'text' };
 
@@ -51,6 +52,7 @@ export const LIBRARY_SOURCES: Readonly<Record<string, string>> = {
     'light/ambientOcclusion.glsl': ambientOcclusionSource,
     'light/calcNormal.glsl': calcNormalSource,
     'light/softShadow.glsl': softShadowSource,
+    'light/softShadowImproved.glsl': softShadowImprovedSource,
     'camera/pinholeRay.glsl': pinholeRaySource,
     'playground/render.glsl': playgroundRenderSource,
 };
