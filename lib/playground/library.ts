@@ -28,6 +28,7 @@ import calcNormalForwardSource from '../../shaders/light/calcNormalForward.glsl'
 import calcNormalTetrahedralSource from '../../shaders/light/calcNormalTetrahedral.glsl' with { type: 'text' };
 import softShadowSource from '../../shaders/light/softShadow.glsl' with { type: 'text' };
 import lookAtSource from '../../shaders/camera/lookAt.glsl' with { type: 'text' };
+import softShadowImprovedSource from '../../shaders/light/softShadowImproved.glsl' with { type: 'text' };
 import pinholeRaySource from '../../shaders/camera/pinholeRay.glsl' with { type: 'text' };
 import playgroundRenderSource from '../../shaders/playground/render.glsl' with { type: 'text' };
 
@@ -59,6 +60,7 @@ export const LIBRARY_SOURCES: Readonly<Record<string, string>> = {
     'light/calcNormalTetrahedral.glsl': calcNormalTetrahedralSource,
     'light/softShadow.glsl': softShadowSource,
     'camera/lookAt.glsl': lookAtSource,
+    'light/softShadowImproved.glsl': softShadowImprovedSource,
     'camera/pinholeRay.glsl': pinholeRaySource,
     'playground/render.glsl': playgroundRenderSource,
 };
