@@ -5,8 +5,12 @@ import { sdBox } from './sdf.ts';
 import type { Vec3 } from './vec.ts';
 
 export const MANDELBULB_BAILOUT = 2;
-/** What sdMandelbulb.glsl's header claims at its typical arguments (power 8, 8 iterations): |∇f| stays below this. */
-export const MANDELBULB_LIPSCHITZ = 2;
+/**
+ * sdMandelbulb.glsl's header: at power 8 and 8 iterations |∇f| stays below this outside the set
+ * (sampled; it is above 1 at about one point in twelve). Inside, where orbits never escape, the
+ * estimate has no slope bound at all, but a march stops before it reads a value there.
+ */
+export const MANDELBULB_LIPSCHITZ = 4;
 
 /** shaders/sdf/sdMandelbulb.glsl — an estimate from the running derivative, not a bound. */
 export function sdMandelbulb(p: Vec3, power: number, iterations: number): number {
@@ -43,7 +47,7 @@ export function sdMenger(point: Vec3, iterations: number): number {
 /** A function, not a constant, so lib/sdf.ts can list these whichever of the two modules loads first. */
 export function fractalLabels(): Record<string, FieldLabel> {
     return {
-        sdMandelbulb: { kind: 'not-a-bound', lipschitz: MANDELBULB_LIPSCHITZ, dims: 3, example: (p) => sdMandelbulb(p as Vec3, 8, 8) },
+        sdMandelbulb: { kind: 'not-a-bound', lipschitz: MANDELBULB_LIPSCHITZ, dims: 3, example: (p) => Math.max(sdMandelbulb(p as Vec3, 8, 8), 0) },
         sdMenger: { kind: 'bound', lipschitz: 1, dims: 3, example: (p) => sdMenger(p as Vec3, 4) },
     };
 }

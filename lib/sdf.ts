@@ -1,5 +1,6 @@
 // Float64 twins of the SDF primitives in shaders/sdf/, each labelled as its GLSL header is.
 import type { FieldLabel } from './labels.ts';
+import { fractalLabels } from './fractals.ts';
 import { type Vec, type Vec2, type Vec3, dot, length, sub } from './vec.ts';
 
 /** shaders/sdf/sdSphere.glsl */
@@ -82,4 +83,5 @@ export const primitiveLabels: Record<string, FieldLabel> = {
     sdBox: { kind: 'exact', lipschitz: 1, dims: 3, example: (p) => sdBox(p as Vec3, [0.5, 0.3, 0.4]) },
     sdEllipsoid: { kind: 'bound', lipschitz: 1, dims: 3, example: (p) => sdEllipsoid(p as Vec3, [1.2, 0.5, 0.8]) },
     ...levelOneAndTwoLabels,
+    ...fractalLabels(),
 };

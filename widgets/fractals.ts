@@ -4,6 +4,7 @@
 import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
 import { type Program, setUniforms } from '../lib/gl/program.ts';
 import { glslFloat } from '../lib/glsl/compose.ts';
+import { MANDELBULB_LIPSCHITZ } from '../lib/fractals.ts';
 import { FRACTALS, type Fractal, type FractalView, type Orbit, fractalColor, lipschitzOf, orbitEye } from '../lib/scenes/fractals.ts';
 import { screenUv } from '../lib/scenes/first-light.ts';
 import type { Schema } from '../lib/state.ts';
@@ -54,7 +55,7 @@ export default class Fractals extends GLWidget<typeof SCHEMA> {
             power: slider('power', 'power', 'the power n of z ↦ zⁿ + c', 0.25, 2),
             bulbIterations: slider('bulbIterations', 'iterations', 'iterations of the Mandelbulb formula', 1, 0),
             spongeIterations: slider('spongeIterations', 'iterations', 'folds of the Menger sponge', 1, 0),
-            lipschitz: slider('lipschitz', 'L', 'step factor: each step is f / L', 0.25, 2),
+            lipschitz: slider('lipschitz', 'MAP_LIPSCHITZ', 'step factor: each step is f divided by it', 0.25, 2),
             distance: slider('distance', 'camera distance', 'distance of the camera from the centre', 0.05, 2),
         };
         this.toggles = {
@@ -103,9 +104,11 @@ export default class Fractals extends GLWidget<typeof SCHEMA> {
         this.toggles.bounding.checked = this.state.bounding;
         this.toggles.stepCost.checked = this.state.stepCost;
         this.legend.show(this.state.stepCost, FRACTALS.march.maxSteps);
+        // The lit picture needs no key; the step-cost view does.
+        this.legend.root.hidden = !this.state.stepCost;
         this.label.textContent = menger
             ? 'f = the cube’s distance after the folds, ÷ 3 per fold · a bound, L = 1: each step is f'
-            : `f = 0.5·log(r)·r/dr · not a bound: each step is f / ${this.state.lipschitz.toFixed(2)}`;
+            : `f = 0.5·log(r)·r/dr · not a bound (|∇f| up to ${MANDELBULB_LIPSCHITZ} just outside): each step is f / ${this.state.lipschitz.toFixed(2)}`;
     }
 
     /** Every change the reader makes draws coarse frames until the knobs rest. */

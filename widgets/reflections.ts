@@ -47,7 +47,7 @@ export default class Reflections extends GLWidget<typeof SCHEMA> {
             label: 'start offset', description: 'how far above the surface a reflected ray starts', ...SCHEMA.offset, step: 1e-4,
             value: this.state.offset, format: (x) => (x === 0 ? '0' : formatExponent(x)), onInput: (offset) => this.set({ offset }),
         });
-        this.tracedToggle = addToggle(knobs, 'trace the big sphere by its quadratic', this.state.traced, (traced) => this.set({ traced }));
+        this.tracedToggle = addToggle(knobs, 'big sphere traced', this.state.traced, (traced) => this.set({ traced }));
         this.bars = new CostBars(knobs, 'evaluations of the field per pixel, counted on the GPU', SEGMENTS);
         this.comparison = addReadout(knobs, 'evaluations per pixel with the sphere marched and traced');
         this.comparison.setAttribute('aria-live', 'polite');

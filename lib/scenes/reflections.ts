@@ -7,7 +7,7 @@ import { calcNormal } from '../light.ts';
 import { type MarchOptions, raymarch } from '../march.ts';
 import { sdBox, sdPlane, sdSphere, sdTorus } from '../sdf.ts';
 import { traceSphere } from '../trace.ts';
-import { type Vec2, type Vec3, add, along, dot, normalize, scale, sub } from '../vec.ts';
+import { type Vec2, type Vec3, add, along, dot, length, normalize, scale, sub } from '../vec.ts';
 
 export const REFLECTIONS = {
     eye: [0, 0.55, 3.6] as Vec3,
@@ -97,7 +97,11 @@ export function sky(rd: Vec3): Rgb {
 }
 
 export function albedo(surface: number, p: Vec3): Rgb {
-    if (surface === 0) return (Math.floor(p[0] * 2) + Math.floor(p[2] * 2)) % 2 === 0 ? [0.55, 0.55, 0.55] : [0.12, 0.12, 0.12];
+    if (surface === 0) {
+        const check = (Math.floor(p[0] * 2) + Math.floor(p[2] * 2)) % 2 === 0 ? 0.55 : 0.12;
+        const grey = check + (0.335 - check) * smoothstep(3, 7, length(sub(p, REFLECTIONS.eye)));
+        return [grey, grey, grey];
+    }
     return ([[0, 0, 0], [0.95, 0.45, 0.2], [0.25, 0.5, 0.95], [0.95, 0.8, 0.35], [0.9, 0.92, 0.95]] as Rgb[])[surface];
 }
 

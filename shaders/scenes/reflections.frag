@@ -94,7 +94,11 @@ vec3 sky(vec3 rd) {
 }
 
 vec3 albedo(int surface, vec3 p) {
-    if (surface == 0) return mod(floor(p.x * 2.0) + floor(p.z * 2.0), 2.0) < 1.0 ? vec3(0.55) : vec3(0.12);
+    if (surface == 0) {
+        // Far squares fade to their mean before they are smaller than a pixel, where they would shimmer.
+        float check = mod(floor(p.x * 2.0) + floor(p.z * 2.0), 2.0) < 1.0 ? 0.55 : 0.12;
+        return vec3(mix(check, 0.335, smoothstep(3.0, 7.0, length(p - EYE))));
+    }
     if (surface == 1) return vec3(0.95, 0.45, 0.2);
     if (surface == 2) return vec3(0.25, 0.5, 0.95);
     if (surface == 3) return vec3(0.95, 0.8, 0.35);

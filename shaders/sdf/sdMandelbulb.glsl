@@ -1,5 +1,5 @@
 // shaders/sdf/sdMandelbulb.glsl — Level 5: a fractal whose field is an estimate, not a distance.
-/* not a bound, L = 2 at power 8 and 8 iterations (measured). use: float sdMandelbulb(vec3 p, float power, int iterations) — the
+/* not a bound, L = 4 outside the set at power 8 and 8 iterations (sampled; inside it has none). use: float sdMandelbulb(vec3 p, float power, int iterations) — the
    Mandelbulb: z ↦ z^power + p in spherical coordinates, and 0.5·log(r)·r/dr from the running derivative dr */
 const float MANDELBULB_BAILOUT = 2.0;
 
