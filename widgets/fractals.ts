@@ -11,7 +11,7 @@ import type { Schema } from '../lib/state.ts';
 import scene from '../shaders/scenes/fractals.frag';
 import { type Choice, addChoice } from './parts/choice.ts';
 import { CostLegend } from './parts/cost-legend.ts';
-import { paintPixels } from './parts/fallback.ts';
+import { paintCoarse } from './parts/coarse-still.ts';
 import { channelMeans, shareOf } from './parts/gpu-count.ts';
 import { type Slider, addReadout, addSlider, addToggle, formatFixed } from './parts/knobs.ts';
 import { marchDefines } from './parts/march-knobs.ts';
@@ -24,7 +24,7 @@ const SCHEMA = {
     power: { kind: 'number', min: 1, max: 16, default: 8 },
     bulbIterations: { kind: 'number', min: 1, max: 15, default: 8, integer: true },
     spongeIterations: { kind: 'number', min: 1, max: 6, default: 4, integer: true },
-    lipschitz: { kind: 'number', min: 1, max: 4, default: 2 },
+    lipschitz: { kind: 'number', min: 1, max: 4, default: 1.25 },
     bounding: { kind: 'boolean', default: true },
     stepCost: { kind: 'boolean', default: false },
     yaw: { kind: 'number', min: -Math.PI, max: Math.PI, default: 0.6 },
@@ -34,6 +34,8 @@ const SCHEMA = {
 
 /** The GPU count is made on a small target: the mean barely depends on the resolution. */
 const COUNT_SIZE = [96, 48] as const;
+// Without WebGL2 the twin marches the fractal in float64 on the CPU: about this many pixels, scaled up.
+const FALLBACK_PIXELS = 12_000;
 
 export default class Fractals extends GLWidget<typeof SCHEMA> {
     private readonly settle = new Settle(() => this.rest());
@@ -146,7 +148,7 @@ export default class Fractals extends GLWidget<typeof SCHEMA> {
 
     protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {
         const view = this.view;
-        paintPixels(context, width, height, (fragCoord) => fractalColor(view, this.orbit, screenUv(fragCoord, [width, height])));
+        paintCoarse(context, width, height, FALLBACK_PIXELS, (fragCoord, resolution) => fractalColor(view, this.orbit, screenUv(fragCoord, resolution)));
     }
 
     /** The knobs rested: count again (the count's render asks for the full-resolution frame). */

@@ -9,7 +9,7 @@ import { screenUv } from '../lib/scenes/first-light.ts';
 import type { Schema } from '../lib/state.ts';
 import scene from '../shaders/scenes/reflections.frag';
 import { CostBars } from './parts/cost-bars.ts';
-import { paintPixels } from './parts/fallback.ts';
+import { paintCoarse } from './parts/coarse-still.ts';
 import { channelMeans } from './parts/gpu-count.ts';
 import { type Slider, addReadout, addSlider, addToggle, formatExponent } from './parts/knobs.ts';
 import { marchDefines } from './parts/march-knobs.ts';
@@ -23,6 +23,8 @@ const SCHEMA = {
 
 /** The GPU count is made on a small target: the means barely depend on the resolution. */
 const COUNT_SIZE = [120, 60] as const;
+// Without WebGL2 the twin traces every bounce on the CPU: about this many pixels, scaled up.
+const FALLBACK_PIXELS = 40_000;
 const SEGMENTS = ['primary ray', 'bounce 1', 'bounce 2', 'bounce 3'];
 
 /** Mean evaluations of the field per pixel, per segment of the ray (primary, bounces 1–3). */
@@ -88,7 +90,7 @@ export default class Reflections extends GLWidget<typeof SCHEMA> {
     }
 
     protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {
-        paintPixels(context, width, height, (fragCoord) => reflectionsColor(screenUv(fragCoord, [width, height]), this.state));
+        paintCoarse(context, width, height, FALLBACK_PIXELS, (fragCoord, resolution) => reflectionsColor(screenUv(fragCoord, resolution), this.state));
     }
 
     /** The knobs rested: count again (the count's render asks for the full-resolution frame). */
