@@ -94,12 +94,14 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
         }
 
         test('against a reference march of tiny steps the GPU misses almost nothing at the default step, and close up at power 2 more at f / 1 than at f / 2.5', async () => {
+            // Smaller than the other checks: the reference march is long.
+            const [width, height] = [64, 32];
             const score = async (patch: Partial<State>) => {
                 const state = { ...DEFAULTS, ...patch };
                 const { view, orbit } = viewOf(state);
-                const reference = referenceMarches(view, orbit, pixelRays(orbit, WIDTH, HEIGHT));
+                const reference = referenceMarches(view, orbit, pixelRays(orbit, width, height));
                 await setWidgetState(page, 'fractals', state);
-                const raw = await renderRaw(page, 'fractals', WIDTH, HEIGHT);
+                const raw = await renderRaw(page, 'fractals', width, height);
                 return scoreAgainstReference(reference.map((_, i) => gpuMarch(raw, i)), reference);
             };
             const atDefault = await score({});
@@ -183,30 +185,33 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
 
         test('while knobs move the canvas draws half the pixels, and a full-resolution frame follows once they rest', async () => {
             await setWidgetState(page, 'fractals', DEFAULTS);
-            await page.waitForTimeout(600);
+            const atRest = () => page.waitForFunction(() => {
+                const c = document.querySelector<HTMLCanvasElement>('[data-widget="fractals"] .stage-canvas')!;
+                return c.width === c.clientWidth;
+            }, undefined, { timeout: 10_000 });
+            await atRest();
             const size = () => page.locator('[data-widget="fractals"] .stage-canvas').evaluate((c) => [(c as HTMLCanvasElement).width, (c as HTMLCanvasElement).clientWidth]);
-            const [restWidth, cssWidth] = await size();
-            assert.equal(restWidth, cssWidth);
+            const [, cssWidth] = await size();
             await page.evaluate(() => new Promise((resolve) => {
                 window.signedDistance.widgets.get(document.querySelector<HTMLElement>('figure[data-widget="fractals"]')!)!.set({ power: 7 });
                 requestAnimationFrame(() => requestAnimationFrame(resolve));
             }));
             const [movingWidth] = await size();
             assert.equal(movingWidth, Math.round(cssWidth / 2));
-            await page.waitForFunction(() => {
-                const c = document.querySelector<HTMLCanvasElement>('[data-widget="fractals"] .stage-canvas')!;
-                return c.width === c.clientWidth;
-            }, undefined, { timeout: 10_000 });
+            await atRest();
         });
 
         test('the count of evaluations per pixel is announced, and follows the knobs', async () => {
             const readout = page.locator('[data-widget="fractals"] output[aria-live="polite"]');
-            await setWidgetState(page, 'fractals', { ...DEFAULTS, bounding: false });
-            await page.waitForTimeout(700);
-            const without = Number(/^([\d.]+) evaluations/.exec(await readout.textContent() ?? '')?.[1]);
-            await setWidgetState(page, 'fractals', { bounding: true });
-            await page.waitForTimeout(700);
-            const withVolume = Number(/^([\d.]+) evaluations/.exec(await readout.textContent() ?? '')?.[1]);
+            const countAfter = async (patch: Partial<State>) => {
+                const before = await readout.textContent();
+                await setWidgetState(page, 'fractals', patch);
+                await page.waitForFunction((before) => document.querySelector('[data-widget="fractals"] output[aria-live="polite"]')!.textContent !== before, before, { timeout: 10_000 });
+                return Number(/^([\d.]+) evaluations/.exec(await readout.textContent() ?? '')?.[1]);
+            };
+            await setWidgetState(page, 'fractals', DEFAULTS);
+            const without = await countAfter({ bounding: false });
+            const withVolume = await countAfter({ bounding: true });
             assert.ok(withVolume > 0 && withVolume < without, `${withVolume} with the volume, ${without} without`);
         });
 
