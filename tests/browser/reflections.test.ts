@@ -93,9 +93,15 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
         });
 
         test('the readouts announce the bounces’ cost and the saving once the knobs rest', async () => {
-            await setWidgetState(page, 'reflections', { ...DEFAULTS, bounces: 3 });
-            await page.waitForTimeout(700);
             const figure = page.locator('[data-widget="reflections"]');
+            // The counts are made once the knobs rest: wait for the readout to change.
+            const changed = async (patch: Record<string, unknown>) => {
+                const before = await figure.locator('.cost-bars').textContent();
+                await setWidgetState(page, 'reflections', patch);
+                await page.waitForFunction((before) => document.querySelector('[data-widget="reflections"] .cost-bars')!.textContent !== before, before, { timeout: 10_000 });
+            };
+            await setWidgetState(page, 'reflections', { ...DEFAULTS, bounces: 1 });
+            await changed({ bounces: 3 });
             const rows = await figure.locator('.cost-bars-row:not([hidden]) .cost-bars-value').allTextContents();
             assert.equal(rows.length, 4);
             const comparison = await figure.locator('output[aria-live="polite"]').textContent() ?? '';
@@ -104,8 +110,7 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
             const sum = rows.map(Number).reduce((a, b) => a + b, 0);
             assert.ok(Math.abs(sum - Number(match[1])) < 0.3, `bars ${rows} against ${match[1]}`);
             assert.ok(Number(match[3]) > 0, comparison);
-            await setWidgetState(page, 'reflections', { bounces: 0 });
-            await page.waitForTimeout(700);
+            await changed({ bounces: 0 });
             assert.equal((await figure.locator('.cost-bars-row:not([hidden])').count()), 1);
         });
 
