@@ -10,14 +10,15 @@ import { type MissReport, pixelRays, referenceMarches, scoreAgainstReference } f
 export const [WORLDS_WIDTH, WORLDS_HEIGHT] = [850, 426];
 /** The reference march is long in float64: misses are scored on a picture a fifth as wide and tall. */
 export const [MISS_WIDTH, MISS_HEIGHT] = [170, 85];
-const FRAMES = 5;
+// The fastest of several frames: the machine is shared, and other work only ever slows a frame down.
+const FRAMES = 7;
 
 export type BounceRow = { bounces: number; traced: boolean; evaluations: number[]; ms: number };
 export type FractalRow = { name: string; state: Record<string, unknown>; evaluations: number; outOfSteps: number; ms: number; misses: MissReport };
 
 type Measured = { evaluations: number[]; outOfSteps: number; ms: number };
 
-/** In the page: the widget's frame time (median of FRAMES forced renders with readback) and its GPU counts. */
+/** In the page: the widget's frame time (the fastest of FRAMES forced renders with readback) and its GPU counts. */
 function measure(page: Page, widget: string, state: Record<string, unknown>, countDefines: Record<string, boolean>, countChannels: number[]): Promise<Measured> {
     return page.evaluate(({ widget, state, countDefines, countChannels, width, height, frames }) => {
         const w = window.signedDistance.widgets.get(document.querySelector<HTMLElement>(`figure[data-widget="${widget}"]`)!)!;
@@ -37,7 +38,7 @@ function measure(page: Page, widget: string, state: Record<string, unknown>, cou
             if (raw[i + 2] === 3) outOfSteps++;
         }
         const pixels = width * height;
-        return { evaluations: countChannels.map((c) => sums[c] / pixels), outOfSteps: outOfSteps / pixels, ms: times.sort((a, b) => a - b)[Math.floor(frames / 2)] };
+        return { evaluations: countChannels.map((c) => sums[c] / pixels), outOfSteps: outOfSteps / pixels, ms: Math.min(...times) };
     }, { widget, state, countDefines, countChannels, width: WORLDS_WIDTH, height: WORLDS_HEIGHT, frames: FRAMES });
 }
 
@@ -91,7 +92,7 @@ export function writeWorldsReport(results: { date: string; renderer: string; ref
     const lines = [
         '# Level 5 on llvmpipe: reflections and fractals',
         '',
-        `Measured ${results.date} on ${results.renderer}, ${WORLDS_WIDTH} × ${WORLDS_HEIGHT} pixels, median of ${FRAMES} frames`,
+        `Measured ${results.date} on ${results.renderer}, ${WORLDS_WIDTH} × ${WORLDS_HEIGHT} pixels, the fastest of ${FRAMES} frames`,
         '(each a forced render with readback). Written by `node scripts/bench-worlds.mjs`; the numbers the page quotes come from here.',
         '',
         '## Reflections: evaluations and milliseconds per bounce',
