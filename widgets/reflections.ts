@@ -108,6 +108,6 @@ export default class Reflections extends GLWidget<typeof SCHEMA> {
         const total = (cost: BounceCost) => cost.reduce((sum, v) => sum + v, 0);
         const saved = 1 - total(traced) / total(marched);
         this.comparison.textContent = `${total(marched).toFixed(1)} evaluations per pixel with the sphere marched, ` +
-            `${total(traced).toFixed(1)} with it traced: ${(100 * saved).toFixed(0)} % saved.`;
+            `${total(traced).toFixed(1)} with it traced: ${(100 * saved).toFixed(0)}\u00a0% saved.`;
     }
 }

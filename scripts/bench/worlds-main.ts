@@ -1,6 +1,7 @@
 // The entry of node scripts/bench-worlds.mjs: opens Level 5's page on llvmpipe, measures both
 // figures (./worlds.ts) and writes bench/WORLDS.md.
 import { writeFileSync } from 'node:fs';
+import { loadavg } from 'node:os';
 import { join } from 'node:path';
 import { closeSite, openWidgetPage } from '../../tests/helpers/browser.ts';
 import { measureFractals, measureReflections, writeWorldsReport } from './worlds.ts';
@@ -18,7 +19,7 @@ export async function runWorldsBench(root: string): Promise<void> {
         const fractals = await measureFractals(session.page, log);
         if (session.problems.console.length > 0) throw new Error(`the page logged: ${session.problems.console.join('; ')}`);
         const date = new Date().toISOString().slice(0, 16).replace('T', ' ') + ' UTC';
-        writeFileSync(join(root, 'bench/WORLDS.md'), writeWorldsReport({ date, renderer, reflections, fractals }));
+        writeFileSync(join(root, 'bench/WORLDS.md'), writeWorldsReport({ date, renderer, load: loadavg()[0], reflections, fractals }));
         log('wrote bench/WORLDS.md');
     } finally {
         await closeSite(session);

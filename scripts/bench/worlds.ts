@@ -87,13 +87,15 @@ export async function measureFractals(page: Page, log: (line: string) => void): 
     return rows;
 }
 
-export function writeWorldsReport(results: { date: string; renderer: string; reflections: BounceRow[]; fractals: FractalRow[] }): string {
+export function writeWorldsReport(results: { date: string; renderer: string; load: number; reflections: BounceRow[]; fractals: FractalRow[] }): string {
     const f1 = (x: number) => x.toFixed(1);
     const lines = [
         '# Level 5 on llvmpipe: reflections and fractals',
         '',
         `Measured ${results.date} on ${results.renderer}, ${WORLDS_WIDTH} × ${WORLDS_HEIGHT} pixels, the fastest of ${FRAMES} frames`,
         '(each a forced render with readback). Written by `node scripts/bench-worlds.mjs`; the numbers the page quotes come from here.',
+        `The machine's load average was ${results.load.toFixed(1)} at the end of the run: milliseconds are only as steady as that allows, while`,
+        'evaluations are counted, not timed, and do not depend on it.',
         '',
         '## Reflections: evaluations and milliseconds per bounce',
         '',

@@ -105,7 +105,7 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
             const rows = await figure.locator('.cost-bars-row:not([hidden]) .cost-bars-value').allTextContents();
             assert.equal(rows.length, 4);
             const comparison = await figure.locator('output[aria-live="polite"]').textContent() ?? '';
-            const match = /^([\d.]+) evaluations per pixel with the sphere marched, ([\d.]+) with it traced: (-?\d+) % saved\.$/.exec(comparison);
+            const match = /^([\d.]+) evaluations per pixel with the sphere marched, ([\d.]+) with it traced: (-?\d+)\u00a0% saved\.$/.exec(comparison);
             assert.ok(match, comparison);
             const sum = rows.map(Number).reduce((a, b) => a + b, 0);
             assert.ok(Math.abs(sum - Number(match[1])) < 0.3, `bars ${rows} against ${match[1]}`);
