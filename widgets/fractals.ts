@@ -35,7 +35,7 @@ const SCHEMA = {
 /** The GPU count is made on a small target: the mean barely depends on the resolution. */
 const COUNT_SIZE = [96, 48] as const;
 // Without WebGL2 the twin marches the fractal in float64 on the CPU: about this many pixels, scaled up.
-const FALLBACK_PIXELS = 12_000;
+const FALLBACK_PIXELS = 2_000;
 
 export default class Fractals extends GLWidget<typeof SCHEMA> {
     private readonly settle = new Settle(() => this.rest());
@@ -144,6 +144,8 @@ export default class Fractals extends GLWidget<typeof SCHEMA> {
             u_iterations: this.view.iterations,
         });
         gl.drawArrays(gl.TRIANGLES, 0, 3);
+        // Only a frame on the canvas (the default framebuffer) counts as one the reader saw.
+        if (gl.getParameter(gl.FRAMEBUFFER_BINDING) === null) this.settle.drew();
     }
 
     protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {

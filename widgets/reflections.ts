@@ -24,7 +24,7 @@ const SCHEMA = {
 /** The GPU count is made on a small target: the means barely depend on the resolution. */
 const COUNT_SIZE = [120, 60] as const;
 // Without WebGL2 the twin traces every bounce on the CPU: about this many pixels, scaled up.
-const FALLBACK_PIXELS = 40_000;
+const FALLBACK_PIXELS = 2_000;
 const SEGMENTS = ['primary ray', 'bounce 1', 'bounce 2', 'bounce 3'];
 
 /** Mean evaluations of the field per pixel, per segment of the ray (primary, bounces 1–3). */
@@ -87,6 +87,8 @@ export default class Reflections extends GLWidget<typeof SCHEMA> {
     protected draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
         setUniforms(gl, program, { u_resolution: [target.width, target.height], u_bounces: this.state.bounces, u_offset: this.state.offset });
         gl.drawArrays(gl.TRIANGLES, 0, 3);
+        // Only a frame on the canvas (the default framebuffer) counts as one the reader saw.
+        if (gl.getParameter(gl.FRAMEBUFFER_BINDING) === null) this.settle.drew();
     }
 
     protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {

@@ -7,6 +7,10 @@ const REST_MS = 250;
 export class Settle {
     private timer: number | undefined;
     private changing = false;
+    /** Whether a coarse frame reached the screen since the last change. */
+    private drawn = false;
+    /** The rest came before any coarse frame did: the rest waits for one. */
+    private waiting = false;
 
     /** onRest runs once the knobs have rested: the widget draws its full-resolution frame there. */
     constructor(private readonly onRest: () => void) {}
@@ -14,15 +18,35 @@ export class Settle {
     /** Call on every state change the reader makes. */
     moved(): void {
         this.changing = true;
-        clearTimeout(this.timer);
-        this.timer = window.setTimeout(() => {
-            this.changing = false;
-            this.onRest();
-        }, REST_MS);
+        this.drawn = false;
+        this.waiting = false;
+        this.restLater();
+    }
+
+    /** Call when a frame reaches the screen. A slow machine may draw the first coarse frame after the rest was due; the rest then follows it. */
+    drew(): void {
+        if (!this.changing || this.drawn) return;
+        this.drawn = true;
+        if (this.waiting) {
+            this.waiting = false;
+            this.restLater();
+        }
     }
 
     /** What resolutionScale() returns: fewer pixels only while knobs move. */
     get scale(): number {
         return this.changing ? MOVING_RESOLUTION_SCALE : 1;
+    }
+
+    private restLater(): void {
+        clearTimeout(this.timer);
+        this.timer = window.setTimeout(() => {
+            if (!this.drawn) {
+                this.waiting = true;
+                return;
+            }
+            this.changing = false;
+            this.onRest();
+        }, REST_MS);
     }
 }
