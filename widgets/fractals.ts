@@ -38,7 +38,7 @@ const COUNT_SIZE = [96, 48] as const;
 const FALLBACK_PIXELS = 2_000;
 
 export default class Fractals extends GLWidget<typeof SCHEMA> {
-    private readonly settle = new Settle(() => this.rest());
+    private readonly settle = new Settle(() => this.rest(), () => this.visible);
     private readonly choice: Choice<Fractal>;
     private readonly sliders: Record<'power' | 'bulbIterations' | 'spongeIterations' | 'lipschitz' | 'distance', Slider>;
     private readonly toggles: Record<'bounding' | 'stepCost', HTMLInputElement>;

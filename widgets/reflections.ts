@@ -31,7 +31,7 @@ const SEGMENTS = ['primary ray', 'bounce 1', 'bounce 2', 'bounce 3'];
 export type BounceCost = [number, number, number, number];
 
 export default class Reflections extends GLWidget<typeof SCHEMA> {
-    private readonly settle = new Settle(() => this.rest());
+    private readonly settle = new Settle(() => this.rest(), () => this.visible);
     private readonly bounceSlider: Slider;
     private readonly offsetSlider: Slider;
     private readonly tracedToggle: HTMLInputElement;

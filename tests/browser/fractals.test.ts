@@ -184,6 +184,7 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
         });
 
         test('while knobs move the canvas draws half the pixels, and a full-resolution frame follows once they rest', async () => {
+            await page.locator('[data-widget="fractals"] .stage-canvas').scrollIntoViewIfNeeded();
             await setWidgetState(page, 'fractals', DEFAULTS);
             const atRest = () => page.waitForFunction(() => {
                 const c = document.querySelector<HTMLCanvasElement>('[data-widget="fractals"] .stage-canvas')!;

@@ -13,7 +13,7 @@ export class Settle {
     private waiting = false;
 
     /** onRest runs once the knobs have rested: the widget draws its full-resolution frame there. */
-    constructor(private readonly onRest: () => void) {}
+    constructor(private readonly onRest: () => void, private readonly onScreen: () => boolean) {}
 
     /** Call on every state change the reader makes. */
     moved(): void {
@@ -41,7 +41,8 @@ export class Settle {
     private restLater(): void {
         clearTimeout(this.timer);
         this.timer = window.setTimeout(() => {
-            if (!this.drawn) {
+            // Off screen no frame comes: the rest need not wait for one.
+            if (!this.drawn && this.onScreen()) {
                 this.waiting = true;
                 return;
             }
