@@ -161,28 +161,6 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
             });
         }
 
-        test('a mouse drag, a finger and the arrow keys turn the camera; + moves it nearer', async () => {
-            await setWidgetState(page, 'fractals', DEFAULTS);
-            const canvas = page.locator('[data-widget="fractals"] .stage-canvas');
-            await canvas.scrollIntoViewIfNeeded();
-            const box = (await canvas.boundingBox())!;
-            await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
-            await page.mouse.down();
-            await page.mouse.move(box.x + box.width / 2 + 50, box.y + box.height / 2 - 20, { steps: 4 });
-            await page.mouse.up();
-            let state = await widgetState(page, 'fractals');
-            assert.ok(Math.abs((state.yaw as number) - (DEFAULTS.yaw - 0.5)) < 1e-9 && Math.abs((state.pitch as number) - (DEFAULTS.pitch - 0.2)) < 1e-9, JSON.stringify(state));
-            await canvasTouchDrag(page, -30, 0);
-            state = await widgetState(page, 'fractals');
-            assert.ok(Math.abs((state.yaw as number) - (DEFAULTS.yaw - 0.2)) < 1e-6, `after the finger: ${JSON.stringify(state)}`);
-            await canvas.focus();
-            await page.keyboard.press('ArrowLeft');
-            await page.keyboard.press('+');
-            state = await widgetState(page, 'fractals');
-            assert.ok(Math.abs((state.yaw as number) - (DEFAULTS.yaw - 0.15)) < 1e-6, JSON.stringify(state));
-            assert.ok(Math.abs((state.distance as number) - DEFAULTS.distance * 0.9) < 1e-9, JSON.stringify(state));
-        });
-
         test('while knobs move the canvas draws half the pixels, and a full-resolution frame follows once they rest', async () => {
             await page.locator('[data-widget="fractals"] .stage-canvas').scrollIntoViewIfNeeded();
             await setWidgetState(page, 'fractals', DEFAULTS);
@@ -214,6 +192,29 @@ for (const backend of Object.keys(BACKENDS) as Backend[]) {
             const without = await countAfter({ bounding: false });
             const withVolume = await countAfter({ bounding: true });
             assert.ok(withVolume > 0 && withVolume < without, `${withVolume} with the volume, ${without} without`);
+        });
+
+        // After the CDP touch emulation of this test the coarse-frame check above did not hold; it runs first.
+        test('a mouse drag, a finger and the arrow keys turn the camera; + moves it nearer', async () => {
+            await setWidgetState(page, 'fractals', DEFAULTS);
+            const canvas = page.locator('[data-widget="fractals"] .stage-canvas');
+            await canvas.scrollIntoViewIfNeeded();
+            const box = (await canvas.boundingBox())!;
+            await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+            await page.mouse.down();
+            await page.mouse.move(box.x + box.width / 2 + 50, box.y + box.height / 2 - 20, { steps: 4 });
+            await page.mouse.up();
+            let state = await widgetState(page, 'fractals');
+            assert.ok(Math.abs((state.yaw as number) - (DEFAULTS.yaw - 0.5)) < 1e-9 && Math.abs((state.pitch as number) - (DEFAULTS.pitch - 0.2)) < 1e-9, JSON.stringify(state));
+            await canvasTouchDrag(page, -30, 0);
+            state = await widgetState(page, 'fractals');
+            assert.ok(Math.abs((state.yaw as number) - (DEFAULTS.yaw - 0.2)) < 1e-6, `after the finger: ${JSON.stringify(state)}`);
+            await canvas.focus();
+            await page.keyboard.press('ArrowLeft');
+            await page.keyboard.press('+');
+            state = await widgetState(page, 'fractals');
+            assert.ok(Math.abs((state.yaw as number) - (DEFAULTS.yaw - 0.15)) < 1e-6, JSON.stringify(state));
+            assert.ok(Math.abs((state.distance as number) - DEFAULTS.distance * 0.9) < 1e-9, JSON.stringify(state));
         });
 
         test('its code panel shows the library’s fractal and the step factor as compiled', async () => {
