@@ -2,24 +2,19 @@
 // shapes, every hit marching on along reflect(rd, n) up to the bounce count; each bounce's cost
 // counted on the GPU, the start offset that keeps a ray from finding its own surface, and the
 // sphere found by its quadratic instead of by marching, with the evaluations that saves.
-import { GLWidget, type ProgramSpec, type Target } from '../lib/widget.ts';
-import { type Program, setUniforms } from '../lib/gl/program.ts';
-import { REFLECTIONS, reflectionsColor } from '../lib/scenes/reflections.ts';
+import { FullscreenWidget } from './base/fullscreen-widget.ts';
+import type { Program } from '../lib/gl/program.ts';
+import { REFLECTIONS, REFLECTIONS_SCHEMA, reflectionsColor } from '../lib/scenes/reflections.ts';
 import { screenUv } from '../lib/scenes/first-light.ts';
-import type { Schema } from '../lib/state.ts';
+import { marchDefines } from '../lib/march-knobs.ts';
+import type { StateOf } from '../lib/state.ts';
+import type { Vec2 } from '../lib/vec.ts';
+import type { Target } from './base/gl-widget.ts';
 import scene from '../shaders/scenes/reflections.frag';
 import { CostBars } from './parts/cost-bars.ts';
-import { paintCoarse } from './parts/coarse-still.ts';
 import { channelMeans } from './parts/gpu-count.ts';
-import { type Slider, addReadout, addSlider, addToggle, formatExponent } from './parts/knobs.ts';
-import { marchDefines } from './parts/march-knobs.ts';
+import { addReadout } from './parts/knobs.ts';
 import { Settle } from './parts/settle.ts';
-
-const SCHEMA = {
-    bounces: { kind: 'number', min: 0, max: REFLECTIONS.maxBounces, default: 2, integer: true },
-    offset: { kind: 'number', min: 0, max: 0.01, default: 2e-3 },
-    traced: { kind: 'boolean', default: false },
-} satisfies Schema;
 
 /** The GPU count is made on a small target: the means barely depend on the resolution. */
 const COUNT_SIZE = [120, 60] as const;
@@ -30,30 +25,21 @@ const SEGMENTS = ['primary ray', 'bounce 1', 'bounce 2', 'bounce 3'];
 /** Mean evaluations of the field per pixel, per segment of the ray (primary, bounces 1–3). */
 export type BounceCost = [number, number, number, number];
 
-export default class Reflections extends GLWidget<typeof SCHEMA> {
-    private readonly settle = new Settle(() => this.rest(), () => this.visible);
-    private readonly bounceSlider: Slider;
-    private readonly offsetSlider: Slider;
-    private readonly tracedToggle: HTMLInputElement;
+export default class Reflections extends FullscreenWidget<typeof REFLECTIONS_SCHEMA> {
+    private readonly settle = new Settle(() => this.rest(), () => this.onScreen);
     private readonly bars: CostBars;
     private readonly comparison: HTMLOutputElement;
+    private gl: WebGL2RenderingContext | null = null;
 
     constructor(figure: HTMLElement) {
-        super(figure, SCHEMA);
+        super(figure, scene, REFLECTIONS_SCHEMA);
         const knobs = this.parts.knobs;
-        this.bounceSlider = addSlider(knobs, {
-            label: 'bounces', description: 'how many times a ray may reflect', ...SCHEMA.bounces, step: 1,
-            value: this.state.bounces, format: (x) => String(Math.round(x)), onInput: (bounces) => this.set({ bounces }),
-        });
-        this.offsetSlider = addSlider(knobs, {
-            label: 'start offset', description: 'how far above the surface a reflected ray starts', ...SCHEMA.offset, step: 1e-4,
-            value: this.state.offset, format: (x) => (x === 0 ? '0' : formatExponent(x)), onInput: (offset) => this.set({ offset }),
-        });
-        this.tracedToggle = addToggle(knobs, 'big sphere traced', this.state.traced, (traced) => this.set({ traced }));
+        this.bindSlider('bounces');
+        this.bindSlider('offset');
+        this.bindToggle('traced');
         this.bars = new CostBars(knobs, 'evaluations of the field per pixel, counted on the GPU', SEGMENTS);
         this.comparison = addReadout(knobs, 'evaluations per pixel with the sphere marched and traced');
         this.comparison.setAttribute('aria-live', 'polite');
-        this.stateChanged();
     }
 
     /** Each segment's mean evaluations per pixel, counted on the GPU, with the sphere marched or traced. */
@@ -61,38 +47,41 @@ export default class Reflections extends GLWidget<typeof SCHEMA> {
         return channelMeans(this.renderPixels(...COUNT_SIZE, { float: true, defines: { COST_OUTPUT: true, SPHERE_TRACED: traced } }));
     }
 
-    override set(patch: Parameters<GLWidget<typeof SCHEMA>['set']>[0]): void {
+    /** Every change the reader makes draws coarse frames until the knobs rest. */
+    override set(patch: Partial<StateOf<typeof REFLECTIONS_SCHEMA>> | Record<string, unknown>): void {
         super.set(patch);
         this.settle.moved();
     }
 
-    protected override setup(): void {
+    protected override setup(gl: WebGL2RenderingContext): void {
+        this.gl = gl;
         this.showCounts();
-    }
-
-    protected override stateChanged(): void {
-        this.bounceSlider.set(this.state.bounces);
-        this.offsetSlider.set(this.state.offset);
-        this.tracedToggle.checked = this.state.traced;
     }
 
     protected override resolutionScale(): number {
         return this.settle.scale;
     }
 
-    protected programSpec(): ProgramSpec {
-        return { scene, defines: { ...marchDefines(REFLECTIONS.march), SPHERE_TRACED: this.state.traced } };
+    protected override defines() {
+        return { ...marchDefines(REFLECTIONS.march), SPHERE_TRACED: this.state.traced };
     }
 
-    protected draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
-        setUniforms(gl, program, { u_resolution: [target.width, target.height], u_bounces: this.state.bounces, u_offset: this.state.offset });
-        gl.drawArrays(gl.TRIANGLES, 0, 3);
+    protected uniforms() {
+        return { u_bounces: this.state.bounces, u_offset: this.state.offset };
+    }
+
+    protected override draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
+        super.draw(gl, program, target);
         // Only a frame on the canvas (the default framebuffer) counts as one the reader saw.
         if (gl.getParameter(gl.FRAMEBUFFER_BINDING) === null) this.settle.drew();
     }
 
-    protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {
-        paintCoarse(context, width, height, FALLBACK_PIXELS, (fragCoord, resolution) => reflectionsColor(screenUv(fragCoord, resolution), this.state));
+    protected override stillColor(fragCoord: Vec2, resolution: Vec2) {
+        return reflectionsColor(screenUv(fragCoord, resolution), this.state);
+    }
+
+    protected override stillPixels(): number {
+        return FALLBACK_PIXELS;
     }
 
     /** The knobs rested: count again (the count's render asks for the full-resolution frame). */

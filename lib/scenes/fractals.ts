@@ -7,6 +7,8 @@ import { ambientOcclusion, calcNormal } from '../light.ts';
 import { type MarchOptions, raymarch } from '../march.ts';
 import { sdBox } from '../sdf.ts';
 import { type Vec2, type Vec3, along, dot, length, normalize, scale } from '../vec.ts';
+import type { Schema } from '../state.ts';
+import { formatFixed } from '../format.ts';
 
 export type Fractal = 'mandelbulb' | 'menger';
 export type FractalView = { fractal: Fractal; power: number; iterations: number; bounding: boolean; lipschitz: number };
@@ -89,3 +91,19 @@ export function fractalColor(view: FractalView, orbit: Orbit, uv: Vec2): Rgb {
 export function lipschitzOf(view: FractalView): number {
     return view.fractal === 'menger' ? 1 : view.lipschitz;
 }
+
+const FRACTAL_NAMES: readonly Fractal[] = ['mandelbulb', 'menger'];
+
+/** The fractals figure's state: the field and its knobs, the views, and the orbiting camera. */
+export const FRACTALS_SCHEMA = {
+    fractal: { kind: 'choice', options: FRACTAL_NAMES, default: 'mandelbulb' as Fractal, label: 'fractal', optionLabels: { mandelbulb: 'Mandelbulb', menger: 'Menger sponge' } },
+    power: { kind: 'number', min: 1, max: 16, default: 8, label: 'power', description: 'the power n of z ↦ zⁿ + c', step: 0.25, format: formatFixed(2) },
+    bulbIterations: { kind: 'number', min: 1, max: 15, default: 8, integer: true, label: 'iterations', description: 'iterations of the Mandelbulb formula', step: 1, format: formatFixed(0) },
+    spongeIterations: { kind: 'number', min: 1, max: 6, default: 4, integer: true, label: 'iterations', description: 'folds of the Menger sponge', step: 1, format: formatFixed(0) },
+    lipschitz: { kind: 'number', min: 1, max: 4, default: 1.25, label: 'MAP_LIPSCHITZ', description: 'step factor: each step is f divided by it', step: 0.25, format: formatFixed(2) },
+    bounding: { kind: 'boolean', default: true, label: 'bounding volume' },
+    stepCost: { kind: 'boolean', default: false, label: 'step-cost view' },
+    yaw: { kind: 'number', min: -Math.PI, max: Math.PI, default: 0.6 },
+    pitch: { kind: 'number', min: -1.45, max: 1.45, default: 0.45 },
+    distance: { kind: 'number', min: 0.3, max: 5, default: 2.7, label: 'camera distance', description: 'distance of the camera from the centre', step: 0.05, format: formatFixed(2) },
+} satisfies Schema;

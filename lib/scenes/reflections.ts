@@ -8,6 +8,8 @@ import { type MarchOptions, raymarch } from '../march.ts';
 import { sdBox, sdPlane, sdSphere, sdTorus } from '../sdf.ts';
 import { traceSphere } from '../trace.ts';
 import { type Vec2, type Vec3, add, along, dot, length, normalize, scale, sub } from '../vec.ts';
+import type { Schema } from '../state.ts';
+import { formatExponent, formatInteger } from '../format.ts';
 
 export const REFLECTIONS = {
     eye: [0, 0.55, 3.6] as Vec3,
@@ -123,3 +125,13 @@ export function reflectionsColor(uv: Vec2, view: ReflectionView): Rgb {
     });
     return color.map((c) => Math.pow(1 - Math.exp(-1.3 * c), 1 / 2.2)) as Rgb;
 }
+
+/** The reflections figure's state: how many times a ray reflects, where a reflected ray starts, how the sphere is found. */
+export const REFLECTIONS_SCHEMA = {
+    bounces: { kind: 'number', min: 0, max: REFLECTIONS.maxBounces, default: 2, integer: true, label: 'bounces', description: 'how many times a ray may reflect', step: 1, format: formatInteger },
+    offset: {
+        kind: 'number', min: 0, max: 0.01, default: 2e-3, label: 'start offset', description: 'how far above the surface a reflected ray starts',
+        step: 1e-4, format: (x: number) => (x === 0 ? '0' : formatExponent(x)),
+    },
+    traced: { kind: 'boolean', default: false, label: 'big sphere traced' },
+} satisfies Schema;

@@ -10,7 +10,7 @@ import { join } from 'node:path';
 import { composeShader } from '../../lib/glsl/compose.ts';
 import { linkShader } from '../../lib/glsl/link.ts';
 import { mapCompileLog } from '../../lib/glsl/log.ts';
-import { marchDefines } from '../../widgets/parts/march-knobs.ts';
+import { marchDefines } from '../../lib/march-knobs.ts';
 import { ROOT } from '../helpers/browser.ts';
 
 const SCENES: Record<string, string[]> = {

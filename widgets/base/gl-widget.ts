@@ -100,6 +100,9 @@ export abstract class GLWidget<S extends Schema> {
         }
     }
 
+    /** Whether the figure is on or near the screen, where frames are drawn. */
+    protected get onScreen(): boolean { return this.life.visible; }
+
     /** The composed fragment source the widget runs now (what its code panel shows). */
     get source(): ComposedShader | null { return this.composed; }
 

@@ -1,6 +1,6 @@
 // Counts made on the GPU and read back (Level 5): a scene writes per-pixel evaluation counts into
 // a float target, and the widget averages each channel over the picture.
-import type { PixelReadback } from '../../lib/widget.ts';
+import type { PixelReadback } from '../base/offscreen.ts';
 
 /** The mean of each of the four channels over every pixel of a float readback. */
 export function channelMeans(readback: PixelReadback): [number, number, number, number] {

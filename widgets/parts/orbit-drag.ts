@@ -1,10 +1,12 @@
 // Turning a camera around the point it looks at (Level 5): a drag by mouse, touch or pen turns it,
-// and on the focused canvas the arrow keys turn it (Shift: five times further) and + / − move it nearer or farther.
+// and on the focused canvas the arrow keys turn it (Shift: further) and + / − move it nearer or farther.
 import type { Orbit } from '../../lib/scenes/fractals.ts';
+import { SHIFT_FACTOR, arrowDirection, startDrag } from './input.ts';
 
 const RADIANS_PER_CSS_PIXEL = 0.01;
 const KEY_TURN = 0.05;
 const KEY_ZOOM = 0.9;
+const ZOOM_KEYS: Readonly<Record<string, number>> = { '+': KEY_ZOOM, '=': KEY_ZOOM, '-': 1 / KEY_ZOOM };
 
 /** The same direction, as an angle in [−π, π): a yaw may be turned round and round. */
 export function wrapAngle(a: number): number {
@@ -16,10 +18,8 @@ export function addOrbitDrag(canvas: HTMLCanvasElement, get: () => Orbit, set: (
     let drag: { pointerId: number; x: number; y: number } | null = null;
     canvas.addEventListener('pointerdown', (event) => {
         if (event.button !== 0) return;
-        event.preventDefault();
-        canvas.focus({ preventScroll: true });
+        startDrag(canvas, event);
         drag = { pointerId: event.pointerId, x: event.clientX, y: event.clientY };
-        canvas.setPointerCapture(event.pointerId);
     });
     canvas.addEventListener('pointermove', (event) => {
         if (drag?.pointerId !== event.pointerId) return;
@@ -34,15 +34,16 @@ export function addOrbitDrag(canvas: HTMLCanvasElement, get: () => Orbit, set: (
     }
     canvas.addEventListener('keydown', (event) => {
         const orbit = get();
-        const turn = KEY_TURN * (event.shiftKey ? 5 : 1);
-        const patches: Record<string, Partial<Orbit>> = {
-            ArrowLeft: { yaw: wrapAngle(orbit.yaw + turn) }, ArrowRight: { yaw: wrapAngle(orbit.yaw - turn) },
-            ArrowUp: { pitch: orbit.pitch + turn }, ArrowDown: { pitch: orbit.pitch - turn },
-            '+': { distance: orbit.distance * KEY_ZOOM }, '=': { distance: orbit.distance * KEY_ZOOM }, '-': { distance: orbit.distance / KEY_ZOOM },
-        };
-        const patch = patches[event.key];
-        if (!patch) return;
+        const arrow = arrowDirection(event);
+        const zoom = ZOOM_KEYS[event.key];
+        if (!arrow && zoom === undefined) return;
         event.preventDefault();
-        set(patch);
+        if (zoom !== undefined) {
+            set({ distance: orbit.distance * zoom });
+            return;
+        }
+        const turn = KEY_TURN * (event.shiftKey ? SHIFT_FACTOR : 1);
+        // Left turns the camera toward +yaw, up raises it.
+        set({ yaw: wrapAngle(orbit.yaw - arrow![0] * turn), pitch: orbit.pitch + arrow![1] * turn });
     });
 }
