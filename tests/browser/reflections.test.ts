@@ -1,11 +1,11 @@
 // The reflections figure on both back ends: each bounce's evaluations counted on the GPU against the
 // float64 twin at pixel centres, the colours against the twin, the traced sphere saving evaluations,
 // the zero start offset speckling, the readouts announced, goldens, and the code panel as compiled.
-import { after, before, describe, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { Browser, Page } from 'playwright-core';
-import { BACKENDS, type Backend, type PageProblems, type Site, closeSite, openWidgetPage } from '../helpers/browser.ts';
-import { TOLERANCE, checkGolden } from '../helpers/images.ts';
+import type { Page } from 'playwright-core';
+import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { onBorder } from '../helpers/twin-compare.ts';
 import { twinImage, widgetSource } from '../helpers/plane.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { type ReflectionView, type Segment, reflectionsColor, traceBounces } from '../../lib/scenes/reflections.ts';
@@ -37,132 +37,121 @@ function interior(segments: Segment[][]): number[] {
     for (let y = 1; y < HEIGHT - 1; y++) {
         for (let x = 1; x < WIDTH - 1; x++) {
             const i = y * WIDTH + x;
-            if ([i - 1, i + 1, i - WIDTH, i + WIDTH].every((j) => key(j) === key(i))) kept.push(i);
+            if (!onBorder(WIDTH, HEIGHT, x, y, (nx, ny) => key(ny * WIDTH + nx) !== key(i))) kept.push(i);
         }
     }
     return kept;
 }
 
-for (const backend of Object.keys(BACKENDS) as Backend[]) {
-    describe(`reflections on ${backend}`, () => {
-        let browser: Browser, site: Site, page: Page, problems: PageProblems;
-        before(async () => ({ browser, site, page, problems } = await openWidgetPage(backend, PAGE)));
-        after(() => closeSite({ browser, site }));
-
-        for (const traced of [false, true]) {
-            test(`each bounce’s evaluations on the GPU equal the twin’s (± 1) away from silhouettes, sphere ${traced ? 'traced' : 'marched'}`, async () => {
-                const view = { bounces: 3, offset: 2e-3, traced };
-                await setWidgetState(page, 'reflections', view);
-                const gpu = await costOutput(page, traced);
-                const twin = twinSegments(view);
-                const kept = interior(twin);
-                let off = 0;
-                for (const i of kept) {
-                    for (let b = 0; b < 4; b++) if (Math.abs(gpu[i * 4 + b] - (twin[i][b]?.evaluations ?? 0)) > 1) off++;
-                }
-                assert.ok(kept.length > 0.7 * WIDTH * HEIGHT, `${kept.length} pixels compared`);
-                assert.ok(off <= 0.01 * kept.length, `${off} counts off by more than one among ${kept.length} pixels`);
-            });
-        }
-
-        test('the colours match the twin away from silhouettes', async () => {
-            await setWidgetState(page, 'reflections', DEFAULTS);
-            const image = await renderWidget(page, 'reflections', WIDTH, HEIGHT);
-            const twin = twinImage(WIDTH, HEIGHT, (fragCoord, resolution) => reflectionsColor(screenUv(fragCoord, resolution), DEFAULTS));
-            const kept = interior(twinSegments(DEFAULTS));
-            let close = 0;
+forEachBackend('reflections', PAGE, (session) => {
+    for (const traced of [false, true]) {
+        test(`each bounce’s evaluations on the GPU equal the twin’s (± 1) away from silhouettes, sphere ${traced ? 'traced' : 'marched'}`, async () => {
+            const view = { bounces: 3, offset: 2e-3, traced };
+            await setWidgetState(session.page, 'reflections', view);
+            const gpu = await costOutput(session.page, traced);
+            const twin = twinSegments(view);
+            const kept = interior(twin);
+            let off = 0;
             for (const i of kept) {
-                const j = ((HEIGHT - 1 - Math.floor(i / WIDTH)) * WIDTH + (i % WIDTH)) * 4; // the images are top-down
-                if ([0, 1, 2].every((c) => Math.abs(image.data[j + c] - twin.data[j + c]) <= 3)) close++;
+                for (let b = 0; b < 4; b++) if (Math.abs(gpu[i * 4 + b] - (twin[i][b]?.evaluations ?? 0)) > 1) off++;
             }
-            assert.ok(close >= 0.97 * kept.length, `${close} of ${kept.length} pixels within 3/255`);
+            assert.ok(kept.length > 0.7 * WIDTH * HEIGHT, `${kept.length} pixels compared`);
+            assert.ok(off <= 0.01 * kept.length, `${off} counts off by more than one among ${kept.length} pixels`);
         });
+    }
 
-        test('every bounce adds evaluations, and tracing the sphere saves some on every bounce count', async () => {
-            const totals: { marched: number; traced: number }[] = [];
-            for (let bounces = 0; bounces <= 3; bounces++) {
-                await setWidgetState(page, 'reflections', { ...DEFAULTS, bounces });
-                totals.push(await page.evaluate(() => {
-                    const widget = window.signedDistance.widgets.get(document.querySelector<HTMLElement>('figure[data-widget="reflections"]')!)! as unknown as Widget;
-                    const sum = (v: number[]) => v.reduce((a, b) => a + b, 0);
-                    return { marched: sum(widget.countEvaluations(false)), traced: sum(widget.countEvaluations(true)) };
-                }));
-            }
-            for (let b = 1; b <= 3; b++) assert.ok(totals[b].marched > totals[b - 1].marched, JSON.stringify(totals));
-            for (const t of totals) assert.ok(t.traced < t.marched, JSON.stringify(totals));
-        });
-
-        test('the readouts announce the bounces’ cost and the saving once the knobs rest', async () => {
-            const figure = page.locator('[data-widget="reflections"]');
-            // The counts are made once the knobs rest: wait for the readout to change.
-            const changed = async (patch: Record<string, unknown>) => {
-                const before = await figure.locator('.cost-bars').textContent();
-                await setWidgetState(page, 'reflections', patch);
-                await page.waitForFunction((before) => document.querySelector('[data-widget="reflections"] .cost-bars')!.textContent !== before, before, { timeout: 10_000 });
-            };
-            await setWidgetState(page, 'reflections', { ...DEFAULTS, bounces: 1 });
-            await changed({ bounces: 3 });
-            const rows = await figure.locator('.cost-bars-row:not([hidden]) .cost-bars-value').allTextContents();
-            assert.equal(rows.length, 4);
-            const comparison = await figure.locator('output[aria-live="polite"]').textContent() ?? '';
-            const match = /^([\d.]+) evaluations per pixel with the sphere marched, ([\d.]+) with it traced: (-?\d+)\u00a0% saved\.$/.exec(comparison);
-            assert.ok(match, comparison);
-            const sum = rows.map(Number).reduce((a, b) => a + b, 0);
-            assert.ok(Math.abs(sum - Number(match[1])) < 0.3, `bars ${rows} against ${match[1]}`);
-            assert.ok(Number(match[3]) > 0, comparison);
-            await changed({ bounces: 0 });
-            assert.equal((await figure.locator('.cost-bars-row:not([hidden])').count()), 1);
-        });
-
-        test('a start offset of 0 speckles the picture with self-hits that the default offset does not show', async () => {
-            const differing = async (a: number, b: number) => {
-                await setWidgetState(page, 'reflections', { ...DEFAULTS, traced: true, offset: a });
-                const first = await renderWidget(page, 'reflections', WIDTH * 2, HEIGHT * 2);
-                await setWidgetState(page, 'reflections', { offset: b });
-                const second = await renderWidget(page, 'reflections', WIDTH * 2, HEIGHT * 2);
-                let count = 0;
-                for (let i = 0; i < first.data.length; i += 4) if (Math.abs(first.data[i] - second.data[i]) > 40) count++;
-                return count;
-            };
-            const speckles = await differing(0, 2e-3);
-            const calm = await differing(4e-3, 2e-3);
-            assert.ok(speckles > 30 && speckles > 5 * calm, `${speckles} speckled pixels at offset 0, ${calm} between two safe offsets`);
-        });
-
-        for (const [name, patch] of [['default', {}], ['no-bounce', { bounces: 0 }], ['traced-three-bounces', { traced: true, bounces: 3 }]] as const) {
-            test(`matches its golden image: ${name}`, async () => {
-                await setWidgetState(page, 'reflections', { ...DEFAULTS, ...patch });
-                const image = await renderWidget(page, 'reflections', 320, 160);
-                const result = checkGolden(`reflections-${name}`, image, TOLERANCE[backend], { canUpdate: backend === 'llvmpipe' });
-                assert.ok(result.ok, result.message);
-            });
+    test('the colours match the twin away from silhouettes', async () => {
+        await setWidgetState(session.page, 'reflections', DEFAULTS);
+        const image = await renderWidget(session.page, 'reflections', WIDTH, HEIGHT);
+        const twin = twinImage(WIDTH, HEIGHT, (fragCoord, resolution) => reflectionsColor(screenUv(fragCoord, resolution), DEFAULTS));
+        const kept = interior(twinSegments(DEFAULTS));
+        let close = 0;
+        for (const i of kept) {
+            const j = ((HEIGHT - 1 - Math.floor(i / WIDTH)) * WIDTH + (i % WIDTH)) * 4; // the images are top-down
+            if ([0, 1, 2].every((c) => Math.abs(image.data[j + c] - twin.data[j + c]) <= 3)) close++;
         }
-
-        test('its code panel shows the traced sphere compiled in only while it is on', async () => {
-            const sourceNow = async (traced: boolean) => {
-                await setWidgetState(page, 'reflections', { ...DEFAULTS, traced });
-                await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
-                return widgetSource(page, 'reflections');
-            };
-            assert.doesNotMatch(await sourceNow(false), /#define SPHERE_TRACED/);
-            const traced = await sourceNow(true);
-            assert.match(traced, /#define SPHERE_TRACED\n/);
-            assert.match(traced, /float traceSphere\(vec3 ro, vec3 rd, vec3 centre, float radius, float tmin\)/);
-        });
-
-        test('the bounce slider answers the keyboard', async () => {
-            await setWidgetState(page, 'reflections', DEFAULTS);
-            const slider = page.locator('[data-widget="reflections"] input[type="range"]').first();
-            await slider.focus();
-            await page.keyboard.press('ArrowRight');
-            assert.equal(await slider.getAttribute('aria-valuetext'), 'bounces = 3');
-            await page.keyboard.press('Home');
-            assert.equal(await slider.getAttribute('aria-valuetext'), 'bounces = 0');
-        });
-
-        test('nothing reached the console', () => {
-            assert.deepEqual(problems.console, []);
-            assert.deepEqual(problems.foreignRequests, []);
-        });
+        assert.ok(close >= 0.97 * kept.length, `${close} of ${kept.length} pixels within 3/255`);
     });
-}
+
+    test('every bounce adds evaluations, and tracing the sphere saves some on every bounce count', async () => {
+        const totals: { marched: number; traced: number }[] = [];
+        for (let bounces = 0; bounces <= 3; bounces++) {
+            await setWidgetState(session.page, 'reflections', { ...DEFAULTS, bounces });
+            totals.push(await session.page.evaluate(() => {
+                const widget = window.signedDistance.widgets.get(document.querySelector<HTMLElement>('figure[data-widget="reflections"]')!)! as unknown as Widget;
+                const sum = (v: number[]) => v.reduce((a, b) => a + b, 0);
+                return { marched: sum(widget.countEvaluations(false)), traced: sum(widget.countEvaluations(true)) };
+            }));
+        }
+        for (let b = 1; b <= 3; b++) assert.ok(totals[b].marched > totals[b - 1].marched, JSON.stringify(totals));
+        for (const t of totals) assert.ok(t.traced < t.marched, JSON.stringify(totals));
+    });
+
+    test('the readouts announce the bounces’ cost and the saving once the knobs rest', async () => {
+        const figure = session.page.locator('[data-widget="reflections"]');
+        // The counts are made once the knobs rest: wait for the readout to change.
+        const changed = async (patch: Record<string, unknown>) => {
+            const before = await figure.locator('.cost-bars').textContent();
+            await setWidgetState(session.page, 'reflections', patch);
+            await session.page.waitForFunction((before) => document.querySelector('[data-widget="reflections"] .cost-bars')!.textContent !== before, before, { timeout: 10_000 });
+        };
+        await setWidgetState(session.page, 'reflections', { ...DEFAULTS, bounces: 1 });
+        await changed({ bounces: 3 });
+        const rows = await figure.locator('.cost-bars-row:not([hidden]) .cost-bars-value').allTextContents();
+        assert.equal(rows.length, 4);
+        const comparison = await figure.locator('output[aria-live="polite"]').textContent() ?? '';
+        const match = /^([\d.]+) evaluations per pixel with the sphere marched, ([\d.]+) with it traced: (-?\d+)\u00a0% saved\.$/.exec(comparison);
+        assert.ok(match, comparison);
+        const sum = rows.map(Number).reduce((a, b) => a + b, 0);
+        assert.ok(Math.abs(sum - Number(match[1])) < 0.3, `bars ${rows} against ${match[1]}`);
+        assert.ok(Number(match[3]) > 0, comparison);
+        await changed({ bounces: 0 });
+        assert.equal((await figure.locator('.cost-bars-row:not([hidden])').count()), 1);
+    });
+
+    test('a start offset of 0 speckles the picture with self-hits that the default offset does not show', async () => {
+        const differing = async (a: number, b: number) => {
+            await setWidgetState(session.page, 'reflections', { ...DEFAULTS, traced: true, offset: a });
+            const first = await renderWidget(session.page, 'reflections', WIDTH * 2, HEIGHT * 2);
+            await setWidgetState(session.page, 'reflections', { offset: b });
+            const second = await renderWidget(session.page, 'reflections', WIDTH * 2, HEIGHT * 2);
+            let count = 0;
+            for (let i = 0; i < first.data.length; i += 4) if (Math.abs(first.data[i] - second.data[i]) > 40) count++;
+            return count;
+        };
+        const speckles = await differing(0, 2e-3);
+        const calm = await differing(4e-3, 2e-3);
+        assert.ok(speckles > 30 && speckles > 5 * calm, `${speckles} speckled pixels at offset 0, ${calm} between two safe offsets`);
+    });
+
+    goldenTests(session, 'reflections', [
+        ['default', DEFAULTS], ['no-bounce', { ...DEFAULTS, bounces: 0 }], ['traced-three-bounces', { ...DEFAULTS, traced: true, bounces: 3 }],
+    ]);
+
+    test('its code panel shows the traced sphere compiled in only while it is on', async () => {
+        const sourceNow = async (traced: boolean) => {
+            await setWidgetState(session.page, 'reflections', { ...DEFAULTS, traced });
+            await session.page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+            return widgetSource(session.page, 'reflections');
+        };
+        assert.doesNotMatch(await sourceNow(false), /#define SPHERE_TRACED/);
+        const traced = await sourceNow(true);
+        assert.match(traced, /#define SPHERE_TRACED\n/);
+        assert.match(traced, /float traceSphere\(vec3 ro, vec3 rd, vec3 centre, float radius, float tmin\)/);
+    });
+
+    test('the bounce slider answers the keyboard', async () => {
+        await setWidgetState(session.page, 'reflections', DEFAULTS);
+        const slider = session.page.locator('[data-widget="reflections"] input[type="range"]').first();
+        await slider.focus();
+        await session.page.keyboard.press('ArrowRight');
+        assert.equal(await slider.getAttribute('aria-valuetext'), 'bounces = 3');
+        await session.page.keyboard.press('Home');
+        assert.equal(await slider.getAttribute('aria-valuetext'), 'bounces = 0');
+    });
+
+    test('nothing reached the console', () => {
+        assert.deepEqual(session.problems.console, []);
+        assert.deepEqual(session.problems.foreignRequests, []);
+    });
+});
