@@ -2,10 +2,10 @@
 // (iterations 1 and 15, power 1 and 16, a camera in the sponge's tunnel and in its solid, rays
 // grazing the bulb from above its pole) and the reflections at offset 0. Every readback is finite:
 // no NaN reaches the screen, and where the twin is certain (solid wall) the GPU agrees exactly.
-import { after, before, describe, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { Browser, Page } from 'playwright-core';
-import { BACKENDS, type Backend, type Site, closeSite, openWidgetPage } from '../helpers/browser.ts';
+import type { Page } from 'playwright-core';
+import { forEachBackend } from '../helpers/suite.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
 import { FRACTALS } from '../../lib/scenes/fractals.ts';
 
@@ -35,46 +35,40 @@ function assertColoursFinite(data: number[], name: string): void {
     assert.equal(bad, -1, `${name}: channel ${bad % 4} of pixel ${Math.floor(bad / 4)} is ${data[bad]}`);
 }
 
-for (const backend of Object.keys(BACKENDS) as Backend[]) {
-    describe(`Level 5's stiff cases on ${backend}`, () => {
-        let browser: Browser, site: Site, page: Page;
-        before(async () => ({ browser, site, page } = await openWidgetPage(backend, 'levels/5-worlds.html')));
-        after(() => closeSite({ browser, site }));
-
-        for (const [name, patch] of EXTREMES) {
-            test(`${name}: every march ends finite within MAX_STEPS with a known status, and no colour is NaN`, async () => {
-                await setWidgetState(page, 'fractals', { ...FRACTAL_DEFAULTS, ...patch });
-                const raw = await renderRaw(page, 'fractals', WIDTH, HEIGHT);
-                for (let i = 0; i < WIDTH * HEIGHT; i++) {
-                    const [t, steps, status] = raw.data.slice(i * 4, i * 4 + 3);
-                    assert.ok(Number.isFinite(t) && t >= 0, `pixel ${i}: t = ${t}`);
-                    assert.ok(Number.isInteger(steps) && steps >= 0 && steps <= FRACTALS.march.maxSteps, `pixel ${i}: ${steps} steps`);
-                    assert.ok([1, 2, 3].includes(status), `pixel ${i}: status ${status}`);
-                }
-                assertColoursFinite(await colourFloats(page, 'fractals'), name);
-            });
-        }
-
-        test('a camera inside the sponge’s solid sees solid wall: every pixel a hit at t = 0 after one evaluation', async () => {
-            await setWidgetState(page, 'fractals', { ...FRACTAL_DEFAULTS, fractal: 'menger', spongeIterations: 3, yaw: Math.PI / 4, pitch: 0.6155, distance: 1.65 });
-            const raw = await renderRaw(page, 'fractals', WIDTH, HEIGHT);
-            for (let i = 0; i < WIDTH * HEIGHT; i++) assert.deepEqual(raw.data.slice(i * 4, i * 4 + 3), [0, 1, 1], `pixel ${i}`);
-            assertColoursFinite(await colourFloats(page, 'fractals'), 'inside the solid');
+forEachBackend('Level 5’s stiff cases', 'levels/5-worlds.html', (session) => {
+    for (const [name, patch] of EXTREMES) {
+        test(`${name}: every march ends finite within MAX_STEPS with a known status, and no colour is NaN`, async () => {
+            await setWidgetState(session.page, 'fractals', { ...FRACTAL_DEFAULTS, ...patch });
+            const raw = await renderRaw(session.page, 'fractals', WIDTH, HEIGHT);
+            for (let i = 0; i < WIDTH * HEIGHT; i++) {
+                const [t, steps, status] = raw.data.slice(i * 4, i * 4 + 3);
+                assert.ok(Number.isFinite(t) && t >= 0, `pixel ${i}: t = ${t}`);
+                assert.ok(Number.isInteger(steps) && steps >= 0 && steps <= FRACTALS.march.maxSteps, `pixel ${i}: ${steps} steps`);
+                assert.ok([1, 2, 3].includes(status), `pixel ${i}: status ${status}`);
+            }
+            assertColoursFinite(await colourFloats(session.page, 'fractals'), name);
         });
+    }
 
-        for (const [name, patch] of [
-            ['offset 0, three bounces, the sphere traced', { bounces: 3, offset: 0, traced: true }],
-            ['offset 0, three bounces, the sphere marched', { bounces: 3, offset: 0, traced: false }],
-        ] as const) {
-            test(`the reflections at ${name}: no colour is NaN and every count is finite`, async () => {
-                await setWidgetState(page, 'reflections', patch);
-                assertColoursFinite(await colourFloats(page, 'reflections'), name);
-                const counts = await page.evaluate(({ width, height }) => {
-                    const figure = document.querySelector<HTMLElement>('figure[data-widget="reflections"]')!;
-                    return Array.from(window.signedDistance.widgets.get(figure)!.renderPixels(width, height, { float: true, defines: { COST_OUTPUT: true } }).data);
-                }, { width: WIDTH, height: HEIGHT });
-                assert.ok(counts.every((c) => Number.isInteger(c) && c >= 0 && c <= 128 + 4), 'every count is a whole number of evaluations within MAX_STEPS + 4');
-            });
-        }
+    test('a camera inside the sponge’s solid sees solid wall: every pixel a hit at t = 0 after one evaluation', async () => {
+        await setWidgetState(session.page, 'fractals', { ...FRACTAL_DEFAULTS, fractal: 'menger', spongeIterations: 3, yaw: Math.PI / 4, pitch: 0.6155, distance: 1.65 });
+        const raw = await renderRaw(session.page, 'fractals', WIDTH, HEIGHT);
+        for (let i = 0; i < WIDTH * HEIGHT; i++) assert.deepEqual(raw.data.slice(i * 4, i * 4 + 3), [0, 1, 1], `pixel ${i}`);
+        assertColoursFinite(await colourFloats(session.page, 'fractals'), 'inside the solid');
     });
-}
+
+    for (const [name, patch] of [
+        ['offset 0, three bounces, the sphere traced', { bounces: 3, offset: 0, traced: true }],
+        ['offset 0, three bounces, the sphere marched', { bounces: 3, offset: 0, traced: false }],
+    ] as const) {
+        test(`the reflections at ${name}: no colour is NaN and every count is finite`, async () => {
+            await setWidgetState(session.page, 'reflections', patch);
+            assertColoursFinite(await colourFloats(session.page, 'reflections'), name);
+            const counts = await session.page.evaluate(({ width, height }) => {
+                const figure = document.querySelector<HTMLElement>('figure[data-widget="reflections"]')!;
+                return Array.from(window.signedDistance.widgets.get(figure)!.renderPixels(width, height, { float: true, defines: { COST_OUTPUT: true } }).data);
+            }, { width: WIDTH, height: HEIGHT });
+            assert.ok(counts.every((c) => Number.isInteger(c) && c >= 0 && c <= 128 + 4), 'every count is a whole number of evaluations within MAX_STEPS + 4');
+        });
+    }
+});
