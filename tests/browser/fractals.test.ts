@@ -158,24 +158,29 @@ forEachBackend('fractals', PAGE, (session) => {
             return c.width === c.clientWidth;
         }, undefined, { timeout: 10_000 });
         await atRest();
-        const size = () => session.page.locator('[data-widget="fractals"] .stage-canvas').evaluate((c) => [(c as HTMLCanvasElement).width, (c as HTMLCanvasElement).clientWidth]);
-        const [, cssWidth] = await size();
-        await session.page.evaluate(() => new Promise((resolve) => {
+        // The width is read in the first animation frame after the change, just after the widget's own
+        // frame callback (asked for first): under load a frame comes later than the 250 ms rest, and a
+        // read in a later round trip would find the full-resolution frame that already followed.
+        const [movingWidth, cssWidth] = await session.page.evaluate(() => new Promise<number[]>((resolve) => {
+            const canvas = document.querySelector<HTMLCanvasElement>('[data-widget="fractals"] .stage-canvas')!;
             window.signedDistance.widgets.get(document.querySelector<HTMLElement>('figure[data-widget="fractals"]')!)!.set({ power: 7 });
-            requestAnimationFrame(() => requestAnimationFrame(resolve));
+            requestAnimationFrame(() => resolve([canvas.width, canvas.clientWidth]));
         }));
-        const [movingWidth] = await size();
         assert.equal(movingWidth, Math.round(cssWidth / 2));
         await atRest();
     });
 
     test('the count of evaluations per pixel is announced, and follows the knobs', async () => {
-        const readout = session.page.locator('[data-widget="fractals"] output[aria-live="polite"]');
+        // The readout must come to show the GPU's count for the state just set: waiting only for some
+        // change could catch the late rest of an earlier change under load.
         const countAfter = async (patch: Partial<State>) => {
-            const before = await readout.textContent();
             await setWidgetState(session.page, 'fractals', patch);
-            await session.page.waitForFunction((before) => document.querySelector('[data-widget="fractals"] output[aria-live="polite"]')!.textContent !== before, before, { timeout: 10_000 });
-            return Number(/^([\d.]+) evaluations/.exec(await readout.textContent() ?? '')?.[1]);
+            const counted = await session.page.evaluate(() => {
+                const widget = window.signedDistance.widgets.get(document.querySelector<HTMLElement>('figure[data-widget="fractals"]')!)! as unknown as { countEvaluations(): { evaluations: number } };
+                return widget.countEvaluations().evaluations.toFixed(1);
+            });
+            await session.page.waitForFunction((counted) => document.querySelector('[data-widget="fractals"] output[aria-live="polite"]')!.textContent!.startsWith(`${counted} evaluations`), counted, { timeout: 10_000 });
+            return Number(counted);
         };
         await setWidgetState(session.page, 'fractals', DEFAULTS);
         const without = await countAfter({ bounding: false });
