@@ -89,14 +89,19 @@ forEachBackend('reflections', PAGE, (session) => {
 
     test('the readouts announce the bounces’ cost and the saving once the knobs rest', async () => {
         const figure = session.page.locator('[data-widget="reflections"]');
-        // The counts are made once the knobs rest: wait for the readout to change.
-        const changed = async (patch: Record<string, unknown>) => {
-            const before = await figure.locator('.cost-bars').textContent();
+        // The counts are made once the knobs rest: wait for the visible bars to show the GPU's counts for
+        // the state just set (a hidden bar keeps its old number, so the bars' text alone may not change).
+        const shows = async (patch: { bounces: number }) => {
             await setWidgetState(session.page, 'reflections', patch);
-            await session.page.waitForFunction((before) => document.querySelector('[data-widget="reflections"] .cost-bars')!.textContent !== before, before, { timeout: 10_000 });
+            const expected = await session.page.evaluate((bounces) => {
+                const widget = window.signedDistance.widgets.get(document.querySelector<HTMLElement>('figure[data-widget="reflections"]')!)! as unknown as Widget;
+                return widget.countEvaluations(false).slice(0, bounces + 1).map((v) => v.toFixed(1)).join(' ');
+            }, patch.bounces);
+            await session.page.waitForFunction((expected) => Array.from(document.querySelectorAll('[data-widget="reflections"] .cost-bars-row:not([hidden]) .cost-bars-value'))
+                .map((value) => value.textContent).join(' ') === expected, expected, { timeout: 10_000 });
         };
         await setWidgetState(session.page, 'reflections', { ...DEFAULTS, bounces: 1 });
-        await changed({ bounces: 3 });
+        await shows({ bounces: 3 });
         const rows = await figure.locator('.cost-bars-row:not([hidden]) .cost-bars-value').allTextContents();
         assert.equal(rows.length, 4);
         const comparison = await figure.locator('output[aria-live="polite"]').textContent() ?? '';
@@ -105,7 +110,7 @@ forEachBackend('reflections', PAGE, (session) => {
         const sum = rows.map(Number).reduce((a, b) => a + b, 0);
         assert.ok(Math.abs(sum - Number(match[1])) < 0.3, `bars ${rows} against ${match[1]}`);
         assert.ok(Number(match[3]) > 0, comparison);
-        await changed({ bounces: 0 });
+        await shows({ bounces: 0 });
         assert.equal((await figure.locator('.cost-bars-row:not([hidden])').count()), 1);
     });
 
