@@ -1,0 +1,137 @@
+// widgets/fractals.ts — Level 5, "Fields that outrun geometry": the Mandelbulb and the Menger
+// sponge marched per pixel, with their iterations, the bulb's power and step factor, a bounding
+// volume to skip empty space, Level 3's step-cost view, and the evaluations per pixel counted on the GPU.
+import { FullscreenWidget } from './base/fullscreen-widget.ts';
+import type { Program } from '../lib/gl/program.ts';
+import { glslFloat } from '../lib/glsl/compose.ts';
+import { MANDELBULB_LIPSCHITZ } from '../lib/fractals.ts';
+import { FRACTALS, FRACTALS_SCHEMA, type FractalView, type Orbit, fractalColor, lipschitzOf, orbitEye } from '../lib/scenes/fractals.ts';
+import { screenUv } from '../lib/scenes/first-light.ts';
+import { marchDefines } from '../lib/march-knobs.ts';
+import type { StateOf } from '../lib/state.ts';
+import type { Vec2 } from '../lib/vec.ts';
+import type { Target } from './base/gl-widget.ts';
+import scene from '../shaders/scenes/fractals.frag';
+import { CostLegend } from './parts/cost-legend.ts';
+import { channelMeans, shareOf } from './parts/gpu-count.ts';
+import { type Slider, addReadout } from './parts/knobs.ts';
+import { addOrbitDrag } from './parts/orbit-zoom-drag.ts';
+import { Settle } from './parts/settle.ts';
+
+/** The GPU count is made on a small target: the mean barely depends on the resolution. */
+const COUNT_SIZE = [96, 48] as const;
+// Without WebGL2 the twin marches the fractal in float64 on the CPU: about this many pixels, scaled up.
+const FALLBACK_PIXELS = 2_000;
+const SLIDER_KEYS = ['power', 'bulbIterations', 'spongeIterations', 'lipschitz', 'distance'] as const;
+const BULB_ONLY: readonly string[] = ['power', 'bulbIterations', 'lipschitz'];
+
+export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
+    private readonly settle = new Settle(() => this.rest(), () => this.onScreen);
+    private readonly sliders = {} as Record<(typeof SLIDER_KEYS)[number], Slider>;
+    private readonly legend: CostLegend;
+    private readonly label: HTMLOutputElement;
+    private readonly cost: HTMLOutputElement;
+    private gl: WebGL2RenderingContext | null = null;
+
+    constructor(figure: HTMLElement) {
+        super(figure, scene, FRACTALS_SCHEMA);
+        const knobs = this.parts.knobs;
+        this.bindChoice('fractal');
+        for (const key of SLIDER_KEYS) this.sliders[key] = this.bindSlider(key);
+        this.bindToggle('bounding');
+        this.bindToggle('stepCost');
+        this.legend = new CostLegend(knobs);
+        this.label = addReadout(knobs, 'the field and its label');
+        this.cost = addReadout(knobs, 'evaluations of the field per pixel, counted on the GPU');
+        this.cost.setAttribute('aria-live', 'polite');
+        this.parts.canvas.setAttribute('aria-label', `${this.parts.canvas.getAttribute('aria-label')}: drag to turn the camera, or use the arrow keys; + and − move it nearer and farther`);
+        addOrbitDrag(this.parts.canvas, () => this.orbit, (orbit) => this.set(orbit));
+    }
+
+    get orbit(): Orbit {
+        return { yaw: this.state.yaw, pitch: this.state.pitch, distance: this.state.distance };
+    }
+
+    get view(): FractalView {
+        const menger = this.state.fractal === 'menger';
+        return {
+            fractal: this.state.fractal, power: this.state.power, bounding: this.state.bounding, lipschitz: this.state.lipschitz,
+            iterations: menger ? this.state.spongeIterations : this.state.bulbIterations,
+        };
+    }
+
+    /** The mean evaluations per pixel and the share of pixels out of steps, counted on the GPU now. */
+    countEvaluations(): { evaluations: number; outOfSteps: number } {
+        const raw = this.renderPixels(...COUNT_SIZE, { float: true, defines: { RAW_OUTPUT: true } });
+        return { evaluations: channelMeans(raw)[1], outOfSteps: shareOf(raw, 2, 3) };
+    }
+
+    /** Every change the reader makes draws coarse frames until the knobs rest. */
+    override set(patch: Partial<StateOf<typeof FRACTALS_SCHEMA>> | Record<string, unknown>): void {
+        super.set(patch);
+        this.settle.moved();
+    }
+
+    protected override setup(gl: WebGL2RenderingContext): void {
+        this.gl = gl;
+        this.showCount();
+    }
+
+    protected override stateChanged(): void {
+        const menger = this.state.fractal === 'menger';
+        for (const [key, slider] of Object.entries(this.sliders)) {
+            slider.input.parentElement!.hidden = key === 'spongeIterations' ? !menger : BULB_ONLY.includes(key) && menger;
+        }
+        this.legend.show(this.state.stepCost, FRACTALS.march.maxSteps);
+        // The lit picture needs no key; the step-cost view does.
+        this.legend.root.hidden = !this.state.stepCost;
+        this.label.textContent = menger
+            ? 'f = the cube’s distance after the folds, ÷ 3 per fold · a bound, L = 1: each step is f'
+            : `f = 0.5·log(r)·r/dr · not a bound (|∇f| up to ${MANDELBULB_LIPSCHITZ} just outside): each step is f / ${this.state.lipschitz.toFixed(2)}`;
+    }
+
+    protected override resolutionScale(): number {
+        return this.settle.scale;
+    }
+
+    protected override defines() {
+        return {
+            MAP_LIPSCHITZ: glslFloat(lipschitzOf(this.view)),
+            ...marchDefines(FRACTALS.march),
+            FRACTAL_MENGER: this.state.fractal === 'menger',
+            BOUNDING_VOLUME: this.state.bounding,
+            STEP_COST_VIEW: this.state.stepCost,
+        };
+    }
+
+    protected uniforms() {
+        return { u_eye: orbitEye(this.orbit), u_power: this.state.power, u_iterations: this.view.iterations };
+    }
+
+    protected override draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
+        super.draw(gl, program, target);
+        // Only a frame on the canvas (the default framebuffer) counts as one the reader saw.
+        if (gl.getParameter(gl.FRAMEBUFFER_BINDING) === null) this.settle.drew();
+    }
+
+    protected override stillColor(fragCoord: Vec2, resolution: Vec2) {
+        return fractalColor(this.view, this.orbit, screenUv(fragCoord, resolution));
+    }
+
+    protected override stillPixels(): number {
+        return FALLBACK_PIXELS;
+    }
+
+    /** The knobs rested: count again (the count's render asks for the full-resolution frame). */
+    private rest(): void {
+        this.showCount();
+        this.invalidate();
+    }
+
+    private showCount(): void {
+        if (!this.gl || this.gl.isContextLost()) return;
+        const { evaluations, outOfSteps } = this.countEvaluations();
+        this.cost.textContent = `${evaluations.toFixed(1)} evaluations of the field per pixel (counted on the GPU)` +
+            (outOfSteps > 0 ? `; ${(100 * outOfSteps).toFixed(1)} % of pixels out of steps` : '');
+    }
+}
