@@ -52,14 +52,10 @@ export default class DomainTricks extends FullscreenWidget<typeof DOMAIN_SCHEMA>
         const s = this.state;
         if (s.trick === 'repeat') {
             return s.shift === 0
-                ? 'exact, L = 1: every copy sits centred in its cell, so the nearest copy is always the own cell\'s'
+                ? 'exact, L = 1: every copy sits centred in its cell, so the nearest copy is always the one in the cell the point falls in'
                 : 'broken: the circle is off-centre, so the field jumps at the cell borders and no constant L holds';
         }
-        if (s.trick === 'mirror') {
-            return s.offset >= DOMAIN.mirrorRadius
-                ? 'exact, L = 1: the circle keeps to its own side of the mirror'
-                : 'a bound, L = 1: abs never stretches space, but the circle crosses the mirror, so its left side is replaced by a reflection of its right';
-        }
+        if (s.trick === 'mirror') return mirrorVerdict(s.offset);
         const L = waveLipschitz(s.amplitude, DOMAIN.waveFrequency);
         if (s.amplitude === 0) return 'exact, L = 1: no wave, no stretch';
         return s.divideByL
@@ -79,4 +75,15 @@ export default class DomainTricks extends FullscreenWidget<typeof DOMAIN_SCHEMA>
     protected override stillColor(fragCoord: Vec2, resolution: Vec2) {
         return trickStillColor(fragCoord, resolution, this.state, this.state.gradientView);
     }
+}
+
+/** abs keeps only the right half-plane's part of the circle and shows it twice; where the circle sits decides what is left. */
+function mirrorVerdict(offset: number): string {
+    const radius = DOMAIN.mirrorRadius;
+    if (offset <= -radius) return 'nothing to draw, L = 1: the circle lies wholly left of the mirror, and abs only ever reads the right half';
+    if (offset === 0) return 'exact, L = 1: the circle is centred on the mirror, so its reflection is itself';
+    if (offset >= radius) return 'exact, L = 1: the circle keeps to its own side of the mirror';
+    return offset > 0
+        ? 'a bound, L = 1: abs never stretches space, but the circle crosses the mirror, so its left side is replaced by a reflection of its right'
+        : 'a bound, L = 1: the circle\'s centre is left of the mirror, so only the cap right of it is kept, and with its reflection it makes a lens';
 }

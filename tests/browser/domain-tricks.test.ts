@@ -3,7 +3,7 @@
 // shows exactly where the twin says the promise breaks, and the knobs by hand.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { type Backend, waitForWidgets } from '../helpers/browser.ts';
+import { type Backend, openPage, waitForWidgets } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { compareImages } from '../helpers/images.ts';
 import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
@@ -94,5 +94,75 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
         await session.page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
         assert.match(await widgetSource(session.page, WIDGET), /^#define GRADIENT_VIEW$/m);
         assert.match(await widgetSource(session.page, WIDGET), /float gradientLength2\(vec2 p, float h\)/);
+    });
+
+    test('the mirror readout follows what the picture holds as the offset is moved by keys, to its ends and through 0', async () => {
+        await session.page.reload();
+        await waitForWidgets(session.page);
+        const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
+        const honesty = figure.locator('output').nth(1);
+        await figure.getByLabel('mirror (abs)').check();
+        const offset = figure.getByLabel("the circle's distance from the mirror");
+        await offset.focus();
+        // Fine pixels (0.0075 field units), so the thinnest lens, 0.02 wide at offset −0.44, holds pixel centres.
+        const insidePixels = async () => (await renderRaw(session.page, WIDGET, 640, 320)).data.filter((f, i) => i % 4 === 0 && f < 0).length;
+        const press = async (key: string, times: number) => {
+            for (let i = 0; i < times; i++) await session.page.keyboard.press(key);
+        };
+        await session.page.keyboard.press('Home');
+        assert.equal(await insidePixels(), 0);
+        assert.match(await honesty.textContent() ?? '', /^nothing to draw/);
+        await press('ArrowRight', 15);
+        assert.equal((await widgetState(session.page, WIDGET)).offset, -0.45);
+        assert.equal(await insidePixels(), 0);
+        assert.match(await honesty.textContent() ?? '', /^nothing to draw/);
+        await press('ArrowRight', 1);
+        const lens = await insidePixels();
+        assert.ok(lens > 0, `${lens} pixels inside at ${JSON.stringify(await widgetState(session.page, WIDGET))}`);
+        assert.match(await honesty.textContent() ?? '', /^a bound, L = 1: .*lens/);
+        await press('ArrowRight', 44);
+        assert.equal((await widgetState(session.page, WIDGET)).offset, 0);
+        // Centred on the mirror, the folded field is the plain circle's: nothing changes.
+        const plain = await compareChannel(session.page, WIDGET, 160, 80, 0, (c, res) => {
+            const p = planePoint(c, res, DOMAIN.halfHeight);
+            return Math.hypot(p[0], p[1] - 0.1) - DOMAIN.mirrorRadius;
+        });
+        assert.ok(plain.worst < 1e-5, JSON.stringify(plain));
+        assert.match(await honesty.textContent() ?? '', /^exact, L = 1: the circle is centred on the mirror/);
+        await session.page.keyboard.press('End');
+        assert.match(await honesty.textContent() ?? '', /^exact, L = 1: the circle keeps to its own side/);
+    });
+
+    test('the centred repetition names the cell the point falls in, in plain words', async () => {
+        await session.page.reload();
+        await waitForWidgets(session.page);
+        const honesty = session.page.locator(`[data-widget="${WIDGET}"] output`).nth(1);
+        assert.match(await honesty.textContent() ?? '', /the one in the cell the point falls in/);
+        assert.doesNotMatch(await honesty.textContent() ?? '', /own cell/);
+    });
+
+    test('the figure keeps its height as the tricks and their readouts change, at desktop and phone width', async () => {
+        for (const viewport of [{ width: 1100, height: 900 }, { width: 580, height: 900 }, { width: 390, height: 844 }]) {
+            const { page } = await openPage(session.browser, `${session.site.url}levels/2-algebra.html`, viewport);
+            await waitForWidgets(page);
+            const figure = page.locator(`[data-widget="${WIDGET}"]`);
+            await figure.scrollIntoViewIfNeeded();
+            const heights: number[] = [];
+            const measure = async () => heights.push((await figure.boundingBox())!.height);
+            await measure();
+            for (const trick of ['mirror (abs)', 'wave (sin)', 'repeat (mod)']) {
+                await figure.getByLabel(trick).check();
+                await measure();
+                const slider = figure.locator('input[type="range"]:visible');
+                await slider.focus();
+                for (const key of ['Home', 'End']) {
+                    await page.keyboard.press(key);
+                    await measure();
+                }
+            }
+            // Sub-pixel differences come from rounding line boxes; a jump is a line or more.
+            assert.ok(Math.max(...heights) - Math.min(...heights) < 1, `${viewport.width} px: heights ${heights}`);
+            await page.close();
+        }
     });
 });
