@@ -1,7 +1,7 @@
 // widgets/boolean-workbench.ts — Level 2, "Union, intersection, subtraction": drag a circle and a box,
 // pick how to combine them, and read what the result's field honestly is.
 import { FullscreenWidget } from './base/fullscreen-widget.ts';
-import { BOOLEAN_OPS, OPERATIONS, WORKBENCH, WORKBENCH_SCHEMA, workbenchStillColor } from '../lib/scenes/boolean-workbench.ts';
+import { BOOLEAN_OPS, OPERATIONS, WORKBENCH, WORKBENCH_SCHEMA, shapesOverlap, workbenchStillColor } from '../lib/scenes/boolean-workbench.ts';
 import { formatFixed } from '../lib/format.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/boolean-workbench.frag';
@@ -37,7 +37,8 @@ export default class BooleanWorkbench extends FullscreenWidget<typeof WORKBENCH_
     protected override stateChanged(): void {
         const op = OPERATIONS[this.state.op];
         this.result.textContent = `${op.call} = ${op.formula} · circle a at (${fixed2(this.state.ax)}, ${fixed2(this.state.ay)}) · box b at (${fixed2(this.state.bx)}, ${fixed2(this.state.by)})`;
-        this.honesty.textContent = `${op.label.kind}, L = ${op.label.lipschitz}: ${op.exactWhere}`;
+        const where = shapesOverlap(this.circleCentre, this.boxCentre) ? op.exactWhere.overlapping : op.exactWhere.apart;
+        this.honesty.textContent = `${op.label.kind}, L = ${op.label.lipschitz}: ${where}`;
     }
 
     protected uniforms() {

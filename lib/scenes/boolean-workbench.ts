@@ -19,21 +19,31 @@ export const WORKBENCH = {
     centreRange: { x: [-1.7, 1.7], y: [-1.0, 1.0] } as const,
 };
 
-type Operation = { combine: (a: number, b: number) => number; call: string; formula: string; label: FieldLabel; exactWhere: string };
+/** What the readout says about where the result is exact: one sentence with the shapes overlapping, one with them apart. */
+type Operation = { combine: (a: number, b: number) => number; call: string; formula: string; label: FieldLabel; exactWhere: { overlapping: string; apart: string } };
 
 /** The order here is the shader's u_op index. */
 export const OPERATIONS: Record<BooleanOp, Operation> = {
     union: {
         combine: opUnion, call: 'opUnion(a, b)', formula: 'min(a, b)', label: operatorLabels.opUnion,
-        exactWhere: 'exact outside the result, too small inside where the shapes overlap',
+        exactWhere: {
+            overlapping: 'exact outside the result, too small inside where the shapes overlap',
+            apart: 'exact everywhere here: the shapes are apart, so every point\'s nearest outline is its own shape\'s',
+        },
     },
     intersection: {
         combine: opIntersection, call: 'opIntersection(a, b)', formula: 'max(a, b)', label: operatorLabels.opIntersection,
-        exactWhere: 'exact inside the result, too small outside it, most of all beyond the corners where the outlines cross',
+        exactWhere: {
+            overlapping: 'exact inside the result, too small outside it, most of all beyond the corners where the outlines cross',
+            apart: 'the shapes are apart, so the result is empty: the field is positive everywhere and nothing is drawn',
+        },
     },
     subtraction: {
         combine: opSubtraction, call: 'opSubtraction(a, b)', formula: 'max(−a, b)', label: operatorLabels.opSubtraction,
-        exactWhere: 'exact inside the result, too small outside it near the bite',
+        exactWhere: {
+            overlapping: 'exact inside the result, too small outside it near the bite',
+            apart: 'exact everywhere here: the shapes are apart, so the circle bites nothing and the result is the whole box',
+        },
     },
 };
 
@@ -43,6 +53,15 @@ export function circleField(p: Vec2, centre: Vec2): number {
 
 export function boxField(p: Vec2, centre: Vec2): number {
     return sdBox2([p[0] - centre[0], p[1] - centre[1]], WORKBENCH.boxHalfSize);
+}
+
+/**
+ * Whether the circle and the box share area: the box's field at the circle's centre is less than the
+ * radius. Neither shape fits inside the other (the circle is taller than the box, the box's corners
+ * reach past the radius), so sharing area always means the outlines cross.
+ */
+export function shapesOverlap(a: Vec2, b: Vec2): boolean {
+    return boxField(a, b) < WORKBENCH.circleRadius;
 }
 
 export function workbenchField(p: Vec2, op: BooleanOp, a: Vec2, b: Vec2): number {

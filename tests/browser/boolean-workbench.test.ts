@@ -4,9 +4,9 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { waitForWidgets } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
-import { setWidgetState } from '../helpers/widgets.ts';
+import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, mouseDrag, widgetState } from '../helpers/plane.ts';
-import { BOOLEAN_OPS, WORKBENCH, boxField, circleField, workbenchField } from '../../lib/scenes/boolean-workbench.ts';
+import { BOOLEAN_OPS, WORKBENCH, boxField, circleField, shapesOverlap, workbenchField } from '../../lib/scenes/boolean-workbench.ts';
 import { planePoint } from '../../lib/plane.ts';
 import type { Vec2 } from '../../lib/vec.ts';
 
@@ -61,5 +61,44 @@ forEachBackend('Boolean workbench', 'levels/2-algebra.html', (session) => {
         assert.deepEqual([state.ax, state.ay], [-0.35, 0.1]);
         assert.ok(state.bx === 0.3 && Math.abs(Number(state.by) - 0) < 1e-9, JSON.stringify(state));
         assert.match(await session.page.locator(`[data-widget="${WIDGET}"] output`).first().textContent() ?? '', /box b at \(0\.30, 0\.00\)/);
+    });
+
+    test('dragged apart, the readout drops the crossing corners and the bite, as the GPU picture does', async () => {
+        await session.page.reload();
+        await waitForWidgets(session.page);
+        const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
+        const honesty = figure.locator('output').nth(1);
+        /** Pixels inside the result, the circle and the box in the GPU's own field values. */
+        const insideCounts = async () => {
+            const raw = await renderRaw(session.page, WIDGET, 128, 64);
+            const count = (channel: number) => raw.data.filter((f, i) => i % 4 === channel && f < 0).length;
+            return { result: count(0), circle: count(1), box: count(2) };
+        };
+        const apart: Vec2 = [-1.4, 0.5];
+        await mouseDrag(session.page, WIDGET, [-0.35, 0.1], apart, WORKBENCH.halfHeight);
+        const state = await widgetState(session.page, WIDGET);
+        assert.equal(shapesOverlap([Number(state.ax), Number(state.ay)], [0.3, -0.1]), false, JSON.stringify(state));
+        await figure.getByLabel('intersection max(a, b)').check();
+        assert.equal((await insideCounts()).result, 0);
+        assert.match(await honesty.textContent() ?? '', /the result is empty/);
+        assert.doesNotMatch(await honesty.textContent() ?? '', /corners/);
+        await figure.getByLabel('subtraction max(−a, b)').check();
+        const bitten = await insideCounts();
+        assert.equal(bitten.result, bitten.box);
+        assert.match(await honesty.textContent() ?? '', /^bound, L = 1: exact everywhere here: .*the whole box/);
+        assert.doesNotMatch(await honesty.textContent() ?? '', /near the bite/);
+        await figure.getByLabel('union min(a, b)').check();
+        const joined = await insideCounts();
+        assert.equal(joined.result, joined.circle + joined.box);
+        assert.match(await honesty.textContent() ?? '', /^bound, L = 1: exact everywhere here/);
+
+        await mouseDrag(session.page, WIDGET, [Number(state.ax), Number(state.ay)], [0, 0], WORKBENCH.halfHeight);
+        await figure.getByLabel('intersection max(a, b)').check();
+        assert.ok((await insideCounts()).result > 0);
+        assert.match(await honesty.textContent() ?? '', /corners where the outlines cross/);
+        await figure.getByLabel('subtraction max(−a, b)').check();
+        const overlapping = await insideCounts();
+        assert.ok(overlapping.result < overlapping.box);
+        assert.match(await honesty.textContent() ?? '', /near the bite/);
     });
 });
