@@ -31,8 +31,10 @@ export default class DistanceProbe extends FullscreenWidget<typeof PROBE_SCHEMA>
     protected override stateChanged(): void {
         const f = probeField(this.probe, this.state.radius);
         const nearest = nearestOnCircle(this.probe, this.state.radius);
-        const where = f < 0 ? 'inside' : f > 0 ? 'outside' : 'on the circle';
-        this.value.textContent = `p = (${fixed3(this.state.px)}, ${fixed3(this.state.py)}) · f(p) = ${fixed3(f)}, ${where}`;
+        // The words follow the number shown: a value that shows as 0.000 is on the boundary.
+        const shown = fixed3(f);
+        const where = Number(shown) === 0 ? 'on the boundary' : f < 0 ? 'inside' : 'outside';
+        this.value.textContent = `p = (${fixed3(this.state.px)}, ${fixed3(this.state.py)}) · f(p) = ${shown}, ${where}`;
         const length = Math.hypot(this.state.px - nearest[0], this.state.py - nearest[1]);
         this.ruler.textContent = `ruler to (${fixed3(nearest[0])}, ${fixed3(nearest[1])}): length ${fixed3(length)}`;
     }

@@ -108,6 +108,19 @@ forEachBackend('distance probe', 'levels/1-distance.html', (session) => {
         await slider.focus();
         await session.page.keyboard.press('End');
         assert.equal((await widgetState(session.page, WIDGET)).radius, 1);
-        assert.match(await session.page.locator(`[data-widget="${WIDGET}"] output`).first().textContent() ?? '', /f\(p\) = 0\.000, on the circle/);
+        assert.match(await session.page.locator(`[data-widget="${WIDGET}"] output`).first().textContent() ?? '', /f\(p\) = 0\.000, on the boundary/);
+    });
+
+    test('a probe moved by keys onto the rim reads "on the boundary", and one step in reads inside, as the twin says', async () => {
+        await setWidgetState(session.page, WIDGET, { px: 0.64, py: 0, radius: 0.6 });
+        await session.page.locator(`[data-widget="${WIDGET}"] canvas`).focus();
+        const readout = session.page.locator(`[data-widget="${WIDGET}"] output`).first();
+        for (const [presses, expected] of [[2, /f\(p\) = 0\.000, on the boundary$/], [1, /f\(p\) = -0\.020, inside$/]] as const) {
+            for (let i = 0; i < presses; i++) await session.page.keyboard.press('ArrowLeft');
+            const state = await widgetState(session.page, WIDGET);
+            const f = probeField([Number(state.px), Number(state.py)], 0.6);
+            assert.equal(f.toFixed(3).replace(/^-0\.000$/, '0.000') === '0.000', presses === 2, `twin f = ${f}`);
+            assert.match(await readout.textContent() ?? '', expected, `twin f = ${f}`);
+        }
     });
 });
