@@ -18,9 +18,10 @@ export default class FieldSlicer extends FullscreenWidget<typeof SLICER_SCHEMA> 
 
     protected override stateChanged(): void {
         const radius = sliceRadius(this.state.sliceZ);
-        this.readout.textContent = radius === null
-            ? 'slice: empty — the plane has passed the pole'
-            : `slice: a circle of radius ${radius.toFixed(3)}`;
+        // At the pole the circle has shrunk to the one point the picture still draws as a dot.
+        if (radius === null) this.readout.textContent = 'slice: empty — the plane has passed the pole';
+        else if (radius.toFixed(3) === '0.000') this.readout.textContent = 'slice: a single point — the plane touches the pole';
+        else this.readout.textContent = `slice: a circle of radius ${radius.toFixed(3)}`;
     }
 
     protected override defines() {

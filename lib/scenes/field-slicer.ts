@@ -10,8 +10,8 @@ import { formatFixed } from '../format.ts';
 
 export const SLICER = {
     radius: 0.7,
-    eye: [2.3, 1.5, 3.1] as Vec3,
-    focal: 2.6,
+    eye: [3.22, 2.1, 4.34] as Vec3,
+    focal: 2.7,
     sliceHalfSize: 1.2,
     march: { maxSteps: 64, epsilon: 1e-3, far: 10 } satisfies MarchOptions,
 };

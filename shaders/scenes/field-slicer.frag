@@ -10,8 +10,8 @@ uniform float u_sliceZ;
 out vec4 fragColor;
 
 const float RADIUS = 0.7;
-const vec3 EYE = vec3(2.3, 1.5, 3.1);
-const float FOCAL = 2.6;
+const vec3 EYE = vec3(3.22, 2.1, 4.34); // far enough back that the plane stays in its panel at z = ±1
+const float FOCAL = 2.7;
 const float SLICE_HALF_SIZE = 1.2; // the slice shows x and y in [-1.2, 1.2]
 
 // The 3D view marches the sphere with everything in front of the plane removed (max is Level 2's

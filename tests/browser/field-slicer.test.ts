@@ -7,7 +7,7 @@ import type { Page } from 'playwright-core';
 import { waitForWidgets } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
-import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
+import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { SLICER, type SlicerPixel, slicerPixel, slicerViewMap } from '../../lib/scenes/field-slicer.ts';
 import { type MarchResult, raymarch } from '../../lib/march.ts';
 import { sdSphere } from '../../lib/sdf.ts';
@@ -123,5 +123,49 @@ forEachBackend('field slicer', 'levels/3-march.html', (session) => {
         });
         assert.equal(message.state, 'error');
         assert.match(message.text ?? '', /^shaders\/scenes\/field-slicer\.frag:\d+: error: 'missingName' : undeclared identifier/);
+    });
+
+    test('at the pole the readout names the single point the slice still draws, and past it nothing', async () => {
+        await session.page.reload();
+        await waitForWidgets(session.page);
+        const slider = session.page.locator('[data-widget="field-slicer"] input[type="range"]');
+        const readout = session.page.locator('[data-widget="field-slicer"] output');
+        await slider.focus();
+        await session.page.keyboard.press('End');
+        for (const [presses, z, words] of [[30, 0.7, /^slice: a single point/], [1, 0.69, /^slice: a circle of radius 0\.118$/], [1, 0.68, /radius 0\.166$/]] as const) {
+            for (let i = 0; i < presses; i++) await session.page.keyboard.press('ArrowLeft');
+            const raw = await renderRaw(session.page, 'field-slicer', 128, 64);
+            const slice = raw.data.filter((_, i) => i % 4 === 0 && raw.data[i + 3] === 1);
+            // The slice panel's pixels are 2.4 / 64 field units: the smallest value says how close the outline comes.
+            const nearest = Math.min(...slice.map(Math.abs));
+            assert.match(await readout.textContent() ?? '', words, `z = ${z}`);
+            if (z === 0.7) assert.ok(nearest < 0.5 * 2.4 / 64 && slice.every((f) => f >= 0), `z = ${z}: nearest ${nearest}`);
+            else assert.ok(slice.some((f) => f < 0), `z = ${z}: no pixel inside`);
+        }
+    });
+
+    test('at both ends of the slider the plane stays inside the 3D panel, whose rim keeps the background', async () => {
+        await session.page.reload();
+        await waitForWidgets(session.page);
+        const slider = session.page.locator('[data-widget="field-slicer"] input[type="range"]');
+        await slider.focus();
+        for (const [key, size] of [['Home', [192, 96]], ['End', [192, 96]], ['Home', [100, 160]], ['End', [100, 160]]] as const) {
+            await session.page.keyboard.press(key);
+            const [width, height] = size;
+            const image = await renderWidget(session.page, 'field-slicer', width, height);
+            const wide = width >= 1.5 * height;
+            // The view panel in image rows (top-down): the left half when wide, the top half when stacked.
+            const [panelWidth, panelHeight] = wide ? [width / 2, height] : [width, height / 2];
+            let touched = 0;
+            for (let y = 0; y < panelHeight - 1; y++) {
+                for (let x = 0; x < panelWidth - 1; x++) {
+                    if (x > 1 && y > 1 && x < panelWidth - 3 && y < panelHeight - 3) continue;
+                    const i = (y * width + x) * 4;
+                    const [r, g, b] = image.data.slice(i, i + 3);
+                    if (Math.abs(r - 14) > 3 || Math.abs(g - 16) > 3 || Math.abs(b - 21) > 3) touched++;
+                }
+            }
+            assert.equal(touched, 0, `${key} at ${width}×${height}: the plane reaches the panel's rim at ${touched} pixels`);
+        }
     });
 });
