@@ -7,6 +7,7 @@ import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/lipschitz-promise.frag';
 import { addReadout } from './parts/knobs.ts';
 import type { DragPoints } from './parts/drag-points.ts';
+import { PointLabels } from './parts/point-labels.ts';
 
 const fixed3 = formatFixed(3);
 
@@ -14,6 +15,7 @@ export default class LipschitzPromise extends FullscreenWidget<typeof PROMISE_SC
     private readonly values: HTMLOutputElement;
     private readonly promise: HTMLOutputElement;
     private readonly drag: DragPoints;
+    private readonly names: PointLabels;
 
     constructor(figure: HTMLElement) {
         super(figure, scene, PROMISE_SCHEMA);
@@ -23,6 +25,7 @@ export default class LipschitzPromise extends FullscreenWidget<typeof PROMISE_SC
             { name: 'the probe p', get: () => this.p, set: ([px, py]) => this.set({ px, py }) },
             { name: 'the probe q', get: () => this.q, set: ([qx, qy]) => this.set({ qx, qy }) },
         ]);
+        this.names = new PointLabels(this.parts.stage, ['p', 'q'], PROMISE.halfHeight);
     }
 
     private get p(): Vec2 {
@@ -37,9 +40,11 @@ export default class LipschitzPromise extends FullscreenWidget<typeof PROMISE_SC
         this.values.textContent = `f(p) = ${fixed3(promiseField(this.p))} · f(q) = ${fixed3(promiseField(this.q))}`;
         const { change, distance } = promiseSides(this.p, this.q);
         this.promise.textContent = `|f(p) − f(q)| = ${fixed3(change)} ${change <= distance ? '≤' : '>'} |p − q| = ${fixed3(distance)}`;
+        this.names.place([this.p, this.q]);
     }
 
     protected uniforms() {
+        this.names.place([this.p, this.q]); // again at every draw, which a resize also asks for
         return { u_p: this.p, u_q: this.q, u_ringed: this.drag.ringed };
     }
 

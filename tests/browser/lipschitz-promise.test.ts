@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { waitForWidgets } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
-import { compareChannel, mouseDrag, widgetState } from '../helpers/plane.ts';
+import { compareChannel, mouseDrag, pagePoint, widgetState } from '../helpers/plane.ts';
 import { PROMISE, promiseField, promiseSides } from '../../lib/scenes/lipschitz-promise.ts';
 import { planePixel, planePoint } from '../../lib/plane.ts';
 import type { Vec2 } from '../../lib/vec.ts';
@@ -70,5 +70,22 @@ forEachBackend('Lipschitz promise', 'levels/1-distance.html', (session) => {
         const state = await widgetState(session.page, WIDGET);
         assert.ok(Math.abs(Number(state.px) + 0.98) < 1e-9 && state.py === 0.5, JSON.stringify(state));
         assert.ok(state.qx === 1 && Math.abs(Number(state.qy) + 0.54) < 1e-9, JSON.stringify(state));
+    });
+
+    test('the picture names its probes p and q beside them, and the names follow a drag', async () => {
+        await session.page.reload();
+        await waitForWidgets(session.page);
+        const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
+        const state = await widgetState(session.page, WIDGET);
+        const target: Vec2 = [-1.1, -0.7];
+        await mouseDrag(session.page, WIDGET, [Number(state.qx), Number(state.qy)], target, PROMISE.halfHeight);
+        const moved = await widgetState(session.page, WIDGET);
+        for (const [name, point] of [['p', [moved.px, moved.py]], ['q', [moved.qx, moved.qy]]] as const) {
+            const label = figure.locator('.point-label', { hasText: new RegExp(`^${name}$`) });
+            const box = (await label.boundingBox())!;
+            const [x, y] = await pagePoint(session.page, WIDGET, [Number(point[0]), Number(point[1])], PROMISE.halfHeight);
+            // Just above and to the right of its point: close, and clear of the handle's own disc.
+            assert.ok(box.x > x && box.x < x + 20 && box.y + box.height < y + 2 && box.y + box.height > y - 30, `${name} at ${JSON.stringify(box)}, its point at (${x}, ${y})`);
+        }
     });
 });
