@@ -27,6 +27,8 @@ export default class Hero extends FullscreenWidget<typeof HERO_SCHEMA> {
         // Pausing holds the moment on screen; playing goes on from the moment held.
         this.playButton = addButton(this.parts.knobs, '', () => this.set({ paused: !this.state.paused, time: this.moment() }));
         this.slider = this.bindSlider('time');
+        // A moment picked on the slider stays on screen: moving it pauses.
+        this.slider.input.addEventListener('input', () => this.set({ paused: true }));
         this.note = addReadout(this.parts.knobs, 'why the picture is still');
         // A reader who asked the system for less motion gets a still picture; Play still works.
         if (this.reducedMotion.matches) this.state = { ...this.state, paused: true };
@@ -51,6 +53,11 @@ export default class Hero extends FullscreenWidget<typeof HERO_SCHEMA> {
     moment(): number {
         if (this.state.paused) return this.state.time;
         return (this.state.time + (performance.now() - this.playedFrom) / 1000) % HERO.period;
+    }
+
+    /** What a permalink saves: the moment on screen, so the link opens on what the reader saw. */
+    shownState() {
+        return { ...this.state, time: this.moment() };
     }
 
     protected override stateChanged(): void {

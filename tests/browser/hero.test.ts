@@ -182,4 +182,53 @@ forEachBackend('landing hero', 'index.html', (session) => {
         assert.ok(Math.abs((await heroState(session.page)).time - 0.5) < 1e-9);
         assert.match(await session.page.locator('[data-widget="hero"] .knob-label').textContent() ?? '', /^time = 0\.5 s$/);
     });
+
+    test('moving the time slider while it plays pauses on the moment picked, and End shows the loop\'s end, 24.0 s', async () => {
+        await setWidgetState(session.page, 'hero', { paused: false, time: 3 });
+        const slider = session.page.locator('[data-widget="hero"] input[type="range"]');
+        const label = session.page.locator('[data-widget="hero"] .knob-label');
+        await slider.scrollIntoViewIfNeeded();
+        const box = (await slider.boundingBox())!;
+        await session.page.mouse.move(box.x + box.width * 0.3, box.y + box.height / 2);
+        await session.page.mouse.down();
+        await session.page.mouse.move(box.x + box.width * 0.5, box.y + box.height / 2, { steps: 6 });
+        await session.page.mouse.up();
+        const picked = await heroState(session.page);
+        assert.equal(picked.paused, true);
+        assert.ok(Math.abs(picked.time - 12) < 0.5, `picked ${picked.time}`);
+        await session.page.waitForTimeout(400);
+        assert.equal(await heroMoment(session.page), picked.time, 'the picked moment ran away');
+        assert.equal(await label.textContent(), `time = ${picked.time.toFixed(1)} s`);
+
+        await setWidgetState(session.page, 'hero', { paused: false, time: 3 });
+        await slider.focus();
+        await session.page.keyboard.press('End');
+        assert.deepEqual(await heroState(session.page), { paused: true, time: HERO.period });
+        await session.page.waitForTimeout(300);
+        assert.equal(await label.textContent(), 'time = 24.0 s');
+        // The end of the loop is its start: the same picture as 0.0 s.
+        const end = await renderWidget(session.page, 'hero', 96, 48);
+        await setWidgetState(session.page, 'hero', { paused: true, time: 0 });
+        const start = await renderWidget(session.page, 'hero', 96, 48);
+        assert.equal(compareImages(end, start, { channel: 0, outlierShare: 0 }).outliers, 0);
+    });
+
+    test('Copy link while it plays saves the moment on screen, and the link opens there', async () => {
+        await setWidgetState(session.page, 'hero', { paused: false, time: 3 });
+        await session.page.waitForTimeout(1200);
+        const before = await heroMoment(session.page);
+        await session.page.locator('[data-widget="hero"]').getByRole('button', { name: 'Copy link' }).click();
+        const after = await heroMoment(session.page);
+        const hash = await session.page.evaluate(() => decodeURIComponent(location.hash));
+        const saved = Number(new URLSearchParams(hash.split('?')[1]).get('time'));
+        assert.ok(saved >= before - 1e-3 && saved <= after + 1e-3 && saved > 3.5, `saved ${saved}, on screen ${before}…${after}`);
+        const { page: opened, problems } = await openPage(session.browser, await session.page.evaluate(() => location.href));
+        await waitForWidgets(opened);
+        const state = await heroState(opened);
+        assert.equal(state.paused, false);
+        assert.ok(Math.abs(state.time - saved) < 1e-3, JSON.stringify(state));
+        assert.deepEqual(problems.console, []);
+        await opened.close();
+        await setWidgetState(session.page, 'hero', { paused: true });
+    });
 });

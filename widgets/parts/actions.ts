@@ -7,6 +7,8 @@ type Shareable<S extends Schema> = {
     figure: HTMLElement;
     schema: S;
     state: StateOf<S>;
+    /** The state as the reader sees it now, where it runs ahead of `state` (an animation playing). */
+    shownState?(): StateOf<S>;
     parts: { knobs: HTMLElement };
     snapshot(use: (canvas: HTMLCanvasElement) => void): void;
 };
@@ -21,7 +23,7 @@ export function readPermalink<S extends Schema>(figure: HTMLElement, schema: S):
 }
 
 export function permalink<S extends Schema>(widget: Shareable<S>): string {
-    const query = encodeState(widget.schema, widget.state);
+    const query = encodeState(widget.schema, widget.shownState?.() ?? widget.state);
     const url = new URL(location.href);
     url.hash = `${widget.figure.dataset.widget}${query ? `?${query}` : ''}`;
     return url.href;
