@@ -4,7 +4,6 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
-import { PNG } from 'pngjs';
 import { waitForWidgets } from '../helpers/browser.ts';
 import { assertGolden, forEachBackend } from '../helpers/suite.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
@@ -37,11 +36,16 @@ function twinMarch(view: Pick<StepperView, 'plane' | 'origin' | 'angle' | 'optio
     return raymarch(sliceField(view.plane), view.origin, rayDirection2(view.angle), view.options);
 }
 
-/** The stage as a reader sees it (WebGL picture and drawing layer), after the next frame. */
+/** The stage as the widget composes it (WebGL picture and drawing layer), what Save PNG writes: top-down RGBA8. */
 async function stageImage(page: Page) {
-    await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
-    const png = PNG.sync.read(await page.locator('[data-widget="sphere-stepper"] .stage').screenshot());
-    return { width: png.width, height: png.height, data: new Uint8Array(png.data) };
+    const { width, height, data } = await page.evaluate(() => new Promise<{ width: number; height: number; data: number[] }>((resolve) => {
+        const figure = document.querySelector<HTMLElement>('figure[data-widget="sphere-stepper"]')!;
+        window.signedDistance.widgets.get(figure)!.snapshot((canvas) => {
+            const pixels = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height);
+            resolve({ width: canvas.width, height: canvas.height, data: Array.from(pixels.data) });
+        });
+    }));
+    return { width, height, data: Uint8Array.from(data) };
 }
 
 forEachBackend('sphere-trace stepper', 'levels/3-march.html', (session) => {

@@ -78,6 +78,17 @@ export class StepperOverlay {
         dot(context, start, 7, '#ffffff', '#0e1117');
     }
 
+    /** The picture under this layer with the layer drawn over it, on a new canvas of the picture's size. */
+    composite(picture: HTMLCanvasElement): HTMLCanvasElement {
+        const canvas = element('canvas');
+        canvas.width = picture.width;
+        canvas.height = picture.height;
+        const context = canvas.getContext('2d');
+        context?.drawImage(picture, 0, 0);
+        context?.drawImage(this.canvas, 0, 0, picture.width, picture.height);
+        return canvas;
+    }
+
     private planePoint(event: PointerEvent): Vec2 {
         const { offset, size } = pointerOffset(this.canvas, event);
         return stepperPoint([offset[0], size[1] - offset[1]], size);
