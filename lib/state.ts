@@ -67,9 +67,14 @@ export function encodeState<S extends Schema>(schema: S, state: StateOf<S>): str
     for (const [key, field] of Object.entries(schema)) {
         const value = (state as Record<string, unknown>)[key];
         if (value === field.default) continue;
-        params.set(key, typeof value === 'number' ? String(Number(value.toPrecision(6))) : typeof value === 'boolean' ? (value ? '1' : '0') : String(value));
+        params.set(key, typeof value === 'number' ? formatLinkNumber(value, field as NumberField) : typeof value === 'boolean' ? (value ? '1' : '0') : String(value));
     }
     return params.toString();
+}
+
+/** Enough digits to restore the value exactly as seen (15 significant); a hair from zero, against the field's range, is zero. */
+function formatLinkNumber(value: number, field: NumberField): string {
+    return Math.abs(value) < 1e-12 * (field.max - field.min) ? '0' : String(Number(value.toPrecision(15)));
 }
 
 /** Reads what encodeState wrote; anything malformed falls back to that field's default. */

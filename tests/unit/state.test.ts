@@ -26,6 +26,14 @@ describe('widget state', () => {
         assert.deepEqual({ ...defaultState(schema), ...decodeState(schema, text) }, state);
     });
 
+    test('a permalink writes a hair from zero as zero and keeps fifteen significant digits', () => {
+        const state = { ...defaultState(schema), z: -1.99493e-17 };
+        assert.equal(encodeState(schema, state), 'z=0');
+        const precise = { ...defaultState(schema), z: 0.12345678901234567 };
+        assert.equal(encodeState(schema, precise), 'z=0.123456789012346');
+        assert.ok(Math.abs((decodeState(schema, encodeState(schema, precise)).z ?? 0) - precise.z) < 1e-15);
+    });
+
     test('garbage, NaN, huge numbers and markup in a permalink give defaults or clamped values, never an error', () => {
         assert.deepEqual(decodeState(schema, 'z=NaN&steps=1e999&cost=<script>&view=%E0%A4%A'), { z: 0.3, steps: 64, cost: false, view: 'sign' });
         assert.deepEqual(decodeState(schema, 'z=1e300&steps=-5'), { z: 1, steps: 0 });
