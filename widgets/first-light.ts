@@ -8,7 +8,8 @@ import { MARCH_KEYS, marchDefines, marchOptionsOf } from '../lib/march-knobs.ts'
 import { viridis } from '../lib/color.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/first-light.frag';
-import { type SharedRay, sharedRayOf } from './parts/shared-ray.ts';
+import { type SharedRay, knobsOf, linkSetsKnobs, sharedRayOf } from './parts/shared-ray.ts';
+import { fieldDefines } from '../lib/scenes/blob.ts';
 import { CostLegend } from './parts/cost-legend.ts';
 import { element } from './parts/figure.ts';
 import { SHIFT_FACTOR, arrowDirection, pointerOffset } from './parts/input.ts';
@@ -23,6 +24,7 @@ export default class FirstLight extends FullscreenWidget<typeof FIRST_LIGHT_SCHE
     constructor(figure: HTMLElement) {
         super(figure, scene, FIRST_LIGHT_SCHEMA);
         this.shared = sharedRayOf(document);
+        this.state = { ...this.state, ...this.shared.joinKnobs(knobsOf(this.state), linkSetsKnobs(figure, FIRST_LIGHT_SCHEMA), 'first-light') };
         const switches = element('div', 'first-light-switches');
         this.parts.knobs.append(switches);
         this.bindToggle('stepCost', switches);
@@ -35,7 +37,8 @@ export default class FirstLight extends FullscreenWidget<typeof FIRST_LIGHT_SCHE
         canvas.setAttribute('aria-label', 'First light: click a pixel, or use the arrow keys, to show its ray in the stepper');
         canvas.addEventListener('click', (event) => this.pickAt(event));
         canvas.addEventListener('keydown', (event) => this.keyDown(event));
-        this.shared.subscribe(() => {
+        this.shared.subscribe(({ source, what }) => {
+            if (what === 'knobs') return source === 'first-light' ? undefined : this.set(this.shared.knobs ?? {});
             this.showCamera();
             this.invalidate();
         });
@@ -48,6 +51,7 @@ export default class FirstLight extends FullscreenWidget<typeof FIRST_LIGHT_SCHE
     }
 
     protected override stateChanged(): void {
+        this.shared.setKnobs(knobsOf(this.state), 'first-light');
         this.legend.show(this.state.stepCost, this.state.maxSteps);
     }
 
@@ -55,8 +59,7 @@ export default class FirstLight extends FullscreenWidget<typeof FIRST_LIGHT_SCHE
         return {
             ...marchDefines(marchOptionsOf(this.state)),
             STEP_COST_VIEW: this.state.stepCost,
-            FIELD_OVERESTIMATE: this.state.field === 'overestimate',
-            FIELD_TIMID: this.state.field === 'timid',
+            ...fieldDefines(this.state.field),
         };
     }
 

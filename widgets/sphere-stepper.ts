@@ -4,13 +4,13 @@
 import { FullscreenWidget } from './base/fullscreen-widget.ts';
 import { type MarchOptions, type MarchResult, raymarch } from '../lib/march.ts';
 import { MARCH_KEYS, marchDefines, marchOptionsOf } from '../lib/march-knobs.ts';
-import { planeTilt, sliceField } from '../lib/scenes/blob.ts';
+import { fieldDefines, firstLightField, planeTilt, sliceField } from '../lib/scenes/blob.ts';
 import { STEPPER_SCHEMA, type PlaneRay, rayDirection2, stepperPixelSize, stepperPoint } from '../lib/scenes/sphere-stepper.ts';
 import { distanceColor } from '../lib/color.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/sphere-stepper.frag';
 import { addButton } from './parts/knobs.ts';
-import { type SharedRay, sharedRayOf } from './parts/shared-ray.ts';
+import { type SharedRay, knobsOf, linkSetsKnobs, sharedRayOf } from './parts/shared-ray.ts';
 import { StepperOverlay, type Visit } from './parts/stepper-overlay.ts';
 import { ConvergencePlot } from './parts/convergence-plot.ts';
 import { element } from './parts/figure.ts';
@@ -37,6 +37,7 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
     constructor(figure: HTMLElement) {
         super(figure, scene, STEPPER_SCHEMA);
         this.shared = sharedRayOf(document);
+        this.state = { ...this.state, ...this.shared.joinKnobs(knobsOf(this.state), linkSetsKnobs(figure, STEPPER_SCHEMA), 'stepper') };
         this.overlay = new StepperOverlay(this.parts.stage, {
             ray: () => this.planeRay,
             onRay: (ray) => this.set({ originX: ray.origin[0], originY: ray.origin[1], angle: ray.angle }),
@@ -50,11 +51,13 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
         this.status.setAttribute('aria-live', 'polite');
         controls.append(this.counter, this.status);
         this.parts.knobs.append(controls);
+        this.bindChoice('field', this.parts.knobs, 'select');
         for (const key of MARCH_KEYS) this.bindSlider(key);
         this.parts.knobs.append(this.planeNote);
         const plotHost = document.querySelector<HTMLElement>('[data-plot="sphere-stepper-convergence"]');
         this.plot = plotHost ? new ConvergencePlot(plotHost) : null;
-        this.shared.subscribe(({ source }) => {
+        this.shared.subscribe(({ source, what }) => {
+            if (what === 'knobs') return source === 'stepper' ? undefined : this.set(this.shared.knobs ?? {});
             if (source === 'stepper') return this.stateChanged();
             this.applyingShared = true;
             const { origin, angle } = this.shared.ray;
@@ -83,6 +86,7 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
     }
 
     protected override stateChanged(): void {
+        this.shared.setKnobs(knobsOf(this.state), 'stepper');
         const ray = this.planeRay;
         const sharedRay = this.shared.ray;
         if (!this.applyingShared && (ray.origin[0] !== sharedRay.origin[0] || ray.origin[1] !== sharedRay.origin[1] || ray.angle !== sharedRay.angle)) {
@@ -90,7 +94,7 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
             return;
         }
         const visits: Visit[] = [];
-        const field = sliceField(this.shared.plane);
+        const field = this.field;
         const result = raymarch(field, ray.origin, rayDirection2(ray.angle), this.marchOptions, (t, d) => visits.push({ t, d }));
         this.marched = { result, visits };
         this.shown = visits.length;
@@ -105,8 +109,13 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
         this.invalidate();
     }
 
+    /** The field on the slice, switched as first light's is. */
+    private get field(): (q: Vec2) => number {
+        return sliceField(this.shared.plane, firstLightField(this.state.field));
+    }
+
     protected override defines() {
-        return marchDefines(this.marchOptions);
+        return { ...marchDefines(this.marchOptions), ...fieldDefines(this.state.field) };
     }
 
     protected override animating(): boolean {
@@ -124,7 +133,7 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
 
     /** Without WebGL2: the slice's distance picture from the twin, with the drawing layer over it as usual. */
     protected override stillColor(fragCoord: Vec2, resolution: Vec2) {
-        return distanceColor(sliceField(this.shared.plane)(stepperPoint(fragCoord, resolution)), stepperPixelSize(resolution));
+        return distanceColor(this.field(stepperPoint(fragCoord, resolution)), stepperPixelSize(resolution));
     }
 
     protected override drawOverlay(): void {

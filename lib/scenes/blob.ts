@@ -24,6 +24,34 @@ export function blobField(p: Vec3): number {
     return opSmoothUnion(opSmoothUnion(big, back, 0.35), small, 0.35);
 }
 
+/** The "only a bound" box's switches (shaders/fields/blobFieldSwitched.glsl): the true field, or one scaled past or far below it. */
+export const FIELD_SCALE = {
+    /** FIELD_OVERESTIMATE: the field scaled past L = 1, so leaps overshoot. */
+    overestimate: 1.8,
+    /** FIELD_TIMID: a bound far below the true distance, so the march runs out of steps. */
+    timid: 0.1,
+};
+
+export type FieldMode = 'true' | 'overestimate' | 'timid';
+
+export const FIELD_MODES: readonly FieldMode[] = ['true', 'overestimate', 'timid'];
+
+export function firstLightField(mode: FieldMode): (p: Vec3) => number {
+    const factor = mode === 'overestimate' ? FIELD_SCALE.overestimate : mode === 'timid' ? FIELD_SCALE.timid : 1;
+    return (p) => factor * blobField(p);
+}
+
+/** The defines that switch the GLSL field as firstLightField(mode) does. */
+export function fieldDefines(mode: FieldMode): { FIELD_OVERESTIMATE: boolean; FIELD_TIMID: boolean } {
+    return { FIELD_OVERESTIMATE: mode === 'overestimate', FIELD_TIMID: mode === 'timid' };
+}
+
+/** The field knob both Level 3 showpieces share. */
+export const FIELD_CHOICE = {
+    kind: 'choice', options: FIELD_MODES, default: 'true' as FieldMode, label: 'field',
+    optionLabels: { true: 'the true field (L = 1)', overestimate: 'overestimating: 1.8 × the field', timid: 'timid bound: 0.1 × the field' },
+} as const;
+
 /** A plane through `origin` with orthonormal in-plane axes: 2D point q is origin + q.x·axisX + q.y·axisY. */
 export type SlicePlane = { origin: Vec3; axisX: Vec3; axisY: Vec3 };
 
@@ -44,9 +72,9 @@ export function planeCoordinates(plane: SlicePlane, p: Vec3): Vec2 {
     return [dot(offset, plane.axisX), dot(offset, plane.axisY)];
 }
 
-/** The field on the plane: in the horizontal slice, exactly the smooth union of the three circles. */
-export function sliceField(plane: SlicePlane): (q: Vec2) => number {
-    return (q) => blobField(planePoint(plane, q));
+/** The field on the plane: in the horizontal slice, the true field is exactly the smooth union of the three circles. */
+export function sliceField(plane: SlicePlane, field: (p: Vec3) => number = blobField): (q: Vec2) => number {
+    return (q) => field(planePoint(plane, q));
 }
 
 /** The tilt of a plane from the horizontal, in radians. */

@@ -2,25 +2,15 @@
 // failure switches, so tests can say what every pixel of first light must be.
 import { pinholeRay } from '../camera.ts';
 import { type Vec2, type Vec3, cross, normalize } from '../vec.ts';
-import { blobField } from './blob.ts';
+import { FIELD_CHOICE } from './blob.ts';
 import type { Schema } from '../state.ts';
 import { marchSchema } from '../march-knobs.ts';
 import { STEPPER } from './sphere-stepper.ts';
 
-export const FIRST_LIGHT = {
-    focal: 1.8,
-    /** FIELD_OVERESTIMATE: the field scaled past L = 1, so leaps overshoot. */
-    overestimate: 1.8,
-    /** FIELD_TIMID: a bound far below the true distance, so the march runs out of steps. */
-    timid: 0.1,
-};
+export const FIRST_LIGHT = { focal: 1.8 };
 
-export type FieldMode = 'true' | 'overestimate' | 'timid';
-
-export function firstLightField(mode: FieldMode): (p: Vec3) => number {
-    const factor = mode === 'overestimate' ? FIRST_LIGHT.overestimate : mode === 'timid' ? FIRST_LIGHT.timid : 1;
-    return (p) => factor * blobField(p);
-}
+// The field switches live with the blob: the stepper marches the same switched field.
+export { FIELD_MODES, type FieldMode, firstLightField } from './blob.ts';
 
 /** A pinhole camera: where it stands and which way it looks (never straight up or down). */
 export type Camera = { eye: Vec3; forward: Vec3 };
@@ -40,14 +30,9 @@ export function cameraRay(camera: Camera, uv: Vec2): Vec3 {
     return pinholeRay(camera.forward, uv, FIRST_LIGHT.focal);
 }
 
-export const FIELD_MODES: readonly FieldMode[] = ['true', 'overestimate', 'timid'];
-
 /** Both Level 3 showpieces march the same scene, so first light starts from the stepper's knobs. */
 export const FIRST_LIGHT_SCHEMA = {
     stepCost: { kind: 'boolean', default: false, label: 'step-cost view' },
-    field: {
-        kind: 'choice', options: FIELD_MODES, default: 'true' as FieldMode, label: 'field',
-        optionLabels: { true: 'the true field (L = 1)', overestimate: 'overestimating: 1.8 × the field', timid: 'timid bound: 0.1 × the field' },
-    },
+    field: FIELD_CHOICE,
     ...marchSchema(STEPPER.march),
 } satisfies Schema;

@@ -4,6 +4,7 @@ import type { MarchOptions } from '../march.ts';
 import type { Vec2 } from '../vec.ts';
 import type { Schema } from '../state.ts';
 import { marchSchema } from '../march-knobs.ts';
+import { FIELD_CHOICE } from './blob.ts';
 
 export const STEPPER = {
     /** The picture is centred here in plane coordinates; the shorter side spans 2·halfHeight. */
@@ -48,5 +49,6 @@ export const STEPPER_SCHEMA = {
     originX: { kind: 'number', min: x[0], max: x[1], default: STEPPER.defaultRay.origin[0] },
     originY: { kind: 'number', min: y[0], max: y[1], default: STEPPER.defaultRay.origin[1] },
     angle: { kind: 'number', min: -Math.PI, max: Math.PI, default: STEPPER.defaultRay.angle },
+    field: FIELD_CHOICE,
     ...marchSchema(STEPPER.march),
 } satisfies Schema;

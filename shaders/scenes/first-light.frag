@@ -3,7 +3,7 @@
 // in 3D, one march per pixel from the stepper's camera: white where a ray hits, black where it
 // escapes, orange-red where it ran out of steps. Twin: lib/scenes/first-light.ts.
 precision highp float;
-#include "../fields/blobField.glsl"
+#include "../fields/blobFieldSwitched.glsl"
 
 uniform vec2 u_resolution;
 uniform vec3 u_eye;
@@ -14,16 +14,8 @@ out vec4 fragColor;
 
 const float FOCAL = 1.8;
 
-// The failure switches of the "only a bound" box; the widget turns on at most one.
 float map(vec3 p) {
-    float d = blobField(p);
-#ifdef FIELD_OVERESTIMATE
-    d *= 1.8; // L = 1.8: leaps overshoot thin parts and edges
-#endif
-#ifdef FIELD_TIMID
-    d *= 0.1; // a bound far below the truth: leaps crawl
-#endif
-    return d;
+    return blobFieldSwitched(p);
 }
 
 #include "../march/raymarch.glsl"

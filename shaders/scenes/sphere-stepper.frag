@@ -3,7 +3,7 @@
 // scene cut by a slice plane, painted as a Level-1 distance picture, and the reader's ray marched
 // by the library's 2D raymarch() with its end point ringed. Twin: lib/scenes/sphere-stepper.ts.
 precision highp float;
-#include "../fields/blobField.glsl"
+#include "../fields/blobFieldSwitched.glsl"
 
 uniform vec2 u_resolution;
 // The slice plane: 2D point q is the 3D point u_planeOrigin + q.x·u_planeX + q.y·u_planeY.
@@ -18,9 +18,10 @@ out vec4 fragColor;
 const vec2 VIEW_CENTRE = vec2(-0.25, 0.0);
 const float VIEW_HALF_HEIGHT = 1.1;
 
-// In the horizontal plane y = 0.2 every sphere's formula is its circle's: the blob's slice.
+// In the horizontal plane y = 0.2 every sphere's formula is its circle's: the blob's slice, with
+// first light's field switch, so both figures march one field.
 float map(vec2 q) {
-    return blobField(u_planeOrigin + q.x * u_planeX + q.y * u_planeY);
+    return blobFieldSwitched(u_planeOrigin + q.x * u_planeX + q.y * u_planeY);
 }
 
 #include "../march/raymarch2.glsl"

@@ -8,7 +8,7 @@ import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
 import { type RawPixels, renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { MARCH_STATUS_BY_CODE, type MarchOptions, type MarchResult, raymarch } from '../../lib/march.ts';
-import { type Camera, type FieldMode, cameraRay, firstLightField, screenUv } from '../../lib/scenes/first-light.ts';
+import { type Camera, FIELD_MODES, type FieldMode, cameraRay, firstLightField, screenUv } from '../../lib/scenes/first-light.ts';
 import { STEPPER } from '../../lib/scenes/sphere-stepper.ts';
 import type { Vec2 } from '../../lib/vec.ts';
 
@@ -130,6 +130,51 @@ forEachBackend('first light', 'levels/3-march.html', (session) => {
         }
         const counts = pixels.map(([x, y]) => rawAt(raw, x, y).steps);
         assert.ok(Math.max(...counts) >= 3 * Math.min(...counts), `the pixels chosen span cheap and costly rays: ${counts}`);
+    });
+
+    test('the stepper marches first light’s field with its knobs: at picked hits, misses and out-of-steps pixels both give the same status, t and steps', async () => {
+        const [width, height] = [81, 41];
+        const seen = new Set<string>();
+        for (const field of FIELD_MODES) {
+            for (const maxSteps of [12, 40, 128]) {
+                await resetRay(session.page);
+                await setWidgetState(session.page, 'first-light', { ...DEFAULTS, field, maxSteps });
+                const raw = await renderRaw(session.page, 'first-light', width, height);
+                // Per status, the first pixels (every 7th column and row) whose four neighbours end the same way: no silhouette ties.
+                const chosen = new Map<string, Vec2[]>();
+                for (let y = 3; y < height - 3; y += 7) {
+                    for (let x = 3; x < width - 3; x += 7) {
+                        const here = rawAt(raw, x, y);
+                        const steady = [[1, 0], [-1, 0], [0, 1], [0, -1]].every(([dx, dy]) => rawAt(raw, x + dx, y + dy).status === here.status);
+                        const list = chosen.get(here.status) ?? [];
+                        if (steady && list.length < 2) chosen.set(here.status, [...list, [x, y]]);
+                    }
+                }
+                for (const [status, pixels] of chosen) {
+                    for (const [x, y] of pixels) {
+                        await pick(session.page, [x + 0.5, y + 0.5], [width, height]);
+                        const shared = await readShared(session.page);
+                        const gpu = rawAt(raw, x, y);
+                        const where = `${field}, MAX_STEPS ${maxSteps}, pixel (${x}, ${y}): stepper ${JSON.stringify(shared.stepper)}, first light ${JSON.stringify(gpu)}`;
+                        assert.equal(shared.options.maxSteps, maxSteps, 'the stepper took first light’s MAX_STEPS');
+                        assert.equal(shared.stepper.status, status, where);
+                        assert.equal(shared.stepper.steps, gpu.steps, where);
+                        assert.ok(Math.abs(shared.stepper.t - gpu.t) <= 1e-4 * (1 + gpu.t), where);
+                        seen.add(status);
+                    }
+                }
+            }
+        }
+        assert.deepEqual([...seen].sort(), ['hit', 'miss', 'out-of-steps'], 'hits, misses and exhausted rays were all picked');
+        // And the other way round: the stepper's knobs turn first light's.
+        await setWidgetState(session.page, 'sphere-stepper', { field: 'timid', maxSteps: 30 });
+        const firstLight = await session.page.evaluate(() => {
+            const figure = document.querySelector<HTMLElement>('figure[data-widget="first-light"]')!;
+            return (window.signedDistance.widgets.get(figure)! as unknown as { state: { field: string; maxSteps: number } }).state;
+        });
+        assert.equal(firstLight.field, 'timid');
+        assert.equal(firstLight.maxSteps, 30);
+        await setWidgetState(session.page, 'first-light', DEFAULTS);
     });
 
     test('a click on a pixel puts its ray into the stepper, which shows the tilted slice', async () => {

@@ -9,31 +9,31 @@ import { assertGolden, forEachBackend } from '../helpers/suite.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
 import { MARCH_STATUS_BY_CODE, type MarchOptions, type MarchResult, raymarch } from '../../lib/march.ts';
 import { raymarchAutoRelaxed, raymarchOverRelaxed } from '../../lib/march-relaxed.ts';
-import { type SlicePlane, sliceField } from '../../lib/scenes/blob.ts';
+import { type FieldMode, type SlicePlane, firstLightField, sliceField } from '../../lib/scenes/blob.ts';
 import { STEPPER, rayDirection2, stepperCanvasPoint, stepperPoint } from '../../lib/scenes/sphere-stepper.ts';
 
 const DEGREE = Math.PI / 180;
 
-type StepperView = { plane: SlicePlane; origin: [number, number]; angle: number; options: MarchOptions; result: MarchResult; shown: string; status: string };
+type StepperView = { plane: SlicePlane; field: FieldMode; origin: [number, number]; angle: number; options: MarchOptions; result: MarchResult; shown: string; status: string };
 
 /** What the stepper holds now: its plane, ray, knobs, the twin's march and the readouts. */
 function readStepper(page: Page): Promise<StepperView> {
     return page.evaluate(() => {
         const figure = document.querySelector<HTMLElement>('figure[data-widget="sphere-stepper"]')!;
         const widget = window.signedDistance.widgets.get(figure)! as unknown as {
-            state: { originX: number; originY: number; angle: number };
+            state: { originX: number; originY: number; angle: number; field: FieldMode };
             marchOptions: MarchOptions; march: { result: MarchResult }; shared: { plane: SlicePlane };
         };
         return {
-            plane: widget.shared.plane, origin: [widget.state.originX, widget.state.originY] as [number, number], angle: widget.state.angle,
+            plane: widget.shared.plane, field: widget.state.field, origin: [widget.state.originX, widget.state.originY] as [number, number], angle: widget.state.angle,
             options: widget.marchOptions, result: widget.march.result,
             shown: figure.querySelector('.stepper-counter')!.textContent ?? '', status: figure.querySelector('.stepper-status')!.textContent ?? '',
         };
     });
 }
 
-function twinMarch(view: Pick<StepperView, 'plane' | 'origin' | 'angle' | 'options'>): MarchResult {
-    return raymarch(sliceField(view.plane), view.origin, rayDirection2(view.angle), view.options);
+function twinMarch(view: Pick<StepperView, 'plane' | 'field' | 'origin' | 'angle' | 'options'>): MarchResult {
+    return raymarch(sliceField(view.plane, firstLightField(view.field)), view.origin, rayDirection2(view.angle), view.options);
 }
 
 /** The stage as the widget composes it (WebGL picture and drawing layer), what Save PNG writes: top-down RGBA8. */
@@ -49,7 +49,7 @@ async function stageImage(page: Page) {
 }
 
 forEachBackend('sphere-trace stepper', 'levels/3-march.html', (session) => {
-    const rays: [string, Record<string, number>][] = [
+    const rays: [string, Record<string, number | string>][] = [
         ['the default ray', {}],
         ['a head-on ray', { angle: -4.76 * DEGREE }],
         ['a grazing ray', { angle: -22.45 * DEGREE }],
@@ -57,10 +57,12 @@ forEachBackend('sphere-trace stepper', 'levels/3-march.html', (session) => {
         ['a ray from inside the blob', { originX: 0.2, originY: -0.15 }],
         ['a ray cut short by MAX_STEPS', { angle: -22.45 * DEGREE, maxSteps: 6 }],
         ['a ray with a loose epsilon', { angle: -22.45 * DEGREE, epsilon: 0.05 }],
+        ['a ray on the overestimating field', { angle: -22.45 * DEGREE, field: 'overestimate' }],
+        ['a ray on the timid bound', { field: 'timid' }],
     ];
     for (const [name, patch] of rays) {
         test(`the GPU's own march ends where the twin's does: ${name}`, async () => {
-            await setWidgetState(session.page, 'sphere-stepper', { originX: STEPPER.defaultRay.origin[0], originY: STEPPER.defaultRay.origin[1], angle: STEPPER.defaultRay.angle, ...STEPPER.march, ...patch });
+            await setWidgetState(session.page, 'sphere-stepper', { originX: STEPPER.defaultRay.origin[0], originY: STEPPER.defaultRay.origin[1], angle: STEPPER.defaultRay.angle, field: 'true', ...STEPPER.march, ...patch });
             const view = await readStepper(session.page);
             const twin = twinMarch(view);
             assert.deepEqual(view.result, twin, 'the widget marches with the twin');
@@ -76,7 +78,7 @@ forEachBackend('sphere-trace stepper', 'levels/3-march.html', (session) => {
         const view = await readStepper(session.page);
         const [width, height] = [160, 80];
         const raw = await renderRaw(session.page, 'sphere-stepper', width, height);
-        const field = sliceField(view.plane);
+        const field = sliceField(view.plane, firstLightField(view.field));
         let worst = 0;
         for (let y = 0; y < height; y++) {
             for (let x = 0; x < width; x++) worst = Math.max(worst, Math.abs(raw.data[(y * width + x) * 4] - field(stepperPoint([x + 0.5, y + 0.5], [width, height]))));
@@ -215,7 +217,7 @@ forEachBackend('sphere-trace stepper', 'levels/3-march.html', (session) => {
             const slider = box.locator('input[type="range"]');
             await slider.fill(String(omega));
             const view = await readStepper(session.page);
-            const map = sliceField(view.plane);
+            const map = sliceField(view.plane, firstLightField(view.field));
             const rd = rayDirection2(view.angle);
             const plain = raymarch(map, view.origin, rd, view.options);
             const relaxed = raymarchOverRelaxed(map, view.origin, rd, { ...view.options, omega });

@@ -1,13 +1,24 @@
 // The one ray the stepper and first light share on a page: it lives in a slice plane (in that
 // plane's 2D coordinates); first light's camera stands at its start and looks along it, unless the
 // reader picked a pixel of first light, whose ray the stepper then shows in the plane through it.
+// Both march one field with one set of knobs: either figure's controls turn the shared values.
 import { type Vec2, type Vec3 } from '../../lib/vec.ts';
-import { HORIZONTAL_SLICE, type SlicePlane, planeCoordinates, planeDirection, planePoint, planeThroughRay } from '../../lib/scenes/blob.ts';
+import type { MarchOptions } from '../../lib/march.ts';
+import { type FieldMode, HORIZONTAL_SLICE, type SlicePlane, planeCoordinates, planeDirection, planePoint, planeThroughRay } from '../../lib/scenes/blob.ts';
 import { type Camera, cameraRay, cameraRight } from '../../lib/scenes/first-light.ts';
+import type { Schema } from '../../lib/state.ts';
+import { readPermalink } from './actions.ts';
 import { type PlaneRay, STEPPER, rayDirection2 } from '../../lib/scenes/sphere-stepper.ts';
 
-/** What subscribers are told: where the ray is, and which side changed it. */
-export type RayChange = { source: 'stepper' | 'first-light' };
+/** What subscribers are told: what changed (the ray or the knobs), and which side changed it. */
+export type RayChange = { source: 'stepper' | 'first-light'; what: 'ray' | 'knobs' };
+
+/** The field and the march knobs, as both figures' states hold them. */
+export type SharedKnobs = MarchOptions & { field: FieldMode };
+
+export function knobsOf(state: SharedKnobs): SharedKnobs {
+    return { field: state.field, maxSteps: state.maxSteps, epsilon: state.epsilon, far: state.far };
+}
 
 export type PickedPixel = { camera: Camera; uv: Vec2 };
 
@@ -15,6 +26,7 @@ export class SharedRay {
     private planeNow: SlicePlane = HORIZONTAL_SLICE;
     private rayNow: PlaneRay;
     private picked: PickedPixel | null = null;
+    private knobsNow: SharedKnobs | null = null;
     private readonly listeners = new Set<(change: RayChange) => void>();
 
     constructor(ray: PlaneRay) {
@@ -45,6 +57,27 @@ export class SharedRay {
         return { eye: ro, forward: rd };
     }
 
+    get knobs(): SharedKnobs | null {
+        return this.knobsNow;
+    }
+
+    /**
+     * A figure joins with its own knobs: the first to join sets them, a later one takes them, unless
+     * its permalink set its own (then the page follows the link). Returns the knobs to start from.
+     */
+    joinKnobs(own: SharedKnobs, fromLink: boolean, source: RayChange['source']): SharedKnobs {
+        if (fromLink || !this.knobsNow) this.setKnobs(own, source);
+        return this.knobsNow ?? own;
+    }
+
+    /** One figure's knobs changed: the other follows (nothing happens when they already agree). */
+    setKnobs(knobs: SharedKnobs, source: RayChange['source']): void {
+        const now = this.knobsNow;
+        if (now && now.field === knobs.field && now.maxSteps === knobs.maxSteps && now.epsilon === knobs.epsilon && now.far === knobs.far) return;
+        this.knobsNow = knobsOf(knobs);
+        this.notify(source, 'knobs');
+    }
+
     subscribe(listener: (change: RayChange) => void): () => void {
         this.listeners.add(listener);
         return () => this.listeners.delete(listener);
@@ -54,7 +87,7 @@ export class SharedRay {
     moveRay(ray: PlaneRay): void {
         this.rayNow = ray;
         this.picked = null;
-        this.notify('stepper');
+        this.notify('stepper', 'ray');
     }
 
     /** Back to the camera's horizontal plane, keeping the ray's 2D start and angle. */
@@ -72,12 +105,18 @@ export class SharedRay {
         this.planeNow = plane;
         this.rayNow = { origin: planeCoordinates(plane, camera.eye), angle: Math.atan2(direction[1], direction[0]) };
         this.picked = { camera, uv };
-        this.notify('first-light');
+        this.notify('first-light', 'ray');
     }
 
-    private notify(source: RayChange['source']): void {
-        for (const listener of this.listeners) listener({ source });
+    private notify(source: RayChange['source'], what: RayChange['what']): void {
+        for (const listener of this.listeners) listener({ source, what });
     }
+}
+
+/** Whether the page's permalink set any of this figure's shared knobs. */
+export function linkSetsKnobs(figure: HTMLElement, schema: Schema): boolean {
+    const linked = readPermalink(figure, schema);
+    return ['field', 'maxSteps', 'epsilon', 'far'].some((key) => key in linked);
 }
 
 const rays = new WeakMap<Document, SharedRay>();
