@@ -8,7 +8,7 @@ import { MARCH_KEYS, marchDefines, marchOptionsOf } from '../lib/march-knobs.ts'
 import { viridis } from '../lib/color.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/first-light.frag';
-import { type SharedRay, knobsOf, linkSetsKnobs, sharedRayOf } from './parts/shared-ray.ts';
+import { type SharedRay, knobsOf, linkSets, sharedRayOf, viewOf } from './parts/shared-ray.ts';
 import { fieldDefines } from '../lib/scenes/blob.ts';
 import { CostLegend } from './parts/cost-legend.ts';
 import { element } from './parts/figure.ts';
@@ -24,7 +24,7 @@ export default class FirstLight extends FullscreenWidget<typeof FIRST_LIGHT_SCHE
     constructor(figure: HTMLElement) {
         super(figure, scene, FIRST_LIGHT_SCHEMA);
         this.shared = sharedRayOf(document);
-        this.state = { ...this.state, ...this.shared.joinKnobs(knobsOf(this.state), linkSetsKnobs(figure, FIRST_LIGHT_SCHEMA), 'first-light') };
+        this.state = { ...this.state, ...this.shared.joinKnobs(knobsOf(this.state), linkSets(figure, FIRST_LIGHT_SCHEMA, 'knobs'), 'first-light') };
         const switches = element('div', 'first-light-switches');
         this.parts.knobs.append(switches);
         this.bindToggle('stepCost', switches);
@@ -39,9 +39,11 @@ export default class FirstLight extends FullscreenWidget<typeof FIRST_LIGHT_SCHE
         canvas.addEventListener('keydown', (event) => this.keyDown(event));
         this.shared.subscribe(({ source, what }) => {
             if (what === 'knobs') return source === 'first-light' ? undefined : this.set(this.shared.knobs ?? {});
+            this.state = { ...this.state, ...this.shared.view };
             this.showCamera();
             this.invalidate();
         });
+        this.state = { ...this.state, ...this.shared.joinView(viewOf(this.state), linkSets(figure, FIRST_LIGHT_SCHEMA, 'view'), 'first-light') };
         this.showCamera();
     }
 

@@ -5,12 +5,13 @@ import { FullscreenWidget } from './base/fullscreen-widget.ts';
 import { type MarchOptions, type MarchResult, raymarch } from '../lib/march.ts';
 import { MARCH_KEYS, marchDefines, marchOptionsOf } from '../lib/march-knobs.ts';
 import { fieldDefines, firstLightField, planeTilt, sliceField } from '../lib/scenes/blob.ts';
-import { STEPPER_SCHEMA, type PlaneRay, rayDirection2, stepperPixelSize, stepperPoint } from '../lib/scenes/sphere-stepper.ts';
+import { MIN_GRADIENT, STEPPER_SCHEMA, type PlaneRay, rayDirection2, stepperPixelSize, stepperPoint } from '../lib/scenes/sphere-stepper.ts';
+import { gradientLength2 } from '../lib/analysis.ts';
 import { distanceColor } from '../lib/color.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/sphere-stepper.frag';
 import { addButton } from './parts/knobs.ts';
-import { type SharedRay, knobsOf, linkSetsKnobs, sharedRayOf } from './parts/shared-ray.ts';
+import { type SharedRay, knobsOf, linkSets, sharedRayOf, viewOf } from './parts/shared-ray.ts';
 import { StepperOverlay, type Visit } from './parts/stepper-overlay.ts';
 import { ConvergencePlot } from './parts/convergence-plot.ts';
 import { element } from './parts/figure.ts';
@@ -37,7 +38,7 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
     constructor(figure: HTMLElement) {
         super(figure, scene, STEPPER_SCHEMA);
         this.shared = sharedRayOf(document);
-        this.state = { ...this.state, ...this.shared.joinKnobs(knobsOf(this.state), linkSetsKnobs(figure, STEPPER_SCHEMA), 'stepper') };
+        this.state = { ...this.state, ...this.shared.joinKnobs(knobsOf(this.state), linkSets(figure, STEPPER_SCHEMA, 'knobs'), 'stepper') };
         this.overlay = new StepperOverlay(this.parts.stage, {
             ray: () => this.planeRay,
             onRay: (ray) => this.set({ originX: ray.origin[0], originY: ray.origin[1], angle: ray.angle }),
@@ -58,13 +59,15 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
         this.plot = plotHost ? new ConvergencePlot(plotHost) : null;
         this.shared.subscribe(({ source, what }) => {
             if (what === 'knobs') return source === 'stepper' ? undefined : this.set(this.shared.knobs ?? {});
-            if (source === 'stepper') return this.stateChanged();
+            if (source === 'stepper') {
+                this.state = { ...this.state, ...this.shared.view };
+                return this.stateChanged();
+            }
             this.applyingShared = true;
-            const { origin, angle } = this.shared.ray;
-            this.set({ originX: origin[0], originY: origin[1], angle });
+            this.set(this.shared.view);
             this.applyingShared = false;
         });
-        this.shared.moveRay(this.planeRay);
+        this.shared.joinView(viewOf(this.state), linkSets(figure, STEPPER_SCHEMA, 'view'), 'stepper');
     }
 
     /** The twin's march of the current ray, visit by visit (tests read it). */
@@ -104,7 +107,7 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
         this.levelButton.hidden = tilt < 1e-9;
         this.planeNote.textContent = tilt < 1e-9
             ? 'Slice: the camera’s horizontal plane, y = 0.2, seen from above.'
-            : `Slice: the plane through the pixel you picked in first light and the camera’s right vector, tilted ${(tilt * 180 / Math.PI).toFixed(1)}° from the horizontal.`;
+            : `Slice: the plane through the pixel you picked in first light and the camera’s right vector, tilted ${(tilt * 180 / Math.PI).toFixed(1)}° from the horizontal. Levelling it keeps the ray as drawn here, so first light’s camera turns to look along it.`;
         this.showProgress();
         this.invalidate();
     }
@@ -128,12 +131,15 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
         return {
             u_planeOrigin: plane.origin, u_planeX: plane.axisX, u_planeY: plane.axisY,
             u_rayOrigin: [this.state.originX, this.state.originY], u_rayDir: rayDirection2(this.state.angle),
+            u_showEnd: this.shown >= this.marched.visits.length ? 1 : 0,
         };
     }
 
     /** Without WebGL2: the slice's distance picture from the twin, with the drawing layer over it as usual. */
     protected override stillColor(fragCoord: Vec2, resolution: Vec2) {
-        return distanceColor(this.field(stepperPoint(fragCoord, resolution)), stepperPixelSize(resolution));
+        const q = stepperPoint(fragCoord, resolution);
+        const pixel = stepperPixelSize(resolution);
+        return distanceColor(this.field(q), pixel * Math.max(gradientLength2(this.field, q, pixel), MIN_GRADIENT));
     }
 
     protected override drawOverlay(): void {

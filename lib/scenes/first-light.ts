@@ -5,7 +5,7 @@ import { type Vec2, type Vec3, cross, normalize } from '../vec.ts';
 import { FIELD_CHOICE } from './blob.ts';
 import type { Schema } from '../state.ts';
 import { marchSchema } from '../march-knobs.ts';
-import { STEPPER } from './sphere-stepper.ts';
+import { STEPPER, VIEW_SCHEMA } from './sphere-stepper.ts';
 
 export const FIRST_LIGHT = { focal: 1.8 };
 
@@ -35,4 +35,5 @@ export const FIRST_LIGHT_SCHEMA = {
     stepCost: { kind: 'boolean', default: false, label: 'step-cost view' },
     field: FIELD_CHOICE,
     ...marchSchema(STEPPER.march),
+    ...VIEW_SCHEMA,
 } satisfies Schema;

@@ -39,16 +39,38 @@ export function stepperCanvasPoint(q: Vec2, resolution: Vec2): Vec2 {
     return [0.5 * resolution[0] + (q[0] - STEPPER.centre[0]) * perUnit, 0.5 * resolution[1] - (q[1] - STEPPER.centre[1]) * perUnit];
 }
 
+/** The shader's floor under |∇f| when it widens the inking pixel (MIN_GRADIENT). */
+export const MIN_GRADIENT = 0.05;
+
 /** The plane units one canvas pixel spans. */
 export function stepperPixelSize(resolution: Vec2): number {
     return (2 * STEPPER.halfHeight) / Math.min(resolution[0], resolution[1]);
 }
 
 const { x, y } = STEPPER.originRange;
-export const STEPPER_SCHEMA = {
+const HALF_TURN = { kind: 'number', min: -Math.PI, max: Math.PI, default: 0 } as const;
+const EYE = { kind: 'number', min: -10, max: 10, default: 0 } as const;
+const SCREEN = { kind: 'number', min: -4, max: 4, default: 0 } as const;
+
+/**
+ * What both Level 3 showpieces show of the shared ray, so either figure's permalink restores it:
+ * the ray in its slice, and the pixel of first light that tilted the slice (`pick`: none, still
+ * shown in the stepper, or since moved there), with the camera it was picked from (eye, yaw, pitch).
+ */
+export const VIEW_SCHEMA = {
     originX: { kind: 'number', min: x[0], max: x[1], default: STEPPER.defaultRay.origin[0] },
     originY: { kind: 'number', min: y[0], max: y[1], default: STEPPER.defaultRay.origin[1] },
-    angle: { kind: 'number', min: -Math.PI, max: Math.PI, default: STEPPER.defaultRay.angle },
+    angle: { ...HALF_TURN, default: STEPPER.defaultRay.angle },
+    pick: { kind: 'choice', options: ['none', 'shown', 'moved'], default: 'none' },
+    pickEyeX: EYE, pickEyeY: EYE, pickEyeZ: EYE,
+    pickYaw: HALF_TURN, pickPitch: { kind: 'number', min: -1.5, max: 1.5, default: 0 },
+    pickU: SCREEN, pickV: SCREEN,
+} as const satisfies Schema;
+
+export const VIEW_KEYS = Object.keys(VIEW_SCHEMA) as (keyof typeof VIEW_SCHEMA)[];
+
+export const STEPPER_SCHEMA = {
+    ...VIEW_SCHEMA,
     field: FIELD_CHOICE,
     ...marchSchema(STEPPER.march),
 } satisfies Schema;

@@ -13,6 +13,8 @@ uniform vec3 u_planeY;
 // The reader's ray, in the plane's 2D coordinates; u_rayDir has length 1.
 uniform vec2 u_rayOrigin;
 uniform vec2 u_rayDir;
+// 1 once the march is shown to its end: before that, the end ring would give the answer away.
+uniform float u_showEnd;
 out vec4 fragColor;
 
 const vec2 VIEW_CENTRE = vec2(-0.25, 0.0);
@@ -26,6 +28,11 @@ float map(vec2 q) {
 
 #include "../march/raymarch2.glsl"
 #include "../color/distanceColor.glsl"
+#include "../analysis/gradientLength2.glsl"
+
+// Where the blend's necks flatten the field (|∇f| < 1), lines as thin in f would swell on screen:
+// scaling the pixel by |∇f| inks them at a constant width in f / |∇f|, about one pixel everywhere.
+const float MIN_GRADIENT = 0.05;
 
 const vec3 END_POINT = vec3(0.45, 1.0, 0.62);
 
@@ -38,10 +45,10 @@ void main() {
     // Test readback: the field under the pixel, and the GPU's own march of the reader's ray.
     fragColor = vec4(map(q), m.t, float(m.steps), float(m.status));
 #else
-    vec3 color = distanceColor(map(q), pixel);
+    vec3 color = distanceColor(map(q), pixel * max(gradientLength2(q, pixel), MIN_GRADIENT));
     // The GPU's end point: a green ring the twin's yellow circles must end inside.
     float ring = abs(length(q - (u_rayOrigin + m.t * u_rayDir)) - 4.0 * pixel);
-    color = mix(color, END_POINT, 1.0 - smoothstep(0.6 * pixel, 1.6 * pixel, ring));
+    color = mix(color, END_POINT, u_showEnd * (1.0 - smoothstep(0.6 * pixel, 1.6 * pixel, ring));
     fragColor = vec4(color, 1.0);
 #endif
 }

@@ -4,6 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
+import { openPage, waitForWidgets } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
 import { type RawPixels, renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
@@ -36,6 +37,10 @@ function resetRay(page: Page, ray: Record<string, number> = {}): Promise<void> {
         stepper.shared.levelPlane({ origin: [ray.originX, ray.originY], angle: ray.angle });
         stepper.set(ray);
     }, { ray: { ...DEFAULT_RAY, ...ray } });
+}
+
+function readStepperAngle(page: Page): Promise<number> {
+    return page.evaluate(() => (window.signedDistance.widgets.get(document.querySelector<HTMLElement>('figure[data-widget="sphere-stepper"]')!)!.state as unknown as { angle: number }).angle);
 }
 
 function pick(page: Page, fragCoord: Vec2, resolution: Vec2): Promise<void> {
@@ -175,6 +180,48 @@ forEachBackend('first light', 'levels/3-march.html', (session) => {
         assert.equal(firstLight.field, 'timid');
         assert.equal(firstLight.maxSteps, 30);
         await setWidgetState(session.page, 'first-light', DEFAULTS);
+    });
+
+    test('either figure’s permalink restores the view exactly: the picked pixel, the tilted slice, the camera and the pixels', async () => {
+        const [width, height] = [81, 41];
+        const view = async (page: Page) => ({ ...(await readShared(page)), firstLightPixels: (await renderRaw(page, 'first-light', width, height)).data, stepperPixels: (await renderRaw(page, 'sphere-stepper', 64, 32)).data });
+        const linkOf = async (name: string) => {
+            const before = session.page.url();
+            await session.page.locator(`[data-widget="${name}"]`).getByRole('button', { name: 'Copy link' }).click();
+            const url = session.page.url();
+            await session.page.evaluate((href) => history.replaceState(null, '', href), before);
+            return url;
+        };
+        await resetRay(session.page);
+        await setWidgetState(session.page, 'first-light', { ...DEFAULTS, maxSteps: 60 });
+        await pick(session.page, [60.5, 30.5], [width, height]);
+        const picked = await view(session.page);
+        assert.match(picked.plane, /tilted \d+\.\d°/);
+        // Then the stepper turns the ray within the tilted slice: the pick is no longer shown, the slice stays.
+        await setWidgetState(session.page, 'sphere-stepper', { angle: (await readStepperAngle(session.page)) + 0.05 });
+        const moved = await view(session.page);
+        assert.equal(moved.plane, picked.plane);
+        for (const [when, expected] of [['moved', moved], ['picked', picked]] as const) {
+            if (when === 'picked') await pick(session.page, [60.5, 30.5], [width, height]);
+            for (const name of ['sphere-stepper', 'first-light']) {
+                const url = await linkOf(name);
+                assert.doesNotMatch(url, /e-\d/, `no number a hair from zero in ${url}`);
+                const { page, problems } = await openPage(session.browser, url);
+                await waitForWidgets(page);
+                const reopened = await view(page);
+                const where = `${when}, ${name}'s link ${url}`;
+                assert.deepEqual(reopened.stepper, expected.stepper, `status, t and steps: ${where}`);
+                assert.equal(reopened.plane, expected.plane, where);
+                assert.deepEqual(reopened.picked, expected.picked, where);
+                for (const i of [0, 1, 2]) {
+                    assert.ok(Math.abs(reopened.camera.eye[i] - expected.camera.eye[i]) < 1e-12 && Math.abs(reopened.camera.forward[i] - expected.camera.forward[i]) < 1e-12, where);
+                }
+                assert.deepEqual(reopened.firstLightPixels, expected.firstLightPixels, `first light's pixels: ${where}`);
+                assert.deepEqual(reopened.stepperPixels, expected.stepperPixels, `the stepper's pixels: ${where}`);
+                assert.deepEqual(problems.console, [], where);
+                await page.close();
+            }
+        }
     });
 
     test('a click on a pixel puts its ray into the stepper, which shows the tilted slice', async () => {

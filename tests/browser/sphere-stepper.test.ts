@@ -3,8 +3,10 @@
 // keyboard aiming change the step count as the geometry says (head-on few, grazing many).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
-import { waitForWidgets } from '../helpers/browser.ts';
+import { PNG } from 'pngjs';
+import { openPage, waitForWidgets } from '../helpers/browser.ts';
 import { assertGolden, forEachBackend } from '../helpers/suite.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
 import { MARCH_STATUS_BY_CODE, type MarchOptions, type MarchResult, raymarch } from '../../lib/march.ts';
@@ -96,6 +98,40 @@ forEachBackend('sphere-trace stepper', 'levels/3-march.html', (session) => {
         });
     }
 
+    test('Save PNG writes every layer: the field, the ray, its start, the safety circles and the step dots', async () => {
+        await session.page.reload();
+        await waitForWidgets(session.page);
+        const figure = session.page.locator('[data-widget="sphere-stepper"]');
+        await figure.scrollIntoViewIfNeeded();
+        const [download] = await Promise.all([session.page.waitForEvent('download'), figure.getByRole('button', { name: 'Save PNG' }).click()]);
+        const png = PNG.sync.read(readFileSync((await download.path())!));
+        const composite = await stageImage(session.page);
+        assert.deepEqual([png.width, png.height], [composite.width, composite.height]);
+        let worst = 0;
+        for (let i = 0; i < png.data.length; i++) worst = Math.max(worst, Math.abs(png.data[i] - composite.data[i]));
+        assert.ok(worst <= 1, `the saved PNG is the composite, off by ${worst}`);
+        const at = (q: readonly [number, number]) => {
+            const [x, y] = stepperCanvasPoint(q, [png.width, png.height]).map(Math.floor);
+            return [...png.data.subarray((y * png.width + x) * 4, (y * png.width + x) * 4 + 3)];
+        };
+        assert.ok(at(STEPPER.defaultRay.origin).every((c) => c > 230), `the ray's start handle is white: ${at(STEPPER.defaultRay.origin)}`);
+        const view = await readStepper(session.page);
+        const visits = await session.page.evaluate(() => {
+            const figure = document.querySelector<HTMLElement>('figure[data-widget="sphere-stepper"]')!;
+            return (window.signedDistance.widgets.get(figure)! as unknown as { march: { visits: { t: number; d: number }[] } }).march.visits;
+        });
+        const rd = rayDirection2(view.angle);
+        // Each step's dot is yellow, and so is its safety circle's rim, one radius out across the ray.
+        const yellow = (c: number[]) => c[0] > 200 && c[1] > 170 && c[2] < 120;
+        for (const { t, d } of visits.slice(1, 4)) { // the first lies under the start handle
+            const centre: [number, number] = [view.origin[0] + t * rd[0], view.origin[1] + t * rd[1]];
+            assert.ok(yellow(at(centre)), `the dot at t = ${t}: ${at(centre)}`);
+            const rim: [number, number] = [centre[0] - d * rd[1], centre[1] + d * rd[0]];
+            const near = [-1, 0, 1].flatMap((dx) => [-1, 0, 1].map((dy) => at([rim[0] + dx * 0.004, rim[1] + dy * 0.004])));
+            assert.ok(near.some(yellow), `the circle of radius ${d} at t = ${t}`);
+        }
+    });
+
     test('dragging the start and aiming with the pointer: head-on costs few steps, grazing many', async () => {
         await session.page.reload();
         await waitForWidgets(session.page);
@@ -138,6 +174,42 @@ forEachBackend('sphere-trace stepper', 'levels/3-march.html', (session) => {
         assert.deepEqual(view.result, twinMarch(view));
         assert.ok(view.result.steps >= 4 * headOn, `grazing took ${view.result.steps} steps, head-on ${headOn}`);
         assert.equal(view.shown, `steps = ${view.result.steps}`);
+    });
+
+    test('on a phone the ray’s start stays inside the picture: dragged or moved past its edge, a finger can grab it again', async () => {
+        const { page, problems } = await openPage(session.browser, `${session.site.url}levels/3-march.html`, { width: 390, height: 844 });
+        await waitForWidgets(page);
+        const overlay = page.locator('[data-widget="sphere-stepper"] .stepper-overlay');
+        await overlay.scrollIntoViewIfNeeded();
+        const box = (await overlay.boundingBox())!;
+        const size: [number, number] = [box.width, box.height];
+        const onScreen = (q: readonly [number, number]) => { const c = stepperCanvasPoint(q, size); return { x: box.x + c[0], y: box.y + c[1] }; };
+        const cdp = await page.context().newCDPSession(page);
+        await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 1 });
+        const touchDrag = async (from: { x: number; y: number }, to: { x: number; y: number }) => {
+            await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [from] });
+            for (let i = 1; i <= 6; i++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: from.x + (to.x - from.x) * i / 6, y: from.y + (to.y - from.y) * i / 6 }] });
+            await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+        };
+        const visible = (view: StepperView) => {
+            const c = stepperCanvasPoint(view.origin, size);
+            return c[0] >= 0 && c[0] <= size[0] && c[1] >= 0 && c[1] <= size[1];
+        };
+        await touchDrag(onScreen(STEPPER.defaultRay.origin), { x: box.x - 60, y: box.y + box.height / 2 });
+        let view = await readStepper(page);
+        assert.ok(view.origin[0] < STEPPER.defaultRay.origin[0] && visible(view), `dragged to ${view.origin}, inside ${size}`);
+        await overlay.focus();
+        for (let i = 0; i < 30; i++) await page.keyboard.press('ArrowLeft');
+        for (let i = 0; i < 30; i++) await page.keyboard.press('ArrowUp');
+        view = await readStepper(page);
+        assert.ok(visible(view), `the keys left the start at ${view.origin}`);
+        await touchDrag(onScreen(view.origin), onScreen([-1.2, 0.3]));
+        view = await readStepper(page);
+        const pixel = 2 * STEPPER.halfHeight / Math.min(...size);
+        assert.ok(Math.hypot(view.origin[0] + 1.2, view.origin[1] - 0.3) <= 2 * pixel, `grabbed and moved to ${view.origin}`);
+        await cdp.detach();
+        assert.deepEqual(problems.console, []);
+        await page.close();
     });
 
     test('keyboard aiming: arrow keys move the start, Q and E turn it, and the count follows the geometry', async () => {

@@ -34,7 +34,9 @@ export class CostLegend {
     show(stepCost: boolean, maxSteps: number): void {
         this.costKey.hidden = !stepCost;
         this.plainKey.hidden = stepCost;
-        const marks = [0, Math.round(maxSteps / 4), Math.round(maxSteps / 2), Math.round((3 * maxSteps) / 4), maxSteps];
+        // Quarters, or under four steps every count: evenly spaced ticks, none repeated.
+        const marks = maxSteps < 4 ? Array.from({ length: maxSteps + 1 }, (_, i) => i)
+            : [0, Math.round(maxSteps / 4), Math.round(maxSteps / 2), Math.round((3 * maxSteps) / 4), maxSteps];
         this.ticks.replaceChildren(...marks.map((m, i) => element('span', '', i === marks.length - 1 ? `${m} = MAX_STEPS` : String(m))));
     }
 }

@@ -8,7 +8,8 @@ import { type FieldMode, HORIZONTAL_SLICE, type SlicePlane, planeCoordinates, pl
 import { type Camera, cameraRay, cameraRight } from '../../lib/scenes/first-light.ts';
 import type { Schema } from '../../lib/state.ts';
 import { readPermalink } from './actions.ts';
-import { type PlaneRay, STEPPER, rayDirection2 } from '../../lib/scenes/sphere-stepper.ts';
+import { type PlaneRay, STEPPER, VIEW_KEYS, type VIEW_SCHEMA, rayDirection2 } from '../../lib/scenes/sphere-stepper.ts';
+import type { StateOf } from '../../lib/state.ts';
 
 /** What subscribers are told: what changed (the ray or the knobs), and which side changed it. */
 export type RayChange = { source: 'stepper' | 'first-light'; what: 'ray' | 'knobs' };
@@ -22,11 +23,17 @@ export function knobsOf(state: SharedKnobs): SharedKnobs {
 
 export type PickedPixel = { camera: Camera; uv: Vec2 };
 
+/** The shared ray as a permalink holds it (VIEW_SCHEMA). */
+export type SharedView = StateOf<typeof VIEW_SCHEMA>;
+
 export class SharedRay {
     private planeNow: SlicePlane = HORIZONTAL_SLICE;
     private rayNow: PlaneRay;
     private picked: PickedPixel | null = null;
+    /** The pick that tilted the slice, kept after the stepper moves the ray away from it. */
+    private tiltedBy: PickedPixel | null = null;
     private knobsNow: SharedKnobs | null = null;
+    private joined = false;
     private readonly listeners = new Set<(change: RayChange) => void>();
 
     constructor(ray: PlaneRay) {
@@ -55,6 +62,42 @@ export class SharedRay {
         if (this.picked) return this.picked.camera;
         const { ro, rd } = this.ray3;
         return { eye: ro, forward: rd };
+    }
+
+    /** What a permalink needs to restore the ray, the slice and the picked pixel exactly. */
+    get view(): SharedView {
+        const pick = this.tiltedBy;
+        const [x, y, z] = pick?.camera.eye ?? [0, 0, 0];
+        const [fx, fy, fz] = pick?.camera.forward ?? [1, 0, 0];
+        return {
+            originX: this.rayNow.origin[0], originY: this.rayNow.origin[1], angle: this.rayNow.angle,
+            pick: this.picked ? 'shown' : pick ? 'moved' : 'none',
+            pickEyeX: x, pickEyeY: y, pickEyeZ: z,
+            pickYaw: Math.atan2(fz, fx), pickPitch: Math.asin(fy / Math.hypot(fx, fy, fz)),
+            pickU: pick?.uv[0] ?? 0, pickV: pick?.uv[1] ?? 0,
+        };
+    }
+
+    /** A figure joins with its view: the first to join sets it, a later one takes it, unless its permalink set its own. */
+    joinView(own: SharedView, fromLink: boolean, source: RayChange['source']): SharedView {
+        if (fromLink || !this.joined) this.restore(own, source);
+        this.joined = true;
+        return this.view;
+    }
+
+    /** Puts back a view a permalink held: the pick (from its camera), then the ray if it moved since. */
+    restore(view: SharedView, source: RayChange['source']): void {
+        this.planeNow = HORIZONTAL_SLICE;
+        this.picked = this.tiltedBy = null;
+        if (view.pick !== 'none') {
+            const forward: Vec3 = [Math.cos(view.pickPitch) * Math.cos(view.pickYaw), Math.sin(view.pickPitch), Math.cos(view.pickPitch) * Math.sin(view.pickYaw)];
+            this.pickFrom({ eye: [view.pickEyeX, view.pickEyeY, view.pickEyeZ], forward }, [view.pickU, view.pickV]);
+        }
+        if (view.pick !== 'shown') {
+            this.rayNow = { origin: [view.originX, view.originY], angle: view.angle };
+            this.picked = null;
+        }
+        this.notify(source, 'ray');
     }
 
     get knobs(): SharedKnobs | null {
@@ -93,19 +136,23 @@ export class SharedRay {
     /** Back to the camera's horizontal plane, keeping the ray's 2D start and angle. */
     levelPlane(ray: PlaneRay): void {
         this.planeNow = HORIZONTAL_SLICE;
+        this.tiltedBy = null;
         this.moveRay(ray);
     }
 
     /** First light's pixel at uv: the stepper now shows its ray, in the plane through it and the camera's right vector. */
     pickPixel(uv: Vec2): void {
-        const camera = this.camera;
+        this.pickFrom(this.camera, uv);
+        this.notify('first-light', 'ray');
+    }
+
+    private pickFrom(camera: Camera, uv: Vec2): void {
         const rd = cameraRay(camera, uv);
         const plane = planeThroughRay(camera.eye, rd, cameraRight(camera));
         const direction = planeCoordinates({ ...plane, origin: [0, 0, 0] }, rd);
         this.planeNow = plane;
         this.rayNow = { origin: planeCoordinates(plane, camera.eye), angle: Math.atan2(direction[1], direction[0]) };
-        this.picked = { camera, uv };
-        this.notify('first-light', 'ray');
+        this.picked = this.tiltedBy = { camera, uv };
     }
 
     private notify(source: RayChange['source'], what: RayChange['what']): void {
@@ -113,10 +160,16 @@ export class SharedRay {
     }
 }
 
-/** Whether the page's permalink set any of this figure's shared knobs. */
-export function linkSetsKnobs(figure: HTMLElement, schema: Schema): boolean {
+export function viewOf(state: SharedView): SharedView {
+    return Object.fromEntries(VIEW_KEYS.map((key) => [key, state[key]])) as SharedView;
+}
+
+const KNOB_KEYS = ['field', 'maxSteps', 'epsilon', 'far'];
+
+/** Whether the page's permalink set any of this figure's shared knobs, or any of the shared view. */
+export function linkSets(figure: HTMLElement, schema: Schema, what: 'knobs' | 'view'): boolean {
     const linked = readPermalink(figure, schema);
-    return ['field', 'maxSteps', 'epsilon', 'far'].some((key) => key in linked);
+    return (what === 'knobs' ? KNOB_KEYS : VIEW_KEYS).some((key) => key in linked);
 }
 
 const rays = new WeakMap<Document, SharedRay>();

@@ -10,6 +10,7 @@ import { GRAB_RADIUS_CSS, arrowDirection, pointerOffset, sizeDrawingBuffer, star
 export type Visit = { t: number; d: number };
 
 const AIM_LENGTH = 0.42; // plane units from the start to the aim handle
+const START_MARGIN_CSS = 10; // the start handle's radius and ring, kept inside the picture
 const MOVE_STEP = 0.05;
 const TURN_STEP = Math.PI / 180;
 
@@ -89,6 +90,16 @@ export class StepperOverlay {
         return canvas;
     }
 
+    /** The ray with its start moved inside what the canvas shows at its aspect now, so touch can always grab it again. */
+    private keepVisible(ray: PlaneRay): PlaneRay {
+        const size: Vec2 = [this.canvas.clientWidth, this.canvas.clientHeight];
+        if (size[0] <= 2 * START_MARGIN_CSS || size[1] <= 2 * START_MARGIN_CSS) return ray;
+        const low = stepperPoint([START_MARGIN_CSS, START_MARGIN_CSS], size);
+        const high = stepperPoint([size[0] - START_MARGIN_CSS, size[1] - START_MARGIN_CSS], size);
+        const inside = (v: number, i: number) => Math.min(high[i], Math.max(low[i], v));
+        return { ...ray, origin: [inside(ray.origin[0], 0), inside(ray.origin[1], 1)] };
+    }
+
     private planePoint(event: PointerEvent): Vec2 {
         const { offset, size } = pointerOffset(this.canvas, event);
         return stepperPoint([offset[0], size[1] - offset[1]], size);
@@ -107,7 +118,7 @@ export class StepperOverlay {
         const q = this.planePoint(event);
         const ray = this.input.ray();
         if (this.dragging === 'origin') {
-            this.input.onRay({ ...ray, origin: q });
+            this.input.onRay(this.keepVisible({ ...ray, origin: q }));
         } else {
             const toward = sub(q, ray.origin);
             if (Math.hypot(toward[0], toward[1]) > 1e-6) this.input.onRay({ ...ray, angle: Math.atan2(toward[1], toward[0]) });
@@ -122,7 +133,7 @@ export class StepperOverlay {
         if (turn !== undefined) {
             this.input.onRay({ ...ray, angle: wrapAngle(ray.angle + turn * TURN_STEP) });
         } else if (move) {
-            this.input.onRay({ ...ray, origin: add(ray.origin, scale(move, MOVE_STEP)) });
+            this.input.onRay(this.keepVisible({ ...ray, origin: add(ray.origin, scale(move, MOVE_STEP)) }));
         } else {
             return;
         }
