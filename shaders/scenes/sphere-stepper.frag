@@ -48,7 +48,7 @@ void main() {
     vec3 color = distanceColor(map(q), pixel * max(gradientLength2(q, pixel), MIN_GRADIENT));
     // The GPU's end point: a green ring the twin's yellow circles must end inside.
     float ring = abs(length(q - (u_rayOrigin + m.t * u_rayDir)) - 4.0 * pixel);
-    color = mix(color, END_POINT, u_showEnd * (1.0 - smoothstep(0.6 * pixel, 1.6 * pixel, ring));
+    color = mix(color, END_POINT, u_showEnd * (1.0 - smoothstep(0.6 * pixel, 1.6 * pixel, ring)));
     fragColor = vec4(color, 1.0);
 #endif
 }
