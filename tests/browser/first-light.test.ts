@@ -210,7 +210,10 @@ forEachBackend('first light', 'levels/3-march.html', (session) => {
                 await waitForWidgets(page);
                 const reopened = await view(page);
                 const where = `${when}, ${name}'s link ${url}`;
-                assert.deepEqual(reopened.stepper, expected.stepper, `status, t and steps: ${where}`);
+                // The link's fifteen digits put the slice back to float64 rounding: what the readouts show is exact.
+                assert.equal(reopened.stepper.status, expected.stepper.status, where);
+                assert.equal(reopened.stepper.steps, expected.stepper.steps, where);
+                assert.ok(Math.abs(reopened.stepper.t - expected.stepper.t) <= 1e-9 * (1 + expected.stepper.t), `t = ${reopened.stepper.t}, was ${expected.stepper.t}: ${where}`);
                 assert.equal(reopened.plane, expected.plane, where);
                 assert.deepEqual(reopened.picked, expected.picked, where);
                 for (const i of [0, 1, 2]) {
