@@ -201,8 +201,11 @@ forEachBackend('first light', 'levels/3-march.html', (session) => {
         await setWidgetState(session.page, 'sphere-stepper', { angle: (await readStepperAngle(session.page)) + 0.05 });
         const moved = await view(session.page);
         assert.equal(moved.plane, picked.plane);
-        for (const [when, expected] of [['moved', moved], ['picked', picked]] as const) {
+        for (const when of ['moved', 'picked'] as const) {
+            // Picked again, now from the camera the moved ray gives.
             if (when === 'picked') await pick(session.page, [60.5, 30.5], [width, height]);
+            const expected = when === 'moved' ? moved : await view(session.page);
+            assert.equal(expected.picked === null, when === 'moved');
             for (const name of ['sphere-stepper', 'first-light']) {
                 const url = await linkOf(name);
                 assert.doesNotMatch(url, /e-\d/, `no number a hair from zero in ${url}`);
