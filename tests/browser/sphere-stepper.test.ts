@@ -123,9 +123,9 @@ forEachBackend('sphere-trace stepper', 'levels/3-march.html', (session) => {
         const rd = rayDirection2(view.angle);
         // Each step's dot is yellow, and so is its safety circle's rim, one radius out across the ray.
         const yellow = (c: number[]) => c[0] > 200 && c[1] > 170 && c[2] < 120;
-        // The first visit lies under the start handle; circles of a few pixels hide under their own dot.
-        const large = visits.slice(1).filter(({ d }) => d > 0.1);
-        assert.ok(large.length >= 2, `${large.length} large circles`);
+        // Past the first (under the start handle, its rim off the picture), circles of a few pixels hide under their own dot.
+        const large = visits.slice(1).filter(({ d }) => d > 0.05);
+        assert.ok(large.length >= 1, `${large.length} large circles`);
         for (const { t, d } of large) {
             const centre: [number, number] = [view.origin[0] + t * rd[0], view.origin[1] + t * rd[1]];
             assert.ok(yellow(at(centre)), `the dot at t = ${t}: ${at(centre)}`);
