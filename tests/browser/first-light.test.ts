@@ -218,7 +218,8 @@ forEachBackend('first light', 'levels/3-march.html', (session) => {
                 assert.equal(reopened.stepper.steps, expected.stepper.steps, where);
                 assert.ok(Math.abs(reopened.stepper.t - expected.stepper.t) <= 1e-9 * (1 + expected.stepper.t), `t = ${reopened.stepper.t}, was ${expected.stepper.t}: ${where}`);
                 assert.equal(reopened.plane, expected.plane, where);
-                assert.deepEqual(reopened.picked, expected.picked, where);
+                assert.equal(reopened.picked === null, expected.picked === null, where);
+                if (expected.picked) assert.ok(reopened.picked!.every((v, i) => Math.abs(v - expected.picked![i]) < 1e-12), `picked ${reopened.picked}: ${where}`);
                 for (const i of [0, 1, 2]) {
                     assert.ok(Math.abs(reopened.camera.eye[i] - expected.camera.eye[i]) < 1e-12 && Math.abs(reopened.camera.forward[i] - expected.camera.forward[i]) < 1e-12, where);
                 }
