@@ -4,13 +4,14 @@
 import { FullscreenWidget } from './base/fullscreen-widget.ts';
 import { type MarchOptions, type MarchResult, raymarch } from '../lib/march.ts';
 import { MARCH_KEYS, marchDefines, marchOptionsOf } from '../lib/march-knobs.ts';
-import { planeTilt, sliceField } from '../lib/scenes/blob.ts';
-import { STEPPER_SCHEMA, type PlaneRay, rayDirection2, stepperPixelSize, stepperPoint } from '../lib/scenes/sphere-stepper.ts';
+import { fieldDefines, firstLightField, planeTilt, sliceField } from '../lib/scenes/blob.ts';
+import { MIN_GRADIENT, STEPPER_SCHEMA, type PlaneRay, rayDirection2, stepperPixelSize, stepperPoint } from '../lib/scenes/sphere-stepper.ts';
+import { gradientLength2 } from '../lib/analysis.ts';
 import { distanceColor } from '../lib/color.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/sphere-stepper.frag';
 import { addButton } from './parts/knobs.ts';
-import { type SharedRay, sharedRayOf } from './parts/shared-ray.ts';
+import { type SharedRay, knobsOf, linkSets, sharedRayOf, viewOf } from './parts/shared-ray.ts';
 import { StepperOverlay, type Visit } from './parts/stepper-overlay.ts';
 import { ConvergencePlot } from './parts/convergence-plot.ts';
 import { element } from './parts/figure.ts';
@@ -37,6 +38,7 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
     constructor(figure: HTMLElement) {
         super(figure, scene, STEPPER_SCHEMA);
         this.shared = sharedRayOf(document);
+        this.state = { ...this.state, ...this.shared.joinKnobs(knobsOf(this.state), linkSets(figure, STEPPER_SCHEMA, 'knobs'), 'stepper') };
         this.overlay = new StepperOverlay(this.parts.stage, {
             ray: () => this.planeRay,
             onRay: (ray) => this.set({ originX: ray.origin[0], originY: ray.origin[1], angle: ray.angle }),
@@ -50,23 +52,32 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
         this.status.setAttribute('aria-live', 'polite');
         controls.append(this.counter, this.status);
         this.parts.knobs.append(controls);
+        this.bindChoice('field', this.parts.knobs, 'select');
         for (const key of MARCH_KEYS) this.bindSlider(key);
         this.parts.knobs.append(this.planeNote);
         const plotHost = document.querySelector<HTMLElement>('[data-plot="sphere-stepper-convergence"]');
         this.plot = plotHost ? new ConvergencePlot(plotHost) : null;
-        this.shared.subscribe(({ source }) => {
-            if (source === 'stepper') return this.stateChanged();
+        this.shared.subscribe(({ source, what }) => {
+            if (what === 'knobs') return source === 'stepper' ? undefined : this.set(this.shared.knobs ?? {});
+            if (source === 'stepper') {
+                this.state = { ...this.state, ...this.shared.view };
+                return this.stateChanged();
+            }
             this.applyingShared = true;
-            const { origin, angle } = this.shared.ray;
-            this.set({ originX: origin[0], originY: origin[1], angle });
+            this.set(this.shared.view);
             this.applyingShared = false;
         });
-        this.shared.moveRay(this.planeRay);
+        this.shared.joinView(viewOf(this.state), linkSets(figure, STEPPER_SCHEMA, 'view'), 'stepper');
     }
 
     /** The twin's march of the current ray, visit by visit (tests read it). */
     get march(): StepperMarch {
         return this.marched;
+    }
+
+    /** The picture with the ray, circles and handles over it, at the drawing buffer's size: what Save PNG writes. */
+    override snapshot(use: (canvas: HTMLCanvasElement) => void): void {
+        super.snapshot((picture) => use(this.overlay.composite(picture)));
     }
 
     get marchOptions(): MarchOptions {
@@ -78,6 +89,7 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
     }
 
     protected override stateChanged(): void {
+        this.shared.setKnobs(knobsOf(this.state), 'stepper');
         const ray = this.planeRay;
         const sharedRay = this.shared.ray;
         if (!this.applyingShared && (ray.origin[0] !== sharedRay.origin[0] || ray.origin[1] !== sharedRay.origin[1] || ray.angle !== sharedRay.angle)) {
@@ -85,7 +97,7 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
             return;
         }
         const visits: Visit[] = [];
-        const field = sliceField(this.shared.plane);
+        const field = this.field;
         const result = raymarch(field, ray.origin, rayDirection2(ray.angle), this.marchOptions, (t, d) => visits.push({ t, d }));
         this.marched = { result, visits };
         this.shown = visits.length;
@@ -95,13 +107,18 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
         this.levelButton.hidden = tilt < 1e-9;
         this.planeNote.textContent = tilt < 1e-9
             ? 'Slice: the camera’s horizontal plane, y = 0.2, seen from above.'
-            : `Slice: the plane through the pixel you picked in first light and the camera’s right vector, tilted ${(tilt * 180 / Math.PI).toFixed(1)}° from the horizontal.`;
+            : `Slice: the plane through the pixel you picked in first light and the camera’s right vector, tilted ${(tilt * 180 / Math.PI).toFixed(1)}° from the horizontal. Levelling it keeps the ray as drawn here, so first light’s camera turns to look along it.`;
         this.showProgress();
         this.invalidate();
     }
 
+    /** The field on the slice, switched as first light's is. */
+    private get field(): (q: Vec2) => number {
+        return sliceField(this.shared.plane, firstLightField(this.state.field));
+    }
+
     protected override defines() {
-        return marchDefines(this.marchOptions);
+        return { ...marchDefines(this.marchOptions), ...fieldDefines(this.state.field) };
     }
 
     protected override animating(): boolean {
@@ -114,12 +131,15 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
         return {
             u_planeOrigin: plane.origin, u_planeX: plane.axisX, u_planeY: plane.axisY,
             u_rayOrigin: [this.state.originX, this.state.originY], u_rayDir: rayDirection2(this.state.angle),
+            u_showEnd: this.shown >= this.marched.visits.length ? 1 : 0,
         };
     }
 
     /** Without WebGL2: the slice's distance picture from the twin, with the drawing layer over it as usual. */
     protected override stillColor(fragCoord: Vec2, resolution: Vec2) {
-        return distanceColor(sliceField(this.shared.plane)(stepperPoint(fragCoord, resolution)), stepperPixelSize(resolution));
+        const q = stepperPoint(fragCoord, resolution);
+        const pixel = stepperPixelSize(resolution);
+        return distanceColor(this.field(q), pixel * Math.max(gradientLength2(this.field, q, pixel), MIN_GRADIENT));
     }
 
     protected override drawOverlay(): void {

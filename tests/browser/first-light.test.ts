@@ -4,11 +4,12 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
+import { openPage, waitForWidgets } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
 import { type RawPixels, renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { MARCH_STATUS_BY_CODE, type MarchOptions, type MarchResult, raymarch } from '../../lib/march.ts';
-import { type Camera, type FieldMode, cameraRay, firstLightField, screenUv } from '../../lib/scenes/first-light.ts';
+import { type Camera, FIELD_MODES, type FieldMode, cameraRay, firstLightField, screenUv } from '../../lib/scenes/first-light.ts';
 import { STEPPER } from '../../lib/scenes/sphere-stepper.ts';
 import type { Vec2 } from '../../lib/vec.ts';
 
@@ -36,6 +37,10 @@ function resetRay(page: Page, ray: Record<string, number> = {}): Promise<void> {
         stepper.shared.levelPlane({ origin: [ray.originX, ray.originY], angle: ray.angle });
         stepper.set(ray);
     }, { ray: { ...DEFAULT_RAY, ...ray } });
+}
+
+function readStepperAngle(page: Page): Promise<number> {
+    return page.evaluate(() => (window.signedDistance.widgets.get(document.querySelector<HTMLElement>('figure[data-widget="sphere-stepper"]')!)!.state as unknown as { angle: number }).angle);
 }
 
 function pick(page: Page, fragCoord: Vec2, resolution: Vec2): Promise<void> {
@@ -130,6 +135,100 @@ forEachBackend('first light', 'levels/3-march.html', (session) => {
         }
         const counts = pixels.map(([x, y]) => rawAt(raw, x, y).steps);
         assert.ok(Math.max(...counts) >= 3 * Math.min(...counts), `the pixels chosen span cheap and costly rays: ${counts}`);
+    });
+
+    test('the stepper marches first light’s field with its knobs: at picked hits, misses and out-of-steps pixels both give the same status, t and steps', async () => {
+        const [width, height] = [81, 41];
+        const seen = new Set<string>();
+        for (const field of FIELD_MODES) {
+            for (const maxSteps of [12, 40, 128]) {
+                await resetRay(session.page);
+                await setWidgetState(session.page, 'first-light', { ...DEFAULTS, field, maxSteps });
+                const raw = await renderRaw(session.page, 'first-light', width, height);
+                // Per status, the first pixels (every 7th column and row) whose four neighbours end the same way: no silhouette ties.
+                const chosen = new Map<string, Vec2[]>();
+                for (let y = 3; y < height - 3; y += 7) {
+                    for (let x = 3; x < width - 3; x += 7) {
+                        const here = rawAt(raw, x, y);
+                        const steady = [[1, 0], [-1, 0], [0, 1], [0, -1]].every(([dx, dy]) => rawAt(raw, x + dx, y + dy).status === here.status);
+                        const list = chosen.get(here.status) ?? [];
+                        if (steady && list.length < 2) chosen.set(here.status, [...list, [x, y]]);
+                    }
+                }
+                for (const [status, pixels] of chosen) {
+                    for (const [x, y] of pixels) {
+                        await pick(session.page, [x + 0.5, y + 0.5], [width, height]);
+                        const shared = await readShared(session.page);
+                        const gpu = rawAt(raw, x, y);
+                        const where = `${field}, MAX_STEPS ${maxSteps}, pixel (${x}, ${y}): stepper ${JSON.stringify(shared.stepper)}, first light ${JSON.stringify(gpu)}`;
+                        assert.equal(shared.options.maxSteps, maxSteps, 'the stepper took first light’s MAX_STEPS');
+                        assert.equal(shared.stepper.status, status, where);
+                        assert.equal(shared.stepper.steps, gpu.steps, where);
+                        assert.ok(Math.abs(shared.stepper.t - gpu.t) <= 1e-4 * (1 + gpu.t), where);
+                        seen.add(status);
+                    }
+                }
+            }
+        }
+        assert.deepEqual([...seen].sort(), ['hit', 'miss', 'out-of-steps'], 'hits, misses and exhausted rays were all picked');
+        // And the other way round: the stepper's knobs turn first light's.
+        await setWidgetState(session.page, 'sphere-stepper', { field: 'timid', maxSteps: 30 });
+        const firstLight = await session.page.evaluate(() => {
+            const figure = document.querySelector<HTMLElement>('figure[data-widget="first-light"]')!;
+            return (window.signedDistance.widgets.get(figure)! as unknown as { state: { field: string; maxSteps: number } }).state;
+        });
+        assert.equal(firstLight.field, 'timid');
+        assert.equal(firstLight.maxSteps, 30);
+        await setWidgetState(session.page, 'first-light', DEFAULTS);
+    });
+
+    test('either figure’s permalink restores the view exactly: the picked pixel, the tilted slice, the camera and the pixels', async () => {
+        const [width, height] = [81, 41];
+        const view = async (page: Page) => ({ ...(await readShared(page)), firstLightPixels: (await renderRaw(page, 'first-light', width, height)).data, stepperPixels: (await renderRaw(page, 'sphere-stepper', 64, 32)).data });
+        const linkOf = async (name: string) => {
+            const before = session.page.url();
+            await session.page.locator(`[data-widget="${name}"]`).getByRole('button', { name: 'Copy link' }).click();
+            const url = session.page.url();
+            await session.page.evaluate((href) => history.replaceState(null, '', href), before);
+            return url;
+        };
+        await resetRay(session.page);
+        await setWidgetState(session.page, 'first-light', { ...DEFAULTS, maxSteps: 60 });
+        await pick(session.page, [60.5, 30.5], [width, height]);
+        const picked = await view(session.page);
+        assert.match(picked.plane, /tilted \d+\.\d°/);
+        // Then the stepper turns the ray within the tilted slice: the pick is no longer shown, the slice stays.
+        await setWidgetState(session.page, 'sphere-stepper', { angle: (await readStepperAngle(session.page)) + 0.05 });
+        const moved = await view(session.page);
+        assert.equal(moved.plane, picked.plane);
+        for (const when of ['moved', 'picked'] as const) {
+            // Picked again, now from the camera the moved ray gives.
+            if (when === 'picked') await pick(session.page, [60.5, 30.5], [width, height]);
+            const expected = when === 'moved' ? moved : await view(session.page);
+            assert.equal(expected.picked === null, when === 'moved');
+            for (const name of ['sphere-stepper', 'first-light']) {
+                const url = await linkOf(name);
+                assert.doesNotMatch(url, /e-\d/, `no number a hair from zero in ${url}`);
+                const { page, problems } = await openPage(session.browser, url);
+                await waitForWidgets(page);
+                const reopened = await view(page);
+                const where = `${when}, ${name}'s link ${url}`;
+                // The link's fifteen digits put the slice back to float64 rounding: what the readouts show is exact.
+                assert.equal(reopened.stepper.status, expected.stepper.status, where);
+                assert.equal(reopened.stepper.steps, expected.stepper.steps, where);
+                assert.ok(Math.abs(reopened.stepper.t - expected.stepper.t) <= 1e-9 * (1 + expected.stepper.t), `t = ${reopened.stepper.t}, was ${expected.stepper.t}: ${where}`);
+                assert.equal(reopened.plane, expected.plane, where);
+                assert.equal(reopened.picked === null, expected.picked === null, where);
+                if (expected.picked) assert.ok(reopened.picked!.every((v, i) => Math.abs(v - expected.picked![i]) < 1e-12), `picked ${reopened.picked}: ${where}`);
+                for (const i of [0, 1, 2]) {
+                    assert.ok(Math.abs(reopened.camera.eye[i] - expected.camera.eye[i]) < 1e-12 && Math.abs(reopened.camera.forward[i] - expected.camera.forward[i]) < 1e-12, where);
+                }
+                assert.deepEqual(reopened.firstLightPixels, expected.firstLightPixels, `first light's pixels: ${where}`);
+                assert.deepEqual(reopened.stepperPixels, expected.stepperPixels, `the stepper's pixels: ${where}`);
+                assert.deepEqual(problems.console, [], where);
+                await page.close();
+            }
+        }
     });
 
     test('a click on a pixel puts its ray into the stepper, which shows the tilted slice', async () => {
