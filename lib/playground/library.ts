@@ -7,6 +7,8 @@ import sdBox2Source from '../../shaders/sdf/sdBox2.glsl' with { type: 'text' };
 import sdCircleSource from '../../shaders/sdf/sdCircle.glsl' with { type: 'text' };
 import sdEllipseSource from '../../shaders/sdf/sdEllipse.glsl' with { type: 'text' };
 import sdEllipsoidSource from '../../shaders/sdf/sdEllipsoid.glsl' with { type: 'text' };
+import sdMandelbulbSource from '../../shaders/sdf/sdMandelbulb.glsl' with { type: 'text' };
+import sdMengerSource from '../../shaders/sdf/sdMenger.glsl' with { type: 'text' };
 import sdEquilateralTriangleSource from '../../shaders/sdf/sdEquilateralTriangle.glsl' with { type: 'text' };
 import sdPlaneSource from '../../shaders/sdf/sdPlane.glsl' with { type: 'text' };
 import sdSegmentSource from '../../shaders/sdf/sdSegment.glsl' with { type: 'text' };
@@ -39,6 +41,8 @@ export const LIBRARY_SOURCES: Readonly<Record<string, string>> = {
     'sdf/sdCircle.glsl': sdCircleSource,
     'sdf/sdEllipse.glsl': sdEllipseSource,
     'sdf/sdEllipsoid.glsl': sdEllipsoidSource,
+    'sdf/sdMandelbulb.glsl': sdMandelbulbSource,
+    'sdf/sdMenger.glsl': sdMengerSource,
     'sdf/sdEquilateralTriangle.glsl': sdEquilateralTriangleSource,
     'sdf/sdPlane.glsl': sdPlaneSource,
     'sdf/sdSegment.glsl': sdSegmentSource,

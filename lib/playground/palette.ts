@@ -33,6 +33,8 @@ const INSERTS: Record<string, string> = {
     sdTorus: 'sdTorus(p, 0.6, 0.15)',
     sdPlane: 'sdPlane(p, vec3(0.0, 1.0, 0.0), 1.0)',
     sdEllipsoid: 'sdEllipsoid(p, vec3(0.6, 0.3, 0.4))',
+    sdMandelbulb: 'sdMandelbulb(p, 8.0, 8)',
+    sdMenger: 'sdMenger(p, 4)',
     sdCircle: 'sdCircle(p.xz, 0.4)',
     sdBox2: 'sdBox2(p.xz, vec2(0.4, 0.3))',
     sdSegment: 'sdSegment(p.xz, vec2(-0.5, 0.0), vec2(0.5, 0.0)) - 0.1',
