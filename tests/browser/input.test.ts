@@ -86,8 +86,9 @@ describeWithSite('reader input on llvmpipe', 'llvmpipe', (session) => {
                 const [download] = await Promise.all([page.waitForEvent('download'), figure.getByRole('button', { name: 'Save PNG' }).click()]);
                 assert.equal(download.suggestedFilename(), `${name}.png`);
                 const png = PNG.sync.read(readFileSync((await download.path())!));
-                const canvas = await figure.locator('canvas').first().evaluate((c: HTMLCanvasElement) => [c.width, c.height]);
-                assert.deepEqual([png.width, png.height], canvas);
+                // A saved picture is a still at full resolution: the canvas's CSS size × devicePixelRatio.
+                const full = await figure.locator('canvas').first().evaluate((c: HTMLCanvasElement) => [Math.max(1, Math.round(c.clientWidth * devicePixelRatio)), Math.max(1, Math.round(c.clientHeight * devicePixelRatio))]);
+                assert.deepEqual([png.width, png.height], full);
                 const colours = new Set<number>();
                 for (let i = 0; i < png.data.length; i += 4 * 13) colours.add(png.data.readUInt32BE(i));
                 assert.ok(colours.size > 16, `${name}: the saved picture is blank`);

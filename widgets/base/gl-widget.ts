@@ -72,7 +72,8 @@ export abstract class GLWidget<S extends Schema> {
     /** Draws a frame now and hands the canvas's picture to `use` while it is still valid. */
     snapshot(use: (canvas: HTMLCanvasElement) => void): void {
         if (!this.fallbackContext) this.life.ensure();
-        if (this.life.live) this.frame(true);
+        // A saved or printed picture is a still: drawn at full resolution, whatever a moving frame's scale.
+        if (this.life.live) this.frame(true, 1);
         use(this.parts.canvas);
     }
 
@@ -155,11 +156,11 @@ export abstract class GLWidget<S extends Schema> {
         this.stateChanged();
     }
 
-    private frame(force = false): void {
+    private frame(force = false, scale = this.resolutionScale()): void {
         const gl = this.life.live;
         if (!gl || (!this.life.visible && !force)) return;
         this.pendingDraw = false;
-        sizeDrawingBuffer(this.parts.canvas, this.resolutionScale());
+        sizeDrawingBuffer(this.parts.canvas, scale);
         try {
             const program = this.useProgram(gl, this.programSpec().defines, true);
             gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
