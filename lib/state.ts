@@ -72,9 +72,9 @@ export function encodeState<S extends Schema>(schema: S, state: StateOf<S>): str
     return params.toString();
 }
 
-/** Enough digits to restore the value exactly as seen (15 significant); a hair from zero, against the field's range, is zero. */
+/** The shortest digits that read back as exactly this number; a hair from zero, against the field's range, is zero. */
 function formatLinkNumber(value: number, field: NumberField): string {
-    return Math.abs(value) < 1e-12 * (field.max - field.min) ? '0' : String(Number(value.toPrecision(15)));
+    return Math.abs(value) < 1e-12 * (field.max - field.min) ? '0' : String(value);
 }
 
 /** Reads what encodeState wrote; anything malformed falls back to that field's default. */

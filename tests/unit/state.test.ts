@@ -26,12 +26,12 @@ describe('widget state', () => {
         assert.deepEqual({ ...defaultState(schema), ...decodeState(schema, text) }, state);
     });
 
-    test('a permalink writes a hair from zero as zero and keeps fifteen significant digits', () => {
+    test('a permalink writes a hair from zero as zero and restores every other number exactly', () => {
         const state = { ...defaultState(schema), z: -1.99493e-17 };
         assert.equal(encodeState(schema, state), 'z=0');
         const precise = { ...defaultState(schema), z: 0.12345678901234567 };
-        assert.equal(encodeState(schema, precise), 'z=0.123456789012346');
-        assert.ok(Math.abs((decodeState(schema, encodeState(schema, precise)).z ?? 0) - precise.z) < 1e-15);
+        assert.equal(encodeState(schema, precise), 'z=0.12345678901234566');
+        assert.equal(decodeState(schema, encodeState(schema, precise)).z, precise.z);
     });
 
     test('garbage, NaN, huge numbers and markup in a permalink give defaults or clamped values, never an error', () => {
