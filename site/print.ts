@@ -39,7 +39,8 @@ function showStill(figure: HTMLElement, widget: Snapshotting): () => void {
     const stage = figure.querySelector<HTMLElement>('.stage');
     if (!stage) return () => {};
     const pictures: HTMLCanvasElement[] = [];
-    widget.snapshot((canvas) => pictures.push(stackLayers(stage, canvas)));
+    // A widget that composites its own layers (the stepper) hands back a canvas of its own, already whole.
+    widget.snapshot((canvas) => pictures.push(canvas.isConnected ? stackLayers(stage, canvas) : canvas));
     const [picture] = pictures;
     if (!picture) return () => {};
     const still = document.createElement('img');

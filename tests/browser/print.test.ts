@@ -80,7 +80,8 @@ describe('printing', () => {
             await printMedia(page);
             for (const figure of await printedFigures(page)) {
                 assert.equal(figure.stills, 1, `${figure.name}: stills`);
-                assert.ok(figure.colours > 2, `${figure.name}: the printed picture is blank (${figure.colours} colours)`);
+                // A blank picture is one colour; a silhouette (the renderer's first stage) is rightly two.
+                assert.ok(figure.colours > 1, `${figure.name}: the printed picture is blank (${figure.colours} colours)`);
                 assert.equal(figure.stageShown, false, `${figure.name}: the live stage still prints`);
                 // A figure driven only by dragging (the Lipschitz probes) has no knobs to write out.
                 if (figure.controls > 0) assert.match(figure.knobs, /^Set to: \S/, `${figure.name}: knobs not written out`);
