@@ -1,5 +1,5 @@
 // Levels on paper. Before printing, each figure's live picture becomes an <img> of what it shows
-// at that moment (every visible canvas of its stage, stacked in order), its knobs are written
+// at that moment (the picture with every layer over it, as Save PNG writes it), its knobs are written
 // out as text, and the go-deeper boxes open while the code panels close; after printing all of
 // it is put back. styles/print.css hides the controls and lays the pages out.
 import { writeKnobsOut } from './print-knobs.ts';
@@ -39,8 +39,7 @@ function showStill(figure: HTMLElement, widget: Snapshotting): () => void {
     const stage = figure.querySelector<HTMLElement>('.stage');
     if (!stage) return () => {};
     const pictures: HTMLCanvasElement[] = [];
-    // A widget that composites its own layers (the stepper) hands back a canvas of its own, already whole.
-    widget.snapshot((canvas) => pictures.push(canvas.isConnected ? stackLayers(stage, canvas) : canvas));
+    widget.snapshot((canvas) => pictures.push(canvas));
     const [picture] = pictures;
     if (!picture) return () => {};
     const still = document.createElement('img');
@@ -49,23 +48,6 @@ function showStill(figure: HTMLElement, widget: Snapshotting): () => void {
     still.src = picture.toDataURL('image/png');
     stage.after(still);
     return () => still.remove();
-}
-
-/** One canvas holding every visible canvas of the stage where it sits over `base`, at the finest resolution among them. */
-function stackLayers(stage: HTMLElement, base: HTMLCanvasElement): HTMLCanvasElement {
-    const frame = base.getBoundingClientRect();
-    const layers = [...stage.querySelectorAll('canvas')].filter((layer) => layer.checkVisibility() && layer.clientWidth > 0);
-    const scale = Math.max(1, ...layers.map((layer) => layer.width / layer.clientWidth));
-    const out = document.createElement('canvas');
-    out.width = Math.max(1, Math.round(frame.width * scale));
-    out.height = Math.max(1, Math.round(frame.height * scale));
-    out.setAttribute('aria-label', base.getAttribute('aria-label') ?? '');
-    const context = out.getContext('2d');
-    for (const layer of layers) {
-        const box = layer.getBoundingClientRect();
-        context?.drawImage(layer, (box.left - frame.left) * scale, (box.top - frame.top) * scale, box.width * scale, box.height * scale);
-    }
-    return out;
 }
 
 /** Opens or closes every `selector` box that is not so already; returns how to put each back. */

@@ -75,11 +75,6 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
         return this.marched;
     }
 
-    /** The picture with the ray, circles and handles over it, at the drawing buffer's size: what Save PNG writes. */
-    override snapshot(use: (canvas: HTMLCanvasElement) => void): void {
-        super.snapshot((picture) => use(this.overlay.composite(picture)));
-    }
-
     get marchOptions(): MarchOptions {
         return marchOptionsOf(this.state);
     }

@@ -9,6 +9,22 @@ import { describeWithSite } from '../helpers/suite.ts';
 import { PAGES, widgetsOn } from '../helpers/pages.ts';
 
 const BROKEN = /NaN|Infinity|undefined|null/;
+// A saved still is drawn at full resolution where the screen may show a half-resolution frame, so
+// edges differ; a missing layer (an overlay canvas, the labels) differs over far more of it.
+const MOST_DIFFERING = 0.04;
+
+/** The share of `seen`'s pixels whose colour in `saved` (sampled at the same place) is off by more than a quarter in some channel. */
+function differingShare(saved: PNG, seen: PNG): number {
+    let differing = 0;
+    for (let y = 0; y < seen.height; y++) {
+        for (let x = 0; x < seen.width; x++) {
+            const i = 4 * (y * seen.width + x);
+            const j = 4 * (Math.floor(((y + 0.5) * saved.height) / seen.height) * saved.width + Math.floor(((x + 0.5) * saved.width) / seen.width));
+            if ([0, 1, 2].some((c) => Math.abs(saved.data[j + c] - seen.data[i + c]) > 64)) differing++;
+        }
+    }
+    return differing / (seen.width * seen.height);
+}
 const widgetPages = PAGES.filter((p) => widgetsOn(p).length > 0);
 
 describeWithSite('reader input on llvmpipe', 'llvmpipe', (session) => {
@@ -77,21 +93,24 @@ describeWithSite('reader input on llvmpipe', 'llvmpipe', (session) => {
             }
         });
 
-        test(`${path}: every widget's picture can be saved as a PNG`, async () => {
+        test(`${path}: every widget's picture is saved as a PNG with every layer the reader sees`, async () => {
             const { page } = await openPage(session.browser, session.site.url + path);
             await waitForWidgets(page);
             for (const [index, name] of widgetsOn(path).entries()) {
                 const figure = page.locator('figure[data-widget]').nth(index);
                 await figure.scrollIntoViewIfNeeded();
+                const picture = figure.locator('canvas.stage-canvas');
+                await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+                const seen = PNG.sync.read(await picture.screenshot({ animations: 'disabled' }));
                 const [download] = await Promise.all([page.waitForEvent('download'), figure.getByRole('button', { name: 'Save PNG' }).click()]);
                 assert.equal(download.suggestedFilename(), `${name}.png`);
                 const png = PNG.sync.read(readFileSync((await download.path())!));
                 // A saved picture is a still at full resolution: the canvas's CSS size × devicePixelRatio.
-                const full = await figure.locator('canvas').first().evaluate((c: HTMLCanvasElement) => [Math.max(1, Math.round(c.clientWidth * devicePixelRatio)), Math.max(1, Math.round(c.clientHeight * devicePixelRatio))]);
+                const full = await picture.evaluate((c: HTMLCanvasElement) => [Math.max(1, Math.round(c.clientWidth * devicePixelRatio)), Math.max(1, Math.round(c.clientHeight * devicePixelRatio))]);
                 assert.deepEqual([png.width, png.height], full);
-                const colours = new Set<number>();
-                for (let i = 0; i < png.data.length; i += 4 * 13) colours.add(png.data.readUInt32BE(i));
-                assert.ok(colours.size > 16, `${name}: the saved picture is blank`);
+                // It shows what the screen shows over the canvas: the picture and every layer on it.
+                const differing = differingShare(png, seen);
+                assert.ok(differing < MOST_DIFFERING, `${name}: ${(100 * differing).toFixed(1)}% of the saved picture differs from the screen`);
             }
             await page.close();
         });

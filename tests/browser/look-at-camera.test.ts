@@ -77,6 +77,7 @@ forEachBackend('look-at camera', PAGE, (session) => {
 
     test('a mouse drag, a touch drag and the arrow keys orbit the camera; the elevation stays in its range', async () => {
         await setWidgetState(session.page, WIDGET, DEFAULTS);
+        await canvas(session.page).scrollIntoViewIfNeeded();
         const box = (await canvas(session.page).boundingBox())!;
         const centre: Vec2 = [box.x + box.width / 2, box.y + box.height / 2];
         await session.page.mouse.move(...centre);
@@ -104,6 +105,7 @@ forEachBackend('look-at camera', PAGE, (session) => {
 
     test('pointing at a pixel picks it, and the outside view draws its ray landing where the twin says', async () => {
         await setWidgetState(session.page, WIDGET, DEFAULTS);
+        await canvas(session.page).scrollIntoViewIfNeeded();
         const box = (await canvas(session.page).boundingBox())!;
         await session.page.mouse.move(box.x + 0.3 * box.width, box.y + 0.8 * box.height);
         const state = await widgetState(session.page, WIDGET);

@@ -72,7 +72,8 @@ describe('offline reading', () => {
             await waitForWidgets(page);
             for (const { name, state, colours } of await snapshotColours(page)) {
                 assert.equal(state, 'ready', `${path}: ${name}`);
-                assert.ok(colours > 2, `${path}: ${name} drew a blank picture (${colours} colours)`);
+                // A blank picture is one colour; the renderer's first stage, a silhouette, is rightly two.
+                assert.ok(colours > 1, `${path}: ${name} drew a blank picture (${colours} colours)`);
             }
             await page.close();
         }

@@ -134,6 +134,8 @@ forEachBackend('reflections', PAGE, (session) => {
     ]);
 
     test('its code panel shows the traced sphere compiled in only while it is on', async () => {
+        // A figure off screen draws nothing, so its program is built once it is in view.
+        await session.page.locator('[data-widget="reflections"]').scrollIntoViewIfNeeded();
         const sourceNow = async (traced: boolean) => {
             await setWidgetState(session.page, 'reflections', { ...DEFAULTS, traced });
             await session.page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));

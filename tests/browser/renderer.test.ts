@@ -194,6 +194,33 @@ forEachBackend('the renderer', PAGE, (session) => {
         assert.equal(await page.locator('#renderer .probe-readout').getAttribute('aria-live'), 'polite');
     });
 
+    test('its saved picture carries the probe ring where the screen shows it', async () => {
+        await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, probeX: 0.3, probeY: -0.4 });
+        const ring = await page.evaluate(() => {
+            const figure = document.querySelector<HTMLElement>('figure[data-widget="renderer"]')!;
+            const canvas = figure.querySelector('canvas.stage-canvas')!.getBoundingClientRect();
+            const circle = figure.querySelector('circle')!.getBoundingClientRect();
+            // Where the ring's stroke crosses the row through its centre, and the centre, in CSS pixels over the canvas.
+            const y = circle.top + circle.height / 2 - canvas.top;
+            return { edge: [circle.left - canvas.left, y], centre: [circle.left + circle.width / 2 - canvas.left, y] };
+        });
+        const greenAt = await page.evaluate(({ edge, centre }) => {
+            const figure = document.querySelector<HTMLElement>('figure[data-widget="renderer"]')!;
+            let result: boolean[] = [];
+            window.signedDistance.widgets.get(figure)!.snapshot((picture) => {
+                const scale = picture.width / figure.querySelector('canvas.stage-canvas')!.clientWidth;
+                const context = picture.getContext('2d')!;
+                const green = ([x, y]: number[]) => {
+                    const [r, g, b] = context.getImageData(Math.round(x * scale), Math.round(y * scale), 1, 1).data;
+                    return g > 180 && g > r + 60 && g > b + 40;
+                };
+                result = [green(edge), green(centre)];
+            });
+            return result;
+        }, ring);
+        assert.deepEqual(greenAt, [true, false], 'the ring on its edge, the picture in its middle');
+    });
+
     test('every stage switch is a labelled checkbox the keyboard can flip, and a stage brings what it needs', async () => {
         await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS });
         const soft = page.getByRole('checkbox', { name: 'soft shadow' });

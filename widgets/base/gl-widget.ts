@@ -16,6 +16,7 @@ import { ContextLife } from './context-life.ts';
 import { ProgramCache } from './programs.ts';
 import { type PixelReadback, renderOffscreen } from './offscreen.ts';
 import { paintHalfSize } from './still.ts';
+import { stagePicture } from '../parts/stage-picture.ts';
 
 export type WidgetState = 'loading' | 'ready' | 'error' | 'no-webgl2';
 
@@ -69,12 +70,12 @@ export abstract class GLWidget<S extends Schema> {
         else this.invalidate();
     }
 
-    /** Draws a frame now and hands the canvas's picture to `use` while it is still valid. */
+    /** Draws a frame now and hands `use` the picture with every layer the reader sees over it (Save PNG, print). */
     snapshot(use: (canvas: HTMLCanvasElement) => void): void {
         if (!this.fallbackContext) this.life.ensure();
         // A saved or printed picture is a still: drawn at full resolution, whatever a moving frame's scale.
         if (this.life.live) this.frame(true, 1);
-        use(this.parts.canvas);
+        use(stagePicture(this.parts.stage, this.parts.canvas));
     }
 
     /** Schedules one frame, if one is not already coming and the figure is on screen. */

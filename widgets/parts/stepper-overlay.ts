@@ -79,17 +79,6 @@ export class StepperOverlay {
         dot(context, start, 7, '#ffffff', '#0e1117');
     }
 
-    /** The picture under this layer with the layer drawn over it, on a new canvas of the picture's size. */
-    composite(picture: HTMLCanvasElement): HTMLCanvasElement {
-        const canvas = element('canvas');
-        canvas.width = picture.width;
-        canvas.height = picture.height;
-        const context = canvas.getContext('2d');
-        context?.drawImage(picture, 0, 0);
-        context?.drawImage(this.canvas, 0, 0, picture.width, picture.height);
-        return canvas;
-    }
-
     /** The ray with its start moved inside what the canvas shows at its aspect now, so touch can always grab it again. */
     private keepVisible(ray: PlaneRay): PlaneRay {
         const size: Vec2 = [this.canvas.clientWidth, this.canvas.clientHeight];
