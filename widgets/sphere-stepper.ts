@@ -67,7 +67,9 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
             this.set(this.shared.view);
             this.applyingShared = false;
         });
-        this.shared.joinView(viewOf(this.state), linkSets(figure, STEPPER_SCHEMA, 'view'), 'stepper');
+        // Joining second (first light built first, as a link to it makes it), the stepper takes the
+        // page's view; left at its own defaults, its first frame would move the shared ray back to them.
+        this.state = { ...this.state, ...this.shared.joinView(viewOf(this.state), linkSets(figure, STEPPER_SCHEMA, 'view'), 'stepper') };
     }
 
     /** The twin's march of the current ray, visit by visit (tests read it). */

@@ -182,9 +182,7 @@ forEachBackend('first light', 'levels/3-march.html', (session) => {
         await setWidgetState(session.page, 'first-light', DEFAULTS);
     });
 
-    // Known defect: reopened from first light's link, the stepper's march takes 9 steps where the page showed 6
-    // (status and slice agree); until it is found this runs as a to-do, reported in the run, not hidden.
-    test('either figure’s permalink restores the view exactly: the picked pixel, the tilted slice, the camera and the pixels', { todo: 'the stepper reopened from first light’s link marches a different step count' }, async () => {
+    test('either figure’s permalink restores the view exactly: the picked pixel, the tilted slice, the camera and the pixels', async () => {
         const [width, height] = [81, 41];
         const view = async (page: Page) => ({ ...(await readShared(page)), firstLightPixels: (await renderRaw(page, 'first-light', width, height)).data, stepperPixels: (await renderRaw(page, 'sphere-stepper', 64, 32)).data });
         const linkOf = async (name: string) => {
