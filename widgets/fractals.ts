@@ -16,7 +16,7 @@ import { CostLegend } from './parts/cost-legend.ts';
 import { channelMeans, shareOf } from './parts/gpu-count.ts';
 import { type Slider, addReadout } from './parts/knobs.ts';
 import { addOrbitDrag } from './parts/orbit-zoom-drag.ts';
-import { Settle } from './parts/settle.ts';
+import { FrameGovernor } from './parts/frame-governor.ts';
 
 /** The GPU count is made on a small target: the mean barely depends on the resolution. */
 const COUNT_SIZE = [96, 48] as const;
@@ -26,7 +26,7 @@ const SLIDER_KEYS = ['power', 'bulbIterations', 'spongeIterations', 'lipschitz',
 const BULB_ONLY: readonly string[] = ['power', 'bulbIterations', 'lipschitz'];
 
 export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
-    private readonly settle = new Settle(() => this.rest(), () => this.onScreen);
+    private readonly governor = new FrameGovernor(() => this.invalidate(), () => this.showCount());
     private readonly sliders = {} as Record<(typeof SLIDER_KEYS)[number], Slider>;
     private readonly legend: CostLegend;
     private readonly label: HTMLOutputElement;
@@ -66,14 +66,15 @@ export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
         return { evaluations: channelMeans(raw)[1], outOfSteps: shareOf(raw, 2, 3) };
     }
 
-    /** Every change the reader makes draws coarse frames until the knobs rest. */
+    /** Every change the reader makes is motion: the governor may draw it smaller until the knobs rest, then counts again. */
     override set(patch: Partial<StateOf<typeof FRACTALS_SCHEMA>> | Record<string, unknown>): void {
         super.set(patch);
-        this.settle.moved();
+        this.governor.moved();
     }
 
     protected override setup(gl: WebGL2RenderingContext): void {
         this.gl = gl;
+        this.governor.attach(gl);
         this.showCount();
     }
 
@@ -91,7 +92,7 @@ export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
     }
 
     protected override resolutionScale(): number {
-        return this.settle.scale;
+        return this.governor.frameScale();
     }
 
     protected override defines() {
@@ -109,9 +110,7 @@ export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
     }
 
     protected override draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
-        super.draw(gl, program, target);
-        // Only a frame on the canvas (the default framebuffer) counts as one the reader saw.
-        if (gl.getParameter(gl.FRAMEBUFFER_BINDING) === null) this.settle.drew();
+        this.governor.timed(gl, () => super.draw(gl, program, target));
     }
 
     protected override stillColor(fragCoord: Vec2, resolution: Vec2) {
@@ -120,12 +119,6 @@ export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
 
     protected override stillPixels(): number {
         return FALLBACK_PIXELS;
-    }
-
-    /** The knobs rested: count again (the count's render asks for the full-resolution frame). */
-    private rest(): void {
-        this.showCount();
-        this.invalidate();
     }
 
     private showCount(): void {

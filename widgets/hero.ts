@@ -2,6 +2,8 @@
 // distance function marched per pixel with a soft shadow, ambient occlusion and a reflection.
 // It animates gently, holds still under prefers-reduced-motion, and pauses on request.
 import { FullscreenWidget } from './base/fullscreen-widget.ts';
+import type { Target } from './base/gl-widget.ts';
+import type { Program } from '../lib/gl/program.ts';
 import { HERO, HERO_SCHEMA, heroStillColor } from '../lib/scenes/hero.ts';
 import { marchDefines } from '../lib/march-knobs.ts';
 import type { Vec2 } from '../lib/vec.ts';
@@ -42,6 +44,14 @@ export default class Hero extends FullscreenWidget<typeof HERO_SCHEMA> {
     protected override resolutionScale(): number {
         if (!this.state.paused) this.governor.moved();
         return this.governor.frameScale();
+    }
+
+    protected override setup(gl: WebGL2RenderingContext): void {
+        this.governor.attach(gl);
+    }
+
+    protected override draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
+        this.governor.timed(gl, () => super.draw(gl, program, target));
     }
 
     protected override animating(): boolean {

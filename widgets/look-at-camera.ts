@@ -79,9 +79,7 @@ export default class LookAtCamera extends GLWidget<typeof LOOK_AT_SCHEMA> {
             u_resolution: [target.width, target.height],
             u_eye: orbitEye(this.orbit), u_target: LOOK.target, u_focal: this.state.focal, u_picked: this.picked,
         });
-        this.governor.begin(gl);
-        gl.drawArrays(gl.TRIANGLES, 0, 3);
-        this.governor.end(gl);
+        this.governor.timed(gl, () => gl.drawArrays(gl.TRIANGLES, 0, 3));
         this.outside.draw(this.orbit, this.parts.canvas.clientWidth / Math.max(1, this.parts.canvas.clientHeight), this.picked);
     }
 

@@ -14,7 +14,7 @@ import scene from '../shaders/scenes/reflections.frag';
 import { CostBars } from './parts/cost-bars.ts';
 import { channelMeans } from './parts/gpu-count.ts';
 import { addReadout } from './parts/knobs.ts';
-import { Settle } from './parts/settle.ts';
+import { FrameGovernor } from './parts/frame-governor.ts';
 
 /** The GPU count is made on a small target: the means barely depend on the resolution. */
 const COUNT_SIZE = [120, 60] as const;
@@ -26,7 +26,7 @@ const SEGMENTS = ['primary ray', 'bounce 1', 'bounce 2', 'bounce 3'];
 export type BounceCost = [number, number, number, number];
 
 export default class Reflections extends FullscreenWidget<typeof REFLECTIONS_SCHEMA> {
-    private readonly settle = new Settle(() => this.rest(), () => this.onScreen);
+    private readonly governor = new FrameGovernor(() => this.invalidate(), () => this.showCounts());
     private readonly bars: CostBars;
     private readonly comparison: HTMLOutputElement;
     private gl: WebGL2RenderingContext | null = null;
@@ -47,19 +47,20 @@ export default class Reflections extends FullscreenWidget<typeof REFLECTIONS_SCH
         return channelMeans(this.renderPixels(...COUNT_SIZE, { float: true, defines: { COST_OUTPUT: true, SPHERE_TRACED: traced } }));
     }
 
-    /** Every change the reader makes draws coarse frames until the knobs rest. */
+    /** Every change the reader makes is motion: the governor may draw it smaller until the knobs rest, then counts again. */
     override set(patch: Partial<StateOf<typeof REFLECTIONS_SCHEMA>> | Record<string, unknown>): void {
         super.set(patch);
-        this.settle.moved();
+        this.governor.moved();
     }
 
     protected override setup(gl: WebGL2RenderingContext): void {
         this.gl = gl;
+        this.governor.attach(gl);
         this.showCounts();
     }
 
     protected override resolutionScale(): number {
-        return this.settle.scale;
+        return this.governor.frameScale();
     }
 
     protected override defines() {
@@ -71,9 +72,7 @@ export default class Reflections extends FullscreenWidget<typeof REFLECTIONS_SCH
     }
 
     protected override draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
-        super.draw(gl, program, target);
-        // Only a frame on the canvas (the default framebuffer) counts as one the reader saw.
-        if (gl.getParameter(gl.FRAMEBUFFER_BINDING) === null) this.settle.drew();
+        this.governor.timed(gl, () => super.draw(gl, program, target));
     }
 
     protected override stillColor(fragCoord: Vec2, resolution: Vec2) {
@@ -82,12 +81,6 @@ export default class Reflections extends FullscreenWidget<typeof REFLECTIONS_SCH
 
     protected override stillPixels(): number {
         return FALLBACK_PIXELS;
-    }
-
-    /** The knobs rested: count again (the count's render asks for the full-resolution frame). */
-    private rest(): void {
-        this.showCounts();
-        this.invalidate();
     }
 
     private showCounts(): void {

@@ -1,8 +1,10 @@
 // widgets/renderer.ts — Level 4's showpiece: the landing hero held still and assembled stage by
 // stage. Only the stages switched on are compiled in (lib/render/stages.ts); a cost bar shows the
 // map() evaluations per pixel the GPU counted by stage; a probe picks a pixel and draws its marches.
+// While the probe or a knob moves the frame-time governor draws fewer pixels; at rest it draws them all.
 import { FullscreenWidget } from './base/fullscreen-widget.ts';
-import type { ProgramSpec } from './base/gl-widget.ts';
+import type { ProgramSpec, Target } from './base/gl-widget.ts';
+import type { Program } from '../lib/gl/program.ts';
 import { HERO, heroStillColor } from '../lib/scenes/hero.ts';
 import { RENDERER_SCHEMA, stagesOf } from '../lib/scenes/renderer.ts';
 import { stageProgram } from '../lib/render/stages.ts';
@@ -17,11 +19,11 @@ import { ProbeSlice } from './parts/probe-slice.ts';
 import { StageSwitches } from './parts/stage-switches.ts';
 import { ProbePicker } from './parts/probe-picker.ts';
 import { probeFragCoord, probeReadout } from './parts/renderer-state.ts';
-import { sizeDrawingBuffer } from './parts/input.ts';
+import { drawingBufferSize } from './parts/input.ts';
+import { FrameGovernor } from './parts/frame-governor.ts';
 import { element } from './parts/figure.ts';
 
-const RESOLUTION_SCALE = 0.5; // as the hero: a quarter of the pixels, scaled up by CSS
-const COST_SAMPLE = 0.25; // the cost readback draws this share of the width and height
+const COST_SAMPLE = 0.125; // the cost readback draws this share of the full picture's width and height
 const STILL_PIXELS = 6_000; // without WebGL2 the twin paints about this many pixels, scaled up
 
 export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
@@ -32,6 +34,7 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
     private readonly slice: ProbeSlice;
     private readonly picker: ProbePicker;
     private readonly readout = element('p', 'probe-readout');
+    private readonly governor = new FrameGovernor(() => this.invalidate());
     private costPending = false;
     private gl: WebGL2RenderingContext | null = null; // the cost is read back only where a context already exists
     /** The probed pixel's marches (the twin's), and the pixel and drawing buffer they are for. */
@@ -49,13 +52,16 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
         this.switches = new StageSwitches(this.parts.knobs, (stages) => this.set(stages));
         const row = element('div', 'shadow-knobs');
         this.parts.knobs.append(row);
-        for (const key of ['k', 'shadowSteps', 'shadowOffset'] as const) this.bindSlider(key, row);
+        for (const key of ['k', 'shadowSteps', 'shadowOffset'] as const) this.bindSlider(key, row).input.addEventListener('input', () => this.governor.moved());
         this.bindChoice('penumbra', row);
         this.bindToggle('costView', row);
         this.legendBox = element('div', 'renderer-legend');
         this.parts.knobs.append(this.legendBox);
         this.legend = new CostLegend(this.legendBox);
-        this.picker = new ProbePicker(this.parts.stage, () => [this.state.probeX, this.state.probeY], (probeX, probeY) => this.set({ probeX, probeY }));
+        this.picker = new ProbePicker(this.parts.stage, () => [this.state.probeX, this.state.probeY], (probeX, probeY) => {
+            this.governor.moved();
+            this.set({ probeX, probeY });
+        });
     }
 
     get knobs(): RenderKnobs {
@@ -64,7 +70,7 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
     }
 
     protected override resolutionScale(): number {
-        return RESOLUTION_SCALE;
+        return this.governor.frameScale();
     }
 
     protected override stateChanged(): void {
@@ -72,9 +78,8 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
         this.legend.show(this.state.costView, HERO.march.maxSteps);
         this.legendBox.hidden = !this.state.costView; // the key of hit, miss and out of steps is first light's, not this picture's
         this.picker.show([this.state.probeX, this.state.probeY]);
-        const canvas = this.parts.canvas;
-        sizeDrawingBuffer(canvas, RESOLUTION_SCALE);
-        const resolution: Vec2 = [canvas.width, canvas.height];
+        // The probe is the still's pixel: the picture at rest is drawn at full resolution.
+        const resolution = drawingBufferSize(this.parts.canvas);
         this.probeTarget = { fragCoord: probeFragCoord(this.state, resolution), resolution };
         const probe = probePixel(this.probeTarget.fragCoord, resolution, this.knobs);
         this.probe = probe;
@@ -86,7 +91,12 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
 
     protected override setup(gl: WebGL2RenderingContext): void {
         this.gl = gl;
+        this.governor.attach(gl);
         this.scheduleCost();
+    }
+
+    protected override draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
+        this.governor.timed(gl, () => super.draw(gl, program, target));
     }
 
     /** The scene pruned to the stages that are on: a stage switched off leaves no line behind. */
@@ -106,9 +116,9 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
         setTimeout(() => {
             this.costPending = false;
             if (!this.gl || this.gl.isContextLost()) return;
-            const canvas = this.parts.canvas;
-            const width = Math.max(8, Math.round(canvas.width * COST_SAMPLE));
-            const height = Math.max(4, Math.round(canvas.height * COST_SAMPLE));
+            const [fullWidth, fullHeight] = drawingBufferSize(this.parts.canvas);
+            const width = Math.max(8, Math.round(fullWidth * COST_SAMPLE));
+            const height = Math.max(4, Math.round(fullHeight * COST_SAMPLE));
             try {
                 const { data } = this.renderPixels(width, height, { float: true, defines: { COST_OUTPUT: true } });
                 const sums = [0, 0, 0, 0];

@@ -13,6 +13,7 @@ import { MARCH_STATUS_BY_CODE, type MarchResult, raymarch } from '../../lib/marc
 import { type FractalView, type Orbit, FRACTALS, fractalColor, fractalField, lipschitzOf, orbitEye } from '../../lib/scenes/fractals.ts';
 import { pixelRays, referenceMarches, scoreAgainstReference } from '../../lib/scenes/fractal-reference.ts';
 import { screenUv } from '../../lib/scenes/first-light.ts';
+import { GOVERNOR } from '../../lib/frame-governor.ts';
 
 const PAGE = 'levels/5-worlds.html';
 const DEFAULTS = { fractal: 'mandelbulb', power: 8, bulbIterations: 8, spongeIterations: 4, lipschitz: 1.25, bounding: true, stepCost: false, yaw: 0.6, pitch: 0.45, distance: 2.7 };
@@ -150,23 +151,31 @@ forEachBackend('fractals', PAGE, (session) => {
         ['menger', { ...DEFAULTS, fractal: 'menger' }], ['mandelbulb-power-3', { ...DEFAULTS, power: 3 }],
     ]);
 
-    test('while knobs move the canvas draws half the pixels, and a full-resolution frame follows once they rest', async () => {
+    test('while knobs move the governor draws fewer pixels, and a full-resolution frame follows once they rest', async () => {
         await session.page.locator('[data-widget="fractals"] .stage-canvas').scrollIntoViewIfNeeded();
         await setWidgetState(session.page, 'fractals', DEFAULTS);
         const atRest = () => session.page.waitForFunction(() => {
             const c = document.querySelector<HTMLCanvasElement>('[data-widget="fractals"] .stage-canvas')!;
             return c.width === c.clientWidth;
-        }, undefined, { timeout: 10_000 });
+        }, undefined, { timeout: 20_000 });
         await atRest();
-        // The width is read in the first animation frame after the change, just after the widget's own
-        // frame callback (asked for first): under load a frame comes later than the 250 ms rest, and a
-        // read in a later round trip would find the full-resolution frame that already followed.
-        const [movingWidth, cssWidth] = await session.page.evaluate(() => new Promise<number[]>((resolve) => {
+        // A knob moved frame after frame, as a hand drags it: each width is read in the animation frame
+        // just after the widget's own frame callback. A Mandelbulb frame costs a software rasterizer far
+        // more than the 33 ms budget, so the governor, timing frames by GPU fences, draws it smaller.
+        const [widths, cssWidth] = await session.page.evaluate(() => new Promise<[number[], number]>((resolve) => {
             const canvas = document.querySelector<HTMLCanvasElement>('[data-widget="fractals"] .stage-canvas')!;
-            window.signedDistance.widgets.get(document.querySelector<HTMLElement>('figure[data-widget="fractals"]')!)!.set({ power: 7 });
-            requestAnimationFrame(() => resolve([canvas.width, canvas.clientWidth]));
+            const widget = window.signedDistance.widgets.get(document.querySelector<HTMLElement>('figure[data-widget="fractals"]')!)!;
+            const widths: number[] = [];
+            const move = () => {
+                if (widths.length === 8) return resolve([widths, canvas.clientWidth]);
+                widget.set({ power: 7 + widths.length / 10 });
+                requestAnimationFrame(() => (widths.push(canvas.width), move()));
+            };
+            move();
         }));
-        assert.equal(movingWidth, Math.round(cssWidth / 2));
+        const least = Math.round(cssWidth * GOVERNOR.minScale);
+        assert.ok(widths.every((w) => w >= least - 1 && w <= cssWidth), `${widths} against ${cssWidth}`);
+        assert.ok(widths.at(-1)! < cssWidth, `the last moving frames still drawn at full size: ${widths}`);
         await atRest();
     });
 

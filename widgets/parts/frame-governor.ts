@@ -1,40 +1,37 @@
-// Measures a moving widget's frames and tells lib/frame-governor.ts about them: the GPU time of each
-// draw where the widget times it and the browser has EXT_disjoint_timer_query_webgl2, the interval
-// between consecutive frames otherwise. When no motion has come for REST_MS the picture is at rest,
-// and one frame at full resolution follows if the last one was drawn smaller.
+// Measures a moving widget's frames and tells lib/frame-governor.ts about them. A frame's cost is
+// its GPU time where the browser has EXT_disjoint_timer_query_webgl2; otherwise the time from its
+// draw call to the GPU's fence after it signalling (the browser paces animation frames without
+// waiting for the GPU, so the interval between frames does not show a software rasterizer's cost).
+// When no motion has come for REST_MS the picture is at rest: one frame at full resolution follows
+// if the last one was drawn smaller.
 import { FrameBudget } from '../../lib/frame-governor.ts';
 
 const REST_MS = 150;
-/** Frames further apart than this are not back to back, so their interval says nothing about cost. */
-const LONGEST_INTERVAL_MS = 250;
+/** At most this many frames are timed at once; a frame drawn while they are all pending goes untimed. */
+const MAX_PENDING = 4;
 
 type TimerQuery = { TIME_ELAPSED_EXT: number; GPU_DISJOINT_EXT: number };
+type Pending = { query: WebGLQuery } | { fence: WebGLSync; drawnAt: number };
 
 export class FrameGovernor {
     private readonly budget = new FrameBudget();
     private restTimer: ReturnType<typeof setTimeout> | null = null;
-    private lastFrameAt = 0;
     private drawnScale = 1;
     private timer: TimerQuery | null = null;
-    private pending: WebGLQuery[] = [];
+    private pending: Pending[] = [];
     private active: WebGLQuery | null = null;
+    private drawnAt = 0;
 
-    /** `redraw` schedules a frame (the widget's invalidate). */
-    constructor(private readonly redraw: () => void) {}
+    /** `redraw` schedules a frame (the widget's invalidate); `rested` runs each time the motion stops. */
+    constructor(private readonly redraw: () => void, private readonly rested: () => void = () => {}) {}
 
-    /**
-     * The drawing buffer's scale for the frame being drawn now: a widget's resolutionScale(), which
-     * the base calls once a frame. Without a GPU timer the time since the last frame is its cost.
-     */
+    /** The drawing buffer's scale for the frame being drawn now: a widget's resolutionScale(), which the base calls once a frame. */
     frameScale(): number {
-        const now = performance.now();
-        if (!this.timer && this.lastFrameAt > 0 && now - this.lastFrameAt < LONGEST_INTERVAL_MS) this.budget.measured(now - this.lastFrameAt);
-        this.lastFrameAt = now;
         this.drawnScale = this.budget.scale;
         return this.drawnScale;
     }
 
-    /** Called by a widget that times its draw (begin/end), on its context and again after a loss: finds the timer query. */
+    /** Called on the widget's context, and again after a loss: finds the timer query. */
     attach(gl: WebGL2RenderingContext): void {
         this.timer = gl.getExtension('EXT_disjoint_timer_query_webgl2') as TimerQuery | null;
         this.pending = [];
@@ -48,37 +45,56 @@ export class FrameGovernor {
         this.restTimer = setTimeout(() => this.rest(), REST_MS);
     }
 
-    /** Around the draw call of a frame, where the widget owns its draw: times it on the GPU if the browser can. */
-    begin(gl: WebGL2RenderingContext): void {
+    /** Runs a frame's draw calls and times them on the GPU. */
+    timed(gl: WebGL2RenderingContext, draw: () => void): void {
+        this.begin(gl);
+        draw();
+        this.end(gl);
+    }
+
+    private begin(gl: WebGL2RenderingContext): void {
         this.collect(gl);
-        if (this.timer && this.pending.length < 4) {
+        this.drawnAt = performance.now();
+        if (this.timer && this.pending.length < MAX_PENDING) {
             this.active = gl.createQuery();
             gl.beginQuery(this.timer.TIME_ELAPSED_EXT, this.active);
         }
     }
 
-    end(gl: WebGL2RenderingContext): void {
-        if (!this.timer || !this.active) return;
-        gl.endQuery(this.timer.TIME_ELAPSED_EXT);
-        this.pending.push(this.active);
-        this.active = null;
+    private end(gl: WebGL2RenderingContext): void {
+        if (this.timer && this.active) {
+            gl.endQuery(this.timer.TIME_ELAPSED_EXT);
+            this.pending.push({ query: this.active });
+            this.active = null;
+        } else if (!this.timer && this.pending.length < MAX_PENDING) {
+            const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+            if (fence) this.pending.push({ fence, drawnAt: this.drawnAt });
+        }
+        gl.flush(); // a fence is only reached once the commands before it are on their way
     }
 
-    /** Feeds the GPU times that have come back; a disjoint (the GPU was interrupted) throws them away. */
+    /** Feeds the frame times that have come back, oldest first; a disjoint (the GPU was interrupted) throws timer results away. */
     private collect(gl: WebGL2RenderingContext): void {
-        if (!this.timer) return;
-        const disjoint = gl.getParameter(this.timer.GPU_DISJOINT_EXT) as boolean;
-        while (this.pending.length > 0 && gl.getQueryParameter(this.pending[0], gl.QUERY_RESULT_AVAILABLE)) {
-            const query = this.pending.shift()!;
-            if (!disjoint) this.budget.measured((gl.getQueryParameter(query, gl.QUERY_RESULT) as number) / 1e6);
-            gl.deleteQuery(query);
+        const disjoint = this.timer ? (gl.getParameter(this.timer.GPU_DISJOINT_EXT) as boolean) : false;
+        while (this.pending.length > 0) {
+            const next = this.pending[0];
+            if ('query' in next) {
+                if (!gl.getQueryParameter(next.query, gl.QUERY_RESULT_AVAILABLE)) return;
+                if (!disjoint) this.budget.measured((gl.getQueryParameter(next.query, gl.QUERY_RESULT) as number) / 1e6);
+                gl.deleteQuery(next.query);
+            } else {
+                if (gl.getSyncParameter(next.fence, gl.SYNC_STATUS) !== gl.SIGNALED) return;
+                this.budget.measured(performance.now() - next.drawnAt);
+                gl.deleteSync(next.fence);
+            }
+            this.pending.shift();
         }
     }
 
     private rest(): void {
         this.restTimer = null;
-        this.lastFrameAt = 0;
         this.budget.rest();
+        this.rested();
         if (this.drawnScale < 1) this.redraw();
     }
 }

@@ -29,14 +29,18 @@ export function startDrag(target: HTMLElement, event: PointerEvent): void {
     target.setPointerCapture(event.pointerId);
 }
 
-/** Sets the drawing buffer to the CSS size × devicePixelRatio × scale (never below one pixel); returns the ratio used. */
-export function sizeDrawingBuffer(canvas: HTMLCanvasElement, scale = 1): number {
+/** The drawing buffer's size for the canvas's CSS size × devicePixelRatio × scale, never below one pixel. */
+export function drawingBufferSize(canvas: HTMLCanvasElement, scale = 1): Vec2 {
     const ratio = (window.devicePixelRatio || 1) * scale;
-    const width = Math.max(1, Math.round(canvas.clientWidth * ratio));
-    const height = Math.max(1, Math.round(canvas.clientHeight * ratio));
+    return [Math.max(1, Math.round(canvas.clientWidth * ratio)), Math.max(1, Math.round(canvas.clientHeight * ratio))];
+}
+
+/** Sets the drawing buffer to drawingBufferSize(canvas, scale); returns the pixel ratio used. */
+export function sizeDrawingBuffer(canvas: HTMLCanvasElement, scale = 1): number {
+    const [width, height] = drawingBufferSize(canvas, scale);
     if (canvas.width !== width || canvas.height !== height) {
         canvas.width = width;
         canvas.height = height;
     }
-    return ratio;
+    return (window.devicePixelRatio || 1) * scale;
 }
