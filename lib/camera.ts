@@ -10,11 +10,6 @@ export function cameraBasis(forward: Vec3, up: Vec3 = WORLD_UP): { u: Vec3; v: V
     return { u, v: cross(u, w), w };
 }
 
-/** A look-at camera's frame: from the eye toward the target, with the given up. */
-export function lookAtBasis(eye: Vec3, target: Vec3, up: Vec3 = WORLD_UP): { u: Vec3; v: Vec3; w: Vec3 } {
-    return cameraBasis(sub(target, eye), up);
-}
-
 /** The angle the shorter side of the picture spans for focal length f: 2·atan(1/f). */
 export function fieldOfView(focal: number): number {
     return 2 * Math.atan(1 / focal);
@@ -27,9 +22,9 @@ export function pinholeRay(forward: Vec3, uv: readonly [number, number], focal: 
 
 export type Basis = { right: Vec3; up: Vec3; forward: Vec3 };
 
-/** shaders/camera/lookAt.glsl — the camera's right, up and forward for an eye looking at target. */
-export function lookAt(eye: Vec3, target: Vec3, up: Vec3): Basis {
-    const { u, v, w } = lookAtBasis(eye, target, up);
+/** shaders/camera/lookAt.glsl — the camera's right, up and forward for an eye looking at target: pinholeRay's frame, aimed. */
+export function lookAt(eye: Vec3, target: Vec3, up: Vec3 = WORLD_UP): Basis {
+    const { u, v, w } = cameraBasis(sub(target, eye), up);
     return { right: u, up: v, forward: w };
 }
 

@@ -38,3 +38,8 @@ export function normalize<V extends Vec>(a: V): V {
 export function cross(a: Vec3, b: Vec3): Vec3 {
     return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 }
+
+/** The same direction as an angle in [−π, π), unchanged when already there: a yaw may be turned round and round. */
+export function wrapAngle(a: number): number {
+    return a - 2 * Math.PI * Math.floor((a + Math.PI) / (2 * Math.PI));
+}

@@ -9,13 +9,13 @@ import { FRACTALS, FRACTALS_SCHEMA, type FractalView, type Orbit, fractalColor, 
 import { screenUv } from '../lib/scenes/first-light.ts';
 import { marchDefines } from '../lib/march-knobs.ts';
 import type { StateOf } from '../lib/state.ts';
-import type { Vec2 } from '../lib/vec.ts';
+import { type Vec2, wrapAngle } from '../lib/vec.ts';
 import type { Target } from './base/gl-widget.ts';
 import scene from '../shaders/scenes/fractals.frag';
 import { CostLegend } from './parts/cost-legend.ts';
 import { channelMeans, shareOf } from './parts/gpu-count.ts';
 import { type Slider, addReadout } from './parts/knobs.ts';
-import { addOrbitDrag } from './parts/orbit-zoom-drag.ts';
+import { addOrbitDrag } from './parts/orbit-drag.ts';
 import { FrameGovernor } from './parts/frame-governor.ts';
 
 /** The GPU count is made on a small target: the mean barely depends on the resolution. */
@@ -45,7 +45,11 @@ export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
         this.cost = addReadout(knobs, 'evaluations of the field per pixel, counted on the GPU');
         this.cost.setAttribute('aria-live', 'polite');
         this.parts.canvas.setAttribute('aria-label', `${this.parts.canvas.getAttribute('aria-label')}: drag to turn the camera, or use the arrow keys; + and − move it nearer and farther`);
-        addOrbitDrag(this.parts.canvas, () => this.orbit, (orbit) => this.set(orbit));
+        addOrbitDrag(this.parts.canvas, {
+            rate: { perPixel: 0.01, perKey: 0.05 }, // radians
+            turn: ([yaw, pitch]) => this.set({ yaw: wrapAngle(this.state.yaw + yaw), pitch: this.state.pitch + pitch }),
+            zoom: (factor) => this.set({ distance: this.state.distance * factor }),
+        });
     }
 
     get orbit(): Orbit {

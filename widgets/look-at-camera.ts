@@ -31,7 +31,9 @@ export default class LookAtCamera extends GLWidget<typeof LOOK_AT_SCHEMA> {
         // Dragging the slider is motion too (the slider's own listener has set the state by now).
         this.bindSlider('focal').input.addEventListener('input', () => this.governor.moved());
         this.readout = addReadout(this.parts.knobs, 'the camera');
+        this.parts.canvas.setAttribute('aria-label', `${this.parts.canvas.getAttribute('aria-label') ?? ''}: drag, or use the arrow keys, to orbit the camera; point at a pixel to show its ray`);
         addOrbitDrag(this.parts.canvas, {
+            rate: { perPixel: 0.4, perKey: 5 }, // degrees
             turn: ([azimuth, elevation]) => this.move({ azimuth: wrapDegrees(this.state.azimuth + azimuth), elevation: this.state.elevation + elevation }),
             point: (offset, size) => this.move(this.pickAt(offset, size)),
         });

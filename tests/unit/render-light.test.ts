@@ -4,7 +4,7 @@
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { hardShadow, lambert, softShadow, softShadowImproved } from '../../lib/light.ts';
-import { cameraBasis, fieldOfView, lookAtBasis, pinholeRay } from '../../lib/camera.ts';
+import { cameraBasis, fieldOfView, lookAt, pinholeRay } from '../../lib/camera.ts';
 import { background, displayColor, fog } from '../../lib/render/shading.ts';
 import { probePixel, probePlane } from '../../lib/render/probe.ts';
 import { HERO, heroMap } from '../../lib/scenes/hero.ts';
@@ -51,7 +51,7 @@ describe('light twins', () => {
     });
 
     test('the look-at frame is orthonormal, right-handed and looks at the target; the field of view is 2·atan(1/f)', () => {
-        const { u, v, w } = lookAtBasis(HERO.eye, HERO.target);
+        const { right: u, up: v, forward: w } = lookAt(HERO.eye, HERO.target);
         for (const a of [u, v, w]) assert.ok(Math.abs(length(a) - 1) < 1e-12);
         assert.ok(Math.abs(dot(u, v)) < 1e-12 && Math.abs(dot(u, w)) < 1e-12 && Math.abs(dot(v, w)) < 1e-12);
         assert.ok(length(sub(cross(u, v), [-w[0], -w[1], -w[2]])) < 1e-12, 'u × v points back at the eye');

@@ -1,27 +1,31 @@
-// Orbiting a camera by hand: a drag on the picture (mouse, touch or pen, through pointer events)
-// turns it round its target, as do the arrow keys on the focused picture (Shift: further). A press
-// that does not move, or a mouse hovering, points at a pixel instead; a flat figure's handle drag
-// (drag-points.ts) has neither the orbit nor the hover, hence this gesture of its own.
+// Orbiting a camera by hand, the same on every 3D figure: a drag on the picture (mouse, touch or
+// pen, through pointer events) turns it round its target, as do the arrow keys on the focused
+// picture (Shift: further). Where the figure has them, + and − move the camera nearer and farther,
+// and a press that does not move, or a mouse hovering, points at a pixel. A flat figure's handle
+// drag (drag-points.ts) has neither the orbit nor the hover, hence this gesture of its own.
 import type { Vec2 } from '../../lib/vec.ts';
 import { SHIFT_FACTOR, arrowDirection, pointerOffset, startDrag } from './input.ts';
 
 export type OrbitHandlers = {
-    /** Turns the camera by these many degrees of azimuth and elevation. */
-    turn(degrees: Vec2): void;
+    /** How far the camera turns, in the figure's angle unit, per CSS pixel dragged and per arrow key press. */
+    rate: { perPixel: number; perKey: number };
+    /** Turns the camera by this much azimuth (yaw) and elevation (pitch). */
+    turn(delta: Vec2): void;
     /** Points at the pixel under the pointer, given in CSS pixels from the canvas's top-left corner and its CSS size. */
-    point(offset: Vec2, size: Vec2): void;
+    point?(offset: Vec2, size: Vec2): void;
+    /** Scales the camera's distance to its target: + and − on the focused picture. */
+    zoom?(factor: number): void;
 };
 
-/** Degrees per CSS pixel dragged, and per arrow key press. */
-const DEGREES_PER_PIXEL = 0.4;
-const DEGREES_PER_KEY = 5;
 /** A press that travels less than this many CSS pixels is a tap, not a drag. */
 const TAP_SLOP = 4;
+const KEY_ZOOM = 0.9;
+const ZOOM_KEYS: Readonly<Record<string, number>> = { '+': KEY_ZOOM, '=': KEY_ZOOM, '-': 1 / KEY_ZOOM };
 
 export function addOrbitDrag(canvas: HTMLCanvasElement, handlers: OrbitHandlers): void {
+    const { rate } = handlers;
     let drag: { pointerId: number; last: Vec2; travelled: number } | null = null;
     canvas.tabIndex = 0;
-    canvas.setAttribute('aria-label', `${canvas.getAttribute('aria-label') ?? ''}: drag, or use the arrow keys, to orbit the camera; point at a pixel to show its ray`);
     canvas.addEventListener('pointerdown', (event) => {
         if (event.button !== 0) return;
         startDrag(canvas, event);
@@ -29,7 +33,7 @@ export function addOrbitDrag(canvas: HTMLCanvasElement, handlers: OrbitHandlers)
     });
     canvas.addEventListener('pointermove', (event) => {
         if (!drag) {
-            if (event.pointerType === 'mouse') {
+            if (event.pointerType === 'mouse' && handlers.point) {
                 const { offset, size } = pointerOffset(canvas, event);
                 handlers.point(offset, size);
             }
@@ -39,11 +43,12 @@ export function addOrbitDrag(canvas: HTMLCanvasElement, handlers: OrbitHandlers)
         const dx = event.clientX - drag.last[0], dy = event.clientY - drag.last[1];
         drag.last = [event.clientX, event.clientY];
         drag.travelled += Math.hypot(dx, dy);
-        if (drag.travelled >= TAP_SLOP) handlers.turn([-dx * DEGREES_PER_PIXEL, dy * DEGREES_PER_PIXEL]);
+        // A figure that points at pixels waits for the slop, so a tap is not also a small turn.
+        if (drag.travelled >= TAP_SLOP || !handlers.point) handlers.turn([-dx * rate.perPixel, dy * rate.perPixel]);
     });
     canvas.addEventListener('pointerup', (event) => {
         if (drag?.pointerId !== event.pointerId) return;
-        if (drag.travelled < TAP_SLOP) {
+        if (drag.travelled < TAP_SLOP && handlers.point) {
             const { offset, size } = pointerOffset(canvas, event);
             handlers.point(offset, size);
         }
@@ -56,10 +61,12 @@ export function addOrbitDrag(canvas: HTMLCanvasElement, handlers: OrbitHandlers)
     }
     canvas.addEventListener('keydown', (event) => {
         const direction = arrowDirection(event);
-        if (!direction) return;
+        const zoom = handlers.zoom ? ZOOM_KEYS[event.key] : undefined;
+        if (!direction && zoom === undefined) return;
         event.preventDefault();
+        if (zoom !== undefined) return handlers.zoom!(zoom);
         // The camera turns the other way from the arrow, so the scene seems to turn with it.
-        const step = DEGREES_PER_KEY * (event.shiftKey ? SHIFT_FACTOR : 1);
-        handlers.turn([-direction[0] * step, direction[1] * step]);
+        const step = rate.perKey * (event.shiftKey ? SHIFT_FACTOR : 1);
+        handlers.turn([-direction![0] * step, direction![1] * step]);
     });
 }
