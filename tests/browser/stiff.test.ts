@@ -4,20 +4,20 @@
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
-import { BACKENDS, type Backend, ROOT, type Site, launch, openPage } from '../helpers/browser.ts';
+import { BACKENDS, type Backend, type Site, launch, openPage } from '../helpers/browser.ts';
+import { ROOT } from '../helpers/root.ts';
 // @ts-expect-error: a plain JavaScript module of the project's scripts.
 import { bundleTestPages } from '../../scripts/test-pages.mjs';
 // @ts-expect-error: a plain JavaScript module of the project's scripts.
 import { serve } from '../../scripts/static-server.mjs';
 import { loadRays, marchRays } from '../helpers/march-rays.ts';
 import { glslFloat, glslInt } from '../../lib/glsl/compose.ts';
-import type { MarchOptions, MarchResult, MarchStatus } from '../../lib/march.ts';
+import { MARCH_STATUS_BY_CODE, type MarchOptions, type MarchResult } from '../../lib/march.ts';
 import { firstRoot } from '../../lib/roots.ts';
 import { BROKEN_BEYOND_X, DEFAULT_SHAPE, MARCHERS, SCENES, STRETCHED_PLATE_LIPSCHITZ, type Shape, marchWith, sceneMap, shapeUniforms } from '../../lib/scenes/march-rays.ts';
 import { REFERENCE_SCENES, cameraRays } from '../../lib/scenes/reference.ts';
 import { type Vec3, along, normalize } from '../../lib/vec.ts';
 
-const STATUS: Record<number, MarchStatus> = { 1: 'hit', 2: 'miss', 3: 'out-of-steps' };
 const WIDTH = 64;
 const ALL_MARCHERS = [
     { name: 'raymarch', marcher: MARCHERS.plain, omega: 1 },
@@ -44,7 +44,7 @@ async function run(page: Page, c: Case): Promise<Outcome[]> {
     const map = sceneMap(c.scene, shape);
     return c.rays.map((ray, i) => ({
         ray,
-        gpu: { t: result.t[i], steps: result.steps[i], status: STATUS[result.status[i]] },
+        gpu: { t: result.t[i], steps: result.steps[i], status: MARCH_STATUS_BY_CODE[result.status[i]] },
         twin: marchWith(c.marcher, c.omega, map, f32(ray.ro), f32(ray.rd), c.options),
     }));
 }

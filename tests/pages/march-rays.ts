@@ -1,10 +1,10 @@
 // The numerics test page (tests/pages/march-rays.html): marches one ray per texel with
 // shaders/tests/march-rays.frag and reads (t, steps, status) back from an RGBA32F target. The
 // stiff suite and the benchmark drive it through window.loadRays, marchRays and timeMarches.
-import { type Defines, composeShader } from '../../lib/glsl/compose.ts';
-import { type Program, type UniformValue, createProgram, setUniforms } from '../../lib/gl/program.ts';
+import type { Defines } from '../../lib/glsl/compose.ts';
+import { type Program, type UniformValue, setUniforms } from '../../lib/gl/program.ts';
 import marchRaysScene from '../../shaders/tests/march-rays.frag';
-import fullscreenVertex from '../../shaders/common/fullscreen.vert';
+import { base64ToFloats, floatTexture, floatsToBase64, programCache } from './float-io.ts';
 
 export type RaysRequest = {
     width: number;
@@ -35,36 +35,8 @@ declare global {
 
 const gl = document.createElement('canvas').getContext('webgl2')!;
 if (!gl.getExtension('EXT_color_buffer_float')) throw new Error('EXT_color_buffer_float is missing');
-const programs = new Map<string, Program>();
+const programFor = programCache(gl, marchRaysScene);
 let rays: { width: number; height: number; origins: WebGLTexture; directions: WebGLTexture } | null = null;
-
-function floatsToBase64(values: Float32Array): string {
-    const bytes = new Uint8Array(values.buffer, values.byteOffset, values.byteLength);
-    let binary = '';
-    for (let i = 0; i < bytes.length; i += 0x8000) binary += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
-    return btoa(binary);
-}
-
-function base64ToFloats(text: string): Float32Array {
-    const binary = atob(text);
-    const bytes = new Uint8Array(binary.length);
-    for (let i = 0; i < binary.length; i++) bytes[i] = binary.charCodeAt(i);
-    return new Float32Array(bytes.buffer);
-}
-
-function floatTexture(width: number, height: number, xyz: Float32Array | null): WebGLTexture {
-    const texture = gl.createTexture();
-    gl.bindTexture(gl.TEXTURE_2D, texture);
-    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, width, height);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
-    if (xyz) {
-        const rgba = new Float32Array(width * height * 4);
-        for (let i = 0; i < width * height; i++) rgba.set(xyz.slice(3 * i, 3 * i + 3), 4 * i);
-        gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, width, height, gl.RGBA, gl.FLOAT, rgba);
-    }
-    return texture;
-}
 
 window.renderer = () => {
     const info = gl.getExtension('WEBGL_debug_renderer_info');
@@ -74,18 +46,8 @@ window.renderer = () => {
 window.loadRays = (request) => {
     if (rays) for (const texture of [rays.origins, rays.directions]) gl.deleteTexture(texture);
     const { width, height } = request;
-    rays = { width, height, origins: floatTexture(width, height, base64ToFloats(request.origins)), directions: floatTexture(width, height, base64ToFloats(request.directions)) };
+    rays = { width, height, origins: floatTexture(gl, width, height, base64ToFloats(request.origins)), directions: floatTexture(gl, width, height, base64ToFloats(request.directions)) };
 };
-
-function programFor(defines: Defines): Program {
-    const fragment = composeShader(marchRaysScene, defines);
-    let program = programs.get(fragment.source);
-    if (!program) {
-        program = createProgram(gl, composeShader(fullscreenVertex), fragment);
-        programs.set(fragment.source, program);
-    }
-    return program;
-}
 
 /** Binds the program, the loaded rays and the request's uniforms, ready to draw. */
 function bind(program: Program, request: MarchRaysRequest): void {
@@ -102,7 +64,7 @@ function bind(program: Program, request: MarchRaysRequest): void {
 /** Runs `use` with a float target of the rays' size bound, then frees it. */
 function withTarget<T>(use: () => T): T {
     const { width, height } = rays!;
-    const target = floatTexture(width, height, null);
+    const target = floatTexture(gl, width, height, null);
     const framebuffer = gl.createFramebuffer();
     gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
     gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, target, 0);

@@ -2,11 +2,9 @@
 // shaders/tests/normals.frag at each read back from an RGBA32F target, and a pass timed.
 // scripts/bench/normals.ts drives it through window.estimateNormals and timeNormals.
 import type { Defines } from '../../lib/glsl/compose.ts';
-import type { UniformValue } from '../../lib/gl/program.ts';
-import { type Program, createProgram, setUniforms } from '../../lib/gl/program.ts';
-import { composeShader } from '../../lib/glsl/compose.ts';
+import { type UniformValue, setUniforms } from '../../lib/gl/program.ts';
 import normalsScene from '../../shaders/tests/normals.frag';
-import fullscreenVertex from '../../shaders/common/fullscreen.vert';
+import { base64ToFloats, floatTexture, floatsToBase64, programCache } from './float-io.ts';
 
 export type NormalsRequest = {
     width: number;
@@ -30,49 +28,12 @@ declare global {
 
 const gl = document.createElement('canvas').getContext('webgl2')!;
 if (!gl.getExtension('EXT_color_buffer_float')) throw new Error('EXT_color_buffer_float is missing');
-const programs = new Map<string, Program>();
-
-function bytesOf(text: string): Float32Array {
-    const binary = atob(text);
-    const bytes = new Uint8Array(binary.length);
-    for (let i = 0; i < binary.length; i++) bytes[i] = binary.charCodeAt(i);
-    return new Float32Array(bytes.buffer);
-}
-
-function textOf(values: Float32Array): string {
-    const bytes = new Uint8Array(values.buffer, values.byteOffset, values.byteLength);
-    let binary = '';
-    for (let i = 0; i < bytes.length; i += 0x8000) binary += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
-    return btoa(binary);
-}
-
-function floatTexture(width: number, height: number, rgba: Float32Array | null): WebGLTexture {
-    const texture = gl.createTexture();
-    gl.bindTexture(gl.TEXTURE_2D, texture);
-    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, width, height);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
-    if (rgba) gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, width, height, gl.RGBA, gl.FLOAT, rgba);
-    return texture;
-}
-
-function programFor(defines: Defines): Program {
-    const fragment = composeShader(normalsScene, defines);
-    let program = programs.get(fragment.source);
-    if (!program) {
-        program = createProgram(gl, composeShader(fullscreenVertex), fragment);
-        programs.set(fragment.source, program);
-    }
-    return program;
-}
+const programFor = programCache(gl, normalsScene);
 
 window.estimateNormals = (request) => {
     const { width, height } = request;
-    const xyz = bytesOf(request.points);
-    const rgba = new Float32Array(width * height * 4);
-    for (let i = 0; i < width * height; i++) rgba.set(xyz.subarray(3 * i, 3 * i + 3), 4 * i);
-    const points = floatTexture(width, height, rgba);
-    const target = floatTexture(width, height, null);
+    const points = floatTexture(gl, width, height, base64ToFloats(request.points));
+    const target = floatTexture(gl, width, height, null);
     const framebuffer = gl.createFramebuffer();
     try {
         gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
@@ -98,7 +59,7 @@ window.estimateNormals = (request) => {
         times.sort((a, b) => a - b);
         const normals = new Float32Array(width * height * 3);
         for (let i = 0; i < width * height; i++) normals.set(out.subarray(4 * i, 4 * i + 3), 3 * i);
-        return { normals: textOf(normals), gpuMs: times.length ? times[Math.floor(times.length / 2)] : 0 };
+        return { normals: floatsToBase64(normals), gpuMs: times.length ? times[Math.floor(times.length / 2)] : 0 };
     } finally {
         gl.bindFramebuffer(gl.FRAMEBUFFER, null);
         gl.deleteFramebuffer(framebuffer);
