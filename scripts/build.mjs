@@ -30,6 +30,16 @@ export async function buildSite({ quiet = false } = {}) {
         plugins: [shaderPlugin(root)],
         logLevel: quiet ? 'error' : 'warning',
     });
+    // The playground's STL worker, a module script of its own beside the bundle (assets/stl-worker.js).
+    await build({
+        entryPoints: [join(root, 'lib/playground/stl-worker.ts')],
+        outfile: join(dist, 'assets/stl-worker.js'),
+        bundle: true,
+        format: 'esm',
+        target: 'es2022',
+        minify: true,
+        logLevel: quiet ? 'error' : 'warning',
+    });
 
     const levels = readSiteMap(root);
     const pages = sitePages(levels);

@@ -33,6 +33,8 @@ import lookAtSource from '../../shaders/camera/lookAt.glsl' with { type: 'text' 
 import softShadowImprovedSource from '../../shaders/light/softShadowImproved.glsl' with { type: 'text' };
 import pinholeRaySource from '../../shaders/camera/pinholeRay.glsl' with { type: 'text' };
 import playgroundRenderSource from '../../shaders/playground/render.glsl' with { type: 'text' };
+import playgroundFieldCheckSource from '../../shaders/playground/fieldCheck.glsl' with { type: 'text' };
+import viridisSource from '../../shaders/color/viridis.glsl' with { type: 'text' };
 
 /** Every file the playground can link, by its path under shaders/. */
 export const LIBRARY_SOURCES: Readonly<Record<string, string>> = {
@@ -67,6 +69,8 @@ export const LIBRARY_SOURCES: Readonly<Record<string, string>> = {
     'light/softShadowImproved.glsl': softShadowImprovedSource,
     'camera/pinholeRay.glsl': pinholeRaySource,
     'playground/render.glsl': playgroundRenderSource,
+    'playground/fieldCheck.glsl': playgroundFieldCheckSource,
+    'color/viridis.glsl': viridisSource,
 };
 
 export const readLibrary: ReadShader = (path) => (Object.hasOwn(LIBRARY_SOURCES, path) ? LIBRARY_SOURCES[path] : undefined);

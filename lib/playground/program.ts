@@ -13,16 +13,41 @@ export const ENTRY_FILE = 'playground/scene.frag';
  * includes, `tail` after the reader's code (it may #include "render.glsl"). */
 export type ProgramFrame = { head: string[]; tail: string[] };
 
-/** The playground's picture: the reader's map lit by shaders/playground/render.glsl. */
+/**
+ * The playground's picture: the reader's map lit by shaders/playground/render.glsl. COST_VIEW paints
+ * the primary march's evaluations instead, FIELD_CHECK writes the field check's numbers
+ * (shaders/playground/fieldCheck.glsl) and STL_SAMPLE writes map() at the nodes of one z slice of a grid.
+ */
 export const RENDER_FRAME: ProgramFrame = {
     head: ['precision highp float;', 'uniform vec2 u_resolution;', 'uniform float u_time;'],
     tail: [
         '#include "render.glsl"',
+        '#ifdef FIELD_CHECK',
+        '#include "fieldCheck.glsl"',
+        '#endif',
+        '#ifdef COST_VIEW',
+        '#include "../color/viridis.glsl"',
+        '#endif',
         'uniform vec3 u_eye;',
         'uniform vec3 u_target;',
+        '#ifdef STL_SAMPLE',
+        'uniform vec3 u_gridMin;',
+        'uniform vec3 u_gridMax;',
+        'uniform float u_gridZ;',
+        '#endif',
         'out vec4 fragColor;',
         'void main() {',
+        '#if defined(FIELD_CHECK)',
+        '    fragColor = playgroundFieldCheck(gl_FragCoord.xy, u_resolution, u_eye, u_target);',
+        '#elif defined(STL_SAMPLE)',
+        '    vec2 node = (gl_FragCoord.xy - 0.5) / (u_resolution - 1.0);',
+        '    fragColor = vec4(map(vec3(mix(u_gridMin.xy, u_gridMax.xy, node), u_gridZ)), 0.0, 0.0, 1.0);',
+        '#elif defined(COST_VIEW)',
+        '    March m = raymarch(u_eye, playgroundRay(gl_FragCoord.xy, u_resolution, u_eye, u_target));',
+        '    fragColor = vec4(viridis(float(m.steps) / float(MAX_STEPS)), 1.0);',
+        '#else',
         '    fragColor = vec4(playgroundPixel(gl_FragCoord.xy, u_resolution, u_eye, u_target), 1.0);',
+        '#endif',
         '}',
     ],
 };

@@ -2,7 +2,7 @@
 // march the reader's map(), then a Lambert sun with a soft shadow, sky light with ambient
 // occlusion, fog and gamma. Linked after the reader's code, which defines float map(vec3 p).
 /* use: vec3 playgroundPixel(vec2 fragCoord, vec2 resolution, vec3 eye, vec3 target) — the display colour
-   of one pixel seen by a pinhole camera at eye looking at target */
+   of one pixel seen by a pinhole camera at eye looking at target; vec3 playgroundRay(…) — that pixel's unit ray */
 #include "../march/raymarch.glsl"
 #include "../camera/pinholeRay.glsl"
 #include "../light/calcNormal.glsl"
@@ -16,9 +16,13 @@ vec3 playgroundSky(vec3 rd) {
     return mix(vec3(0.16, 0.17, 0.2), vec3(0.05, 0.07, 0.12), smoothstep(-0.2, 0.6, rd.y));
 }
 
-vec3 playgroundPixel(vec2 fragCoord, vec2 resolution, vec3 eye, vec3 target) {
+vec3 playgroundRay(vec2 fragCoord, vec2 resolution, vec3 eye, vec3 target) {
     vec2 uv = (2.0 * fragCoord - resolution) / min(resolution.x, resolution.y);
-    vec3 rd = pinholeRay(target - eye, uv, PLAYGROUND_FOCAL);
+    return pinholeRay(target - eye, uv, PLAYGROUND_FOCAL);
+}
+
+vec3 playgroundPixel(vec2 fragCoord, vec2 resolution, vec3 eye, vec3 target) {
+    vec3 rd = playgroundRay(fragCoord, resolution, eye, target);
     vec3 sky = playgroundSky(rd);
     March m = raymarch(eye, rd);
     vec3 color = sky;

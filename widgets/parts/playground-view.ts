@@ -1,0 +1,101 @@
+// The playground's layout: the preset row, the editor with the library beside the picture and its
+// knobs, the field check's verdict, a note for what happened to the reader's code, and the
+// figure's action row with the playground's own Copy link and its exports.
+import type { FieldVerdict } from '../../lib/playground/field-check.ts';
+import { PRESETS } from '../../lib/playground/presets.ts';
+import { type CodeEditor, mountCodeEditor } from './code-editor.ts';
+import { element } from './figure.ts';
+import type { FigureParts } from './figure.ts';
+import { mountPalette } from './playground-palette.ts';
+import { type Exportable, mountExports } from './playground-exports.ts';
+import { playgroundStore } from './playground-store.ts';
+
+export type PlaygroundView = {
+    editor: CodeEditor;
+    slidersBox: HTMLElement;
+    cameraBox: HTMLElement;
+    note(text: string): void;
+    /** Says why the reader's code is not running, with a button to run it anyway. */
+    blocked(text: string): void;
+    clearNote(): void;
+    showCheck(verdict: FieldVerdict): void;
+};
+
+export type ViewHandlers = {
+    changed(source: string): void;
+    reset(source: string): void;
+    rerun(): void;
+    share(button: HTMLButtonElement): void;
+    exports: Exportable;
+};
+
+export function mountPlaygroundView(widget: { figure: HTMLElement; parts: FigureParts }, text: string, handlers: ViewHandlers): PlaygroundView {
+    const { figure, parts } = widget;
+    const toolbar = element('div', 'playground-toolbar');
+    const presetLabel = element('label', 'playground-preset', 'Start from ');
+    const preset = element('select');
+    for (const p of PRESETS) preset.append(Object.assign(element('option', '', p.title), { value: p.id }));
+    preset.value = PRESETS.some((p) => p.id === playgroundStore.preset) ? playgroundStore.preset! : PRESETS[0].id;
+    presetLabel.append(preset);
+    const reset = element('button', 'action-button', 'Reset to preset');
+    reset.type = 'button';
+    reset.title = 'Replace your code with the chosen preset';
+    toolbar.append(presetLabel, reset);
+
+    const work = element('div', 'playground-work');
+    const codeColumn = element('div', 'playground-code');
+    const pictureColumn = element('div', 'playground-picture');
+    parts.stage.before(toolbar, work);
+    work.append(codeColumn, pictureColumn);
+    const editor = mountCodeEditor(codeColumn, { label: 'Your scene’s GLSL', value: text, onChange: handlers.changed });
+    mountPalette(codeColumn, (call) => editor.insertAtCursor(call));
+    const slidersBox = element('div', 'playground-slider-box');
+    const cameraBox = element('div', 'playground-camera');
+    parts.knobs.append(slidersBox, cameraBox);
+    const check = element('p', 'playground-check');
+    check.setAttribute('aria-live', 'polite');
+    const noteBox = element('div', 'playground-note');
+    noteBox.setAttribute('aria-live', 'polite');
+    noteBox.hidden = true;
+    pictureColumn.append(parts.stage, parts.knobs, check, noteBox);
+
+    reset.addEventListener('click', () => {
+        const chosen = PRESETS.find((p) => p.id === preset.value) ?? PRESETS[0];
+        playgroundStore.preset = chosen.id;
+        editor.value = chosen.source;
+        handlers.reset(chosen.source);
+    });
+
+    // The base's Copy link writes the figure's knobs only; the playground's link carries its source.
+    const row = figure.querySelector<HTMLElement>('.figure-actions')!;
+    const baseCopy = row.querySelector('button')!;
+    const copy = element('button', 'action-button', 'Copy link');
+    copy.type = 'button';
+    copy.title = 'Copy a link that holds your code, sliders and camera';
+    copy.addEventListener('click', () => handlers.share(copy));
+    baseCopy.replaceWith(copy);
+    mountExports(row, row, handlers.exports);
+
+    const say = (words: string, run: boolean) => {
+        noteBox.hidden = false;
+        noteBox.replaceChildren(element('p', '', words));
+        if (!run) return;
+        const again = element('button', 'action-button', 'Run my code anyway');
+        again.type = 'button';
+        again.addEventListener('click', () => {
+            noteBox.hidden = true;
+            handlers.rerun();
+        });
+        noteBox.append(again);
+    };
+    return {
+        editor, slidersBox, cameraBox,
+        note: (words) => say(words, false),
+        blocked: (words) => say(words, true),
+        clearNote: () => (noteBox.hidden = true),
+        showCheck(verdict) {
+            check.textContent = verdict.message;
+            check.dataset.verdict = verdict.kind;
+        },
+    };
+}

@@ -1,0 +1,210 @@
+// widgets/playground.ts — Level 5, "The keys": the reader writes float map(vec3 p) with the library
+// at hand, and the playground links it with the same linker as every figure, compiles it once typing
+// stops, draws it with the playground's renderer and an orbit camera, checks its slope on the GPU,
+// and shares, keeps and exports it. The reader's code is untrusted (widgets/parts/playground-guard.ts).
+import { FullscreenWidget } from './base/fullscreen-widget.ts';
+import type { Program } from '../lib/gl/program.ts';
+import { composeShader } from '../lib/glsl/compose.ts';
+import type { LinkedShader } from '../lib/glsl/link.ts';
+import { marchDefines } from '../lib/march-knobs.ts';
+import { orbitEye } from '../lib/scenes/fractals.ts';
+import { PLAYGROUND, PLAYGROUND_SCHEMA } from '../lib/playground/schema.ts';
+import { linkProgram } from '../lib/playground/program.ts';
+import { parseSliders } from '../lib/playground/sliders.ts';
+import { PRESETS } from '../lib/playground/presets.ts';
+import { exportShadertoy } from '../lib/playground/shadertoy.ts';
+import type { WidgetState, Target } from './base/gl-widget.ts';
+import { addOrbitDrag } from './parts/orbit-zoom-drag.ts';
+import { fragmentLog, linkIssue, sliderIssues } from './parts/playground-compile.ts';
+import { ProgramGuard } from './parts/playground-guard.ts';
+import { ReaderSliders } from './parts/playground-sliders.ts';
+import { type PlaygroundView, mountPlaygroundView } from './parts/playground-view.ts';
+import { sampleGrid } from './parts/playground-grid.ts';
+import { runFieldCheck } from './parts/playground-check.ts';
+import { readPlaygroundLink, sharePlaygroundLink } from './parts/playground-link.ts';
+import { playgroundStore } from './parts/playground-store.ts';
+import { Settle } from './parts/settle.ts';
+
+const FIRST_LOOK_SCALE = 0.12; // a linked program's first frame: small, so a slow one costs little
+
+type Running = { source: string; linked: LinkedShader };
+
+function linked(source: string): Running | null {
+    const link = linkProgram(source);
+    return link.ok ? { source, linked: link.linked } : null;
+}
+
+export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEMA> {
+    readonly guard = new ProgramGuard();
+    readonly view: PlaygroundView;
+    readonly sliders: ReaderSliders;
+    /** The program drawn now, and the one before it (to return to when this one fails its trial). */
+    running: Running;
+    private previous: Running;
+    private wanted: string;
+    private firstLook = false;
+    private linkPending = false;
+    private startKnobs: Record<string, number> = {};
+    private gl: WebGL2RenderingContext | null = null;
+    private checkDue = true;
+    private readonly settle = new Settle(() => this.invalidate(), () => this.onScreen);
+    /** The z of the grid slice the STL export samples now. */
+    gridZ = 0;
+
+    constructor(figure: HTMLElement) {
+        const fallback = linked(PRESETS[0].source)!;
+        super(figure, fallback.linked, PLAYGROUND_SCHEMA);
+        const text = playgroundStore.text ?? PRESETS[0].source;
+        const good = this.guard.lastGood;
+        this.running = (good !== null && linked(good)) || fallback;
+        this.previous = this.running;
+        this.wanted = text;
+        this.view = mountPlaygroundView(this, text, {
+            changed: (source) => this.compile(source),
+            reset: (source) => this.compile(source),
+            rerun: () => (this.guard.release(), this.compile(this.wanted)),
+            share: (button) => sharePlaygroundLink(this, button),
+            exports: {
+                shadertoy: () => exportShadertoy(this.running.source, { defines: marchDefines(PLAYGROUND.march), sliders: this.sliders.uniforms, camera: { eye: this.eye, target: [0, 0, 0] } }),
+                sampleGrid: (n, progress) => sampleGrid(this, n, progress),
+                grids: PLAYGROUND.stlGrids,
+                extent: PLAYGROUND.stlExtent,
+                workerUrl: new URL('../stl-worker.js', import.meta.url),
+            },
+        });
+        this.sliders = new ReaderSliders(this.view.slidersBox, () => (this.settle.moved(), this.invalidate()));
+        this.sliders.show(parseSliders(this.running.source).sliders);
+        this.bindSlider('distance', this.view.cameraBox);
+        this.bindToggle('stepCost', this.view.cameraBox);
+        addOrbitDrag(this.parts.canvas, () => ({ yaw: this.state.yaw, pitch: this.state.pitch, distance: this.state.distance }), (orbit) => this.set(orbit));
+        this.parts.canvas.addEventListener('webglcontextlost', () => this.contextLost());
+        if (this.guard.blocked !== null && this.guard.blocked === text) this.view.blocked('The last time this code ran, the page stopped before its first frame finished.');
+        const payload = readPlaygroundLink(location.hash);
+        if (payload !== null) {
+            this.linkPending = true;
+            void payload.then((decoded) => this.openLink(decoded));
+        }
+    }
+
+    get eye(): [number, number, number] {
+        return orbitEye({ yaw: this.state.yaw, pitch: this.state.pitch, distance: this.state.distance }) as [number, number, number];
+    }
+
+    /** Links and compiles the reader's source; only a program that compiles replaces the picture. */
+    compile(source: string, knobs: Record<string, number> = {}): void {
+        this.wanted = source;
+        playgroundStore.text = source;
+        const link = linkProgram(source);
+        const notes = sliderIssues(parseSliders(source).issues);
+        if (!link.ok) return this.view.editor.setIssues([linkIssue(link), ...notes]);
+        const gl = this.gl && !this.gl.isContextLost() ? this.gl : null;
+        if (!gl) return; // compiled once the context is there (setup)
+        const issues = fragmentLog(gl, composeShader(link.linked, this.programSpec().defines));
+        this.view.editor.setIssues([...(issues ?? []), ...notes]);
+        if (issues !== null || source === this.running.source) return;
+        if (this.guard.blocked === source) return;
+        this.previous = this.running;
+        this.running = { source, linked: link.linked };
+        this.sliders.show(parseSliders(source).sliders, knobs);
+        this.guard.start(source);
+        this.checkDue = true;
+        this.view.clearNote();
+        this.invalidate();
+    }
+
+    protected override programSpec() {
+        return { scene: this.running.linked, defines: { ...marchDefines(PLAYGROUND.march), COST_VIEW: this.state.stepCost } };
+    }
+
+    protected override setup(gl: WebGL2RenderingContext): void {
+        this.gl = gl;
+        if (!this.linkPending && this.guard.blocked !== this.wanted) queueMicrotask(() => this.compile(this.wanted));
+    }
+
+    protected override resolutionScale(): number {
+        return this.firstLook ? FIRST_LOOK_SCALE : this.settle.scale;
+    }
+
+    protected uniforms() {
+        return { u_time: 0, u_eye: this.eye, u_target: [0, 0, 0], u_gridMin: [-PLAYGROUND.stlExtent, -PLAYGROUND.stlExtent, -PLAYGROUND.stlExtent], u_gridMax: [PLAYGROUND.stlExtent, PLAYGROUND.stlExtent, PLAYGROUND.stlExtent], u_gridZ: this.gridZ, ...this.sliders.uniforms };
+    }
+
+    protected override draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
+        const start = performance.now();
+        super.draw(gl, program, target);
+        const source = this.running.source;
+        if (gl.getParameter(gl.FRAMEBUFFER_BINDING) !== null) return;
+        this.settle.drew();
+        if (!this.guard.waiting(source)) return this.checkLater();
+        // Reading one pixel waits for the frame: its time is what the guard judges.
+        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+        const ms = performance.now() - start;
+        if (!this.guard.drew(source, ms)) {
+            this.returnToPrevious(`This code took ${(ms / 1000).toFixed(1)} s to draw one frame, too long to keep.`);
+            return;
+        }
+        if (this.firstLook) {
+            this.firstLook = false;
+            this.guard.start(source); // the full-size frame is judged again
+            this.invalidate();
+            return;
+        }
+        this.checkLater();
+    }
+
+    /** Every reader's change draws coarse frames until the knobs rest. */
+    override set(patch: Parameters<FullscreenWidget<typeof PLAYGROUND_SCHEMA>['set']>[0]): void {
+        super.set(patch);
+        this.settle.moved();
+    }
+
+    private checkLater(): void {
+        if (!this.checkDue) return;
+        this.checkDue = false;
+        setTimeout(() => this.checkField(), 0);
+    }
+
+    protected override setStatus(status: WidgetState): void {
+        // A linked program is not the figure's until its link is read.
+        super.setStatus(this.linkPending && status === 'ready' ? 'loading' : status);
+    }
+
+    /** The field check, now: max |∇f| over the visible region, read back from the GPU. */
+    checkField() {
+        if (!this.gl || this.gl.isContextLost()) return null;
+        const result = runFieldCheck(this, this.running.source);
+        this.view.showCheck(result.verdict);
+        return result;
+    }
+
+    private openLink(decoded: Awaited<ReturnType<typeof readPlaygroundLink>>): void {
+        this.linkPending = false;
+        if (decoded === null || decoded.link === null) {
+            this.view.note(`This link could not be read (${decoded?.reason ?? 'no payload'}): the playground shows its own scene instead.`);
+        } else {
+            const { source, knobs, camera } = decoded.link;
+            this.set(camera);
+            this.view.editor.value = source;
+            this.startKnobs = knobs;
+            this.firstLook = true;
+            if (this.guard.blocked === source) this.view.blocked('This code stopped the GPU the last time it ran here.');
+            this.wanted = source;
+        }
+        if (this.guard.blocked !== this.wanted) this.compile(this.wanted, this.startKnobs);
+        this.invalidate();
+    }
+
+    private contextLost(): void {
+        const blamed = this.guard.lost();
+        if (blamed !== null) this.returnToPrevious('The GPU stopped while drawing this code (a loop that never ends, or a frame that takes seconds) and the browser reset it.');
+        else this.view.note('The browser took the GPU away from this page for a moment; the picture comes back by itself.');
+    }
+
+    private returnToPrevious(what: string): void {
+        this.running = this.previous.source === this.guard.blocked ? linked(PRESETS[0].source)! : this.previous;
+        this.firstLook = false;
+        this.sliders.show(parseSliders(this.running.source).sliders);
+        this.view.blocked(`${what} The picture is back to the last code that drew in time; yours stays in the editor.`);
+        this.invalidate();
+    }
+}
