@@ -6,6 +6,7 @@ import { FullscreenWidget } from './base/fullscreen-widget.ts';
 import type { Program } from '../lib/gl/program.ts';
 import { composeShader } from '../lib/glsl/compose.ts';
 import type { LinkedShader } from '../lib/glsl/link.ts';
+import type { Vec3 } from '../lib/vec.ts';
 import { marchDefines } from '../lib/march-knobs.ts';
 import { orbitEye } from '../lib/scenes/fractals.ts';
 import { PLAYGROUND, PLAYGROUND_SCHEMA } from '../lib/playground/schema.ts';
@@ -76,7 +77,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         this.sliders.show(parseSliders(this.running.source).sliders);
         this.bindSlider('distance', this.view.cameraBox);
         this.bindToggle('stepCost', this.view.cameraBox);
-        addOrbitDrag(this.parts.canvas, () => ({ yaw: this.state.yaw, pitch: this.state.pitch, distance: this.state.distance }), (orbit) => this.set(orbit));
+        addOrbitDrag(this.parts.canvas, () => this.state, (orbit) => this.set(orbit));
         this.parts.canvas.addEventListener('webglcontextlost', () => this.contextLost());
         if (this.guard.blocked !== null && this.guard.blocked === text) this.view.blocked('The last time this code ran, the page stopped before its first frame finished.');
         const payload = readPlaygroundLink(location.hash);
@@ -86,8 +87,8 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         }
     }
 
-    get eye(): [number, number, number] {
-        return orbitEye({ yaw: this.state.yaw, pitch: this.state.pitch, distance: this.state.distance }) as [number, number, number];
+    get eye(): Vec3 {
+        return orbitEye(this.state);
     }
 
     /** Links and compiles the reader's source; only a program that compiles replaces the picture. */
@@ -106,8 +107,10 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         this.previous = this.running;
         this.running = { source, linked: link.linked };
         this.sliders.show(parseSliders(source).sliders, knobs);
+        this.startKnobs = {};
         this.guard.start(source);
         this.checkDue = true;
+        this.view.showCheck(null);
         this.view.clearNote();
         this.invalidate();
     }
@@ -118,7 +121,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
 
     protected override setup(gl: WebGL2RenderingContext): void {
         this.gl = gl;
-        if (!this.linkPending && this.guard.blocked !== this.wanted) queueMicrotask(() => this.compile(this.wanted));
+        if (!this.linkPending && this.guard.blocked !== this.wanted) queueMicrotask(() => this.compile(this.wanted, this.startKnobs));
     }
 
     protected override resolutionScale(): number {
@@ -126,7 +129,8 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
     }
 
     protected uniforms() {
-        return { u_time: 0, u_eye: this.eye, u_target: [0, 0, 0], u_gridMin: [-PLAYGROUND.stlExtent, -PLAYGROUND.stlExtent, -PLAYGROUND.stlExtent], u_gridMax: [PLAYGROUND.stlExtent, PLAYGROUND.stlExtent, PLAYGROUND.stlExtent], u_gridZ: this.gridZ, ...this.sliders.uniforms };
+        const e = PLAYGROUND.stlExtent;
+        return { u_time: 0, u_eye: this.eye, u_target: [0, 0, 0], u_gridMin: [-e, -e, -e], u_gridMax: [e, e, e], u_gridZ: this.gridZ, ...this.sliders.uniforms };
     }
 
     protected override draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
@@ -170,11 +174,8 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
     }
 
     /** The field check, now: max |∇f| over the visible region, read back from the GPU. */
-    checkField() {
-        if (!this.gl || this.gl.isContextLost()) return null;
-        const result = runFieldCheck(this, this.running.source);
-        this.view.showCheck(result.verdict);
-        return result;
+    private checkField(): void {
+        if (this.gl && !this.gl.isContextLost()) this.view.showCheck(runFieldCheck(this, this.running.source).verdict);
     }
 
     private openLink(decoded: Awaited<ReturnType<typeof readPlaygroundLink>>): void {

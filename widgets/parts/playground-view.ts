@@ -18,7 +18,8 @@ export type PlaygroundView = {
     /** Says why the reader's code is not running, with a button to run it anyway. */
     blocked(text: string): void;
     clearNote(): void;
-    showCheck(verdict: FieldVerdict): void;
+    /** Shows the field check's verdict; null clears it while a new program waits for its check. */
+    showCheck(verdict: FieldVerdict | null): void;
 };
 
 export type ViewHandlers = {
@@ -94,8 +95,8 @@ export function mountPlaygroundView(widget: { figure: HTMLElement; parts: Figure
         blocked: (words) => say(words, true),
         clearNote: () => (noteBox.hidden = true),
         showCheck(verdict) {
-            check.textContent = verdict.message;
-            check.dataset.verdict = verdict.kind;
+            check.textContent = verdict?.message ?? '';
+            check.dataset.verdict = verdict?.kind ?? 'pending';
         },
     };
 }

@@ -1,0 +1,268 @@
+// The playground on both back ends, driven as a reader would: typing changes the picture (the
+// sphere's silhouette against the float64 twin), an error shows on its line while the picture stays,
+// an annotated uniform becomes a slider that redraws without compiling, the palette types a call,
+// the field check flags a field that grows three times faster than distance, a link round-trips,
+// hostile links change nothing, a lost context is recovered from without rerunning the code that
+// lost it, the exports, the keyboard, and no console error.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import type { Browser, Page } from 'playwright-core';
+import { forEachBackend } from '../helpers/suite.ts';
+import { onBorder } from '../helpers/twin-compare.ts';
+import { openPage } from '../helpers/browser.ts';
+import { pinholeRay } from '../../lib/camera.ts';
+import { raymarch } from '../../lib/march.ts';
+import { orbitEye } from '../../lib/scenes/fractals.ts';
+import { PLAYGROUND, PLAYGROUND_SCHEMA } from '../../lib/playground/schema.ts';
+import { PRESETS } from '../../lib/playground/presets.ts';
+import { PALETTE } from '../../lib/playground/palette.ts';
+import { length, scale } from '../../lib/vec.ts';
+
+const PAGE = 'levels/5-worlds.html';
+const FIG = 'figure[data-widget="playground"]';
+const [W, H] = [48, 24];
+const camera = { yaw: PLAYGROUND_SCHEMA.yaw.default, pitch: PLAYGROUND_SCHEMA.pitch.default, distance: PLAYGROUND_SCHEMA.distance.default };
+
+type Shown = { running: { source: string }; guard: { blocked: string | null }; state: Record<string, unknown>; renderPixels(w: number, h: number, o: object): { data: ArrayLike<number> } };
+
+const running = (page: Page) => page.locator(FIG).evaluate((f) => (window.signedDistance.widgets.get(f as HTMLElement) as unknown as Shown).running.source);
+const waitRunning = (page: Page, source: string) => page.waitForFunction(
+    (text) => (window.signedDistance.widgets.get(document.querySelector('figure[data-widget="playground"]')!) as unknown as Shown).running.source === text, source, { timeout: 20_000 });
+
+/** Replaces the editor's text as a reader pasting it would. */
+async function typeSource(page: Page, text: string): Promise<void> {
+    await page.locator(`${FIG} textarea.code-editor-input`).focus();
+    await page.keyboard.press('Control+a');
+    await page.keyboard.insertText(text);
+}
+
+/** Which pixels of a W × H view hit, from the field check's render on the GPU (rows bottom-up). */
+function gpuHits(page: Page): Promise<boolean[]> {
+    return page.locator(FIG).evaluate((f, [w, h]) => {
+        const widget = window.signedDistance.widgets.get(f as HTMLElement) as unknown as Shown;
+        return Array.from(widget.renderPixels(w, h, { float: true, defines: { FIELD_CHECK: true } }).data).filter((_, i) => i % 4 === 3).map((x) => x === 1);
+    }, [W, H]);
+}
+
+/** The twin's hits for a sphere of radius r seen from the default camera. */
+function twinHits(r: number): boolean[] {
+    const eye = orbitEye(camera);
+    return Array.from({ length: W * H }, (_, i) => {
+        const uv = [(2 * ((i % W) + 0.5) - W) / H, (2 * (Math.floor(i / W) + 0.5) - H) / H] as const;
+        return raymarch((p) => length(p) - r, eye, pinholeRay(scale(eye, -1), uv, 1.8), PLAYGROUND.march).status === 'hit';
+    });
+}
+
+/** Pixels (off the silhouette) where the GPU and the twin disagree. */
+function disagreements(gpu: boolean[], twin: boolean[]): number {
+    let wrong = 0;
+    for (let i = 0; i < W * H; i++) {
+        if (!onBorder(W, H, i % W, Math.floor(i / W), (x, y) => twin[y * W + x] !== twin[i]) && gpu[i] !== twin[i]) wrong++;
+    }
+    return wrong;
+}
+
+/** The field check's verdict on source, once it has run. */
+async function checkOf(page: Page, source: string): Promise<{ kind: string; text: string }> {
+    await typeSource(page, source);
+    await waitRunning(page, source);
+    await page.waitForFunction(() => (document.querySelector('.playground-check') as HTMLElement).dataset.verdict !== 'pending', null, { timeout: 20_000 });
+    return page.locator(`${FIG} .playground-check`).evaluate((n) => ({ kind: (n as HTMLElement).dataset.verdict!, text: n.textContent! }));
+}
+
+/** Opens the page at this address with the playground on screen and ready. */
+async function openPlayground(session: { browser: Browser; site: { url: string } }, address: string) {
+    const opened = await openPage(session.browser, address);
+    await opened.page.locator(FIG).scrollIntoViewIfNeeded();
+    await opened.page.waitForFunction(() => document.querySelector('figure[data-widget="playground"]')!.getAttribute('data-state') === 'ready', null, { timeout: 30_000 });
+    return opened;
+}
+
+forEachBackend('the playground', PAGE, (session) => {
+    test('the sphere preset draws the twin’s sphere, and typing a new radius draws the new one', async () => {
+        const { page } = session;
+        await page.locator(FIG).scrollIntoViewIfNeeded();
+        assert.equal(await running(page), PRESETS[0].source);
+        const before = await gpuHits(page);
+        assert.equal(disagreements(before, twinHits(1)), 0);
+        const smaller = 'float map(vec3 p) {\n    return sdSphere(p, 0.6);\n}\n';
+        await typeSource(page, smaller);
+        await waitRunning(page, smaller);
+        const after = await gpuHits(page);
+        assert.equal(disagreements(after, twinHits(0.6)), 0);
+        assert.ok(after.filter(Boolean).length < 0.5 * before.filter(Boolean).length);
+    });
+
+    test('an error shows on its line, in words, while the last good picture stays', async () => {
+        const { page } = session;
+        const good = await running(page);
+        const shot = await page.locator(`${FIG} canvas.stage-canvas`).screenshot();
+        await typeSource(page, 'float map(vec3 p) {\n    float r = 0.6;\n    return sdSphere(p, radiu);\n}\n');
+        await page.waitForSelector(`${FIG} .code-editor-issue`, { timeout: 20_000 });
+        assert.deepEqual(await page.locator(`${FIG} .code-editor-number.has-issue`).allInnerTexts(), ['3']);
+        assert.match(await page.locator(`${FIG} .code-editor-issue`).first().innerText(), /^line 3 radiu is not declared here/);
+        assert.equal(await running(page), good);
+        assert.ok(shot.equals(await page.locator(`${FIG} canvas.stage-canvas`).screenshot()), 'the picture changed');
+        assert.equal(await page.locator(`${FIG} .stage-error:not([hidden])`).count(), 0);
+    });
+
+    test('an annotated uniform becomes a slider that changes the picture without a recompile', async () => {
+        const { page } = session;
+        const source = 'uniform float size; // slider 0.2 1.2 0.5\n\nfloat map(vec3 p) {\n    return sdSphere(p, size);\n}\n';
+        await typeSource(page, source);
+        await waitRunning(page, source);
+        const slider = page.getByRole('slider', { name: /^size, your slider/ });
+        assert.equal(await slider.count(), 1);
+        assert.equal(disagreements(await gpuHits(page), twinHits(0.5)), 0);
+        await page.evaluate(() => {
+            const counter = window as unknown as { compiles: number };
+            counter.compiles = 0;
+            const compile = WebGL2RenderingContext.prototype.compileShader;
+            WebGL2RenderingContext.prototype.compileShader = function (shader) {
+                counter.compiles++;
+                compile.call(this, shader);
+            };
+        });
+        await slider.focus();
+        await page.keyboard.press('End');
+        assert.equal(disagreements(await gpuHits(page), twinHits(1.2)), 0);
+        assert.equal(await page.evaluate(() => (window as unknown as { compiles: number }).compiles), 0);
+        assert.match(await page.locator(`${FIG} .playground-slider-box`).innerText(), /size = 1\.20/);
+    });
+
+    test('the palette types its call at the caret', async () => {
+        const { page } = session;
+        const source = 'float map(vec3 p) {\n    return ;\n}\n';
+        await typeSource(page, source);
+        await page.locator(`${FIG} textarea.code-editor-input`).evaluate((n: HTMLTextAreaElement) => n.setSelectionRange(31, 31));
+        await page.locator(`${FIG} .playground-palette summary`).click();
+        await page.getByRole('button', { name: /^Insert sdTorus\(p, 0\.6, 0\.15\)/ }).click();
+        const expected = 'float map(vec3 p) {\n    return sdTorus(p, 0.6, 0.15);\n}\n';
+        assert.equal(await page.locator(`${FIG} textarea.code-editor-input`).inputValue(), expected);
+        await waitRunning(page, expected);
+        await page.locator(`${FIG} .playground-palette summary`).click();
+    });
+
+    test('the field check flags 3·(|p| − 1) and passes |p| − 1', async () => {
+        const { page } = session;
+        const steep = await checkOf(page, 'float map(vec3 p) {\n    return 3.0 * (length(p) - 1.0);\n}\n');
+        assert.equal(steep.kind, 'steep', steep.text);
+        assert.match(steep.text, /max \|∇f\| = 3\.0\d.*rays can tunnel.*MAP_LIPSCHITZ 3\.0\d/);
+        const fine = await checkOf(page, 'float map(vec3 p) {\n    return length(p) - 1.0;\n}\n');
+        assert.equal(fine.kind, 'fine', fine.text);
+        assert.match(fine.text, /max \|∇f\| = 1\.0\d/);
+        const declared = await checkOf(page, '#define MAP_LIPSCHITZ 3.0\nfloat map(vec3 p) {\n    return 3.0 * (length(p) - 1.0);\n}\n');
+        assert.equal(declared.kind, 'fine', declared.text);
+        const timid = await checkOf(page, 'float map(vec3 p) {\n    return 0.3 * (length(p) - 1.0);\n}\n');
+        assert.equal(timid.kind, 'timid', timid.text);
+    });
+
+    test('Copy link round-trips the source, the sliders and the camera', async () => {
+        const { page } = session;
+        const source = 'uniform float size; // slider 0.2 1.2 0.5\nfloat map(vec3 p) {\n    return sdBox(p, vec3(size));\n}\n';
+        await typeSource(page, source);
+        await waitRunning(page, source);
+        await page.getByRole('slider', { name: /^size, your slider/ }).focus();
+        await page.keyboard.press('Home');
+        await page.locator(`${FIG} canvas.stage-canvas`).focus();
+        await page.keyboard.press('ArrowLeft');
+        await page.keyboard.press('+');
+        await page.locator(FIG).getByRole('button', { name: 'Copy link' }).click();
+        await page.waitForFunction(() => location.hash.startsWith('#playground?code='));
+        const state = await page.locator(FIG).evaluate((f) => JSON.stringify(window.signedDistance.widgets.get(f as HTMLElement)!.state));
+        const { page: shared, problems } = await openPlayground(session, page.url());
+        await waitRunning(shared, source);
+        assert.equal(await shared.locator(`${FIG} textarea.code-editor-input`).inputValue(), source);
+        assert.equal(await shared.locator(FIG).evaluate((f) => JSON.stringify(window.signedDistance.widgets.get(f as HTMLElement)!.state)), state);
+        assert.match(await shared.locator(`${FIG} .playground-slider-box`).innerText(), /size = 0\.20/);
+        assert.deepEqual(problems.console, []);
+        await shared.close();
+    });
+
+    test('hostile and broken links give the playground’s own scene and a note', async () => {
+        const markup = Buffer.from(JSON.stringify({ v: 1, source: '<img src=x onerror=alert(1)>', knobs: { a: 1e999 }, camera: {} })).toString('base64url');
+        for (const code of ['AAAA', markup, 'A'.repeat(40_000)]) {
+            const { page, problems } = await openPlayground(session, `${session.site.url}${PAGE}#playground?code=${code}`);
+            assert.equal(await page.locator(`${FIG} textarea.code-editor-input`).inputValue(), PRESETS[0].source, code.slice(0, 20));
+            assert.match(await page.locator(`${FIG} .playground-note`).innerText(), /could not be read/);
+            assert.equal(await page.locator('img[src="x"]').count(), 0);
+            assert.deepEqual(problems.console, []);
+            await page.close();
+        }
+    });
+
+    test('a lost context is recovered from, and the code that lost it waits for a click', async () => {
+        const { page } = session;
+        const good = await running(page);
+        const risky = 'float map(vec3 p) {\n    return sdSphere(p, 0.8) - 0.0;\n}\n';
+        await typeSource(page, risky);
+        // The loss comes as soon as the new program is adopted, as a GPU reset would.
+        await page.evaluate((text) => new Promise<void>((resolve) => {
+            const figure = document.querySelector<HTMLElement>('figure[data-widget="playground"]')!;
+            const widget = window.signedDistance.widgets.get(figure) as unknown as Shown;
+            const wait = () => {
+                if (widget.running.source !== text) return void requestAnimationFrame(wait);
+                // A lost context gives no extensions: the test keeps this one to restore it.
+                const lose = figure.querySelector('canvas')!.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+                (window as unknown as { lose: WEBGL_lose_context }).lose = lose;
+                lose.loseContext();
+                resolve();
+            };
+            wait();
+        }), risky);
+        await page.waitForSelector(`${FIG} .playground-note:not([hidden]) button`);
+        assert.match(await page.locator(`${FIG} .playground-note`).innerText(), /GPU stopped.*back to the last code that drew in time/s);
+        assert.equal(await running(page), good);
+        await page.evaluate(() => (window as unknown as { lose: WEBGL_lose_context }).lose.restoreContext());
+        await page.waitForFunction(() => document.querySelector('figure[data-widget="playground"]')!.getAttribute('data-state') === 'ready');
+        assert.equal(await running(page), good);
+        assert.equal(await page.locator(`${FIG} textarea.code-editor-input`).inputValue(), risky);
+        // Opening the page again keeps it waiting; the click runs it.
+        await page.goto(session.site.url + PAGE);
+        await page.locator(FIG).scrollIntoViewIfNeeded();
+        await page.waitForFunction(() => document.querySelector('figure[data-widget="playground"]')?.getAttribute('data-state') === 'ready', null, { timeout: 30_000 });
+        assert.equal(await page.locator(`${FIG} textarea.code-editor-input`).inputValue(), risky);
+        assert.notEqual(await running(page), risky);
+        await page.locator(FIG).getByRole('button', { name: 'Run my code anyway' }).click();
+        await waitRunning(page, risky);
+    });
+
+    test('Shadertoy and STL exports download their files', async () => {
+        const { page } = session;
+        const [shader] = await Promise.all([page.waitForEvent('download'), page.locator(FIG).getByRole('button', { name: 'Export for Shadertoy' }).click()]);
+        assert.equal(shader.suggestedFilename(), 'playground-shadertoy.glsl');
+        assert.match(await page.locator(`${FIG} .playground-export-code`).inputValue(), /void mainImage\(out vec4 fragColor, in vec2 fragCoord\)/);
+        await page.locator(FIG).getByRole('combobox', { name: 'STL grid size' }).selectOption('96');
+        const [stl] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.locator(FIG).getByRole('button', { name: 'Export STL' }).click()]);
+        assert.equal(stl.suggestedFilename(), 'playground.stl');
+        const status = await page.locator(`${FIG} .playground-export-status`).innerText();
+        const triangles = Number(/([\d,]+) triangles/.exec(status)![1].replace(/,/g, ''));
+        assert.ok(triangles > 5000, status);
+    });
+
+    test('keyboard only: presets, the editor, the palette and the camera', async () => {
+        const { page } = session;
+        const yaw = await page.locator(FIG).evaluate((f) => window.signedDistance.widgets.get(f as HTMLElement)!.state.yaw as number);
+        await page.locator(`${FIG} canvas.stage-canvas`).focus();
+        await page.keyboard.press('ArrowRight');
+        assert.notEqual(await page.locator(FIG).evaluate((f) => window.signedDistance.widgets.get(f as HTMLElement)!.state.yaw as number), yaw);
+        await page.locator(`${FIG} .playground-preset select`).focus();
+        await page.keyboard.press('End');
+        await page.keyboard.press('Tab');
+        await page.keyboard.press('Enter');
+        await waitRunning(page, PRESETS.at(-1)!.source);
+        await page.keyboard.press('Tab');
+        assert.ok(await page.locator(`${FIG} textarea.code-editor-input`).evaluate((n) => n === document.activeElement));
+        await page.keyboard.press('Control+End');
+        await page.keyboard.press('Escape');
+        await page.keyboard.press('Tab');
+        await page.keyboard.press('Enter');
+        await page.keyboard.press('Tab');
+        await page.keyboard.press('Enter');
+        assert.equal(await page.locator(`${FIG} textarea.code-editor-input`).inputValue(), PRESETS.at(-1)!.source + PALETTE[0].insert);
+    });
+
+    test('no console errors or foreign requests', () => {
+        assert.deepEqual(session.problems, { console: [], foreignRequests: [] });
+    });
+});
