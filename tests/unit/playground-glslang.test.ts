@@ -15,10 +15,10 @@ import { validate } from '../helpers/glslang.ts';
 const knobs = marchDefines({ maxSteps: 128, epsilon: 1e-3, far: 30 });
 
 /** Compiles the reader's code in the playground's renderer; returns the mapped issues (none when it compiles). */
-function compileProgram(source: string) {
+function compileProgram(source: string, features: Record<string, boolean> = {}) {
     const link = linkProgram(source);
     assert.ok(link.ok, link.ok ? '' : link.message);
-    const composed = composeShader(link.linked, knobs);
+    const composed = composeShader(link.linked, { ...knobs, ...features });
     const result = validate(composed.source, 'frag');
     return { result, issues: result.ok ? [] : programIssues(result.log, composed.files) };
 }
@@ -40,6 +40,12 @@ describe('the playground’s programs compile', () => {
             const { result, issues } = compileProgram(preset.source);
             assert.ok(result.ok, JSON.stringify(issues));
         });
+        for (const feature of ['COST_VIEW', 'FIELD_CHECK', 'STL_SAMPLE']) {
+            test(`preset ${preset.id} compiles with ${feature}`, () => {
+                const { result, issues } = compileProgram(preset.source, { [feature]: true });
+                assert.ok(result.ok, JSON.stringify(issues));
+            });
+        }
         test(`preset ${preset.id}'s Shadertoy export compiles inside Shadertoy's prelude`, () => {
             const exported = exportShadertoy(preset.source, { defines: knobs, sliders: {}, camera: { eye: [0, 1, 4], target: [0, 0, 0] } });
             assert.ok(exported.ok, exported.ok ? '' : exported.message);
