@@ -5,7 +5,6 @@
 import { FullscreenWidget } from './base/fullscreen-widget.ts';
 import type { Program } from '../lib/gl/program.ts';
 import { composeShader } from '../lib/glsl/compose.ts';
-import type { LinkedShader } from '../lib/glsl/link.ts';
 import type { Vec3 } from '../lib/vec.ts';
 import { marchDefines } from '../lib/march-knobs.ts';
 import { orbitEye } from '../lib/scenes/fractals.ts';
@@ -16,7 +15,7 @@ import { PRESETS } from '../lib/playground/presets.ts';
 import { exportShadertoy } from '../lib/playground/shadertoy.ts';
 import type { WidgetState, Target } from './base/gl-widget.ts';
 import { addOrbitDrag } from './parts/orbit-zoom-drag.ts';
-import { fragmentLog, linkIssue, sliderIssues } from './parts/playground-compile.ts';
+import { type Running, fragmentLog, linkIssue, linked, sliderIssues } from './parts/playground-compile.ts';
 import { ProgramGuard } from './parts/playground-guard.ts';
 import { ReaderSliders } from './parts/playground-sliders.ts';
 import { type PlaygroundView, mountPlaygroundView } from './parts/playground-view.ts';
@@ -27,13 +26,6 @@ import { playgroundStore } from './parts/playground-store.ts';
 import { Settle } from './parts/settle.ts';
 
 const FIRST_LOOK_SCALE = 0.12; // a linked program's first frame: small, so a slow one costs little
-
-type Running = { source: string; linked: LinkedShader };
-
-function linked(source: string): Running | null {
-    const link = linkProgram(source);
-    return link.ok ? { source, linked: link.linked } : null;
-}
 
 export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEMA> {
     readonly guard = new ProgramGuard();
@@ -162,20 +154,16 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         this.settle.moved();
     }
 
+    /** The field check, once per program: max |∇f| over the visible region, read back from the GPU. */
     private checkLater(): void {
         if (!this.checkDue) return;
         this.checkDue = false;
-        setTimeout(() => this.checkField(), 0);
+        setTimeout(() => this.gl && !this.gl.isContextLost() && this.view.showCheck(runFieldCheck(this, this.running.source).verdict), 0);
     }
 
     protected override setStatus(status: WidgetState): void {
         // A linked program is not the figure's until its link is read.
         super.setStatus(this.linkPending && status === 'ready' ? 'loading' : status);
-    }
-
-    /** The field check, now: max |∇f| over the visible region, read back from the GPU. */
-    private checkField(): void {
-        if (this.gl && !this.gl.isContextLost()) this.view.showCheck(runFieldCheck(this, this.running.source).verdict);
     }
 
     private openLink(decoded: Awaited<ReturnType<typeof readPlaygroundLink>>): void {

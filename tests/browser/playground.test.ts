@@ -136,7 +136,7 @@ forEachBackend('the playground', PAGE, (session) => {
         await typeSource(page, source);
         await page.locator(`${FIG} textarea.code-editor-input`).evaluate((n: HTMLTextAreaElement) => n.setSelectionRange(31, 31));
         await page.locator(`${FIG} .playground-palette summary`).click();
-        await page.getByRole('button', { name: /^Insert sdTorus\(p, 0\.6, 0\.15\)/ }).click();
+        await page.getByRole('button', { name: /^sdTorus\(p, 0\.6, 0\.15\)/ }).click();
         const expected = 'float map(vec3 p) {\n    return sdTorus(p, 0.6, 0.15);\n}\n';
         assert.equal(await page.locator(`${FIG} textarea.code-editor-input`).inputValue(), expected);
         await waitRunning(page, expected);

@@ -1,9 +1,10 @@
 // The reader's program compiled on its own before it replaces the picture: a fragment shader the
 // driver rejects gives its log, and the program that draws now stays on screen.
 import type { ComposedShader } from '../../lib/glsl/compose.ts';
-import type { SliderSpec, LineIssue } from '../../lib/playground/sliders.ts';
+import type { LinkedShader } from '../../lib/glsl/link.ts';
+import type { LineIssue } from '../../lib/playground/sliders.ts';
 import { type ProgramIssue, programIssues } from '../../lib/playground/issues.ts';
-import type { ProgramLink } from '../../lib/playground/program.ts';
+import { type ProgramLink, linkProgram } from '../../lib/playground/program.ts';
 
 /** The driver's log for a fragment source that does not compile, or null when it does. */
 export function fragmentLog(gl: WebGL2RenderingContext, composed: ComposedShader): ProgramIssue[] | null {
@@ -27,4 +28,11 @@ export function sliderIssues(issues: LineIssue[]): ProgramIssue[] {
     return issues.map(({ line, message }) => ({ line, where: `line ${line}`, message }));
 }
 
-export type Compiled = { source: string; sliders: SliderSpec[] };
+/** A program the playground can draw: the reader's source and its linked shader. */
+export type Running = { source: string; linked: LinkedShader };
+
+/** The source linked, or null when it does not link. */
+export function linked(source: string): Running | null {
+    const link = linkProgram(source);
+    return link.ok ? { source, linked: link.linked } : null;
+}

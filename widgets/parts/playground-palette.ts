@@ -14,7 +14,7 @@ function label(entry: PaletteEntry): string {
 export function mountPalette(parent: HTMLElement, insert: (text: string) => void): HTMLDetailsElement {
     const details = element('details', 'playground-palette');
     details.append(element('summary', '', `The library: ${PALETTE.length} shapes and operators`));
-    details.append(element('p', 'playground-palette-hint', 'Each button types its call at the caret in your code. A 2D shape takes two of p’s components and stands as a prism along the third.'));
+    details.append(element('p', 'playground-palette-hint', 'Each button types its call at the caret in your code, as if you had typed it. A 2D shape takes two of p’s components and stands as a prism along the third.'));
     for (const [group, title] of GROUPS) {
         const list = element('ul', 'playground-palette-list');
         list.setAttribute('aria-label', title);
@@ -22,7 +22,6 @@ export function mountPalette(parent: HTMLElement, insert: (text: string) => void
             const button = element('button', 'playground-palette-entry');
             button.type = 'button';
             button.append(element('code', 'playground-palette-call', entry.insert), element('span', 'playground-palette-use', entry.use), element('span', 'playground-palette-label', label(entry)));
-            button.setAttribute('aria-label', `Insert ${entry.insert}: ${entry.use}; ${label(entry)}`);
             button.addEventListener('click', () => insert(entry.insert));
             const item = element('li');
             item.append(button);
