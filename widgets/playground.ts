@@ -5,7 +5,6 @@
 import { FullscreenWidget } from './base/fullscreen-widget.ts';
 import type { Program } from '../lib/gl/program.ts';
 import { composeShader } from '../lib/glsl/compose.ts';
-import type { Vec3 } from '../lib/vec.ts';
 import { marchDefines } from '../lib/march-knobs.ts';
 import { orbitEye } from '../lib/scenes/fractals.ts';
 import { PLAYGROUND, PLAYGROUND_SCHEMA } from '../lib/playground/schema.ts';
@@ -21,7 +20,7 @@ import { ReaderSliders } from './parts/playground-sliders.ts';
 import { type PlaygroundView, mountPlaygroundView } from './parts/playground-view.ts';
 import { sampleGrid } from './parts/playground-grid.ts';
 import { runFieldCheck } from './parts/playground-check.ts';
-import { readPlaygroundLink, sharePlaygroundLink } from './parts/playground-link.ts';
+import { LinkMaker, readPlaygroundLink } from './parts/playground-link.ts';
 import { playgroundStore } from './parts/playground-store.ts';
 import { Settle } from './parts/settle.ts';
 
@@ -41,6 +40,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
     private gl: WebGL2RenderingContext | null = null;
     private checkDue = true;
     private readonly settle = new Settle(() => this.invalidate(), () => this.onScreen);
+    private readonly links = new LinkMaker(this);
     /** The z of the grid slice the STL export samples now. */
     gridZ = 0;
 
@@ -56,16 +56,16 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
             changed: (source) => this.compile(source),
             reset: (source) => this.compile(source),
             rerun: () => (this.guard.release(), this.compile(this.wanted)),
-            share: (button) => sharePlaygroundLink(this, button),
+            share: (button) => this.links.share(button),
             exports: {
-                shadertoy: () => exportShadertoy(this.running.source, { defines: marchDefines(PLAYGROUND.march), sliders: this.sliders.uniforms, camera: { eye: this.eye, target: [0, 0, 0] } }),
+                shadertoy: () => exportShadertoy(this.running.source, { defines: marchDefines(PLAYGROUND.march), sliders: this.sliders.uniforms, camera: { eye: orbitEye(this.state), target: [0, 0, 0] } }),
                 sampleGrid: (n, progress) => sampleGrid(this, n, progress),
                 grids: PLAYGROUND.stlGrids,
                 extent: PLAYGROUND.stlExtent,
                 workerUrl: new URL('../stl-worker.js', import.meta.url),
             },
         });
-        this.sliders = new ReaderSliders(this.view.slidersBox, () => (this.settle.moved(), this.invalidate()));
+        this.sliders = new ReaderSliders(this.view.slidersBox, () => (this.settle.moved(), this.stateChanged(), this.invalidate()));
         this.sliders.show(parseSliders(this.running.source).sliders);
         this.bindSlider('distance', this.view.cameraBox);
         this.bindToggle('stepCost', this.view.cameraBox);
@@ -79,14 +79,11 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         }
     }
 
-    get eye(): Vec3 {
-        return orbitEye(this.state);
-    }
-
     /** Links and compiles the reader's source; only a program that compiles replaces the picture. */
     compile(source: string, knobs: Record<string, number> = {}): void {
         this.wanted = source;
         playgroundStore.text = source;
+        this.stateChanged();
         const link = linkProgram(source);
         const notes = sliderIssues(parseSliders(source).issues);
         if (!link.ok) return this.view.editor.setIssues([linkIssue(link), ...notes]);
@@ -94,8 +91,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         if (!gl) return; // compiled once the context is there (setup)
         const issues = fragmentLog(gl, composeShader(link.linked, this.programSpec().defines));
         this.view.editor.setIssues([...(issues ?? []), ...notes]);
-        if (issues !== null || source === this.running.source) return;
-        if (this.guard.blocked === source) return;
+        if (issues !== null || source === this.running.source || this.guard.blocked === source) return;
         this.previous = this.running;
         this.running = { source, linked: link.linked };
         this.sliders.show(parseSliders(source).sliders, knobs);
@@ -105,6 +101,11 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         this.view.showCheck(null);
         this.view.clearNote();
         this.invalidate();
+    }
+
+    /** After every change the reader makes: the link for it is made ahead of a click. */
+    protected override stateChanged(): void {
+        void this.links.refresh();
     }
 
     protected override programSpec() {
@@ -122,7 +123,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
 
     protected uniforms() {
         const e = PLAYGROUND.stlExtent;
-        return { u_time: 0, u_eye: this.eye, u_target: [0, 0, 0], u_gridMin: [-e, -e, -e], u_gridMax: [e, e, e], u_gridZ: this.gridZ, ...this.sliders.uniforms };
+        return { u_time: 0, u_eye: orbitEye(this.state), u_target: [0, 0, 0], u_gridMin: [-e, -e, -e], u_gridMax: [e, e, e], u_gridZ: this.gridZ, ...this.sliders.uniforms };
     }
 
     protected override draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {

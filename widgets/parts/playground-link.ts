@@ -1,7 +1,8 @@
 // The playground's Copy link: the source, the reader's slider values and the camera, compressed
 // into the hash (#playground?code=…), or a plain word when the link would be too long; and the
-// link read back when the page opens with one.
-import { type Decoded, decodeLink, encodeLink } from '../../lib/playground/permalink.ts';
+// link read back when the page opens with one. Compression is asynchronous, so the link is made
+// ahead after every change, and a click finds it ready and writes the address at once.
+import { type Decoded, type Encoded, type PlaygroundLink, decodeLink, encodeLink } from '../../lib/playground/permalink.ts';
 import { linkPayload } from './playground-store.ts';
 
 type Shares = {
@@ -16,17 +17,31 @@ export function readPlaygroundLink(hash: string): Promise<Decoded> | null {
     return payload === null ? null : decodeLink(payload);
 }
 
-export async function sharePlaygroundLink(widget: Shares, button: HTMLButtonElement): Promise<void> {
-    const { yaw, pitch, distance } = widget.state;
-    const encoded = await encodeLink({ source: widget.view.editor.value, knobs: widget.sliders.uniforms, camera: { yaw, pitch, distance } });
-    if (!encoded.ok) {
-        widget.view.note(`No link made: ${encoded.reason}.`);
-        button.textContent = 'Too long for a link';
-    } else {
-        const url = new URL(location.href);
-        url.hash = `playground?code=${encoded.payload}`;
-        history.replaceState(null, '', url.href);
-        button.textContent = await navigator.clipboard.writeText(url.href).then(() => 'Link copied', () => 'Link is in the address bar');
+export class LinkMaker {
+    private made: { key: string; encoded: Promise<Encoded> } | null = null;
+
+    constructor(private readonly widget: Shares) {}
+
+    /** Makes the link for what the reader sees now, unless it is made already. */
+    refresh(): Promise<Encoded> {
+        const { yaw, pitch, distance } = this.widget.state;
+        const link: PlaygroundLink = { source: this.widget.view.editor.value, knobs: this.widget.sliders.uniforms, camera: { yaw, pitch, distance } };
+        const key = JSON.stringify(link);
+        if (this.made?.key !== key) this.made = { key, encoded: encodeLink(link) };
+        return this.made.encoded;
     }
-    setTimeout(() => (button.textContent = 'Copy link'), 1500);
+
+    async share(button: HTMLButtonElement): Promise<void> {
+        const encoded = await this.refresh();
+        if (!encoded.ok) {
+            this.widget.view.note(`No link made: ${encoded.reason}.`);
+            button.textContent = 'Too long for a link';
+        } else {
+            const url = new URL(location.href);
+            url.hash = `playground?code=${encoded.payload}`;
+            history.replaceState(null, '', url.href);
+            button.textContent = await navigator.clipboard.writeText(url.href).then(() => 'Link copied', () => 'Link is in the address bar');
+        }
+        setTimeout(() => (button.textContent = 'Copy link'), 1500);
+    }
 }
