@@ -7,24 +7,27 @@ import type { Program } from '../lib/gl/program.ts';
 import { composeShader } from '../lib/glsl/compose.ts';
 import { marchDefines } from '../lib/march-knobs.ts';
 import { orbitEye } from '../lib/scenes/fractals.ts';
+import type { Vec2, Vec3 } from '../lib/vec.ts';
+import { sdSphere } from '../lib/sdf.ts';
+import { playgroundPixel } from '../lib/playground/render.ts';
 import { PLAYGROUND, PLAYGROUND_SCHEMA } from '../lib/playground/schema.ts';
 import { linkProgram } from '../lib/playground/program.ts';
 import { parseSliders } from '../lib/playground/sliders.ts';
 import { PRESETS } from '../lib/playground/presets.ts';
-import { exportShadertoy } from '../lib/playground/shadertoy.ts';
 import type { WidgetState, Target } from './base/gl-widget.ts';
 import { addOrbitDrag } from './parts/orbit-zoom-drag.ts';
 import { type Running, fragmentLog, linkIssue, linked, sliderIssues } from './parts/playground-compile.ts';
 import { ProgramGuard } from './parts/playground-guard.ts';
 import { ReaderSliders } from './parts/playground-sliders.ts';
 import { type PlaygroundView, mountPlaygroundView } from './parts/playground-view.ts';
-import { sampleGrid } from './parts/playground-grid.ts';
+import { playgroundExports } from './parts/playground-exports.ts';
 import { runFieldCheck } from './parts/playground-check.ts';
 import { LinkMaker, readPlaygroundLink } from './parts/playground-link.ts';
 import { playgroundStore } from './parts/playground-store.ts';
 import { Settle } from './parts/settle.ts';
 
 const FIRST_LOOK_SCALE = 0.12; // a linked program's first frame: small, so a slow one costs little
+const STILL_PIXELS = 5_000; // without WebGL2 the twin paints about this many pixels, scaled up
 
 export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEMA> {
     readonly guard = new ProgramGuard();
@@ -48,8 +51,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         const fallback = linked(PRESETS[0].source)!;
         super(figure, fallback.linked, PLAYGROUND_SCHEMA);
         const text = playgroundStore.text ?? PRESETS[0].source;
-        const good = this.guard.lastGood;
-        this.running = (good !== null && linked(good)) || fallback;
+        this.running = linked(this.guard.lastGood ?? '') ?? fallback;
         this.previous = this.running;
         this.wanted = text;
         this.view = mountPlaygroundView(this, text, {
@@ -57,13 +59,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
             reset: (source) => this.compile(source),
             rerun: () => (this.guard.release(), this.compile(this.wanted)),
             share: (button) => this.links.share(button),
-            exports: {
-                shadertoy: () => exportShadertoy(this.running.source, { defines: marchDefines(PLAYGROUND.march), sliders: this.sliders.uniforms, camera: { eye: orbitEye(this.state), target: [0, 0, 0] } }),
-                sampleGrid: (n, progress) => sampleGrid(this, n, progress),
-                grids: PLAYGROUND.stlGrids,
-                extent: PLAYGROUND.stlExtent,
-                workerUrl: new URL('../stl-worker.js', import.meta.url),
-            },
+            exports: playgroundExports(this, new URL('../stl-worker.js', import.meta.url)),
         });
         this.sliders = new ReaderSliders(this.view.slidersBox, () => (this.settle.moved(), this.stateChanged(), this.invalidate()));
         this.sliders.show(parseSliders(this.running.source).sliders);
@@ -78,6 +74,8 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
             void payload.then((decoded) => this.openLink(decoded));
         }
     }
+
+    get eye(): Vec3 { return orbitEye(this.state); }
 
     /** Links and compiles the reader's source; only a program that compiles replaces the picture. */
     compile(source: string, knobs: Record<string, number> = {}): void {
@@ -117,13 +115,18 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         if (!this.linkPending && this.guard.blocked !== this.wanted) queueMicrotask(() => this.compile(this.wanted, this.startKnobs));
     }
 
-    protected override resolutionScale(): number {
-        return this.firstLook ? FIRST_LOOK_SCALE : this.settle.scale;
+    /** Without WebGL2 no code of the reader's runs: the still is the twin's blank sphere (radius 1). */
+    protected override stillColor(fragCoord: Vec2, resolution: Vec2) {
+        return playgroundPixel((p) => sdSphere(p, 1), fragCoord, resolution, this.eye, [0, 0, 0], PLAYGROUND.march);
     }
+
+    protected override stillPixels(): number { return STILL_PIXELS; }
+
+    protected override resolutionScale(): number { return this.firstLook ? FIRST_LOOK_SCALE : this.settle.scale; }
 
     protected uniforms() {
         const e = PLAYGROUND.stlExtent;
-        return { u_time: 0, u_eye: orbitEye(this.state), u_target: [0, 0, 0], u_gridMin: [-e, -e, -e], u_gridMax: [e, e, e], u_gridZ: this.gridZ, ...this.sliders.uniforms };
+        return { u_time: 0, u_eye: this.eye, u_target: [0, 0, 0], u_gridMin: [-e, -e, -e], u_gridMax: [e, e, e], u_gridZ: this.gridZ, ...this.sliders.uniforms };
     }
 
     protected override draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
@@ -136,15 +139,11 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         // Reading one pixel waits for the frame: its time is what the guard judges.
         gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
         const ms = performance.now() - start;
-        if (!this.guard.drew(source, ms)) {
-            this.returnToPrevious(`This code took ${(ms / 1000).toFixed(1)} s to draw one frame, too long to keep.`);
-            return;
-        }
+        if (!this.guard.drew(source, ms)) return this.returnToPrevious(`This code took ${(ms / 1000).toFixed(1)} s to draw one frame, too long to keep.`);
         if (this.firstLook) {
             this.firstLook = false;
             this.guard.start(source); // the full-size frame is judged again
-            this.invalidate();
-            return;
+            return this.invalidate();
         }
         this.checkLater();
     }

@@ -3,7 +3,12 @@
 // reader's grid with a progress bar and meshed in a worker when the grid is large.
 import type { FieldGrid } from '../../lib/playground/marching-cubes.ts';
 import { exportStl } from '../../lib/playground/stl-export.ts';
+import { exportShadertoy } from '../../lib/playground/shadertoy.ts';
+import { PLAYGROUND } from '../../lib/playground/schema.ts';
+import { marchDefines } from '../../lib/march-knobs.ts';
+import type { Vec3 } from '../../lib/vec.ts';
 import { element } from './figure.ts';
+import { type GridSampler, sampleGrid } from './playground-grid.ts';
 
 export type Exportable = {
     shadertoy(): { ok: true; code: string } | { ok: false; message: string };
@@ -14,6 +19,19 @@ export type Exportable = {
     /** The grid spans the cube [−extent, extent]³. */
     extent: number;
 };
+
+type Exporter = GridSampler & { running: { source: string }; sliders: { uniforms: Record<string, number> }; eye: Vec3 };
+
+/** What the playground exports: the program drawn now, at the sliders and the camera as they are. */
+export function playgroundExports(widget: Exporter, workerUrl: URL): Exportable {
+    return {
+        shadertoy: () => exportShadertoy(widget.running.source, { defines: marchDefines(PLAYGROUND.march), sliders: widget.sliders.uniforms, camera: { eye: widget.eye, target: [0, 0, 0] } }),
+        sampleGrid: (n, progress) => sampleGrid(widget, n, progress),
+        grids: PLAYGROUND.stlGrids,
+        extent: PLAYGROUND.stlExtent,
+        workerUrl,
+    };
+}
 
 function download(data: BlobPart, type: string, name: string): void {
     const link = element('a');

@@ -4,11 +4,11 @@ import type { FieldGrid } from '../../lib/playground/marching-cubes.ts';
 import type { PixelReadback } from '../base/offscreen.ts';
 import { PLAYGROUND } from '../../lib/playground/schema.ts';
 
-type Samples = { gridZ: number; renderPixels(width: number, height: number, options: { float: boolean; defines: Record<string, boolean> }): PixelReadback };
+export type GridSampler = { gridZ: number; renderPixels(width: number, height: number, options: { float: boolean; defines: Record<string, boolean> }): PixelReadback };
 
 const SLICES_PER_PAUSE = 8;
 
-export async function sampleGrid(widget: Samples, n: number, progress: (share: number) => void): Promise<FieldGrid> {
+export async function sampleGrid(widget: GridSampler, n: number, progress: (share: number) => void): Promise<FieldGrid> {
     const e = PLAYGROUND.stlExtent;
     const values = new Float32Array(n ** 3);
     for (let k = 0; k < n; k++) {
