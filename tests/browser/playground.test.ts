@@ -17,6 +17,8 @@ import { PLAYGROUND, PLAYGROUND_SCHEMA } from '../../lib/playground/schema.ts';
 import { PRESETS } from '../../lib/playground/presets.ts';
 import { PALETTE } from '../../lib/playground/palette.ts';
 import { length, scale } from '../../lib/vec.ts';
+import { playgroundPixel } from '../../lib/playground/render.ts';
+import { renderWidget } from '../helpers/widgets.ts';
 
 const PAGE = 'levels/5-worlds.html';
 const FIG = 'figure[data-widget="playground"]';
@@ -85,6 +87,21 @@ forEachBackend('the playground', PAGE, (session) => {
         assert.equal(await running(page), PRESETS[0].source);
         const before = await gpuHits(page);
         assert.equal(disagreements(before, twinHits(1)), 0);
+        // The lit colours too: the GPU's picture against the twin of shaders/playground/render.glsl.
+        const image = await renderWidget(page, 'playground', W, H);
+        const twin = twinHits(1);
+        let off = 0;
+        let compared = 0;
+        for (let y = 0; y < H; y++) {
+            for (let x = 0; x < W; x++) {
+                const i = (H - 1 - y) * W + x; // renderWidget's rows run top-down
+                if (onBorder(W, H, x, y, (nx, ny) => twin[ny * W + nx] !== twin[y * W + x])) continue;
+                const colour = playgroundPixel((p) => length(p) - 1, [x + 0.5, y + 0.5], [W, H], orbitEye(camera), [0, 0, 0], PLAYGROUND.march);
+                compared++;
+                if (colour.some((c, k) => Math.abs(255 * c - image.data[4 * i + k]) > 3)) off++;
+            }
+        }
+        assert.ok(off <= 0.01 * compared, `${off} of ${compared} pixels differ from the twin by more than 3/255`);
         const smaller = 'float map(vec3 p) {\n    return sdSphere(p, 0.6);\n}\n';
         await typeSource(page, smaller);
         await waitRunning(page, smaller);
