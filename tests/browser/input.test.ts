@@ -95,6 +95,8 @@ describeWithSite('reader input on llvmpipe', 'llvmpipe', (session) => {
 
         test(`${path}: every widget's picture is saved as a PNG with every layer the reader sees`, async () => {
             const { page } = await openPage(session.browser, session.site.url + path);
+            // The hero holds still, so the screen and the saved picture show the same moment.
+            await page.emulateMedia({ reducedMotion: 'reduce' });
             await waitForWidgets(page);
             for (const [index, name] of widgetsOn(path).entries()) {
                 const figure = page.locator('figure[data-widget]').nth(index);

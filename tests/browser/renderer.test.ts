@@ -32,11 +32,11 @@ function view(page: Page): Promise<RendererView> {
     });
 }
 
-/** Renders a debug output into a float target of this size and returns one pixel's four channels (GL rows, bottom-up). */
+/** Renders one pixel of a debug output on a float target of this size and returns its four channels (GL rows, bottom-up). */
 function rawPixelWith(page: Page, width: number, height: number, pixel: [number, number], defines: Record<string, boolean>): Promise<number[]> {
     return page.evaluate(({ width, height, pixel, defines }) => {
         const figure = document.querySelector<HTMLElement>('figure[data-widget="renderer"]')!;
-        const { data } = window.signedDistance.widgets.get(figure)!.renderPixels(width, height, { float: true, defines });
+        const { data } = window.signedDistance.widgets.get(figure)!.renderPixels(width, height, { float: true, defines, only: pixel });
         const i = (pixel[1] * width + pixel[0]) * 4;
         return Array.from(data.slice(i, i + 4));
     }, { width, height, pixel, defines });

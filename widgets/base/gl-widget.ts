@@ -89,22 +89,19 @@ export abstract class GLWidget<S extends Schema> {
         });
     }
 
-    /** Draws once into an offscreen target of exactly this size and reads it back (tests, export). */
-    renderPixels(width: number, height: number, options: { float?: boolean; defines?: Defines } = {}): PixelReadback {
+    /** Draws once into an offscreen target of exactly this size (or only its pixel `only`, GL rows bottom-up) and reads it back (tests, export). */
+    renderPixels(width: number, height: number, options: { float?: boolean; defines?: Defines; only?: readonly [number, number] } = {}): PixelReadback {
         const gl = this.life.require();
         try {
             return renderOffscreen(gl, width, height, options.float === true, () => {
                 const program = this.useProgram(gl, { ...this.programSpec().defines, ...options.defines }, false);
                 gl.viewport(0, 0, width, height);
                 this.draw(gl, program, { width, height });
-            });
+            }, options.only);
         } finally {
             this.invalidate();
         }
     }
-
-    /** Whether the figure is on or near the screen, where frames are drawn. */
-    protected get onScreen(): boolean { return this.life.visible; }
 
     /** The composed fragment source the widget runs now (what its code panel shows). */
     get source(): ComposedShader | null { return this.composed; }

@@ -3,7 +3,8 @@
 // picture (Shift: further). Where the figure has them, + and − move the camera nearer and farther,
 // and a press that does not move, or a mouse hovering, points at a pixel. A flat figure's handle
 // drag (drag-points.ts) has neither the orbit nor the hover, hence this gesture of its own.
-import type { Vec2 } from '../../lib/vec.ts';
+import type { Orbit } from '../../lib/scenes/fractals.ts';
+import { type Vec2, wrapAngle } from '../../lib/vec.ts';
 import { SHIFT_FACTOR, arrowDirection, pointerOffset, startDrag } from './input.ts';
 
 export type OrbitHandlers = {
@@ -69,4 +70,13 @@ export function addOrbitDrag(canvas: HTMLCanvasElement, handlers: OrbitHandlers)
         const step = rate.perKey * (event.shiftKey ? SHIFT_FACTOR : 1);
         handlers.turn([-direction![0] * step, direction![1] * step]);
     });
+}
+
+/** The handlers for a camera held as yaw, pitch (radians) and distance round its target: the fractals' and the playground's. */
+export function yawPitchOrbit(get: () => Orbit, set: (orbit: Partial<Orbit>) => void): OrbitHandlers {
+    return {
+        rate: { perPixel: 0.01, perKey: 0.05 },
+        turn: ([yaw, pitch]) => set({ yaw: wrapAngle(get().yaw + yaw), pitch: get().pitch + pitch }),
+        zoom: (factor) => set({ distance: get().distance * factor }),
+    };
 }

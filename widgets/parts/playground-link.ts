@@ -1,0 +1,47 @@
+// The playground's Copy link: the source, the reader's slider values and the camera, compressed
+// into the hash (#playground?code=…), or a plain word when the link would be too long; and the
+// link read back when the page opens with one. Compression is asynchronous, so the link is made
+// ahead after every change, and a click finds it ready and writes the address at once.
+import { type Decoded, type Encoded, type PlaygroundLink, decodeLink, encodeLink } from '../../lib/playground/permalink.ts';
+import { linkPayload } from './playground-store.ts';
+
+type Shares = {
+    state: { yaw: number; pitch: number; distance: number };
+    view: { editor: { value: string }; note(text: string): void };
+    sliders: { uniforms: Record<string, number> };
+};
+
+/** The decoded link of this hash, or null when the hash holds no playground link. */
+export function readPlaygroundLink(hash: string): Promise<Decoded> | null {
+    const payload = linkPayload(hash);
+    return payload === null ? null : decodeLink(payload);
+}
+
+export class LinkMaker {
+    private made: { key: string; encoded: Promise<Encoded> } | null = null;
+
+    constructor(private readonly widget: Shares) {}
+
+    /** Makes the link for what the reader sees now, unless it is made already. */
+    refresh(): Promise<Encoded> {
+        const { yaw, pitch, distance } = this.widget.state;
+        const link: PlaygroundLink = { source: this.widget.view.editor.value, knobs: this.widget.sliders.uniforms, camera: { yaw, pitch, distance } };
+        const key = JSON.stringify(link);
+        if (this.made?.key !== key) this.made = { key, encoded: encodeLink(link) };
+        return this.made.encoded;
+    }
+
+    async share(button: HTMLButtonElement): Promise<void> {
+        const encoded = await this.refresh();
+        if (!encoded.ok) {
+            this.widget.view.note(`No link made: ${encoded.reason}.`);
+            button.textContent = 'Too long for a link';
+        } else {
+            const url = new URL(location.href);
+            url.hash = `playground?code=${encoded.payload}`;
+            history.replaceState(null, '', url.href);
+            button.textContent = await navigator.clipboard.writeText(url.href).then(() => 'Link copied', () => 'Link is in the address bar');
+        }
+        setTimeout(() => (button.textContent = 'Copy link'), 1500);
+    }
+}
