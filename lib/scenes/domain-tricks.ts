@@ -57,11 +57,33 @@ export function trickGradient(s: TrickState, fragCoord: Vec2, resolution: Vec2):
     return gradientLength2(trickField(s), p, planePixel(resolution, DOMAIN.halfHeight));
 }
 
-/** The largest |∇f| over a grid of samples of the picture, as the readout reports it. */
+/**
+ * The largest |∇f| over a grid of samples of the picture, as the readout reports it: at each pixel
+ * centre, central differences one pixel apart (trickGradient's measure). The field is evaluated once
+ * per pixel of the grid and its border, and each difference takes its neighbours: a quarter of the
+ * evaluations, and one point reused instead of new arrays for each.
+ */
 export function largestGradient(s: TrickState, resolution: Vec2 = [160, 80]): number {
+    const [width, height] = resolution;
+    const pixel = planePixel(resolution, DOMAIN.halfHeight);
+    const field = trickField(s);
+    const stride = width + 2;
+    const values = new Float64Array(stride * (height + 2));
+    const p: Vec2 = [0, 0];
+    for (let y = -1; y <= height; y++) {
+        for (let x = -1; x <= width; x++) {
+            // planePoint of the pixel centre (x + 0.5, y + 0.5), written into the one point.
+            p[0] = ((2 * (x + 0.5) - width) / height) * DOMAIN.halfHeight;
+            p[1] = ((2 * (y + 0.5) - height) / height) * DOMAIN.halfHeight;
+            values[(y + 1) * stride + x + 1] = field(p);
+        }
+    }
     let largest = 0;
-    for (let y = 0; y < resolution[1]; y++) {
-        for (let x = 0; x < resolution[0]; x++) largest = Math.max(largest, trickGradient(s, [x + 0.5, y + 0.5], resolution));
+    for (let y = 1; y <= height; y++) {
+        for (let x = 1; x <= width; x++) {
+            const at = y * stride + x;
+            largest = Math.max(largest, Math.hypot(values[at + 1] - values[at - 1], values[at + stride] - values[at - stride]) / (2 * pixel));
+        }
     }
     return largest;
 }
