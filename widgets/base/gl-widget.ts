@@ -1,7 +1,7 @@
 // The base of every WebGL2 widget: the state and its one set(), knobs bound to its fields, one
 // frame per state change and none while idle or off screen, compile errors shown in the figure,
 // and the twin's still when WebGL2 is missing. A picture-only widget extends FullscreenWidget.
-import { type ComposedShader, type Defines, composeShader } from '../../lib/glsl/compose.ts';
+import type { ComposedShader, Defines } from '../../lib/glsl/compose.ts';
 import type { LinkedShader } from '../../lib/glsl/link.ts';
 import type { Program } from '../../lib/gl/program.ts';
 import { type BooleanField, type ChoiceField, type NumberField, type Schema, type StateOf, defaultState, sanitizePatch } from '../../lib/state.ts';
@@ -176,15 +176,15 @@ export abstract class GLWidget<S extends Schema> {
         if (this.animating()) this.invalidate();
     }
 
-    /** Composes, compiles (or takes from the cache) and binds the program for these defines. */
+    /** Takes from the cache (or composes and compiles) and binds the program for these defines. */
     private useProgram(gl: WebGL2RenderingContext, defines: Defines, shownInPanel: boolean): Program {
         const spec = this.programSpec();
-        const composed = composeShader(spec.scene, defines);
-        if (shownInPanel && composed.source !== this.composed?.source) {
-            this.composed = composed;
-            this.codePanel.show(spec.scene, defines, composed.source);
+        const entry = this.programs.entry(gl, spec.scene, defines);
+        if (shownInPanel && entry.composed.source !== this.composed?.source) {
+            this.composed = entry.composed;
+            this.codePanel.show(spec.scene, defines, entry.composed.source);
         }
-        return this.programs.use(gl, composed);
+        return this.programs.use(gl, entry);
     }
 
     private showFallback(): void {

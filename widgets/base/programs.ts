@@ -1,35 +1,55 @@
-// A widget's compiled programs, one per composed fragment source (a knob that changes a define
+// A widget's compiled programs, one per scene and set of defines (a knob that changes a define
 // compiles a new one), the fullscreen vertex shader beside each; the oldest goes past eight.
-import type { ComposedShader } from '../../lib/glsl/compose.ts';
-import { composeShader } from '../../lib/glsl/compose.ts';
+// Keyed by the scene and its define lines, so a frame composes the whole source only on a miss.
+import { type ComposedShader, type Defines, composeShader, defineLines } from '../../lib/glsl/compose.ts';
+import type { LinkedShader } from '../../lib/glsl/link.ts';
 import { type Program, createProgram } from '../../lib/gl/program.ts';
 import fullscreenVertex from '../../shaders/common/fullscreen.vert';
 
 const PROGRAM_CACHE_SIZE = 8;
 
-export class ProgramCache {
-    private readonly programs = new Map<string, Program>();
+/** A scene composed for one set of defines, and its program once compiled. */
+export type ProgramEntry = { readonly composed: ComposedShader; program: Program | null };
 
-    /** Compiles (or takes from the cache) and binds the program for this fragment source. */
-    use(gl: WebGL2RenderingContext, fragment: ComposedShader): Program {
-        let program = this.programs.get(fragment.source);
-        if (!program) {
-            program = createProgram(gl, composeShader(fullscreenVertex), fragment);
-            this.programs.set(fragment.source, program);
-            if (this.programs.size > PROGRAM_CACHE_SIZE) this.evictOldest(gl);
+const sceneIds = new WeakMap<LinkedShader, number>();
+let nextSceneId = 0;
+
+function sceneId(scene: LinkedShader): number {
+    let id = sceneIds.get(scene);
+    if (id === undefined) sceneIds.set(scene, (id = nextSceneId++));
+    return id;
+}
+
+export class ProgramCache {
+    private readonly entries = new Map<string, ProgramEntry>();
+
+    /** The scene composed for these defines, composed only the first time they are asked for. */
+    entry(gl: WebGL2RenderingContext, scene: LinkedShader, defines: Defines): ProgramEntry {
+        const key = `${sceneId(scene)}\n${defineLines(defines).join('\n')}`;
+        let entry = this.entries.get(key);
+        if (!entry) {
+            entry = { composed: composeShader(scene, defines), program: null };
+            this.entries.set(key, entry);
+            if (this.entries.size > PROGRAM_CACHE_SIZE) this.evictOldest(gl);
         }
-        gl.useProgram(program.id);
-        return program;
+        return entry;
+    }
+
+    /** Compiles the entry's program the first time it is used, and binds it. */
+    use(gl: WebGL2RenderingContext, entry: ProgramEntry): Program {
+        entry.program ??= createProgram(gl, composeShader(fullscreenVertex), entry.composed);
+        gl.useProgram(entry.program.id);
+        return entry.program;
     }
 
     /** Forgets every program: a lost context took them with it. */
     clear(): void {
-        this.programs.clear();
+        this.entries.clear();
     }
 
     private evictOldest(gl: WebGL2RenderingContext): void {
-        const [source, program] = this.programs.entries().next().value!;
-        gl.deleteProgram(program.id);
-        this.programs.delete(source);
+        const [key, entry] = this.entries.entries().next().value!;
+        if (entry.program) gl.deleteProgram(entry.program.id);
+        this.entries.delete(key);
     }
 }
