@@ -69,13 +69,15 @@ export function largestGradient(s: TrickState, resolution: Vec2 = [160, 80]): nu
     const field = trickField(s);
     const stride = width + 2;
     const values = new Float64Array(stride * (height + 2));
-    const p: Vec2 = [0, 0];
-    for (let y = -1; y <= height; y++) {
-        for (let x = -1; x <= width; x++) {
-            // planePoint of the pixel centre (x + 0.5, y + 0.5), written into the one point.
-            p[0] = ((2 * (x + 0.5) - width) / height) * DOMAIN.halfHeight;
-            p[1] = ((2 * (y + 0.5) - height) / height) * DOMAIN.halfHeight;
-            values[(y + 1) * stride + x + 1] = field(p);
+    // The field coordinates of each column's and row's pixel centres, border included.
+    const columns = Array.from({ length: stride }, (_, i) => planePoint([i - 0.5, 0.5], resolution, DOMAIN.halfHeight)[0]);
+    const rows = Array.from({ length: height + 2 }, (_, i) => planePoint([0.5, i - 0.5], resolution, DOMAIN.halfHeight)[1]);
+    const p: [number, number] = [0, 0];
+    for (let y = 0; y < rows.length; y++) {
+        p[1] = rows[y];
+        for (let x = 0; x < stride; x++) {
+            p[0] = columns[x];
+            values[y * stride + x] = field(p);
         }
     }
     let largest = 0;

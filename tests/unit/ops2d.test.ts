@@ -6,7 +6,7 @@ import { opIntersection, opMirror, opRepeat, opSmoothUnion, opSubtraction, opUni
 import { sdBox2, sdCircle } from '../../lib/sdf.ts';
 import { gradientLength2 } from '../../lib/analysis.ts';
 import { planePixel, planePoint, planeToPointer, pointerToPlane } from '../../lib/plane.ts';
-import { largestGradient, trickField } from '../../lib/scenes/domain-tricks.ts';
+import { largestGradient, trickField, trickGradient } from '../../lib/scenes/domain-tricks.ts';
 import type { Vec2 } from '../../lib/vec.ts';
 import { seededRandom } from '../helpers/random.ts';
 
@@ -129,6 +129,21 @@ describe('domain operators', () => {
         const repaired = largestGradient({ trick: 'wave', shift: 0, offset: 0, amplitude: 0.3, divideByL: true });
         assert.ok(broken > 1.5, `largest slope ${broken}`);
         assert.ok(repaired <= 1.0001 && repaired > 0.95, `largest slope ${repaired}`);
+    });
+
+    test('the readout\'s largest gradient is the largest of the gradient view\'s pixels', () => {
+        const resolution: Vec2 = [37, 19];
+        for (const s of [
+            { trick: 'repeat', shift: 0.2, offset: 0, amplitude: 0, divideByL: false },
+            { trick: 'mirror', shift: 0, offset: -0.3, amplitude: 0, divideByL: false },
+            { trick: 'wave', shift: 0, offset: 0, amplitude: 0.4, divideByL: false },
+        ] as const) {
+            let pixelwise = 0;
+            for (let y = 0; y < resolution[1]; y++) {
+                for (let x = 0; x < resolution[0]; x++) pixelwise = Math.max(pixelwise, trickGradient(s, [x + 0.5, y + 0.5], resolution));
+            }
+            close(largestGradient(s, resolution), pixelwise, 1e-9 * pixelwise);
+        }
     });
 });
 
