@@ -1,17 +1,20 @@
 // The benchmark's code that runs inside a site page (passed to page.evaluate, so each function is
 // self-contained): a bare canvas beside the widget that replays the widget's program, uniforms and
-// buffer size, and the two timed frames, the widget's after a real input event on a knob and the
-// bare canvas's, each paced by an animation frame and ended by a one-texel readback.
+// buffer size, and the timed frames, each after two settling animation frames (so the last frame's
+// paint and raster are done), timed from a marker callback to a one-texel readback: the widget's
+// after a real input on a knob, the widget's forced with no input, the bare canvas's, and the bare
+// canvas's in the frame after an input or after a forced frame (what their paint leaves to the next frame).
 export type UniformSnapshot = { name: string; type: number; value: number[] };
 /** rect: where the widget's canvas sits in the viewport, so the bare canvas is composited like it. */
 export type BareRequest = { vertex: string; fragment: string; uniforms: UniformSnapshot[]; width: number; height: number; rect: { left: number; top: number; width: number; height: number } };
-/** One timed frame: the input handler's ms (0 for the bare canvas), the frame's ms from its first
- * animation-frame callback to the readback's return, and the ms from that callback to the first draw call. */
+export type FrameKind = 'input' | 'forced' | 'bare' | 'after-input' | 'after-forced';
+/** One timed frame: the input handler's ms (0 without input), the frame's ms (the handler's plus those
+ * from its first animation-frame callback to the readback's return), and the ms up to the first draw call. */
 export type FrameSample = { handlerMs: number; frameMs: number; beforeDrawMs: number; drew: boolean };
 
 type BenchWindow = Window & {
     benchBare?: { gl: WebGL2RenderingContext; pixel: Uint8Array };
-    benchKnob?: { figure: HTMLElement; input: HTMLInputElement | null; flip: boolean; drawAt: number };
+    benchKnob?: { figure: HTMLElement; redraw: () => void; input: HTMLInputElement | null; flip: boolean; drawAt: number };
     benchPress?: () => void;
 };
 
@@ -92,7 +95,7 @@ export function installKnob(figure: HTMLElement): string {
     }
     const radios = [...figure.querySelectorAll<HTMLInputElement>('input[type=radio]')];
     const group = chosen ? [] : radios.filter((radio) => radio.name === radios[0].name);
-    const knob = { figure, input: chosen, flip: chosen !== null && chosen.value === chosen.max, drawAt: 0 };
+    const knob = { figure, redraw: () => widget.invalidate(), input: chosen, flip: chosen !== null && chosen.value === chosen.max, drawAt: 0 };
     const gl = figure.querySelector('canvas')!.getContext('webgl2')! as WebGL2RenderingContext & { benchHooked?: boolean };
     if (!gl.benchHooked) {
         for (const name of ['drawArrays', 'drawElements'] as const) {
@@ -125,69 +128,47 @@ export function installKnob(figure: HTMLElement): string {
 }
 
 /**
- * One frame as the reader gets it: in an animation frame, the knob moves (its handler timed); in
- * the next, a marker callback registered before the widget's own starts the clock, the widget
- * draws, and a callback after it reads one texel back. `which` = 'bare' replays the bare canvas instead.
+ * One timed frame of this kind. A reader's input arrives in a task between frames: the knob moves
+ * there (its handler timed), after a marker animation-frame callback was registered, so in the next
+ * frame the marker starts the clock, the widget draws (its forced layout included), and a callback
+ * registered after the handler reads one texel back. 'forced' asks the widget for a frame with no
+ * input; 'bare' draws the bare canvas instead; 'after-input' and 'after-forced' move the knob (or
+ * not), let the widget draw, and time a bare frame in the frame after.
  */
-export function timedFrame(which: 'widget' | 'bare'): Promise<FrameSample> {
-    const w = window as BenchWindow;
-    return new Promise((resolve) => requestAnimationFrame(() => {
-        let start = 0;
-        requestAnimationFrame(() => { start = performance.now(); });
-        let handlerMs = 0;
-        if (which === 'widget') {
-            w.benchKnob!.drawAt = 0;
-            const before = performance.now();
-            w.benchPress!();
-            handlerMs = performance.now() - before;
-        }
-        const bare = w.benchBare!;
-        let drawAt = 0;
-        requestAnimationFrame(() => {
-            if (which === 'bare') {
-                drawAt = performance.now();
-                bare.gl.drawArrays(bare.gl.TRIANGLES, 0, 3);
-                bare.gl.readPixels(0, 0, 1, 1, bare.gl.RGBA, bare.gl.UNSIGNED_BYTE, bare.pixel);
-            } else {
-                drawAt = w.benchKnob!.drawAt;
-                const gl = w.benchKnob!.figure.querySelector('canvas')!.getContext('webgl2')!;
-                gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, bare.pixel);
-            }
-            const end = performance.now();
-            // A knob that did not make the widget draw would time an empty frame: the sample says so.
-            resolve({ handlerMs, frameMs: handlerMs + end - start, beforeDrawMs: handlerMs + (drawAt || end) - start, drew: drawAt > 0 });
-        });
-    }));
-}
-
-/**
- * The suspects of a slow frame, each timed alone: reading the canvas's clientWidth right after the
- * knob's handler changed the readouts (a forced style and layout) against reading it again (clean),
- * and the frame's program lookup (compose the whole source for the current defines, find it in the
- * cache, bind it), over `count` knob moves.
- */
-export function timeSuspects(count: number): Promise<{ forcedLayoutMs: number[]; cleanReadMs: number[]; lookupMs: number[] }> {
+export async function timedFrame(which: FrameKind): Promise<FrameSample> {
     const w = window as BenchWindow;
     const knob = w.benchKnob!;
-    const canvas = knob.figure.querySelector('canvas')!;
-    // programSpec and useProgram are the frame's own (protected and private in TypeScript).
-    const widget = window.signedDistance.widgets.get(knob.figure) as unknown as { programSpec(): { defines: unknown }; useProgram(defines: unknown, shownInPanel: boolean): void };
-    const result = { forcedLayoutMs: [] as number[], cleanReadMs: [] as number[], lookupMs: [] as number[] };
-    return new Promise((resolve) => {
-        const next = () => requestAnimationFrame(() => {
-            w.benchPress!();
-            const a = performance.now();
-            void canvas.clientWidth;
-            const b = performance.now();
-            void canvas.clientWidth;
-            const c = performance.now();
-            widget.useProgram(widget.programSpec().defines, false);
-            const d = performance.now();
-            result.forcedLayoutMs.push(b - a);
-            result.cleanReadMs.push(c - b);
-            result.lookupMs.push(d - c);
-            if (result.lookupMs.length < count) requestAnimationFrame(next); else requestAnimationFrame(() => resolve(result));
-        });
-        next();
-    });
+    const bare = w.benchBare!;
+    const nextFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
+    await nextFrame();
+    await nextFrame();
+    await new Promise((resolve) => setTimeout(resolve, 0));
+    if (which === 'after-input' || which === 'after-forced') {
+        if (which === 'after-input') w.benchPress!(); else knob.redraw();
+        await nextFrame();
+    }
+    let start = 0;
+    requestAnimationFrame(() => { start = performance.now(); });
+    knob.drawAt = 0;
+    let handlerMs = 0;
+    if (which === 'input') {
+        const before = performance.now();
+        w.benchPress!();
+        handlerMs = performance.now() - before;
+    } else if (which === 'forced') knob.redraw();
+    const widgetDraws = which === 'input' || which === 'forced';
+    return new Promise((resolve) => requestAnimationFrame(() => {
+        let drawAt = knob.drawAt;
+        if (!widgetDraws) {
+            drawAt = performance.now();
+            bare.gl.drawArrays(bare.gl.TRIANGLES, 0, 3);
+            bare.gl.readPixels(0, 0, 1, 1, bare.gl.RGBA, bare.gl.UNSIGNED_BYTE, bare.pixel);
+        } else {
+            const gl = knob.figure.querySelector('canvas')!.getContext('webgl2')!;
+            gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, bare.pixel);
+        }
+        const end = performance.now();
+        // A knob that did not make the widget draw would time an empty frame: the sample says so.
+        resolve({ handlerMs, frameMs: handlerMs + end - start, beforeDrawMs: handlerMs + (drawAt || end) - start, drew: drawAt > 0 });
+    }));
 }

@@ -8,6 +8,8 @@ import type { WidgetRow } from './widgets.ts';
 
 export type BenchResults = {
     date: string; renderer: string; width: number; height: number; frames: number; seconds: number;
+    /** The machine's one-minute load average when the run started and when it ended, and its cores. */
+    load: { start: number; end: number; cores: number };
     rows: Row[]; far: FarRow[]; inside: InsideRow[]; widgets: WidgetRow[]; hitDepth: HitDepthRow[]; headlineSteps: number;
 };
 
@@ -104,7 +106,8 @@ export function writeReport(results: BenchResults): string {
     return `# Benchmark: error against run time
 
 Written by \`npm run bench\` (\`scripts/bench.mjs\`); do not edit by hand. Run ${results.date}, ${Math.round(results.seconds)} s in all,
-on headless Chromium with **${results.renderer}**.
+on headless Chromium with **${results.renderer}**, under a one-minute load average of ${results.load.start.toFixed(1)} at the start and
+${results.load.end.toFixed(1)} at the end on ${results.load.cores} cores (a load above the cores stretches and spreads every time below).
 
 How it measures:
 - Each reference scene is marched on the GPU for every ray of a ${results.width} × ${results.height} camera

@@ -1,6 +1,7 @@
 // npm run bench: every march row, the float32 extremes and every widget, measured on headless
 // llvmpipe in one run, written to bench/REPORT.md and bench/error-vs-time.svg.
 import { writeFileSync } from 'node:fs';
+import { cpus, loadavg } from 'node:os';
 import { join } from 'node:path';
 import { launch, openPage } from '../../tests/helpers/browser.ts';
 import { FRAMES, HEIGHT, WIDTH, measureAllRows } from './march-rows.ts';
@@ -16,6 +17,7 @@ const HEADLINE_STEPS = 512;
 
 export async function runBench(root: string, site: Served, pages: Served): Promise<void> {
     const started = Date.now();
+    const loadAtStart = loadavg()[0];
     const log = (line: string) => console.log(`${((Date.now() - started) / 1000).toFixed(0).padStart(4)} s ${line}`);
     const browser = await launch('llvmpipe');
     try {
@@ -35,7 +37,7 @@ export async function runBench(root: string, site: Served, pages: Served): Promi
         const widgets = await measureWidgets(browser, site.url, PAGES, log);
         const results = {
             date: new Date().toISOString().slice(0, 16).replace('T', ' ') + ' UTC', renderer, width: WIDTH, height: HEIGHT, frames: FRAMES,
-            seconds: (Date.now() - started) / 1000, rows, far, inside, widgets, hitDepth, headlineSteps: HEADLINE_STEPS,
+            seconds: (Date.now() - started) / 1000, load: { start: loadAtStart, end: loadavg()[0], cores: cpus().length }, rows, far, inside, widgets, hitDepth, headlineSteps: HEADLINE_STEPS,
         };
         writeFileSync(join(root, 'bench/REPORT.md'), writeReport(results));
         writeFileSync(join(root, 'bench/error-vs-time.svg'), errorVersusTimePlot(rows, HEADLINE_STEPS));

@@ -1,30 +1,44 @@
 // The benchmark's widget rows: every figure[data-widget] of the built pages, its whole frame as the
-// reader gets it (after a real input event on a knob, overlays and readouts included) against a
-// bare canvas in the same page replaying its program, uniforms and buffer size (scripts/bench/in-page.ts),
-// interleaved over repeated runs; the suspects of a slow frame timed alone; its compile-and-link
-// time, composed source lines and, where its RAW_OUTPUT writes (t, steps, status), exhausted rays.
+// reader gets it (after a real input on a knob, overlays and readouts included), the same widget's
+// frame forced with no input, and a bare canvas in the same page replaying its program, uniforms
+// and buffer size (scripts/bench/in-page.ts), interleaved over repeated runs; what an input's paint
+// leaves to the next frame; the suspects of a slow frame and a 2D overlay's share, timed alone; its
+// compile-and-link time, composed source lines and, where its RAW_OUTPUT writes (t, steps, status), exhausted rays.
 import type { Browser, Locator, Page } from 'playwright-core';
 import { openPage } from '../../tests/helpers/browser.ts';
 import fullscreenVertex from '../../shaders/common/fullscreen.vert';
 import { composeShader } from '../../lib/glsl/compose.ts';
-import { type BareRequest, type FrameSample, type UniformSnapshot, installBare, installKnob, timeSuspects, timedFrame } from './in-page.ts';
+import { type BareRequest, type FrameKind, type FrameSample, type UniformSnapshot, installBare, installKnob, timedFrame } from './in-page.ts';
+import { muteOverlay, timeSuspects } from './suspects.ts';
 import { allocatedBytes } from './allocations.ts';
 
 export const RUNS = 5;
-export const PAIRS_PER_RUN = 6;
+/** Rounds per run; each round times one frame of every kind, the order turning round by round. */
+export const ROUNDS_PER_RUN = 4;
 /** Knob moves over which each suspect and the allocations are timed. */
 export const SUSPECT_MOVES = 8;
 /** A widget frame this much cheaper than its own shader alone means the baseline is broken, not the widget fast. */
 export const BROKEN_BASELINE_RATIO = 0.9;
+const KINDS: FrameKind[] = ['input', 'forced', 'bare', 'after-input', 'after-forced'];
+
+/** A median over runs and the runs' lowest and highest. */
+export type Spread = { median: number; low: number; high: number };
+
+/** A 2D overlay's share: the reader's frame and the frame after it, with the overlay drawn and left out. */
+export type OverlayShare = { inputMs: number; mutedInputMs: number; afterMs: number; mutedAfterMs: number };
 
 export type WidgetRow = {
     page: string; widget: string; width: number; height: number; knob: string;
-    widgetMs: number; bareMs: number; ratio: number; ratioLow: number; ratioHigh: number;
+    /** Median frames of each kind, ms. */
+    inputMs: number; forcedMs: number; bareMs: number; afterInputMs: number; afterForcedMs: number;
+    /** The reader's frame over the bare frame, and the forced frame over the bare frame, per run. */
+    ratio: Spread; forcedRatio: Spread;
     handlerMs: number; beforeDrawMs: number; forcedLayoutMs: number; cleanReadMs: number; lookupMs: number;
-    /** JS heap bytes allocated per widget frame beyond a bare frame's, from the sampling heap profiler. */
+    /** JS heap bytes allocated per input frame beyond a bare frame's, from the sampling heap profiler. */
     bytesPerFrame: number;
-    /** Timed widget frames in which the knob's input led to no draw call. */
+    /** Timed input or forced frames in which the widget made no draw call. */
     undrawn: number;
+    overlay: OverlayShare | null;
     compileMs: number; sourceLines: number;
     /** Share of out-of-steps rays in the RAW_OUTPUT readback, or null when the widget has none. */
     exhaustedShare: number | null;
@@ -73,27 +87,47 @@ async function prepareWidget(page: Page, figure: Locator): Promise<Prepared | nu
     });
 }
 
-const frame = (page: Page, which: 'widget' | 'bare'): Promise<FrameSample> => page.evaluate(timedFrame, which);
+const frame = (page: Page, which: FrameKind): Promise<FrameSample> => page.evaluate(timedFrame, which);
+const medianMs = (samples: FrameSample[]) => median(samples.map((s) => s.frameMs));
+const spread = (values: number[]): Spread => ({ median: median(values), low: Math.min(...values), high: Math.max(...values) });
 
-/** RUNS runs of PAIRS_PER_RUN widget and bare frames, the order within a pair alternating. */
-async function interleavedRuns(page: Page): Promise<{ widget: FrameSample[]; bare: FrameSample[]; ratios: number[] }> {
-    const all = { widget: [] as FrameSample[], bare: [] as FrameSample[], ratios: [] as number[] };
-    for (let warm = 0; warm < 3; warm++) {
-        await frame(page, 'widget');
-        await frame(page, 'bare');
-    }
+type Samples = Record<FrameKind, FrameSample[]>;
+
+/** RUNS runs of ROUNDS_PER_RUN rounds of every frame kind, the order turning each round. */
+async function interleavedRuns(page: Page): Promise<{ all: Samples; ratios: number[]; forcedRatios: number[] }> {
+    const all: Samples = { input: [], forced: [], bare: [], 'after-input': [], 'after-forced': [] };
+    for (const kind of [...KINDS, ...KINDS]) await frame(page, kind); // warm-up
+    const ratios: number[] = [];
+    const forcedRatios: number[] = [];
     for (let run = 0; run < RUNS; run++) {
-        const widget: FrameSample[] = [];
-        const bare: FrameSample[] = [];
-        for (let pair = 0; pair < PAIRS_PER_RUN; pair++) {
-            if (pair % 2 === 0) { widget.push(await frame(page, 'widget')); bare.push(await frame(page, 'bare')); }
-            else { bare.push(await frame(page, 'bare')); widget.push(await frame(page, 'widget')); }
+        const samples: Samples = { input: [], forced: [], bare: [], 'after-input': [], 'after-forced': [] };
+        for (let round = 0; round < ROUNDS_PER_RUN; round++) {
+            for (let k = 0; k < KINDS.length; k++) {
+                const kind = KINDS[(k + round) % KINDS.length];
+                samples[kind].push(await frame(page, kind));
+            }
         }
-        all.ratios.push(median(widget.map((s) => s.frameMs)) / median(bare.map((s) => s.frameMs)));
-        all.widget.push(...widget);
-        all.bare.push(...bare);
+        ratios.push(medianMs(samples.input) / medianMs(samples.bare));
+        forcedRatios.push(medianMs(samples.forced) / medianMs(samples.bare));
+        for (const kind of KINDS) all[kind].push(...samples[kind]);
     }
-    return all;
+    return { all, ratios, forcedRatios };
+}
+
+/** The overlay's share, if the widget has one: input frames and the frames after, with it and without, interleaved. */
+async function overlayShare(page: Page): Promise<OverlayShare | null> {
+    if (!(await page.evaluate(muteOverlay, false))) return null;
+    const drawn: Samples = { input: [], forced: [], bare: [], 'after-input': [], 'after-forced': [] };
+    const muted: Samples = { input: [], forced: [], bare: [], 'after-input': [], 'after-forced': [] };
+    for (let i = 0; i < RUNS * ROUNDS_PER_RUN; i++) {
+        for (const mute of i % 2 === 0 ? [false, true] : [true, false]) {
+            await page.evaluate(muteOverlay, mute);
+            const into = mute ? muted : drawn;
+            for (const kind of ['input', 'after-input'] as const) into[kind].push(await frame(page, kind));
+        }
+    }
+    await page.evaluate(muteOverlay, false);
+    return { inputMs: medianMs(drawn.input), mutedInputMs: medianMs(muted.input), afterMs: medianMs(drawn['after-input']), mutedAfterMs: medianMs(muted['after-input']) };
 }
 
 export async function measureWidgets(browser: Browser, siteUrl: string, pages: string[], log: (line: string) => void): Promise<WidgetRow[]> {
@@ -110,19 +144,21 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
             const knob = await figure.evaluate(installKnob as (node: Element) => string);
             const widget = (await prepareWidget(page, figure))!;
             const compileMs = await page.evaluate(installBare, { vertex, fragment: widget.fragment, uniforms: widget.uniforms, width: widget.width, height: widget.height, rect: widget.rect });
-            const { widget: w, bare: b, ratios } = await interleavedRuns(page);
+            const { all, ratios, forcedRatios } = await interleavedRuns(page);
             const suspects = await page.evaluate(timeSuspects, SUSPECT_MOVES);
-            const bytesPerFrame = Math.max(0, (await allocatedBytes(page, () => frame(page, 'widget'), SUSPECT_MOVES)) - (await allocatedBytes(page, () => frame(page, 'bare'), SUSPECT_MOVES)));
+            const overlay = await overlayShare(page);
+            const bytesPerFrame = Math.max(0, (await allocatedBytes(page, () => frame(page, 'input'), SUSPECT_MOVES)) - (await allocatedBytes(page, () => frame(page, 'bare'), SUSPECT_MOVES)));
             const row: WidgetRow = {
                 page: path, widget: widget.name, width: widget.width, height: widget.height, knob,
-                widgetMs: median(w.map((s) => s.frameMs)), bareMs: median(b.map((s) => s.frameMs)),
-                ratio: median(ratios), ratioLow: Math.min(...ratios), ratioHigh: Math.max(...ratios),
-                handlerMs: median(w.map((s) => s.handlerMs)), beforeDrawMs: median(w.map((s) => s.beforeDrawMs)),
+                inputMs: medianMs(all.input), forcedMs: medianMs(all.forced), bareMs: medianMs(all.bare), afterInputMs: medianMs(all['after-input']), afterForcedMs: medianMs(all['after-forced']),
+                ratio: spread(ratios), forcedRatio: spread(forcedRatios),
+                handlerMs: median(all.input.map((s) => s.handlerMs)), beforeDrawMs: median(all.input.map((s) => s.beforeDrawMs)),
                 forcedLayoutMs: median(suspects.forcedLayoutMs), cleanReadMs: median(suspects.cleanReadMs), lookupMs: median(suspects.lookupMs),
-                bytesPerFrame, undrawn: w.filter((s) => !s.drew).length, compileMs, sourceLines: widget.fragment.split('\n').length - 1, exhaustedShare: widget.exhaustedShare,
+                bytesPerFrame, undrawn: [...all.input, ...all.forced].filter((s) => !s.drew).length, overlay,
+                compileMs, sourceLines: widget.fragment.split('\n').length - 1, exhaustedShare: widget.exhaustedShare,
             };
             rows.push(row);
-            log(`  ${path} ${row.widget}: ${row.widgetMs.toFixed(2)} ms against ${row.bareMs.toFixed(2)} ms bare, ${row.ratio.toFixed(2)}× (${row.ratioLow.toFixed(2)}–${row.ratioHigh.toFixed(2)})`);
+            log(`  ${path} ${row.widget}: input ${row.inputMs.toFixed(2)} ms, forced ${row.forcedMs.toFixed(2)} ms, bare ${row.bareMs.toFixed(2)} ms: ${row.ratio.median.toFixed(2)}× (${row.ratio.low.toFixed(2)}–${row.ratio.high.toFixed(2)}), forced ${row.forcedRatio.median.toFixed(2)}×`);
         }
         await page.close();
     }

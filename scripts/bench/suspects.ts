@@ -1,0 +1,62 @@
+// In-page code of the benchmark (each function self-contained, for page.evaluate) that takes a
+// widget's frame apart: the suspects of a slow frame, each timed alone, and a switch that leaves
+// out a widget's 2D overlay (the stepper's circles and dots) so its share of the frame shows.
+type SuspectWindow = Window & {
+    benchKnob?: { figure: HTMLElement };
+    benchPress?: () => void;
+    benchOverlayDraw?: () => void;
+};
+
+/**
+ * Reading the canvas's clientWidth right after the knob's handler changed the readouts (a forced
+ * style and layout) against reading it again (clean), and the frame's program lookup (find the
+ * program for the current defines in the cache, bind it), over `count` knob moves.
+ */
+export function timeSuspects(count: number): Promise<{ forcedLayoutMs: number[]; cleanReadMs: number[]; lookupMs: number[] }> {
+    const w = window as SuspectWindow;
+    const figure = w.benchKnob!.figure;
+    const canvas = figure.querySelector('canvas')!;
+    const gl = canvas.getContext('webgl2')!;
+    // programSpec and useProgram are the frame's own (protected and private in TypeScript).
+    const widget = window.signedDistance.widgets.get(figure) as unknown as { programSpec(): { defines: unknown }; useProgram(gl: WebGL2RenderingContext, defines: unknown, shownInPanel: boolean): void };
+    const result = { forcedLayoutMs: [] as number[], cleanReadMs: [] as number[], lookupMs: [] as number[] };
+    return new Promise((resolve) => {
+        const next = () => requestAnimationFrame(() => {
+            w.benchPress!();
+            const a = performance.now();
+            void canvas.clientWidth;
+            const b = performance.now();
+            void canvas.clientWidth;
+            const c = performance.now();
+            widget.useProgram(gl, widget.programSpec().defines, false);
+            const d = performance.now();
+            result.forcedLayoutMs.push(b - a);
+            result.cleanReadMs.push(c - b);
+            result.lookupMs.push(d - c);
+            if (result.lookupMs.length < count) requestAnimationFrame(next); else requestAnimationFrame(() => resolve(result));
+        });
+        next();
+    });
+}
+
+/** Leaves the widget's 2D overlay undrawn (or draws it again); false when the widget has none. */
+export function muteOverlay(mute: boolean): boolean {
+    const w = window as SuspectWindow;
+    const figure = w.benchKnob!.figure;
+    const canvas = figure.querySelector('canvas');
+    // The overlay is the widget's part with a canvas of its own and a draw method (a private field in TypeScript).
+    const widget = window.signedDistance.widgets.get(figure) as unknown as Record<string, unknown>;
+    const overlay = Object.values(widget).find((part): part is { canvas: HTMLCanvasElement; draw: () => void } => {
+        const candidate = part as { canvas?: unknown; draw?: unknown } | null;
+        return typeof candidate === 'object' && candidate !== null && candidate.canvas instanceof HTMLCanvasElement && candidate.canvas !== canvas && typeof candidate.draw === 'function';
+    });
+    if (!overlay) return false;
+    if (mute) {
+        w.benchOverlayDraw ??= overlay.draw;
+        overlay.draw = () => undefined;
+    } else if (w.benchOverlayDraw) {
+        overlay.draw = w.benchOverlayDraw;
+        w.benchOverlayDraw = undefined;
+    }
+    return true;
+}
