@@ -1,5 +1,5 @@
 // node scripts/bench-glyph.mjs: runs scripts/bench/glyph.ts (bundled for Node on the fly) on the
-// float64 twin and writes its section to bench/GLYPH.md. No browser is needed.
+// float64 twin and writes its section to bench/GLYPH.md (npm run bench writes it too). No browser is needed.
 import { build } from 'esbuild';
 import { writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';

@@ -1,5 +1,5 @@
 // The normals benchmark alone: bundles the test pages and scripts/bench/normals.ts, then measures on
-// headless llvmpipe and writes bench/NORMALS.md and bench/normals.svg.
+// headless llvmpipe and writes bench/NORMALS.md and bench/normals.svg (npm run bench writes them too).
 import { build } from 'esbuild';
 import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';

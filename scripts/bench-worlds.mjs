@@ -1,5 +1,5 @@
 // node scripts/bench-worlds.mjs: builds the site, then measures Level 5's figures on headless
-// llvmpipe (scripts/bench/worlds.ts, bundled for Node on the fly) and writes bench/WORLDS.md.
+// llvmpipe (scripts/bench/worlds.ts, bundled for Node on the fly) and writes bench/WORLDS.md (npm run bench writes it too).
 import { build } from 'esbuild';
 import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';

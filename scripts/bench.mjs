@@ -1,5 +1,6 @@
 // npm run bench: builds the site and the test pages, then runs scripts/bench/run.ts (bundled for
-// Node on the fly), which measures on headless llvmpipe and writes bench/REPORT.md with its SVG.
+// Node on the fly), which measures on headless llvmpipe and writes bench/REPORT.md with its SVG,
+// then every companion file (bench/LIGHT.md, NORMALS.md, WORLDS.md, GLYPH.md, STL.md).
 import { build } from 'esbuild';
 import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';

@@ -1,7 +1,6 @@
-// node scripts/bench/light-main.mjs: only the light section of the benchmark, written to
-// bench/LIGHT.md (npm run bench's report takes the same section from scripts/bench/light.ts).
+// node scripts/bench/light-main.mjs: only the light measurements, written to bench/LIGHT.md
+// (npm run bench writes it too, with scripts/bench/companions.ts).
 import { build } from 'esbuild';
-import { writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { shaderPlugin } from '../shader-plugin.mjs';
@@ -12,20 +11,14 @@ const root = join(dirname(fileURLToPath(import.meta.url)), '../..');
 const pages = await serve(await bundleTestPages(root));
 const outfile = join(root, '.build/bench/light.mjs');
 await build({
-    stdin: { contents: "export * from './scripts/bench/light.ts'; export { launch } from './tests/helpers/browser.ts';", resolveDir: root, loader: 'ts' },
+    stdin: { contents: "export { writeLightReport } from './scripts/bench/companions.ts'; export { launch } from './tests/helpers/browser.ts';", resolveDir: root, loader: 'ts' },
     outfile, bundle: true, platform: 'node', format: 'esm', target: 'node20', packages: 'external', plugins: [shaderPlugin(root)], logLevel: 'error',
 });
-const { measureLight, lightSection, launch } = await import(pathToFileURL(outfile).href);
+const { writeLightReport, launch } = await import(pathToFileURL(outfile).href);
 const browser = await launch('llvmpipe');
 const started = Date.now();
 try {
-    const page = await browser.newPage();
-    await page.goto(pages.url + 'light-bench.html');
-    const renderer = await page.evaluate(() => window.renderer());
-    if (!/llvmpipe/.test(renderer)) throw new Error(`the benchmark runs on llvmpipe, not on ${renderer}`);
-    await page.close();
-    const results = await measureLight(browser, pages.url, (line) => console.log(`${((Date.now() - started) / 1000).toFixed(0).padStart(4)} s ${line}`));
-    writeFileSync(join(root, 'bench/LIGHT.md'), lightSection(results, renderer));
+    await writeLightReport(root, browser, pages.url, (line) => console.log(`${((Date.now() - started) / 1000).toFixed(0).padStart(4)} s ${line}`));
     console.log('wrote bench/LIGHT.md');
 } finally {
     await browser.close();

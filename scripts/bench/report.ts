@@ -1,16 +1,18 @@
 // Writes bench/REPORT.md from the measured rows: targets first, then the speed-ups, the figure,
-// the float32 extremes, the widgets, and every row.
+// the float32 extremes, the widgets, the hit depth, links to the companion files, and every row.
 import type { Row } from './march-rows.ts';
 import type { FarRow, InsideRow } from './targets.ts';
 import type { HitDepthRow } from './hit-depth.ts';
 import { hitDepthSection, widgetSection, widgetTarget } from './widget-report.ts';
 import type { WidgetRow } from './widgets.ts';
+import { type CompanionRun, companionSection } from './companions.ts';
+import { type GovernorRow, governorTarget } from './governor.ts';
 
 export type BenchResults = {
     date: string; renderer: string; width: number; height: number; frames: number; seconds: number;
     /** The machine's one-minute load average when the run started and when it ended, and its cores. */
     load: { start: number; end: number; cores: number };
-    rows: Row[]; far: FarRow[]; inside: InsideRow[]; widgets: WidgetRow[]; hitDepth: HitDepthRow[]; headlineSteps: number;
+    rows: Row[]; far: FarRow[]; inside: InsideRow[]; widgets: WidgetRow[]; governor: GovernorRow; hitDepth: HitDepthRow[]; companions: CompanionRun[]; headlineSteps: number;
 };
 
 const PLAIN = 'sphere tracing (ω = 1)';
@@ -83,6 +85,7 @@ export function writeReport(results: BenchResults): string {
             firstLight?.exhaustedShare != null ? pct(firstLight.exhaustedShare) : 'not measured: no first-light widget with a (t, steps, status) RAW_OUTPUT in this build',
             firstLight?.exhaustedShare != null ? verdict(firstLight.exhaustedShare <= 0.001) : '**missed** (not measurable here)'],
         widgetTarget(widgets),
+        governorTarget(results.governor),
     ];
 
     const speedups = (steps: number) => table(
@@ -169,6 +172,10 @@ ${widgetSection(widgets)}
 ## Where a hit puts the surface
 
 ${hitDepthSection(hitDepth)}
+
+## The other benchmark files
+
+${companionSection(results.companions)}
 
 ## Every row
 

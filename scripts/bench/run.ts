@@ -1,5 +1,6 @@
 // npm run bench: every march row, the float32 extremes and every widget, measured on headless
-// llvmpipe in one run, written to bench/REPORT.md and bench/error-vs-time.svg.
+// llvmpipe in one run, written to bench/REPORT.md and bench/error-vs-time.svg; then the companion
+// benchmarks (./companions.ts), which write their own files and are linked from the report.
 import { writeFileSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';
 import { join } from 'node:path';
@@ -11,6 +12,8 @@ import { measureCameraInside, measureFarSpheres } from './targets.ts';
 import { PAGES } from '../../tests/helpers/pages.ts';
 import { measureWidgets } from './widgets.ts';
 import { measureHitDepth } from './hit-depth.ts';
+import { runCompanions } from './companions.ts';
+import { measureGovernor } from './governor.ts';
 
 type Served = { url: string; close(): Promise<void> };
 const HEADLINE_STEPS = 512;
@@ -35,9 +38,12 @@ export async function runBench(root: string, site: Served, pages: Served): Promi
         const hitDepth = measureHitDepth();
         log('widgets');
         const widgets = await measureWidgets(browser, site.url, PAGES, log);
+        log('the frame governor in the hero');
+        const governor = await measureGovernor(browser, site.url);
+        const companions = await runCompanions(root, browser, pages.url, log);
         const results = {
             date: new Date().toISOString().slice(0, 16).replace('T', ' ') + ' UTC', renderer, width: WIDTH, height: HEIGHT, frames: FRAMES,
-            seconds: (Date.now() - started) / 1000, load: { start: loadAtStart, end: loadavg()[0], cores: cpus().length }, rows, far, inside, widgets, hitDepth, headlineSteps: HEADLINE_STEPS,
+            seconds: (Date.now() - started) / 1000, load: { start: loadAtStart, end: loadavg()[0], cores: cpus().length }, rows, far, inside, widgets, governor, hitDepth, companions, headlineSteps: HEADLINE_STEPS,
         };
         writeFileSync(join(root, 'bench/REPORT.md'), writeReport(results));
         writeFileSync(join(root, 'bench/error-vs-time.svg'), errorVersusTimePlot(rows, HEADLINE_STEPS));

@@ -1,9 +1,7 @@
 // Times the STL export in Node: a sphere-and-torus field sampled on 64³, 128³ and 192³ grids,
-// meshed by marching cubes and written as binary STL; writes bench/STL.md. Run with
-//   npx esbuild scripts/bench/stl.ts --bundle --platform=node --format=esm --outfile=.build/bench/stl.mjs && node .build/bench/stl.mjs
-import { writeFileSync } from 'node:fs';
+// meshed by marching cubes and written as binary STL: the markdown of bench/STL.md, which
+// npm run bench writes, or node scripts/bench-stl.mjs alone.
 import { cpus } from 'node:os';
-import { join } from 'node:path';
 import { type FieldGrid, marchingCubes } from '../../lib/playground/marching-cubes.ts';
 import { binaryStl } from '../../lib/playground/stl.ts';
 import { sdSphere, sdTorus } from '../../lib/sdf.ts';
@@ -27,42 +25,44 @@ function sampled(n: number): FieldGrid {
 
 const median = (xs: number[]) => xs.slice().sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
-const rows = SIZES.map((n) => {
-    const grid = sampled(n);
-    const mesh: number[] = [];
-    const cpu: number[] = [];
-    const write: number[] = [];
-    let triangles = 0;
-    let bytes = 0;
-    for (let run = 0; run < RUNS; run++) {
-        const c0 = process.cpuUsage();
-        const t0 = performance.now();
-        const result = marchingCubes(grid);
-        const t1 = performance.now();
-        const c1 = process.cpuUsage(c0);
-        bytes = binaryStl(result).byteLength;
-        const t2 = performance.now();
-        mesh.push(t1 - t0);
-        cpu.push((c1.user + c1.system) / 1000);
-        write.push(t2 - t1);
-        triangles = result.triangles.length / 3;
-    }
-    const row = `| ${n}³ | ${triangles.toLocaleString('en')} | ${(bytes / 1e6).toFixed(1)} MB | ${median(mesh).toFixed(0)} ms | ${median(cpu).toFixed(0)} ms | ${median(write).toFixed(0)} ms |`;
-    console.log(row);
-    return row;
-});
+/** Measures every grid size and returns bench/STL.md's text. */
+export function stlReport(): string {
+    const rows = SIZES.map((n) => {
+        const grid = sampled(n);
+        const mesh: number[] = [];
+        const cpu: number[] = [];
+        const write: number[] = [];
+        let triangles = 0;
+        let bytes = 0;
+        for (let run = 0; run < RUNS; run++) {
+            const c0 = process.cpuUsage();
+            const t0 = performance.now();
+            const result = marchingCubes(grid);
+            const t1 = performance.now();
+            const c1 = process.cpuUsage(c0);
+            bytes = binaryStl(result).byteLength;
+            const t2 = performance.now();
+            mesh.push(t1 - t0);
+            cpu.push((c1.user + c1.system) / 1000);
+            write.push(t2 - t1);
+            triangles = result.triangles.length / 3;
+        }
+        const row = `| ${n}³ | ${triangles.toLocaleString('en')} | ${(bytes / 1e6).toFixed(1)} MB | ${median(mesh).toFixed(0)} ms | ${median(cpu).toFixed(0)} ms | ${median(write).toFixed(0)} ms |`;
+        console.log(row);
+        return row;
+    });
 
-const report = `# STL export timings
+    return `# STL export timings
 
 Marching cubes (\`lib/playground/marching-cubes.ts\`) and the binary STL writer (\`lib/playground/stl.ts\`)
 on a sphere and a torus, min(sdSphere(p, 0.6), sdTorus(p, 0.85, 0.18)), sampled on n³ nodes over
 [−1.2, 1.2]³; the median of ${RUNS} runs in Node ${process.version} on ${cpus()[0]?.model ?? 'an unknown CPU'}
 (${cpus().length} cores, shared with other work while it ran, so the CPU time the process used is
 given beside the wall-clock time). Sampling the grid is not timed: in the
-playground the GPU does it. Written by \`scripts/bench/stl.ts\`.
+playground the GPU does it. Written by \`scripts/bench/stl.ts\` (\`npm run bench\`, or \`node scripts/bench-stl.mjs\` alone).
 
 | grid | triangles | STL | marching cubes (wall) | marching cubes (CPU) | STL writer (wall) |
 | --- | --- | --- | --- | --- | --- |
 ${rows.join('\n')}
 `;
-writeFileSync(join(process.cwd(), 'bench/STL.md'), report);
+}

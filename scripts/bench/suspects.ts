@@ -1,10 +1,10 @@
 // In-page code of the benchmark (each function self-contained, for page.evaluate) that takes a
 // widget's frame apart: the suspects of a slow frame, each timed alone, and a switch that leaves
-// out a widget's 2D overlay (the stepper's circles and dots) so its share of the frame shows.
+// out a widget's 2D overlay (the stepper's circles and dots), or redraws it every frame, so its share of the frame shows.
 type SuspectWindow = Window & {
     benchKnob?: { figure: HTMLElement };
     benchPress?: () => void;
-    benchOverlayDraw?: () => void;
+    benchOverlayDraw?: (...args: unknown[]) => void;
 };
 
 /**
@@ -39,24 +39,30 @@ export function timeSuspects(count: number): Promise<{ forcedLayoutMs: number[];
     });
 }
 
-/** Leaves the widget's 2D overlay undrawn (or draws it again); false when the widget has none. */
-export function muteOverlay(mute: boolean): boolean {
+export type OverlayMode = 'as-drawn' | 'left-out' | 'every-frame';
+
+/**
+ * Sets how the widget's 2D overlay is drawn: as the widget draws it (only when what it shows
+ * changed), left out, or redrawn in every frame as a drag redraws it (what it last drew forgotten
+ * first). False when the widget has none.
+ */
+export function setOverlayMode(mode: OverlayMode): boolean {
     const w = window as SuspectWindow;
     const figure = w.benchKnob!.figure;
     const canvas = figure.querySelector('canvas');
-    // The overlay is the widget's part with a canvas of its own and a draw method (a private field in TypeScript).
+    // The overlay is the widget's part with a canvas of its own and a draw method, and `shown` what it
+    // last drew (private fields in TypeScript).
     const widget = window.signedDistance.widgets.get(figure) as unknown as Record<string, unknown>;
-    const overlay = Object.values(widget).find((part): part is { canvas: HTMLCanvasElement; draw: () => void } => {
+    const overlay = Object.values(widget).find((part): part is { canvas: HTMLCanvasElement; draw: (...args: unknown[]) => void; shown?: unknown } => {
         const candidate = part as { canvas?: unknown; draw?: unknown } | null;
         return typeof candidate === 'object' && candidate !== null && candidate.canvas instanceof HTMLCanvasElement && candidate.canvas !== canvas && typeof candidate.draw === 'function';
     });
     if (!overlay) return false;
-    if (mute) {
-        w.benchOverlayDraw ??= overlay.draw;
-        overlay.draw = () => undefined;
-    } else if (w.benchOverlayDraw) {
-        overlay.draw = w.benchOverlayDraw;
-        w.benchOverlayDraw = undefined;
-    }
+    w.benchOverlayDraw ??= overlay.draw;
+    const draw = w.benchOverlayDraw;
+    overlay.draw = mode === 'as-drawn' ? draw : mode === 'left-out' ? () => undefined : (...args: unknown[]) => {
+        if ('shown' in overlay) overlay.shown = [];
+        draw.apply(overlay, args);
+    };
     return true;
 }

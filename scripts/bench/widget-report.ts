@@ -25,9 +25,15 @@ export function widgetTarget(widgets: WidgetRow[]): string[] {
 }
 
 function overlayLines(widgets: WidgetRow[]): string {
-    const lines = widgets.flatMap((w) => w.overlay === null ? [] : [`- **${w.widget}**: frame after an input ${fixed(w.overlay.inputMs)} ms with its 2D overlay, ${fixed(w.overlay.mutedInputMs)} ms without `
-        + `(${pct(1 - w.overlay.mutedInputMs / w.overlay.inputMs)} of it); the bare frame after it ${fixed(w.overlay.afterMs)} ms, ${fixed(w.overlay.mutedAfterMs)} ms without.`]);
-    return lines.length === 0 ? '' : `\n\nA widget with a 2D overlay (its own canvas over the picture) timed with the overlay drawn and left out, interleaved, ${RUNS * ROUNDS_PER_RUN} frames of each:\n\n${lines.join('\n')}`;
+    const lines = widgets.flatMap((w) => {
+        if (w.overlay === null) return [];
+        const { 'as-drawn': drawn, 'left-out': out, 'every-frame': every } = w.overlay;
+        return [`- **${w.widget}**: input frame ${fixed(drawn.inputMs)} ms as drawn, ${fixed(out.inputMs)} ms left out, ${fixed(every.inputMs)} ms redrawn every frame; `
+            + `the bare frame after it ${fixed(drawn.afterMs)}, ${fixed(out.afterMs)} and ${fixed(every.afterMs)} ms.`];
+    });
+    return lines.length === 0 ? '' : `\n\nA widget with a 2D overlay (its own canvas over or beside the picture) timed three ways, interleaved, ${RUNS * ROUNDS_PER_RUN} frames of each: `
+        + `as the widget draws it (the stepper's only when what it shows changed), left out, and redrawn in every frame as a drag redraws it. A 2D canvas `
+        + `drawn in a frame is rastered and composited after it, so its cost shows in the frame after:\n\n${lines.join('\n')}`;
 }
 
 export function widgetSection(widgets: WidgetRow[]): string {

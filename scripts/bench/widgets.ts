@@ -9,7 +9,7 @@ import { openPage } from '../../tests/helpers/browser.ts';
 import fullscreenVertex from '../../shaders/common/fullscreen.vert';
 import { composeShader } from '../../lib/glsl/compose.ts';
 import { type BareRequest, type FrameKind, type FrameSample, type UniformSnapshot, installBare, installKnob, timedFrame } from './in-page.ts';
-import { muteOverlay, timeSuspects } from './suspects.ts';
+import { type OverlayMode, setOverlayMode, timeSuspects } from './suspects.ts';
 import { allocatedBytes } from './allocations.ts';
 
 export const RUNS = 5;
@@ -24,8 +24,9 @@ const KINDS: FrameKind[] = ['input', 'forced', 'bare', 'after-input', 'after-for
 /** A median over runs and the runs' lowest and highest. */
 export type Spread = { median: number; low: number; high: number };
 
-/** A 2D overlay's share: the reader's frame and the frame after it, with the overlay drawn and left out. */
-export type OverlayShare = { inputMs: number; mutedInputMs: number; afterMs: number; mutedAfterMs: number };
+/** A 2D overlay's share: median input frames and the bare frames after them, per way of drawing the overlay. */
+export type OverlayShare = Record<OverlayMode, { inputMs: number; afterMs: number }>;
+const OVERLAY_MODES: OverlayMode[] = ['as-drawn', 'left-out', 'every-frame'];
 
 export type WidgetRow = {
     page: string; widget: string; width: number; height: number; knob: string;
@@ -114,20 +115,20 @@ async function interleavedRuns(page: Page): Promise<{ all: Samples; ratios: numb
     return { all, ratios, forcedRatios };
 }
 
-/** The overlay's share, if the widget has one: input frames and the frames after, with it and without, interleaved. */
+/** The overlay's share, if the widget has one: input frames and the frames after, for each way of drawing it, interleaved. */
 async function overlayShare(page: Page): Promise<OverlayShare | null> {
-    if (!(await page.evaluate(muteOverlay, false))) return null;
-    const drawn: Samples = { input: [], forced: [], bare: [], 'after-input': [], 'after-forced': [] };
-    const muted: Samples = { input: [], forced: [], bare: [], 'after-input': [], 'after-forced': [] };
+    if (!(await page.evaluate(setOverlayMode, 'as-drawn' as OverlayMode))) return null;
+    const samples = Object.fromEntries(OVERLAY_MODES.map((mode) => [mode, { input: [] as FrameSample[], after: [] as FrameSample[] }]));
     for (let i = 0; i < RUNS * ROUNDS_PER_RUN; i++) {
-        for (const mute of i % 2 === 0 ? [false, true] : [true, false]) {
-            await page.evaluate(muteOverlay, mute);
-            const into = mute ? muted : drawn;
-            for (const kind of ['input', 'after-input'] as const) into[kind].push(await frame(page, kind));
+        for (let m = 0; m < OVERLAY_MODES.length; m++) {
+            const mode = OVERLAY_MODES[(m + i) % OVERLAY_MODES.length];
+            await page.evaluate(setOverlayMode, mode);
+            samples[mode].input.push(await frame(page, 'input'));
+            samples[mode].after.push(await frame(page, 'after-input'));
         }
     }
-    await page.evaluate(muteOverlay, false);
-    return { inputMs: medianMs(drawn.input), mutedInputMs: medianMs(muted.input), afterMs: medianMs(drawn['after-input']), mutedAfterMs: medianMs(muted['after-input']) };
+    await page.evaluate(setOverlayMode, 'as-drawn' as OverlayMode);
+    return Object.fromEntries(OVERLAY_MODES.map((mode) => [mode, { inputMs: medianMs(samples[mode].input), afterMs: medianMs(samples[mode].after) }])) as OverlayShare;
 }
 
 export async function measureWidgets(browser: Browser, siteUrl: string, pages: string[], log: (line: string) => void): Promise<WidgetRow[]> {

@@ -1,0 +1,42 @@
+// The frame-time governor (lib/frame-governor.ts) as the reader meets it: the landing hero playing
+// on llvmpipe, its drawing buffer's scale and the interval between its frames, frame by frame,
+// against the governor's budget. The first half of the frames lets the scale settle.
+import type { Browser } from 'playwright-core';
+import { openPage } from '../../tests/helpers/browser.ts';
+import { GOVERNOR } from '../../lib/frame-governor.ts';
+import { median } from './widgets.ts';
+
+export const GOVERNOR_FRAMES = 120;
+export type GovernorRow = { scale: number; lowestScale: number; intervalMs: number; frames: number };
+
+export async function measureGovernor(browser: Browser, siteUrl: string): Promise<GovernorRow> {
+    const { page, problems } = await openPage(browser, siteUrl + 'index.html');
+    try {
+        await page.waitForFunction(() => document.querySelector('[data-widget="hero"]')?.getAttribute('data-state') === 'ready');
+        const samples = await page.evaluate((count) => new Promise<number[][]>((resolve) => {
+            const canvas = document.querySelector<HTMLCanvasElement>('[data-widget="hero"] canvas.stage-canvas')!;
+            const out: number[][] = [];
+            let last = 0;
+            const tick = (now: number) => {
+                if (last > 0) out.push([canvas.width / Math.round(canvas.clientWidth * devicePixelRatio), now - last]);
+                last = now;
+                if (out.length < count) requestAnimationFrame(tick); else resolve(out);
+            };
+            requestAnimationFrame(tick);
+        }), GOVERNOR_FRAMES);
+        if (problems.console.length > 0) throw new Error(`the landing page logged: ${problems.console.join('; ')}`);
+        const settled = samples.slice(samples.length / 2);
+        return { scale: median(settled.map((s) => s[0])), lowestScale: Math.min(...settled.map((s) => s[0])), intervalMs: median(settled.map((s) => s[1])), frames: settled.length };
+    } finally {
+        await page.close();
+    }
+}
+
+/** The target row: a playing frame within the budget (and its dead band), or the picture at the least scale the governor allows. */
+export function governorTarget(row: GovernorRow): string[] {
+    const within = row.intervalMs <= GOVERNOR.budgetMs * (1 + GOVERNOR.deadband);
+    const floored = row.scale <= GOVERNOR.minScale + 0.01;
+    return [`the hero playing: frames within ${GOVERNOR.budgetMs} ms (± ${100 * GOVERNOR.deadband} %) or drawn at the governor's least scale ${GOVERNOR.minScale}`,
+        `scale ${row.scale.toFixed(2)} (lowest ${row.lowestScale.toFixed(2)}), ${row.intervalMs.toFixed(1)} ms between frames (medians over the last ${row.frames} of ${2 * row.frames} frames)`,
+        within || floored ? 'met' : '**missed**'];
+}
