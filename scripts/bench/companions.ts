@@ -10,7 +10,8 @@ import { runWorldsBench } from './worlds-main.ts';
 import { glyphSection, measureGlyphs } from './glyph.ts';
 import { stlReport } from './stl.ts';
 
-export type CompanionRun = { file: string; what: string; alone: string; seconds: number };
+/** error: what stopped a companion that failed (the others still run, and the report says so). */
+export type CompanionRun = { file: string; what: string; alone: string; seconds: number; error: string | null };
 
 /** Level 4's light measurements on the test page, written to bench/LIGHT.md. */
 export async function writeLightReport(root: string, browser: Browser, pagesUrl: string, log: (line: string) => void): Promise<void> {
@@ -28,8 +29,14 @@ export async function runCompanions(root: string, browser: Browser, pagesUrl: st
     const timed = async (file: string, what: string, alone: string, work: () => Promise<void> | void) => {
         log(`bench/${file}`);
         const started = Date.now();
-        await work();
-        runs.push({ file, what, alone, seconds: (Date.now() - started) / 1000 });
+        let error: string | null = null;
+        try {
+            await work();
+        } catch (failure) {
+            error = failure instanceof Error ? failure.message : String(failure);
+            log(`bench/${file} failed: ${error}`);
+        }
+        runs.push({ file, what, alone, seconds: (Date.now() - started) / 1000, error });
     };
     await timed('LIGHT.md', 'Level 4: soft shadows against an area light by step count, the renderer\'s evaluations and ms by stage',
         'node scripts/bench/light-main.mjs', () => writeLightReport(root, browser, pagesUrl, log));
@@ -45,7 +52,7 @@ export async function runCompanions(root: string, browser: Browser, pagesUrl: st
 }
 
 export function companionSection(runs: CompanionRun[]): string {
-    const rows = runs.map((r) => `| [\`bench/${r.file}\`](${r.file}) | ${r.what} | \`${r.alone}\` | ${Math.round(r.seconds)} s |`);
+    const rows = runs.map((r) => `| [\`bench/${r.file}\`](${r.file}) | ${r.what} | \`${r.alone}\` | ${r.error === null ? `${Math.round(r.seconds)} s` : `**failed**, the file is not this run's: ${r.error.split('\n')[0].replace(/\|/g, '\\|')}`} |`);
     return `Written in this same run, after the rows above, each also alone by its own script; the pages quote them by file.
 
 | file | what it measures | alone | took |

@@ -24,6 +24,8 @@ export type OverlayInput = {
 export class StepperOverlay {
     readonly canvas = element('canvas', 'stepper-overlay');
     private dragging: 'origin' | 'aim' | null = null;
+    /** What the canvas holds: its size and the ray and visits drawn on it. */
+    private shown: number[] = [];
 
     constructor(stage: HTMLElement, private readonly input: OverlayInput) {
         this.canvas.tabIndex = 0;
@@ -36,18 +38,26 @@ export class StepperOverlay {
         this.canvas.addEventListener('pointerup', release);
         this.canvas.addEventListener('pointercancel', release);
         this.canvas.addEventListener('keydown', (event) => this.keyDown(event));
+        // A 2D context the browser dropped comes back blank.
+        this.canvas.addEventListener('contextrestored', () => (this.shown = []));
     }
 
-    /** Draws the ray and the first `shown` visits; sizes itself to the stage at the device's pixel ratio. */
+    /**
+     * Draws the ray and the first `shown` visits; sizes itself to the stage at the device's pixel ratio.
+     * Only when what it shows changed: each redraw is rastered and composited again in the next frame.
+     */
     draw(ray: PlaneRay, visits: readonly Visit[], shown: number): void {
         const ratio = sizeDrawingBuffer(this.canvas);
         const { width, height } = this.canvas;
+        const size: Vec2 = [this.canvas.clientWidth, this.canvas.clientHeight];
+        const shows = [width, height, ratio, ...size, ...ray.origin, ray.angle, ...visits.slice(0, shown).flatMap((v) => [v.t, v.d])];
+        if (shows.length === this.shown.length && shows.every((x, i) => x === this.shown[i])) return;
         const context = this.canvas.getContext('2d');
         if (!context) return;
+        this.shown = shows;
         context.setTransform(1, 0, 0, 1, 0, 0);
         context.clearRect(0, 0, width, height);
         context.setTransform(ratio, 0, 0, ratio, 0, 0);
-        const size: Vec2 = [this.canvas.clientWidth, this.canvas.clientHeight];
         const toCanvas = (q: Vec2) => stepperCanvasPoint(q, size);
         const perUnit = 1 / stepperPixelSize(size);
         const direction = rayDirection2(ray.angle);
