@@ -1,6 +1,8 @@
 // npm run bench: every march row, the float32 extremes and every widget, measured on headless
-// llvmpipe in one run, written to bench/REPORT.md and bench/error-vs-time.svg.
+// llvmpipe in one run, written to bench/REPORT.md and bench/error-vs-time.svg; then the companion
+// benchmarks (./companions.ts), which write their own files and are linked from the report.
 import { writeFileSync } from 'node:fs';
+import { cpus, loadavg } from 'node:os';
 import { join } from 'node:path';
 import { launch, openPage } from '../../tests/helpers/browser.ts';
 import { FRAMES, HEIGHT, WIDTH, measureAllRows } from './march-rows.ts';
@@ -10,12 +12,15 @@ import { measureCameraInside, measureFarSpheres } from './targets.ts';
 import { PAGES } from '../../tests/helpers/pages.ts';
 import { measureWidgets } from './widgets.ts';
 import { measureHitDepth } from './hit-depth.ts';
+import { runCompanions } from './companions.ts';
+import { measureGovernor } from './governor.ts';
 
 type Served = { url: string; close(): Promise<void> };
 const HEADLINE_STEPS = 512;
 
 export async function runBench(root: string, site: Served, pages: Served): Promise<void> {
     const started = Date.now();
+    const loadAtStart = loadavg()[0];
     const log = (line: string) => console.log(`${((Date.now() - started) / 1000).toFixed(0).padStart(4)} s ${line}`);
     const browser = await launch('llvmpipe');
     try {
@@ -33,9 +38,12 @@ export async function runBench(root: string, site: Served, pages: Served): Promi
         const hitDepth = measureHitDepth();
         log('widgets');
         const widgets = await measureWidgets(browser, site.url, PAGES, log);
+        log('the frame governor in the hero');
+        const governor = await measureGovernor(browser, site.url);
+        const companions = await runCompanions(root, browser, pages.url, log);
         const results = {
             date: new Date().toISOString().slice(0, 16).replace('T', ' ') + ' UTC', renderer, width: WIDTH, height: HEIGHT, frames: FRAMES,
-            seconds: (Date.now() - started) / 1000, rows, far, inside, widgets, hitDepth, headlineSteps: HEADLINE_STEPS,
+            seconds: (Date.now() - started) / 1000, load: { start: loadAtStart, end: loadavg()[0], cores: cpus().length }, rows, far, inside, widgets, governor, hitDepth, companions, headlineSteps: HEADLINE_STEPS,
         };
         writeFileSync(join(root, 'bench/REPORT.md'), writeReport(results));
         writeFileSync(join(root, 'bench/error-vs-time.svg'), errorVersusTimePlot(rows, HEADLINE_STEPS));
