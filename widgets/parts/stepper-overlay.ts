@@ -1,7 +1,7 @@
 // The stepper's drawing layer over its WebGL picture: the ray, each step's yellow safety circle
 // and the point reached, drawn from the float64 twin; and the handles the reader drags (the ray's
 // start and its aim) with pointer events, or moves with the keyboard.
-import { type Vec2, add, scale, sub } from '../../lib/vec.ts';
+import { type Vec2, add, scale, sub, wrapAngle } from '../../lib/vec.ts';
 import { type PlaneRay, rayDirection2, stepperCanvasPoint, stepperPixelSize, stepperPoint } from '../../lib/scenes/sphere-stepper.ts';
 import { element } from './figure.ts';
 import { GRAB_RADIUS_CSS, arrowDirection, pointerOffset, sizeDrawingBuffer, startDrag } from './input.ts';
@@ -138,10 +138,6 @@ export class StepperOverlay {
         }
         event.preventDefault();
     }
-}
-
-export function wrapAngle(angle: number): number {
-    return Math.atan2(Math.sin(angle), Math.cos(angle));
 }
 
 function line(context: CanvasRenderingContext2D, from: Vec2, to: Vec2): void {
