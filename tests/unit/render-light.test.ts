@@ -1,6 +1,6 @@
 // The float64 twins of the renderer's stages: Lambert's law, the hard shadow, the two penumbras
-// (the improved one never lighter than the true clearance allows, and free of the classic one's
-// bands), the look-at frame and field of view, fog and gamma, and the probe's closest approach.
+// (the improved one never lighter than the classic, and on the hero's floor no smoother), the
+// look-at frame and field of view, fog and gamma, and the probe's closest approach.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { hardShadow, lambert, softShadow, softShadowImproved } from '../../lib/light.ts';
@@ -48,6 +48,32 @@ describe('light twins', () => {
             const p: Vec3 = [x, 1e-3, 0];
             assert.ok(softShadowImproved(scene, p, UP, 0.02, 4, 8) <= softShadow(scene, p, UP, 0.02, 4, 8) + 1e-9, `x = ${x}`);
         }
+    });
+
+    test('on the hero\'s floor the improved penumbra is no smoother: across the penumbrae it reverses more often than the classic', () => {
+        const map = heroMap(HERO.stillTime);
+        const reversals = (soft: typeof softShadow, z: number) => {
+            const values: number[] = [];
+            for (let i = 0; i <= 3000; i++) {
+                const x = -3 + (6 * i) / 3000;
+                let y = 2; // down to the floor, as a march from above would find it
+                for (let j = 0; j < 200 && map([x, y, z]) > 1e-5; j++) y -= map([x, y, z]);
+                values.push(soft(map, [x, y + 0.01, z], HERO.sunDirection, HERO.shadow.tmin, HERO.shadow.tmax, HERO.shadow.k));
+            }
+            let count = 0;
+            for (let i = 1; i < values.length - 1; i++) {
+                const inPenumbra = values[i] > 0.02 && values[i] < 0.98;
+                if (inPenumbra && (values[i] - values[i - 1]) * (values[i + 1] - values[i]) < -1e-9) count++;
+            }
+            return count;
+        };
+        const lines = [-0.5, 0, 0.5];
+        const classic = lines.map((z) => reversals(softShadow, z));
+        const improved = lines.map((z) => reversals(softShadowImproved, z));
+        const total = (counts: number[]) => counts.reduce((a, b) => a + b, 0);
+        // What levels/4-light.html says: 3 reversals against 25 on the worst line (z = −0.5).
+        assert.deepEqual([classic[0], improved[0]], [3, 25], `classic ${classic}, improved ${improved}`);
+        assert.ok(total(improved) > total(classic), `classic ${classic}, improved ${improved}`);
     });
 
     test('the look-at frame is orthonormal, right-handed and looks at the target; the field of view is 2·atan(1/f)', () => {
