@@ -35,15 +35,18 @@ export class FrameBudget {
     }
 
     /**
-     * Takes the time a moving frame drawn at the current scale took. Its cost goes with the number
-     * of pixels, the square of the scale, so the scale that meets the budget is scale·√(budget/time);
-     * the step toward it is damped and kept in [minScale, maxScale]. Still frames teach nothing.
+     * Takes the time a moving frame took and the scale it was drawn at (a frame is timed a frame or
+     * more later, when the scale may have moved on). Its cost goes with the number of pixels, the
+     * square of the scale, so the scale that would have met the budget is drawnAt·√(budget/time);
+     * the learnt scale moves part of the way there (damped, since one slow frame may be noise) and
+     * stays in [minScale, maxScale]. Still frames teach nothing.
      */
-    measured(frameMs: number): void {
+    measured(frameMs: number, drawnAt = this.learnt): void {
         if (!this.moving || !(frameMs > 0) || !Number.isFinite(frameMs)) return;
         const ratio = GOVERNOR.budgetMs / frameMs;
         if (Math.abs(ratio - 1) <= GOVERNOR.deadband) return;
-        const next = this.learnt * Math.pow(ratio, 0.5 * GOVERNOR.gain);
+        const target = drawnAt * Math.sqrt(ratio);
+        const next = this.learnt * Math.pow(target / this.learnt, GOVERNOR.gain);
         this.learnt = Math.min(GOVERNOR.maxScale, Math.max(GOVERNOR.minScale, next));
     }
 }

@@ -1,13 +1,14 @@
 // The frame-time governor (lib/frame-governor.ts) as the reader meets it: the landing hero playing
 // on llvmpipe, its drawing buffer's scale and the interval between its frames, frame by frame,
-// against the governor's budget. The first half of the frames lets the scale settle.
+// against the governor's budget, and then held still: the full-resolution frame that follows. The
+// first half of the playing frames lets the scale settle.
 import type { Browser } from 'playwright-core';
 import { openPage } from '../../tests/helpers/browser.ts';
 import { GOVERNOR } from '../../lib/frame-governor.ts';
 import { median } from './widgets.ts';
 
 export const GOVERNOR_FRAMES = 120;
-export type GovernorRow = { scale: number; lowestScale: number; intervalMs: number; frames: number };
+export type GovernorRow = { scale: number; lowestScale: number; intervalMs: number; frames: number; stillMs: number };
 
 export async function measureGovernor(browser: Browser, siteUrl: string): Promise<GovernorRow> {
     const { page, problems } = await openPage(browser, siteUrl + 'index.html');
@@ -24,9 +25,22 @@ export async function measureGovernor(browser: Browser, siteUrl: string): Promis
             };
             requestAnimationFrame(tick);
         }), GOVERNOR_FRAMES);
+        // Paused, the still is drawn at full resolution; a snapshot draws it and copies it out, which waits for the GPU.
+        const stills = await page.evaluate(() => {
+            const hero = window.signedDistance.widgets.get(document.querySelector<HTMLElement>('figure[data-widget="hero"]')!)!;
+            hero.set({ paused: true });
+            return [0, 1, 2, 3, 4].map(() => {
+                const start = performance.now();
+                hero.snapshot(() => {});
+                return performance.now() - start;
+            });
+        });
         if (problems.console.length > 0) throw new Error(`the landing page logged: ${problems.console.join('; ')}`);
         const settled = samples.slice(samples.length / 2);
-        return { scale: median(settled.map((s) => s[0])), lowestScale: Math.min(...settled.map((s) => s[0])), intervalMs: median(settled.map((s) => s[1])), frames: settled.length };
+        return {
+            scale: median(settled.map((s) => s[0])), lowestScale: Math.min(...settled.map((s) => s[0])), intervalMs: median(settled.map((s) => s[1])), frames: settled.length,
+            stillMs: median(stills),
+        };
     } finally {
         await page.close();
     }
@@ -37,6 +51,6 @@ export function governorTarget(row: GovernorRow): string[] {
     const within = row.intervalMs <= GOVERNOR.budgetMs * (1 + GOVERNOR.deadband);
     const floored = row.scale <= GOVERNOR.minScale + 0.01;
     return [`the hero playing: frames within ${GOVERNOR.budgetMs} ms (± ${100 * GOVERNOR.deadband} %) or drawn at the governor's least scale ${GOVERNOR.minScale}`,
-        `scale ${row.scale.toFixed(2)} (lowest ${row.lowestScale.toFixed(2)}), ${row.intervalMs.toFixed(1)} ms between frames (medians over the last ${row.frames} of ${2 * row.frames} frames)`,
+        `scale ${row.scale.toFixed(2)} (lowest ${row.lowestScale.toFixed(2)}), ${row.intervalMs.toFixed(1)} ms between frames (medians over the last ${row.frames} of ${2 * row.frames} frames); held still, the full-resolution frame takes ${row.stillMs.toFixed(0)} ms`,
         within || floored ? 'met' : '**missed**'];
 }

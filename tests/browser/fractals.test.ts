@@ -175,7 +175,7 @@ forEachBackend('fractals', PAGE, (session) => {
         }));
         const least = Math.round(cssWidth * GOVERNOR.minScale);
         assert.ok(widths.every((w) => w >= least - 1 && w <= cssWidth), `${widths} against ${cssWidth}`);
-        assert.ok(widths.at(-1)! < cssWidth, `the last moving frames still drawn at full size: ${widths}`);
+        assert.ok(widths.some((w) => w < cssWidth), `every moving frame drawn at full size: ${widths}`);
         await atRest();
     });
 

@@ -196,6 +196,49 @@ forEachBackend('the playground', PAGE, (session) => {
         await shared.close();
     });
 
+    test('a source too long for a link says so and leaves the address alone', async () => {
+        const { page } = session;
+        // A comment of pseudo-random digits barely compresses: far past the 8 KB a link may hold.
+        let seed = 1;
+        const noise = Array.from({ length: 24_000 }, () => ((seed = (seed * 48271) % 2147483647) % 16).toString(16)).join('');
+        const before = page.url();
+        await typeSource(page, `// ${noise}\nfloat map(vec3 p) {\n    return length(p) - 1.0;\n}\n`);
+        const button = page.locator(FIG).getByRole('button', { name: 'Copy link' });
+        await button.click();
+        await page.locator(FIG).getByRole('button', { name: 'Too long for a link' }).waitFor();
+        assert.match(await page.locator(`${FIG} .playground-note`).innerText(), /No link made: .*8/);
+        assert.equal(page.url(), before);
+    });
+
+    test('a linked program is drawn once small before it is drawn at full size', async () => {
+        const { page } = session;
+        const source = 'float map(vec3 p) {\n    return sdTorus(p, 0.9, 0.3);\n}\n';
+        await typeSource(page, source);
+        await waitRunning(page, source);
+        await page.locator(FIG).getByRole('button', { name: 'Copy link' }).click();
+        await page.waitForFunction(() => location.hash.startsWith('#playground?code='));
+        const linked = await session.browser.newPage({ viewport: { width: 1100, height: 900 } });
+        // Every drawing-buffer width the playground's canvas takes, from the first frame on.
+        await linked.addInitScript(() => {
+            const widths: number[] = ((window as unknown as { playgroundWidths: number[] }).playgroundWidths = []);
+            const watch = () => {
+                const canvas = document.querySelector<HTMLCanvasElement>('figure[data-widget="playground"] canvas.stage-canvas');
+                if (canvas && canvas.width !== widths.at(-1)) widths.push(canvas.width);
+                requestAnimationFrame(watch);
+            };
+            requestAnimationFrame(watch);
+        });
+        await linked.goto(page.url());
+        await linked.locator(FIG).scrollIntoViewIfNeeded();
+        await waitRunning(linked, source);
+        const full = await linked.locator(`${FIG} canvas.stage-canvas`).evaluate((c) => Math.round((c as HTMLCanvasElement).clientWidth * devicePixelRatio));
+        await linked.waitForFunction((full) => document.querySelector<HTMLCanvasElement>('figure[data-widget="playground"] canvas.stage-canvas')!.width === full, full, { timeout: 20_000 });
+        const widths = await linked.evaluate(() => (window as unknown as { playgroundWidths: number[] }).playgroundWidths);
+        const small = widths.findIndex((w) => Math.abs(w - full * 0.12) <= 2);
+        assert.ok(small >= 0 && small < widths.lastIndexOf(full), `widths ${widths}, full ${full}`);
+        await linked.close();
+    });
+
     test('hostile and broken links give the playground’s own scene and a note', async () => {
         const markup = Buffer.from(JSON.stringify({ v: 1, source: '<img src=x onerror=alert(1)>', knobs: { a: 1e999 }, camera: {} })).toString('base64url');
         for (const code of ['AAAA', markup, 'A'.repeat(40_000)]) {

@@ -33,6 +33,19 @@ describe('frame-time governor', () => {
         for (let i = 1; i < scales.length; i++) assert.ok(scales[i] <= scales[i - 1] + 1e-12, JSON.stringify(scales));
     });
 
+    test('timed a frame late, as a GPU fence reports it, it still converges without hunting: each time is judged at the scale it was drawn at', () => {
+        const budget = new FrameBudget();
+        budget.move();
+        const drawn: number[] = [];
+        for (let i = 0; i < 40; i++) {
+            drawn.push(budget.scale);
+            if (i >= 1) budget.measured(frameTime(drawn[i - 1], 120), drawn[i - 1]);
+        }
+        for (let i = 1; i < drawn.length; i++) assert.ok(drawn[i] <= drawn[i - 1] + 1e-12, JSON.stringify(drawn));
+        const ms = frameTime(budget.scale, 120);
+        assert.ok(Math.abs(GOVERNOR.budgetMs / ms - 1) <= GOVERNOR.deadband + 0.02, `${ms} ms at scale ${budget.scale}`);
+    });
+
     test('it stays inside [minScale, 1] for frames far too slow, far too fast, zero, negative or not a number', () => {
         const budget = new FrameBudget();
         budget.move();

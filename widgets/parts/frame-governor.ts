@@ -11,7 +11,8 @@ const REST_MS = 150;
 const MAX_PENDING = 4;
 
 type TimerQuery = { TIME_ELAPSED_EXT: number; GPU_DISJOINT_EXT: number };
-type Pending = { query: WebGLQuery } | { fence: WebGLSync; drawnAt: number };
+/** A frame being timed, with the scale it was drawn at. */
+type Pending = ({ query: WebGLQuery } | { fence: WebGLSync; drawnAt: number }) & { scale: number };
 
 export class FrameGovernor {
     private readonly budget = new FrameBudget();
@@ -45,8 +46,9 @@ export class FrameGovernor {
         this.restTimer = setTimeout(() => this.rest(), REST_MS);
     }
 
-    /** Runs a frame's draw calls and times them on the GPU. */
+    /** Runs a frame's draw calls and times them on the GPU; an offscreen render (a readback, a test) is not a frame and goes untimed. */
     timed(gl: WebGL2RenderingContext, draw: () => void): void {
+        if (gl.getParameter(gl.FRAMEBUFFER_BINDING) !== null) return draw();
         this.begin(gl);
         draw();
         this.end(gl);
@@ -64,11 +66,11 @@ export class FrameGovernor {
     private end(gl: WebGL2RenderingContext): void {
         if (this.timer && this.active) {
             gl.endQuery(this.timer.TIME_ELAPSED_EXT);
-            this.pending.push({ query: this.active });
+            this.pending.push({ query: this.active, scale: this.drawnScale });
             this.active = null;
         } else if (!this.timer && this.pending.length < MAX_PENDING) {
             const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
-            if (fence) this.pending.push({ fence, drawnAt: this.drawnAt });
+            if (fence) this.pending.push({ fence, drawnAt: this.drawnAt, scale: this.drawnScale });
         }
         gl.flush(); // a fence is only reached once the commands before it are on their way
     }
@@ -80,11 +82,11 @@ export class FrameGovernor {
             const next = this.pending[0];
             if ('query' in next) {
                 if (!gl.getQueryParameter(next.query, gl.QUERY_RESULT_AVAILABLE)) return;
-                if (!disjoint) this.budget.measured((gl.getQueryParameter(next.query, gl.QUERY_RESULT) as number) / 1e6);
+                if (!disjoint) this.budget.measured((gl.getQueryParameter(next.query, gl.QUERY_RESULT) as number) / 1e6, next.scale);
                 gl.deleteQuery(next.query);
             } else {
                 if (gl.getSyncParameter(next.fence, gl.SYNC_STATUS) !== gl.SIGNALED) return;
-                this.budget.measured(performance.now() - next.drawnAt);
+                this.budget.measured(performance.now() - next.drawnAt, next.scale);
                 gl.deleteSync(next.fence);
             }
             this.pending.shift();
