@@ -25,13 +25,17 @@ export async function measureGovernor(browser: Browser, siteUrl: string): Promis
             };
             requestAnimationFrame(tick);
         }), GOVERNOR_FRAMES);
-        // Paused, the still is drawn at full resolution; a snapshot draws it and copies it out, which waits for the GPU.
+        // Paused, the still is drawn at full resolution: the same frame drawn offscreen at the canvas's
+        // full size and read back, which waits for the GPU.
         const stills = await page.evaluate(() => {
-            const hero = window.signedDistance.widgets.get(document.querySelector<HTMLElement>('figure[data-widget="hero"]')!)!;
+            const figure = document.querySelector<HTMLElement>('figure[data-widget="hero"]')!;
+            const hero = window.signedDistance.widgets.get(figure)!;
             hero.set({ paused: true });
+            const canvas = figure.querySelector('canvas')!;
+            const [width, height] = [Math.round(canvas.clientWidth * devicePixelRatio), Math.round(canvas.clientHeight * devicePixelRatio)];
             return [0, 1, 2, 3, 4].map(() => {
                 const start = performance.now();
-                hero.snapshot(() => {});
+                hero.renderPixels(width, height);
                 return performance.now() - start;
             });
         });

@@ -1,7 +1,8 @@
 // Measures a moving widget's frames and tells lib/frame-governor.ts about them. A frame's cost is
-// its GPU time where the browser has EXT_disjoint_timer_query_webgl2; otherwise the time from its
-// draw call to the GPU's fence after it signalling (the browser paces animation frames without
-// waiting for the GPU, so the interval between frames does not show a software rasterizer's cost).
+// the time from its draw call until the GPU fence after it signals. The browser paces animation
+// frames without waiting for the GPU, so the interval between frames does not show a software
+// rasterizer's cost, and llvmpipe's timer query reports a fraction of it (about 8 ms for a 70 ms
+// frame of the hero); a fence signals when the work is done, which is what the reader waits for.
 // When no motion has come for REST_MS the picture is at rest: one frame at full resolution follows
 // if the last one was drawn smaller.
 import { FrameBudget } from '../../lib/frame-governor.ts';
@@ -10,18 +11,14 @@ const REST_MS = 150;
 /** At most this many frames are timed at once; a frame drawn while they are all pending goes untimed. */
 const MAX_PENDING = 4;
 
-type TimerQuery = { TIME_ELAPSED_EXT: number; GPU_DISJOINT_EXT: number };
-/** A frame being timed, with the scale it was drawn at. */
-type Pending = ({ query: WebGLQuery } | { fence: WebGLSync; drawnAt: number }) & { scale: number };
+/** A frame being timed: its fence, when it was drawn and the scale it was drawn at. */
+type Pending = { fence: WebGLSync; drawnAt: number; scale: number };
 
 export class FrameGovernor {
     private readonly budget = new FrameBudget();
     private restTimer: ReturnType<typeof setTimeout> | null = null;
     private drawnScale = 1;
-    private timer: TimerQuery | null = null;
     private pending: Pending[] = [];
-    private active: WebGLQuery | null = null;
-    private drawnAt = 0;
 
     /** `redraw` schedules a frame (the widget's invalidate); `rested` runs each time the motion stops. */
     constructor(private readonly redraw: () => void, private readonly rested: () => void = () => {}) {}
@@ -32,11 +29,9 @@ export class FrameGovernor {
         return this.drawnScale;
     }
 
-    /** Called on the widget's context, and again after a loss: finds the timer query. */
-    attach(gl: WebGL2RenderingContext): void {
-        this.timer = gl.getExtension('EXT_disjoint_timer_query_webgl2') as TimerQuery | null;
+    /** Called on the widget's context, and again after a loss: fences of a lost context are gone. */
+    attach(_gl: WebGL2RenderingContext): void {
         this.pending = [];
-        this.active = null;
     }
 
     /** The picture moved (a drag, a key): frames are drawn at the learnt scale until it rests. */
@@ -46,49 +41,25 @@ export class FrameGovernor {
         this.restTimer = setTimeout(() => this.rest(), REST_MS);
     }
 
-    /** Runs a frame's draw calls and times them on the GPU; an offscreen render (a readback, a test) is not a frame and goes untimed. */
+    /** Runs a frame's draw calls and times them; an offscreen render (a readback, a test) is not a frame and goes untimed. */
     timed(gl: WebGL2RenderingContext, draw: () => void): void {
         if (gl.getParameter(gl.FRAMEBUFFER_BINDING) !== null) return draw();
-        this.begin(gl);
-        draw();
-        this.end(gl);
-    }
-
-    private begin(gl: WebGL2RenderingContext): void {
         this.collect(gl);
-        this.drawnAt = performance.now();
-        if (this.timer && this.pending.length < MAX_PENDING) {
-            this.active = gl.createQuery();
-            gl.beginQuery(this.timer.TIME_ELAPSED_EXT, this.active);
-        }
-    }
-
-    private end(gl: WebGL2RenderingContext): void {
-        if (this.timer && this.active) {
-            gl.endQuery(this.timer.TIME_ELAPSED_EXT);
-            this.pending.push({ query: this.active, scale: this.drawnScale });
-            this.active = null;
-        } else if (!this.timer && this.pending.length < MAX_PENDING) {
-            const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
-            if (fence) this.pending.push({ fence, drawnAt: this.drawnAt, scale: this.drawnScale });
-        }
+        const drawnAt = performance.now();
+        draw();
+        if (this.pending.length >= MAX_PENDING) return;
+        const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+        if (fence) this.pending.push({ fence, drawnAt, scale: this.drawnScale });
         gl.flush(); // a fence is only reached once the commands before it are on their way
     }
 
-    /** Feeds the frame times that have come back, oldest first; a disjoint (the GPU was interrupted) throws timer results away. */
+    /** Feeds the frame times that have come back, oldest first. */
     private collect(gl: WebGL2RenderingContext): void {
-        const disjoint = this.timer ? (gl.getParameter(this.timer.GPU_DISJOINT_EXT) as boolean) : false;
         while (this.pending.length > 0) {
             const next = this.pending[0];
-            if ('query' in next) {
-                if (!gl.getQueryParameter(next.query, gl.QUERY_RESULT_AVAILABLE)) return;
-                if (!disjoint) this.budget.measured((gl.getQueryParameter(next.query, gl.QUERY_RESULT) as number) / 1e6, next.scale);
-                gl.deleteQuery(next.query);
-            } else {
-                if (gl.getSyncParameter(next.fence, gl.SYNC_STATUS) !== gl.SIGNALED) return;
-                this.budget.measured(performance.now() - next.drawnAt, next.scale);
-                gl.deleteSync(next.fence);
-            }
+            if (gl.getSyncParameter(next.fence, gl.SYNC_STATUS) !== gl.SIGNALED) return;
+            this.budget.measured(performance.now() - next.drawnAt, next.scale);
+            gl.deleteSync(next.fence);
             this.pending.shift();
         }
     }
