@@ -9,6 +9,7 @@ import type { PageProblems } from '../helpers/browser.ts';
 import { compareImages } from '../helpers/images.ts';
 import { describeWithSite, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
+import { countDrawCalls, drawCallsDuring, loseAndRestore } from '../helpers/context-loss.ts';
 import { compareChannel, twinImage, widgetState } from '../helpers/plane.ts';
 import { GLYPH_EFFECTS, type GlyphView, glyphPixel, liveGlyphColor, pointerToGlyph } from '../../lib/scenes/live-glyph.ts';
 import { buildGlyphTexture, glyphDistance, glyphSource, sampleGlyph } from '../../lib/glyph/glyph-texture.ts';
@@ -162,30 +163,11 @@ describeWithSite('live glyph input on llvmpipe', 'llvmpipe', (session) => {
     test('nothing draws while the figure is idle, and a lost context comes back with the same pixels', async () => {
         await setWidgetState(page, WIDGET, { zoom: 3, effect: 'glow' });
         await page.waitForTimeout(200);
-        const draws = await page.evaluate(async () => {
-            const counter = { draws: 0 };
-            const original = WebGL2RenderingContext.prototype.drawArrays;
-            WebGL2RenderingContext.prototype.drawArrays = function (...args) {
-                counter.draws++;
-                return original.apply(this, args);
-            };
-            await new Promise((resolve) => setTimeout(resolve, 1000));
-            WebGL2RenderingContext.prototype.drawArrays = original;
-            return counter.draws;
-        });
+        await page.evaluate(countDrawCalls);
+        const draws = await drawCallsDuring(page, 1000);
         assert.equal(draws, 0);
         const before = await renderWidget(page, WIDGET, 96, 64);
-        await page.locator(`${figure} canvas`).evaluate(async (canvas: HTMLCanvasElement) => {
-            const lose = canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
-            const lost = new Promise((resolve) => canvas.addEventListener('webglcontextlost', resolve, { once: true }));
-            lose.loseContext();
-            await lost;
-            await new Promise((resolve) => setTimeout(resolve, 0));
-            const restored = new Promise((resolve) => canvas.addEventListener('webglcontextrestored', resolve, { once: true }));
-            lose.restoreContext();
-            await restored;
-        });
-        await page.waitForFunction((sel) => document.querySelector<HTMLElement>(sel)!.dataset.state === 'ready', figure);
+        await loseAndRestore(page, figure);
         assert.deepEqual((await renderWidget(page, WIDGET, 96, 64)).data, before.data);
     });
 

@@ -9,6 +9,7 @@ import type { Page } from 'playwright-core';
 import { openPage, waitForWidgets } from '../helpers/browser.ts';
 import { GOLDEN_DIR, TOLERANCE, compareImages, readPng } from '../helpers/images.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
+import { countDrawCalls, drawCallsDuring, loseAndRestore } from '../helpers/context-loss.ts';
 import { type GoldenCase, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
 import { STAGES, type Stage } from '../../lib/render/stages.ts';
@@ -264,33 +265,11 @@ forEachBackend('the renderer', PAGE, (session) => {
         test('a lost context comes back with the same pixels; nothing draws while idle', async () => {
             await setWidgetState(page, 'renderer', { ...ALL, ...DEFAULT_KNOBS, k: 24 });
             const before = await renderWidget(page, 'renderer', 96, 48);
-            await page.evaluate(async () => {
-                const canvas = document.querySelector<HTMLCanvasElement>('#renderer canvas.stage-canvas')!;
-                const lose = canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
-                const lost = new Promise((resolve) => canvas.addEventListener('webglcontextlost', resolve, { once: true }));
-                lose.loseContext();
-                await lost;
-                await new Promise((resolve) => setTimeout(resolve, 0));
-                const restored = new Promise((resolve) => canvas.addEventListener('webglcontextrestored', resolve, { once: true }));
-                lose.restoreContext();
-                await restored;
-            });
-            await page.waitForFunction(() => document.querySelector('#renderer')!.getAttribute('data-state') === 'ready');
+            await loseAndRestore(page, '#renderer');
             assert.deepEqual((await renderWidget(page, 'renderer', 96, 48)).data, before.data);
-            await page.evaluate(() => {
-                const counter = { draws: 0 };
-                Object.assign(window, { rendererDraws: counter });
-                const original = WebGL2RenderingContext.prototype.drawArrays;
-                WebGL2RenderingContext.prototype.drawArrays = function (...args) {
-                    counter.draws++;
-                    return original.apply(this, args);
-                };
-            });
+            await page.evaluate(countDrawCalls);
             await page.waitForTimeout(500);
-            const start = await page.evaluate(() => (window as unknown as { rendererDraws: { draws: number } }).rendererDraws.draws);
-            await page.waitForTimeout(1000);
-            const end = await page.evaluate(() => (window as unknown as { rendererDraws: { draws: number } }).rendererDraws.draws);
-            assert.equal(end - start, 0);
+            assert.equal(await drawCallsDuring(page, 1000), 0);
         });
     }
 });

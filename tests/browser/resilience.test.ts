@@ -3,7 +3,6 @@
 // (nothing draws).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { Page } from 'playwright-core';
 import { cpSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -11,29 +10,9 @@ import { openPage, waitForWidgets } from '../helpers/browser.ts';
 import { describeWithSite } from '../helpers/suite.ts';
 import { DIST, PAGES, widgetsOn } from '../helpers/pages.ts';
 import { renderWidget } from '../helpers/widgets.ts';
+import { countDrawCalls, drawCallsDuring, loseAndRestore } from '../helpers/context-loss.ts';
 // @ts-expect-error: a plain JavaScript module of the project's scripts.
 import { serve } from '../../scripts/static-server.mjs';
-
-async function loseAndRestore(page: Page, index: number): Promise<void> {
-    await page.evaluate(async (index) => {
-        const figure = document.querySelectorAll<HTMLElement>('figure[data-widget]')[index];
-        const canvas = figure.querySelector('canvas')!;
-        const lose = canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
-        const lost = new Promise((resolve) => canvas.addEventListener('webglcontextlost', resolve, { once: true }));
-        lose.loseContext();
-        await lost;
-        if (figure.dataset.state !== 'loading') throw new Error(`state ${figure.dataset.state} after the loss`);
-        // The browser records whether the loss may be undone only after the event's dispatch returns.
-        await new Promise((resolve) => setTimeout(resolve, 0));
-        const restored = new Promise((resolve, reject) => {
-            canvas.addEventListener('webglcontextrestored', resolve, { once: true });
-            setTimeout(() => reject(new Error('the context was not restored within 10 s')), 10_000);
-        });
-        lose.restoreContext();
-        await restored;
-    }, index);
-    await page.waitForFunction((index) => document.querySelectorAll<HTMLElement>('figure[data-widget]')[index].dataset.state === 'ready', index);
-}
 
 describeWithSite('resilience on llvmpipe', 'llvmpipe', (session) => {
     for (const path of PAGES.filter((p) => widgetsOn(p).length > 0)) {
@@ -47,7 +26,7 @@ describeWithSite('resilience on llvmpipe', 'llvmpipe', (session) => {
                 const ofItsKind = names.slice(0, index).filter((other) => other === name).length;
                 await page.locator('figure[data-widget]').nth(index).scrollIntoViewIfNeeded();
                 const before = await renderWidget(page, name, 96, 64, ofItsKind);
-                await loseAndRestore(page, index);
+                await loseAndRestore(page, 'figure[data-widget]', index);
                 const afterLoss = await renderWidget(page, name, 96, 64, ofItsKind);
                 assert.deepEqual(afterLoss.data, before.data, `${name}: pixels differ after the context came back`);
             }
@@ -99,22 +78,12 @@ describeWithSite('resilience on llvmpipe', 'llvmpipe', (session) => {
     for (const path of PAGES) {
         test(`${path}: nothing draws while the page is idle (reduced motion)`, async () => {
             const page = await session.browser.newPage({ viewport: { width: 1100, height: 900 }, reducedMotion: 'reduce' });
-            await page.addInitScript(() => {
-                const counter = { draws: 0 };
-                Object.assign(window, { drawCounter: counter });
-                const original = WebGL2RenderingContext.prototype.drawArrays;
-                WebGL2RenderingContext.prototype.drawArrays = function (...args) {
-                    counter.draws++;
-                    return original.apply(this, args);
-                };
-            });
+            await page.addInitScript(countDrawCalls);
             await page.goto(session.site.url + path);
             await waitForWidgets(page);
             await page.waitForTimeout(300);
-            const start = await page.evaluate(() => (window as unknown as { drawCounter: { draws: number } }).drawCounter.draws);
-            await page.waitForTimeout(1000);
-            const end = await page.evaluate(() => (window as unknown as { drawCounter: { draws: number } }).drawCounter.draws);
-            assert.equal(end - start, 0, `${end - start} draws in an idle second`);
+            const draws = await drawCallsDuring(page, 1000);
+            assert.equal(draws, 0, `${draws} draws in an idle second`);
             await page.close();
         });
     }
