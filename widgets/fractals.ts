@@ -2,7 +2,6 @@
 // sponge marched per pixel, with their iterations, the bulb's power and step factor, a bounding
 // volume to skip empty space, Level 3's step-cost view, and the evaluations per pixel counted on the GPU.
 import { FullscreenWidget } from './base/fullscreen-widget.ts';
-import type { Program } from '../lib/gl/program.ts';
 import { glslFloat } from '../lib/glsl/compose.ts';
 import { MANDELBULB_LIPSCHITZ } from '../lib/fractals.ts';
 import { FRACTALS, FRACTALS_SCHEMA, type FractalView, type Orbit, fractalColor, lipschitzOf, orbitEye } from '../lib/scenes/fractals.ts';
@@ -10,7 +9,6 @@ import { screenUv } from '../lib/scenes/first-light.ts';
 import { marchDefines } from '../lib/march-knobs.ts';
 import type { StateOf } from '../lib/state.ts';
 import type { Vec2 } from '../lib/vec.ts';
-import type { Target } from './base/gl-widget.ts';
 import scene from '../shaders/scenes/fractals.frag';
 import { CostLegend } from './parts/cost-legend.ts';
 import { channelMeans, shareOf } from './parts/gpu-count.ts';
@@ -26,7 +24,7 @@ const SLIDER_KEYS = ['power', 'bulbIterations', 'spongeIterations', 'lipschitz',
 const BULB_ONLY: readonly string[] = ['power', 'bulbIterations', 'lipschitz'];
 
 export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
-    private readonly governor = new FrameGovernor(() => this.invalidate(), () => this.showCount());
+    protected override readonly governor = new FrameGovernor(() => this.invalidate(), () => this.showCount());
     private readonly sliders = {} as Record<(typeof SLIDER_KEYS)[number], Slider>;
     private readonly legend: CostLegend;
     private readonly label: HTMLOutputElement;
@@ -74,7 +72,6 @@ export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
 
     protected override setup(gl: WebGL2RenderingContext): void {
         this.gl = gl;
-        this.governor.attach(gl);
         this.showCount();
     }
 
@@ -91,10 +88,6 @@ export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
             : `f = 0.5·log(r)·r/dr · not a bound (|∇f| up to ${MANDELBULB_LIPSCHITZ} just outside): each step is f / ${this.state.lipschitz.toFixed(2)}`;
     }
 
-    protected override resolutionScale(): number {
-        return this.governor.frameScale();
-    }
-
     protected override defines() {
         return {
             MAP_LIPSCHITZ: glslFloat(lipschitzOf(this.view)),
@@ -107,10 +100,6 @@ export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
 
     protected uniforms() {
         return { u_eye: orbitEye(this.orbit), u_power: this.state.power, u_iterations: this.view.iterations };
-    }
-
-    protected override draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
-        this.governor.timed(gl, () => super.draw(gl, program, target));
     }
 
     protected override stillColor(fragCoord: Vec2, resolution: Vec2) {

@@ -2,8 +2,6 @@
 // distance function marched per pixel with a soft shadow, ambient occlusion and a reflection.
 // It animates gently, holds still under prefers-reduced-motion, and pauses on request.
 import { FullscreenWidget } from './base/fullscreen-widget.ts';
-import type { Target } from './base/gl-widget.ts';
-import type { Program } from '../lib/gl/program.ts';
 import { HERO, HERO_SCHEMA, heroStillColor } from '../lib/scenes/hero.ts';
 import { marchDefines } from '../lib/march-knobs.ts';
 import type { Vec2 } from '../lib/vec.ts';
@@ -22,7 +20,7 @@ export default class Hero extends FullscreenWidget<typeof HERO_SCHEMA> {
     /** performance.now() when the state last changed: playing shows state.time plus the seconds since. */
     private playedFrom = 0;
     /** Shadows and a second march per pixel are costly on a software rasterizer: while it plays, fewer pixels, scaled up by CSS. */
-    private readonly governor = new FrameGovernor(() => this.invalidate());
+    protected override readonly governor = new FrameGovernor(() => this.invalidate());
 
     constructor(figure: HTMLElement) {
         super(figure, scene, HERO_SCHEMA);
@@ -43,15 +41,7 @@ export default class Hero extends FullscreenWidget<typeof HERO_SCHEMA> {
     /** While it plays, each frame is motion; paused, the governor's rest draws one frame at full resolution. */
     protected override resolutionScale(): number {
         if (!this.state.paused) this.governor.moved();
-        return this.governor.frameScale();
-    }
-
-    protected override setup(gl: WebGL2RenderingContext): void {
-        this.governor.attach(gl);
-    }
-
-    protected override draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
-        this.governor.timed(gl, () => super.draw(gl, program, target));
+        return super.resolutionScale();
     }
 
     protected override animating(): boolean {

@@ -23,7 +23,7 @@ const wrapDegrees = (a: number) => ((((a + 180) % 360) + 360) % 360) - 180;
 export default class LookAtCamera extends GLWidget<typeof LOOK_AT_SCHEMA> {
     private readonly readout: HTMLOutputElement;
     private readonly outside: OutsideView;
-    private readonly governor = new FrameGovernor(() => this.invalidate());
+    protected override readonly governor = new FrameGovernor(() => this.invalidate());
 
     constructor(figure: HTMLElement) {
         super(figure, LOOK_AT_SCHEMA);
@@ -64,14 +64,6 @@ export default class LookAtCamera extends GLWidget<typeof LOOK_AT_SCHEMA> {
             `The camera stands at (${eye}), azimuth ${this.state.azimuth.toFixed(0)}°, elevation ${this.state.elevation.toFixed(0)}°, looking at the target.`;
     }
 
-    protected override resolutionScale(): number {
-        return this.governor.frameScale();
-    }
-
-    protected override setup(gl: WebGL2RenderingContext): void {
-        this.governor.attach(gl);
-    }
-
     protected programSpec(): ProgramSpec {
         return { scene, defines: marchDefines(LOOK.march) };
     }
@@ -81,7 +73,7 @@ export default class LookAtCamera extends GLWidget<typeof LOOK_AT_SCHEMA> {
             u_resolution: [target.width, target.height],
             u_eye: orbitEye(this.orbit), u_target: LOOK.target, u_focal: this.state.focal, u_picked: this.picked,
         });
-        this.governor.timed(gl, () => gl.drawArrays(gl.TRIANGLES, 0, 3));
+        gl.drawArrays(gl.TRIANGLES, 0, 3);
         this.outside.draw(this.orbit, this.parts.canvas.clientWidth / Math.max(1, this.parts.canvas.clientHeight), this.picked);
     }
 

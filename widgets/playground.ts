@@ -42,7 +42,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
     private startKnobs: Record<string, number> = {};
     private gl: WebGL2RenderingContext | null = null;
     private checkDue = true;
-    private readonly governor = new FrameGovernor(() => this.invalidate());
+    protected override readonly governor = new FrameGovernor(() => this.invalidate());
     private readonly links = new LinkMaker(this);
     /** The z of the grid slice the STL export samples now. */
     gridZ = 0;
@@ -112,7 +112,6 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
 
     protected override setup(gl: WebGL2RenderingContext): void {
         this.gl = gl;
-        this.governor.attach(gl);
         if (!this.linkPending && this.guard.blocked !== this.wanted) queueMicrotask(() => this.compile(this.wanted, this.startKnobs));
     }
 
@@ -123,7 +122,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
 
     protected override stillPixels(): number { return STILL_PIXELS; }
 
-    protected override resolutionScale(): number { return this.firstLook ? FIRST_LOOK_SCALE : this.governor.frameScale(); }
+    protected override resolutionScale(): number { return this.firstLook ? FIRST_LOOK_SCALE : super.resolutionScale(); }
 
     protected uniforms() {
         const e = PLAYGROUND.stlExtent;
@@ -132,7 +131,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
 
     protected override draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
         const start = performance.now();
-        this.governor.timed(gl, () => super.draw(gl, program, target));
+        super.draw(gl, program, target);
         const source = this.running.source;
         if (gl.getParameter(gl.FRAMEBUFFER_BINDING) !== null) return;
         if (!this.guard.waiting(source)) return this.checkLater();

@@ -3,13 +3,11 @@
 // counted on the GPU, the start offset that keeps a ray from finding its own surface, and the
 // sphere found by its quadratic instead of by marching, with the evaluations that saves.
 import { FullscreenWidget } from './base/fullscreen-widget.ts';
-import type { Program } from '../lib/gl/program.ts';
 import { REFLECTIONS, REFLECTIONS_SCHEMA, reflectionsColor } from '../lib/scenes/reflections.ts';
 import { screenUv } from '../lib/scenes/first-light.ts';
 import { marchDefines } from '../lib/march-knobs.ts';
 import type { StateOf } from '../lib/state.ts';
 import type { Vec2 } from '../lib/vec.ts';
-import type { Target } from './base/gl-widget.ts';
 import scene from '../shaders/scenes/reflections.frag';
 import { CostBars } from './parts/cost-bars.ts';
 import { channelMeans } from './parts/gpu-count.ts';
@@ -26,7 +24,7 @@ const SEGMENTS = ['primary ray', 'bounce 1', 'bounce 2', 'bounce 3'];
 export type BounceCost = [number, number, number, number];
 
 export default class Reflections extends FullscreenWidget<typeof REFLECTIONS_SCHEMA> {
-    private readonly governor = new FrameGovernor(() => this.invalidate(), () => this.showCounts());
+    protected override readonly governor = new FrameGovernor(() => this.invalidate(), () => this.showCounts());
     private readonly bars: CostBars;
     private readonly comparison: HTMLOutputElement;
     private gl: WebGL2RenderingContext | null = null;
@@ -55,12 +53,7 @@ export default class Reflections extends FullscreenWidget<typeof REFLECTIONS_SCH
 
     protected override setup(gl: WebGL2RenderingContext): void {
         this.gl = gl;
-        this.governor.attach(gl);
         this.showCounts();
-    }
-
-    protected override resolutionScale(): number {
-        return this.governor.frameScale();
     }
 
     protected override defines() {
@@ -69,10 +62,6 @@ export default class Reflections extends FullscreenWidget<typeof REFLECTIONS_SCH
 
     protected uniforms() {
         return { u_bounces: this.state.bounces, u_offset: this.state.offset };
-    }
-
-    protected override draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
-        this.governor.timed(gl, () => super.draw(gl, program, target));
     }
 
     protected override stillColor(fragCoord: Vec2, resolution: Vec2) {

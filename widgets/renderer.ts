@@ -3,8 +3,7 @@
 // map() evaluations per pixel the GPU counted by stage; a probe picks a pixel and draws its marches.
 // While the probe or a knob moves the frame-time governor draws fewer pixels; at rest it draws them all.
 import { FullscreenWidget } from './base/fullscreen-widget.ts';
-import type { ProgramSpec, Target } from './base/gl-widget.ts';
-import type { Program } from '../lib/gl/program.ts';
+import type { ProgramSpec } from './base/gl-widget.ts';
 import { HERO, heroStillColor } from '../lib/scenes/hero.ts';
 import { RENDERER_SCHEMA, stagesOf } from '../lib/scenes/renderer.ts';
 import { stageProgram } from '../lib/render/stages.ts';
@@ -34,7 +33,7 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
     private readonly slice: ProbeSlice;
     private readonly picker: ProbePicker;
     private readonly readout = element('p', 'probe-readout');
-    private readonly governor = new FrameGovernor(() => this.invalidate());
+    protected override readonly governor = new FrameGovernor(() => this.invalidate());
     private costPending = false;
     private gl: WebGL2RenderingContext | null = null; // the cost is read back only where a context already exists
     /** The probed pixel's marches (the twin's), and the pixel and drawing buffer they are for. */
@@ -69,10 +68,6 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
         return { stages: stagesOf(this.state), penumbra, k, shadowSteps, shadowOffset };
     }
 
-    protected override resolutionScale(): number {
-        return this.governor.frameScale();
-    }
-
     protected override stateChanged(): void {
         this.switches.show(this.state);
         this.legend.show(this.state.costView, HERO.march.maxSteps);
@@ -91,12 +86,7 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
 
     protected override setup(gl: WebGL2RenderingContext): void {
         this.gl = gl;
-        this.governor.attach(gl);
         this.scheduleCost();
-    }
-
-    protected override draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
-        this.governor.timed(gl, () => super.draw(gl, program, target));
     }
 
     /** The scene pruned to the stages that are on: a stage switched off leaves no line behind. */

@@ -17,6 +17,7 @@ import { ProgramCache } from './programs.ts';
 import { type PixelReadback, renderOffscreen } from './offscreen.ts';
 import { paintHalfSize } from './still.ts';
 import { stagePicture } from '../parts/stage-picture.ts';
+import type { FrameGovernor } from '../parts/frame-governor.ts';
 
 export type WidgetState = 'loading' | 'ready' | 'error' | 'no-webgl2';
 
@@ -27,13 +28,12 @@ export type ProgramSpec = { scene: LinkedShader; defines: Defines };
 export type Target = { width: number; height: number };
 
 export abstract class GLWidget<S extends Schema> {
-    readonly figure: HTMLElement;
     readonly parts: FigureParts;
-    readonly schema: S;
     state: StateOf<S>;
     private readonly codePanel: CodePanel;
     private readonly controls: Controls<S>;
     private readonly programs = new ProgramCache();
+    protected readonly governor: FrameGovernor | null = null; // a costly picture's: frames at its scale, each timed
     private readonly life: ContextLife;
     private composed: ComposedShader | null = null;
     private frameRequested = false;
@@ -41,9 +41,7 @@ export abstract class GLWidget<S extends Schema> {
     private pendingDraw = true;
 
     /** The state starts at the schema's defaults, overridden by a permalink naming this figure. */
-    constructor(figure: HTMLElement, schema: S) {
-        this.figure = figure;
-        this.schema = schema;
+    constructor(readonly figure: HTMLElement, readonly schema: S) {
         this.state = { ...defaultState(schema), ...readPermalink(figure, schema) };
         this.parts = mountFigure(figure);
         this.codePanel = new CodePanel(this.parts.codePanel);
@@ -51,7 +49,7 @@ export abstract class GLWidget<S extends Schema> {
         addFigureActions(this);
         this.setStatus('loading');
         this.life = new ContextLife(figure, () => this.parts.canvas, {
-            setup: (gl) => this.setup(gl),
+            setup: (gl) => (this.governor?.reset(), this.setup(gl)),
             lost: () => (this.programs.clear(), this.setStatus('loading')),
             redraw: () => this.invalidate(),
             shown: () => this.pendingDraw && this.invalidate(),
@@ -113,7 +111,7 @@ export abstract class GLWidget<S extends Schema> {
     protected abstract draw(gl: WebGL2RenderingContext, program: Program, target: Target): void;
 
     /** The drawing buffer's size relative to CSS size × devicePixelRatio; a costly scene draws fewer pixels and CSS scales them up. */
-    protected resolutionScale(): number { return 1; }
+    protected resolutionScale(): number { return this.governor?.frameScale() ?? 1; }
 
     /** True while the picture moves on by itself: after each frame the base asks for the next. */
     protected animating(): boolean { return false; }
@@ -162,7 +160,8 @@ export abstract class GLWidget<S extends Schema> {
         try {
             const program = this.useProgram(gl, this.programSpec().defines, true);
             gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
-            this.draw(gl, program, { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight });
+            const drawFrame = () => this.draw(gl, program, { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight });
+            if (this.governor) this.governor.timed(gl, drawFrame); else drawFrame();
             this.parts.showError(null);
             this.setStatus('ready');
         } catch (error) {

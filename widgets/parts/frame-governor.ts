@@ -23,14 +23,14 @@ export class FrameGovernor {
     /** `redraw` schedules a frame (the widget's invalidate); `rested` runs each time the motion stops. */
     constructor(private readonly redraw: () => void, private readonly rested: () => void = () => {}) {}
 
-    /** The drawing buffer's scale for the frame being drawn now: a widget's resolutionScale(), which the base calls once a frame. */
+    /** The drawing buffer's scale for the frame being drawn now: the base's resolutionScale(), called once a frame. */
     frameScale(): number {
         this.drawnScale = this.budget.scale;
         return this.drawnScale;
     }
 
-    /** Called on the widget's context, and again after a loss: fences of a lost context are gone. */
-    attach(_gl: WebGL2RenderingContext): void {
+    /** On a new context (the first, or one after a loss): fences of a lost context are gone. */
+    reset(): void {
         this.pending = [];
     }
 
@@ -41,9 +41,8 @@ export class FrameGovernor {
         this.restTimer = setTimeout(() => this.rest(), REST_MS);
     }
 
-    /** Runs a frame's draw calls and times them; an offscreen render (a readback, a test) is not a frame and goes untimed. */
+    /** Runs a frame's draw calls on the canvas and times them (the base calls it; offscreen renders go untimed). */
     timed(gl: WebGL2RenderingContext, draw: () => void): void {
-        if (gl.getParameter(gl.FRAMEBUFFER_BINDING) !== null) return draw();
         this.collect(gl);
         const drawnAt = performance.now();
         draw();
