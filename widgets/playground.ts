@@ -1,20 +1,21 @@
 // widgets/playground.ts — Level 5, "The keys": the reader writes float map(vec3 p) with the library
 // at hand, and the playground links it with the same linker as every figure, compiles it once typing
-// stops, draws it with the playground's renderer and an orbit camera, checks its slope on the GPU,
-// and shares, keeps and exports it. The reader's code is untrusted (widgets/parts/playground-guard.ts).
+// stops, draws it with Level 4's renderer (its stage switches and cost view) and an orbit camera,
+// checks its slope on the GPU, and shares, keeps and exports it. The reader's code is untrusted
+// (widgets/parts/playground-guard.ts).
 import { FullscreenWidget } from './base/fullscreen-widget.ts';
 import type { Program } from '../lib/gl/program.ts';
 import { composeShader } from '../lib/glsl/compose.ts';
-import { marchDefines } from '../lib/march-knobs.ts';
+import { stagesOf } from '../lib/scenes/renderer.ts';
 import { orbitEye } from '../lib/scenes/fractals.ts';
 import type { Vec2, Vec3 } from '../lib/vec.ts';
 import { sdSphere } from '../lib/sdf.ts';
 import { playgroundPixel } from '../lib/playground/render.ts';
 import { PLAYGROUND, PLAYGROUND_SCHEMA } from '../lib/playground/schema.ts';
-import { linkProgram } from '../lib/playground/program.ts';
+import { linkProgram, stagedProgram } from '../lib/playground/program.ts';
 import { parseSliders } from '../lib/playground/sliders.ts';
 import { PRESETS } from '../lib/playground/presets.ts';
-import type { WidgetState, Target } from './base/gl-widget.ts';
+import type { ProgramSpec, WidgetState, Target } from './base/gl-widget.ts';
 import { addOrbitDrag, yawPitchOrbit } from './parts/orbit-drag.ts';
 import { type Running, fragmentLog, linkIssue, linked, sliderIssues } from './parts/playground-compile.ts';
 import { ProgramGuard } from './parts/playground-guard.ts';
@@ -59,6 +60,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
             reset: (source) => this.compile(source),
             rerun: () => (this.guard.release(), this.compile(this.wanted)),
             share: (button) => this.links.share(button),
+            stages: (stages) => this.set(stages),
             exports: playgroundExports(this, new URL('../stl-worker.js', import.meta.url)),
         });
         this.sliders = new ReaderSliders(this.view.slidersBox, () => (this.governor.moved(), this.stateChanged(), this.invalidate()));
@@ -76,7 +78,6 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
     }
 
     get eye(): Vec3 { return orbitEye(this.state); }
-
     /** Links and compiles the reader's source; only a program that compiles replaces the picture. */
     compile(source: string, knobs: Record<string, number> = {}): void {
         this.wanted = source;
@@ -87,7 +88,8 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         if (!link.ok) return this.view.editor.setIssues([linkIssue(link), ...notes]);
         const gl = this.gl && !this.gl.isContextLost() ? this.gl : null;
         if (!gl) return; // compiled once the context is there (setup)
-        const issues = fragmentLog(gl, composeShader(link.linked, this.programSpec().defines));
+        const program = stagedProgram(link.linked, this.renderView);
+        const issues = fragmentLog(gl, composeShader(program.scene, program.defines));
         this.view.editor.setIssues([...(issues ?? []), ...notes]);
         if (issues !== null || source === this.running.source || this.guard.blocked === source) return;
         this.previous = this.running;
@@ -103,12 +105,13 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
 
     /** After every change the reader makes: the link for it is made ahead of a click. */
     protected override stateChanged(): void {
+        this.view.showRenderer(this.state, this.state.stepCost, PLAYGROUND.march.maxSteps);
         void this.links.refresh();
     }
 
-    protected override programSpec() {
-        return { scene: this.running.linked, defines: { ...marchDefines(PLAYGROUND.march), COST_VIEW: this.state.stepCost } };
-    }
+    protected override programSpec(): ProgramSpec { return stagedProgram(this.running.linked, this.renderView); }
+    /** The renderer's stages on and whether the cost view is: what the program is pruned to. */
+    get renderView() { return { stages: stagesOf(this.state), costView: this.state.stepCost }; }
 
     protected override setup(gl: WebGL2RenderingContext): void {
         this.gl = gl;
@@ -117,11 +120,10 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
 
     /** Without WebGL2 no code of the reader's runs: the still is the twin's blank sphere (radius 1). */
     protected override stillColor(fragCoord: Vec2, resolution: Vec2) {
-        return playgroundPixel((p) => sdSphere(p, 1), fragCoord, resolution, this.eye, [0, 0, 0], PLAYGROUND.march);
+        return playgroundPixel((p) => sdSphere(p, 1), fragCoord, resolution, this.eye, [0, 0, 0], this.renderView.stages);
     }
 
     protected override stillPixels(): number { return STILL_PIXELS; }
-
     protected override resolutionScale(): number { return this.firstLook ? FIRST_LOOK_SCALE : super.resolutionScale(); }
 
     protected uniforms() {
@@ -170,8 +172,8 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         if (decoded === null || decoded.link === null) {
             this.view.note(`This link could not be read (${decoded?.reason ?? 'no payload'}): the playground shows its own scene instead.`);
         } else {
-            const { source, knobs, camera } = decoded.link;
-            this.set(camera);
+            const { source, knobs, camera, switches } = decoded.link;
+            this.set({ ...camera, ...switches });
             this.view.editor.value = source;
             this.startKnobs = knobs;
             this.firstLook = true;

@@ -1,6 +1,6 @@
 // The library files the playground links a reader's program against, as text: the sdf/ and ops/
-// files its palette offers and the march, light and camera files of its renderer. The linker reads
-// them through readLibrary, exactly as the build reads shaders/ from disk.
+// files its palette offers and the march, light, camera and render files of its renderer (Level 4's).
+// The linker reads them through readLibrary, exactly as the build reads shaders/ from disk.
 import type { ReadShader } from '../glsl/link.ts';
 import sdBoxSource from '../../shaders/sdf/sdBox.glsl' with { type: 'text' };
 import sdBox2Source from '../../shaders/sdf/sdBox2.glsl' with { type: 'text' };
@@ -34,6 +34,14 @@ import softShadowImprovedSource from '../../shaders/light/softShadowImproved.gls
 import pinholeRaySource from '../../shaders/camera/pinholeRay.glsl' with { type: 'text' };
 import playgroundRenderSource from '../../shaders/playground/render.glsl' with { type: 'text' };
 import playgroundFieldCheckSource from '../../shaders/playground/fieldCheck.glsl' with { type: 'text' };
+import costCountSource from '../../shaders/render/costCount.glsl' with { type: 'text' };
+import heroShadingSource from '../../shaders/render/heroShading.glsl' with { type: 'text' };
+import lambertSource from '../../shaders/render/lambert.glsl' with { type: 'text' };
+import materialsSource from '../../shaders/render/materials.glsl' with { type: 'text' };
+import hardShadowSource from '../../shaders/render/hardShadow.glsl' with { type: 'text' };
+import reflectionSource from '../../shaders/render/reflection.glsl' with { type: 'text' };
+import skyFogSource from '../../shaders/render/skyFog.glsl' with { type: 'text' };
+import gammaSource from '../../shaders/render/gamma.glsl' with { type: 'text' };
 import viridisSource from '../../shaders/color/viridis.glsl' with { type: 'text' };
 
 /** Every file the playground can link, by its path under shaders/. */
@@ -71,6 +79,14 @@ export const LIBRARY_SOURCES: Readonly<Record<string, string>> = {
     'playground/render.glsl': playgroundRenderSource,
     'playground/fieldCheck.glsl': playgroundFieldCheckSource,
     'color/viridis.glsl': viridisSource,
+    'render/costCount.glsl': costCountSource,
+    'render/heroShading.glsl': heroShadingSource,
+    'render/lambert.glsl': lambertSource,
+    'render/materials.glsl': materialsSource,
+    'render/hardShadow.glsl': hardShadowSource,
+    'render/reflection.glsl': reflectionSource,
+    'render/skyFog.glsl': skyFogSource,
+    'render/gamma.glsl': gammaSource,
 };
 
 export const readLibrary: ReadShader = (path) => (Object.hasOwn(LIBRARY_SOURCES, path) ? LIBRARY_SOURCES[path] : undefined);

@@ -1,4 +1,4 @@
-// The playground's permalink: its source, knobs and camera as JSON, deflated (deflate-raw) and
+// The playground's permalink: its source, knobs, camera and the renderer's switches as JSON, deflated (deflate-raw) and
 // written in base64url for the address's hash. Decoding never throws: anything malformed,
 // truncated, oversized or of the wrong shape gives null and the reason.
 
@@ -8,6 +8,8 @@ export type PlaygroundLink = {
     knobs: Record<string, number>;
     /** The orbit camera's numbers by name (yaw, pitch, distance, …); the widget clamps each. */
     camera: Record<string, number>;
+    /** The renderer's switches by name (its stages, the cost view); a link without them keeps the defaults. */
+    switches: Record<string, boolean>;
 };
 
 /** A link longer than this many characters of payload is reported rather than made. */
@@ -84,27 +86,32 @@ function checkShape(json: unknown): Decoded {
     if (/[\u0000-\u0008\u000B\u000C\u000E-\u001F\u007F]/.test(json.source)) return fail('the source holds control characters');
     const knobs = numbers(json.knobs);
     const camera = numbers(json.camera);
+    const switches = json.switches === undefined ? {} : flags(json.switches);
     if (!knobs) return fail('the knobs are not a record of names and finite numbers');
     if (!camera) return fail('the camera is not a record of names and finite numbers');
-    return { link: { source: json.source, knobs, camera }, reason: null };
+    if (!switches) return fail('the switches are not a record of names and true or false');
+    return { link: { source: json.source, knobs, camera, switches }, reason: null };
 }
 
 function isRecord(x: unknown): x is Record<string, unknown> {
     return typeof x === 'object' && x !== null && !Array.isArray(x);
 }
 
-/** A flat record of identifier names to finite numbers, or null; names are GLSL identifiers, so never markup. */
-function numbers(x: unknown): Record<string, number> | null {
+/** A flat record of identifier names to values that pass `valid`, or null; names are GLSL identifiers, so never markup. */
+function record<T>(x: unknown, valid: (value: unknown) => value is T): Record<string, T> | null {
     if (!isRecord(x)) return null;
     const entries = Object.entries(x);
     if (entries.length > MAX_NUMBERS) return null;
-    const out: Record<string, number> = {};
+    const out: Record<string, T> = {};
     for (const [name, value] of entries) {
-        if (!/^(?!__)[A-Za-z_]\w{0,63}$/.test(name) || typeof value !== 'number' || !Number.isFinite(value)) return null;
+        if (!/^(?!__)[A-Za-z_]\w{0,63}$/.test(name) || !valid(value)) return null;
         out[name] = value;
     }
     return out;
 }
+
+const numbers = (x: unknown) => record(x, (value): value is number => typeof value === 'number' && Number.isFinite(value));
+const flags = (x: unknown) => record(x, (value): value is boolean => typeof value === 'boolean');
 
 function toBase64Url(bytes: Uint8Array): string {
     let binary = '';

@@ -1,7 +1,11 @@
 // The reader's program: their code (a float map(vec3 p) and whatever it needs) wrapped into an
 // entry the linker links with the library. The reader writes no includes: each library function
 // their code calls is included for them, and nothing else, so only what it calls is compiled.
+import type { Defines } from '../glsl/compose.ts';
 import { type LinkedShader, type ReadShader, LinkError, linkShader } from '../glsl/link.ts';
+import { marchDefines } from '../march-knobs.ts';
+import { type Stage, stageProgram } from '../render/stages.ts';
+import { PLAYGROUND } from './schema.ts';
 import { readLibrary } from './library.ts';
 import { PALETTE } from './palette.ts';
 
@@ -14,19 +18,33 @@ export const ENTRY_FILE = 'playground/scene.frag';
 export type ProgramFrame = { head: string[]; tail: string[] };
 
 /**
- * The playground's picture: the reader's map lit by shaders/playground/render.glsl. COST_VIEW paints
- * the primary march's evaluations instead, FIELD_CHECK writes the field check's numbers
+ * The playground's picture: the reader's map drawn by Level 4's renderer through
+ * shaders/playground/render.glsl, its stages chosen by STAGE_* defines (lib/render/stages.ts).
+ * COST_VIEW paints every evaluation of map() instead, FIELD_CHECK writes the field check's numbers
  * (shaders/playground/fieldCheck.glsl) and STL_SAMPLE writes map() at the nodes of one z slice of a grid.
+ * While the renderer counts evaluations, the reader's map is renamed and the renderer's map counts each call.
  */
 export const RENDER_FRAME: ProgramFrame = {
-    head: ['precision highp float;', 'uniform vec2 u_resolution;', 'uniform float u_time;'],
+    head: [
+        'precision highp float;',
+        'uniform vec2 u_resolution;',
+        'uniform float u_time;',
+        '#include "../render/costCount.glsl"',
+        '#ifdef COUNT_EVALUATIONS',
+        '#define map readerMap',
+        '#endif',
+    ],
     tail: [
+        '#ifdef COUNT_EVALUATIONS',
+        '#undef map',
+        'float map(vec3 p) {',
+        '    COUNT_EVALUATION();',
+        '    return readerMap(p);',
+        '}',
+        '#endif',
         '#include "render.glsl"',
         '#ifdef FIELD_CHECK',
         '#include "fieldCheck.glsl"',
-        '#endif',
-        '#ifdef COST_VIEW',
-        '#include "../color/viridis.glsl"',
         '#endif',
         'uniform vec3 u_eye;',
         'uniform vec3 u_target;',
@@ -42,9 +60,6 @@ export const RENDER_FRAME: ProgramFrame = {
         '#elif defined(STL_SAMPLE)',
         '    vec2 node = (gl_FragCoord.xy - 0.5) / (u_resolution - 1.0);',
         '    fragColor = vec4(map(vec3(mix(u_gridMin.xy, u_gridMax.xy, node), u_gridZ)), 0.0, 0.0, 1.0);',
-        '#elif defined(COST_VIEW)',
-        '    March m = raymarch(u_eye, playgroundRay(gl_FragCoord.xy, u_resolution, u_eye, u_target));',
-        '    fragColor = vec4(viridis(float(m.steps) / float(MAX_STEPS)), 1.0);',
         '#else',
         '    fragColor = vec4(playgroundPixel(gl_FragCoord.xy, u_resolution, u_eye, u_target), 1.0);',
         '#endif',
@@ -86,4 +101,10 @@ export function linkProgram(source: string, frame: ProgramFrame = RENDER_FRAME, 
         const message = error.message.slice(where ? where[0].length : 0);
         return { ok: false, line: where ? Number(where[1]) : null, message: /#version/.test(message) ? 'leave out #version: the playground writes it' : message };
     }
+}
+
+/** A linked program pruned to the renderer's stages that are on, with the playground's march knobs: what is compiled and drawn. */
+export function stagedProgram(linked: LinkedShader, view: { stages: ReadonlySet<Stage>; costView: boolean }): { scene: LinkedShader; defines: Defines } {
+    const { scene, defines } = stageProgram(linked, view.stages, { penumbra: 'classic', costView: view.costView });
+    return { scene, defines: { ...marchDefines(PLAYGROUND.march), ...defines } };
 }

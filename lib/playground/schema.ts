@@ -1,8 +1,10 @@
-// The playground's own knobs: the orbit camera around the origin and the step-cost view. The
-// reader's sliders come from their code (sliders.ts); the march knobs are the renderer's, fixed here.
+// The playground's own knobs: the orbit camera around the origin, the renderer's stages (Level 4's,
+// all on to start) and the cost view. The reader's sliders come from their code (sliders.ts); the
+// march knobs are the renderer's, fixed here.
 import type { Schema } from '../state.ts';
 import { formatFixed } from '../format.ts';
 import type { MarchOptions } from '../march.ts';
+import { stageFields } from '../scenes/renderer.ts';
 
 export const PLAYGROUND = {
     march: { maxSteps: 160, epsilon: 5e-4, far: 30 } satisfies MarchOptions,
@@ -15,5 +17,6 @@ export const PLAYGROUND_SCHEMA = {
     yaw: { kind: 'number', min: -Math.PI, max: Math.PI, default: 0.55 },
     pitch: { kind: 'number', min: -1.45, max: 1.45, default: 0.38 },
     distance: { kind: 'number', min: 1, max: 12, default: 4.2, label: 'camera distance', description: 'distance of the camera from the origin it looks at', step: 0.05, format: formatFixed(2) },
-    stepCost: { kind: 'boolean', default: false, label: 'step-cost view' },
+    ...stageFields(true),
+    stepCost: { kind: 'boolean', default: false, label: 'cost view (evaluations per pixel)' },
 } satisfies Schema;

@@ -1,17 +1,19 @@
 // The reader's program for Shadertoy: one self-contained mainImage with the library functions it
-// uses inlined by the linker, u_time and u_resolution as iTime and iResolution.xy, each slider a
-// const at its current value and the camera where the reader left it.
-import { type Defines, defineLines, glslFloat } from '../glsl/compose.ts';
+// uses inlined by the linker and the renderer's stages that are on (only those), u_time and
+// u_resolution as iTime and iResolution.xy, each slider a const at its current value and the
+// camera where the reader left it.
+import { defineLines, glslFloat } from '../glsl/compose.ts';
 import type { ReadShader } from '../glsl/link.ts';
 import { shaderPath } from '../glsl/link.ts';
 import type { Vec3 } from '../vec.ts';
 import { readLibrary } from './library.ts';
-import { ENTRY_FILE, READER_FILE, type ProgramLink, linkProgram } from './program.ts';
+import type { Stage } from '../render/stages.ts';
+import { ENTRY_FILE, READER_FILE, type ProgramLink, linkProgram, stagedProgram } from './program.ts';
 import { clampSlider, parseSliders } from './sliders.ts';
 
 export type ShadertoySettings = {
-    /** The march knobs as defines (MAX_STEPS, SURFACE_EPSILON, FAR_LIMIT). */
-    defines: Defines;
+    /** The renderer's stages switched on. */
+    stages: ReadonlySet<Stage>;
     /** Slider values by name; a missing or unreadable one is the slider's default. */
     sliders: Record<string, number>;
     camera: { eye: Vec3; target: Vec3 };
@@ -41,8 +43,9 @@ export function exportShadertoy(source: string, settings: ShadertoySettings, rea
         ],
     }, read);
     if (!link.ok) return link;
-    const out = ['// Made in the Signed Distance playground: paste into a new Shadertoy shader.', ...defineLines(settings.defines)];
-    link.linked.segments.forEach((segment, index) => {
+    const { scene, defines } = stagedProgram(link.linked, { stages: settings.stages, costView: false });
+    const out = ['// Made in the Signed Distance playground: paste into a new Shadertoy shader.', ...defineLines(defines)];
+    scene.segments.forEach((segment, index) => {
         if (index > 0) out.push('');
         // Each library file opens with its own name; the reader's code and a file resumed after its includes get one.
         const name = segment.path === READER_FILE ? 'your code' : `${shaderPath(segment.path)}, continued`;

@@ -3,10 +3,10 @@
 // The marches are the twins of the GPU's (lib/march.ts, lib/light.ts) with the renderer's knobs.
 import { ambientOcclusion, calcNormal } from '../light.ts';
 import { type MarchResult, raymarch } from '../march.ts';
-import { HERO, heroMap, heroPixelRay, surfaceOffset } from '../scenes/hero.ts';
+import { HERO, heroPixelRay, surfaceOffset } from '../scenes/hero.ts';
 import { type Vec2, type Vec3, along, cross, normalize } from '../vec.ts';
 import type { SlicePlane } from '../scenes/blob.ts';
-import { type RenderKnobs, shadowAt } from './shading.ts';
+import { type RenderKnobs, heroStageScene, shadowAt } from './shading.ts';
 import { withNeeds } from './stages.ts';
 
 export type Visit = { t: number; d: number };
@@ -27,7 +27,8 @@ export type Probe = {
 };
 
 export function probePixel(fragCoord: Vec2, resolution: Vec2, knobs: RenderKnobs): Probe {
-    const map = heroMap(HERO.stillTime);
+    const scene = heroStageScene();
+    const map = scene.map;
     const { ro, rd } = heroPixelRay(fragCoord, resolution);
     const visits: Visit[] = [];
     const march = raymarch(map, ro, rd, HERO.march, (t, d) => visits.push({ t, d }));
@@ -39,7 +40,7 @@ export function probePixel(fragCoord: Vec2, resolution: Vec2, knobs: RenderKnobs
     if (stages.has('hardShadow')) {
         const shadowVisits: Visit[] = [];
         let closest: ShadowProbe['closest'] = null;
-        const value = shadowAt(map, p, n, march.t, knobs, (t, d, ratio) => {
+        const value = shadowAt(scene, p, n, march.t, knobs, (t, d, ratio) => {
             shadowVisits.push({ t, d });
             if (!closest || ratio < closest.ratio) closest = { t, d, ratio };
         });

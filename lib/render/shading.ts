@@ -1,15 +1,23 @@
-// Float64 twins of the renderer's stages in shaders/render/: the shadow as the renderer asks it,
-// the sky and fog, the display's tone map and gamma, and the colour of a pixel up to Lambert's
-// stage (silhouette, normals as colour, plain grey lit by sun and sky), which tests check the GPU against.
+// Float64 twins of the renderer's stages (shaders/render/heroShading.glsl and its stage files) for a
+// scene given as a field: the shadow as the renderer asks it, the sky and fog, the display's tone map
+// and gamma, the light a surface gets and the colour of a pixel by the stages on. The hero's own
+// surfaces (its colours and mirrors) have no twin: its goldens cover them.
 import { type Rgb, smoothstep } from '../color.ts';
 import { ambientOcclusion, calcNormal, hardShadow, lambert, softShadow, softShadowImproved, type Field3, type ShadowVisitor } from '../light.ts';
-import { raymarch } from '../march.ts';
+import { type MarchOptions, raymarch } from '../march.ts';
 import { HERO, heroMap, heroPixelRay, surfaceOffset } from '../scenes/hero.ts';
-import { type Vec2, type Vec3, along, dot } from '../vec.ts';
+import { type Vec2, type Vec3, along, dot, scale, sub } from '../vec.ts';
 import { type Penumbra, type Stage, withNeeds } from './stages.ts';
 
 /** The reader's knobs of the renderer, as its uniforms and switches carry them to the GPU. */
 export type RenderKnobs = { stages: ReadonlySet<Stage>; penumbra: Penumbra; k: number; shadowSteps: number; shadowOffset: number };
+
+/** What a scene's surfaces are made of (its albedo() and mirrorAt() in GLSL), where the scene has a twin of them. */
+export type StageSurfaces = { albedo(p: Vec3): Rgb; mirrorShare(p: Vec3): number };
+
+/** A scene as the renderer draws it: its field and march knobs, how far the sun ray is followed
+ * (SHADOW_TMAX), where fog starts (FOG_START), and its surfaces for the materials and reflection stages. */
+export type StageScene = { map: Field3; march: MarchOptions; shadowTmax: number; fogStart: number; surfaces?: StageSurfaces };
 
 export const LIGHTS = {
     sun: [1.0 * 2.6, 0.72 * 2.6, 0.45 * 2.6] as Rgb,
@@ -19,15 +27,20 @@ export const LIGHTS = {
     grey: 0.5,
 };
 
+/** The hero's scene held still, as Level 4's renderer draws it. */
+export function heroStageScene(): StageScene {
+    return { map: heroMap(HERO.stillTime), march: HERO.march, shadowTmax: HERO.shadow.tmax, fogStart: HERO.fogStart };
+}
+
 /** shadow() in heroShading.glsl: the march toward the sun from just above a hit, by the stages on. */
-export function shadowAt(map: Field3, p: Vec3, n: Vec3, t: number, knobs: RenderKnobs, visit?: ShadowVisitor): number {
+export function shadowAt(scene: StageScene, p: Vec3, n: Vec3, t: number, knobs: RenderKnobs, visit?: ShadowVisitor): number {
     const stages = withNeeds(knobs.stages);
     if (!stages.has('hardShadow')) return 1;
     const ro = along(p, n, knobs.shadowOffset * surfaceOffset(t));
-    const { tmin, tmax } = HERO.shadow;
-    if (!stages.has('softShadow')) return hardShadow(map, ro, HERO.sunDirection, tmin, tmax, knobs.shadowSteps, visit);
+    const [tmin, tmax] = [HERO.shadow.tmin, scene.shadowTmax];
+    if (!stages.has('softShadow')) return hardShadow(scene.map, ro, HERO.sunDirection, tmin, tmax, knobs.shadowSteps, visit);
     const soft = knobs.penumbra === 'improved' ? softShadowImproved : softShadow;
-    return soft(map, ro, HERO.sunDirection, tmin, tmax, knobs.k, knobs.shadowSteps, visit);
+    return soft(scene.map, ro, HERO.sunDirection, tmin, tmax, knobs.k, knobs.shadowSteps, visit);
 }
 
 /** background() in skyFog.glsl: the dark sky with a warm glow toward the sun. */
@@ -40,9 +53,9 @@ export function background(rd: Vec3): Rgb {
     return horizon.map((h, i) => h + (zenith[i] - h) * up + warm[i] * glow) as Rgb;
 }
 
-/** fog() in skyFog.glsl: clear near the shapes, the far floor sinks into the sky. */
-export function fog(color: Rgb, rd: Vec3, t: number): Rgb {
-    const haze = Math.max(t - 3.5, 0);
+/** fog() in skyFog.glsl: clear up to start, then far things sink into the sky. */
+export function fog(color: Rgb, rd: Vec3, t: number, start: number): Rgb {
+    const haze = Math.max(t - start, 0);
     const clear = Math.exp(-0.07 * haze * haze);
     const sky = background(rd);
     return color.map((c, i) => sky[i] + (c - sky[i]) * clear) as Rgb;
@@ -53,34 +66,75 @@ export function displayColor(linear: Rgb): Rgb {
     return linear.map((c) => Math.pow(1 - Math.exp(-1.2 * c), 1 / 2.2)) as Rgb;
 }
 
-/** light() in heroShading.glsl before the materials stage: grey, lit by the sun (shadowed), sky and bounce. */
-export function greyLight(map: Field3, p: Vec3, n: Vec3, t: number, knobs: RenderKnobs): Rgb {
-    const stages = withNeeds(knobs.stages);
-    const diffuse = lambert(n, HERO.sunDirection);
-    const sunlight = diffuse > 0 ? diffuse * shadowAt(map, p, n, t, knobs) : diffuse;
-    const openness = stages.has('occlusion') ? ambientOcclusion(map, p, n) : 1;
-    const skyLight = (0.55 + 0.45 * n[1]) * openness;
-    const bounce = Math.min(Math.max(-n[1], 0), 1) * 0.25 * openness;
-    return LIGHTS.sun.map((sun, i) => LIGHTS.grey * (sun * sunlight + LIGHTS.sky[i] * skyLight + LIGHTS.bounce[i] * bounce)) as Rgb;
+/** GLSL's reflect(): i mirrored in the plane of unit normal n. */
+function reflect(i: Vec3, n: Vec3): Vec3 {
+    return sub(i, scale(n, 2 * dot(n, i)));
 }
 
-/**
- * The renderer's colour at a pixel centre while materials, reflection and the cost view are off:
- * the silhouette, the normal as a colour, or grey light; with sky and fog and gamma as switched.
- */
-export function plainStageColor(fragCoord: Vec2, resolution: Vec2, knobs: RenderKnobs): Rgb {
+/** highlight() in materials.glsl: the sun's glint toward the eye. */
+function highlight(n: Vec3, rd: Vec3, l: Vec3): number {
+    return Math.pow(Math.max(dot(reflect(rd, n), l), 0), 40);
+}
+
+/** light() in heroShading.glsl: the surface lit by the sun (shadowed), sky and bounce, in its own colour once materials are on. */
+export function stageLight(scene: StageScene, p: Vec3, n: Vec3, rd: Vec3, t: number, knobs: RenderKnobs, withShadows = true): Rgb {
     const stages = withNeeds(knobs.stages);
-    const map = heroMap(HERO.stillTime);
-    const { ro, rd } = heroPixelRay(fragCoord, resolution);
-    const march = raymarch(map, ro, rd, HERO.march);
+    const surfaces = stages.has('materials') ? scene.surfaces : undefined;
+    const base: Rgb = surfaces ? surfaces.albedo(p) : [LIGHTS.grey, LIGHTS.grey, LIGHTS.grey];
+    const diffuse = lambert(n, HERO.sunDirection);
+    const sunlight = withShadows && diffuse > 0 ? diffuse * shadowAt(scene, p, n, t, knobs) : diffuse;
+    const openness = withShadows && stages.has('occlusion') ? ambientOcclusion(scene.map, p, n) : 1;
+    const skyLight = (0.55 + 0.45 * n[1]) * openness;
+    const bounce = Math.min(Math.max(-n[1], 0), 1) * 0.25 * openness;
+    const glint = surfaces ? highlight(n, rd, HERO.sunDirection) * sunlight * 0.35 : 0;
+    return LIGHTS.sun.map((sun, i) => base[i] * (sun * sunlight + LIGHTS.sky[i] * skyLight + LIGHTS.bounce[i] * bounce) + sun * glint) as Rgb;
+}
+
+/** reflection() in reflection.glsl: one more march along the mirrored ray, lit without shadows. */
+function stageReflection(scene: StageScene, surfaces: StageSurfaces, p: Vec3, n: Vec3, rd: Vec3, t: number, knobs: RenderKnobs): Rgb {
+    const sky = withNeeds(knobs.stages).has('skyFog');
+    const rr = reflect(rd, n);
+    const ro = along(p, n, surfaceOffset(t));
+    let mirrored: Rgb = sky ? background(rr) : [0, 0, 0];
+    const r = raymarch(scene.map, ro, rr, scene.march);
+    if (r.status === 'hit') {
+        const q = along(ro, rr, r.t);
+        const lit = stageLight(scene, q, calcNormal(scene.map, q, t + r.t), rr, t + r.t, knobs, false);
+        mirrored = sky ? fog(lit, rr, r.t, scene.fogStart) : lit;
+    }
+    const fresnel = 0.04 + 0.96 * Math.pow(1 - Math.max(-dot(n, rd), 0), 5);
+    return mirrored.map((c) => c * fresnel * surfaces.mirrorShare(p)) as Rgb;
+}
+
+/** render() then finish() in heroShading.glsl: the display colour along unit rd from ro, by the stages on. */
+export function stageColor(scene: StageScene, ro: Vec3, rd: Vec3, knobs: RenderKnobs): Rgb {
+    const stages = withNeeds(knobs.stages);
+    const march = raymarch(scene.map, ro, rd, scene.march);
     const sky = stages.has('skyFog');
     let color: Rgb;
     if (march.status !== 'hit') color = sky ? background(rd) : [0, 0, 0];
     else {
         const p = along(ro, rd, march.t);
-        const n = stages.has('normals') ? calcNormal(map, p, march.t) : ([0, 0, 0] as Vec3);
-        color = !stages.has('normals') ? [1, 1, 1] : !stages.has('lambert') ? (n.map((x) => 0.5 + 0.5 * x) as Rgb) : greyLight(map, p, n, march.t, knobs);
-        if (sky) color = fog(color, rd, march.t);
+        const n = stages.has('normals') ? calcNormal(scene.map, p, march.t) : ([0, 0, 0] as Vec3);
+        if (!stages.has('normals')) color = [1, 1, 1];
+        else if (!stages.has('lambert')) color = n.map((x) => 0.5 + 0.5 * x) as Rgb;
+        else {
+            color = stageLight(scene, p, n, rd, march.t, knobs);
+            if (stages.has('reflection') && scene.surfaces) {
+                const mirrored = stageReflection(scene, scene.surfaces, p, n, rd, march.t, knobs);
+                color = color.map((c, i) => c + mirrored[i]) as Rgb;
+            }
+        }
+        if (sky) color = fog(color, rd, march.t, scene.fogStart);
     }
     return stages.has('gamma') ? displayColor(color) : color;
+}
+
+/**
+ * The renderer's colour at a pixel centre of the hero held still, while materials, reflection and the
+ * cost view are off: the silhouette, the normal as a colour, or grey light, with sky and fog and gamma as switched.
+ */
+export function plainStageColor(fragCoord: Vec2, resolution: Vec2, knobs: RenderKnobs): Rgb {
+    const { ro, rd } = heroPixelRay(fragCoord, resolution);
+    return stageColor(heroStageScene(), ro, rd, knobs);
 }

@@ -55,6 +55,19 @@ export type Penumbra = 'classic' | 'improved';
 /** The switches the renderer decides in its source, rather than leaving to the driver. */
 const DECIDED = new Set([...Object.values(STAGE_DEFINES), 'PENUMBRA_IMPROVED', 'COST_VIEW']);
 
+/** Each scene's pruned programs by the switches on: the same switches give the same object, which
+ * the widgets' program cache knows by identity, so a frame neither prunes nor compiles again. */
+const pruned = new WeakMap<LinkedShader, Map<string, LinkedShader>>();
+
+function prunedFor(scene: LinkedShader, names: ReadonlySet<string>): LinkedShader {
+    let byNames = pruned.get(scene);
+    if (!byNames) pruned.set(scene, (byNames = new Map()));
+    const key = [...names].sort().join(' ');
+    let program = byNames.get(key);
+    if (!program) byNames.set(key, (program = pruneFeatures(scene, DECIDED, names)));
+    return program;
+}
+
 /**
  * The renderer's program for these stages: a stage that is off is absent from the source. The
  * switches that are on are also defined, for the conditionals the driver still decides (`#if defined(…)`).
@@ -63,5 +76,5 @@ export function stageProgram(scene: LinkedShader, on: Iterable<Stage>, options: 
     const names = new Set([...withNeeds(on)].map((stage) => STAGE_DEFINES[stage]));
     if (options.penumbra === 'improved' && names.has('STAGE_SOFT_SHADOW')) names.add('PENUMBRA_IMPROVED');
     if (options.costView) names.add('COST_VIEW');
-    return { scene: pruneFeatures(scene, DECIDED, names), defines: Object.fromEntries([...names].map((name) => [name, true])) };
+    return { scene: prunedFor(scene, names), defines: Object.fromEntries([...names].map((name) => [name, true])) };
 }

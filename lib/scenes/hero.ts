@@ -26,6 +26,8 @@ export const HERO = {
     floorHeight: 0.72,
     sunDirection: normalize<Vec3>([-0.55, 0.72, 0.42]),
     shadow: { tmin: 0.02, tmax: 4, k: 10 },
+    /** Where the fog starts (FOG_START in skyFog.glsl): just behind the shapes. */
+    fogStart: 3.5,
     march: { maxSteps: 128, epsilon: 1e-3, far: 12 } satisfies MarchOptions,
 };
 
@@ -120,7 +122,7 @@ export function heroStillColor(fragCoord: Vec2, resolution: Vec2, time: number):
     const linear = albedo.map((c) => c * (2.2 * sun + 0.35 * (0.55 + 0.45 * n[1])));
     const shown = linear.map((c) => Math.pow(1 - Math.exp(-1.2 * c), 1 / 2.2));
     // Fog as in the shader: clear near the shapes, the far floor sinks into the background.
-    const haze = Math.max(march.t - 3.5, 0);
+    const haze = Math.max(march.t - HERO.fogStart, 0);
     const clear = Math.exp(-0.07 * haze * haze);
     return shown.map((c, i) => STILL.background[i] + (c - STILL.background[i]) * clear) as Rgb;
 }

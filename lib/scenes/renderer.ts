@@ -4,10 +4,13 @@ import { STAGES, type Stage } from '../render/stages.ts';
 import type { Schema, StateOf } from '../state.ts';
 import { formatFixed, formatInteger } from '../format.ts';
 
-const stageFields = Object.fromEntries(STAGES.map((stage) => [stage, { kind: 'boolean', default: false }])) as Record<Stage, { kind: 'boolean'; default: boolean }>;
+/** One switch per stage, all off or all on: the renderer starts from the silhouette, the playground from the whole renderer. */
+export function stageFields(on: boolean) {
+    return Object.fromEntries(STAGES.map((stage) => [stage, { kind: 'boolean', default: on }])) as Record<Stage, { kind: 'boolean'; default: boolean }>;
+}
 
 export const RENDERER_SCHEMA = {
-    ...stageFields,
+    ...stageFields(false),
     penumbra: {
         kind: 'choice', options: ['classic', 'improved'] as const, default: 'classic' as 'classic' | 'improved',
         label: 'penumbra', optionLabels: { classic: 'classic k·d/t', improved: 'improved' },
@@ -29,6 +32,6 @@ export const RENDERER_SCHEMA = {
 
 export type RendererState = StateOf<typeof RENDERER_SCHEMA>;
 
-export function stagesOf(state: RendererState): Set<Stage> {
+export function stagesOf(state: Readonly<Record<Stage, boolean>>): Set<Stage> {
     return new Set(STAGES.filter((stage) => state[stage]));
 }

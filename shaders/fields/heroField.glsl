@@ -2,7 +2,8 @@
 // above a floor, one distance function, its camera and the moment's placement. Shared by
 // shaders/scenes/hero.frag and the renderer Level 4 assembles (scenes/renderer.frag). Twin: lib/scenes/hero.ts.
 /* use: float map(vec3 p) — the scene; call placeShapes(time) once per pixel first; shapes(p) is the
-   blend without the floor, onFloor(p) tells which part a point is nearer */
+   blend without the floor, onFloor(p) tells which part a point is nearer; albedo(p) and mirrorAt(…)
+   are its surfaces for the renderer's stages (heroMaterials.glsl, heroMirror.glsl) */
 #include "../sdf/sdSphere.glsl"
 #include "../sdf/sdTorus.glsl"
 #include "../sdf/sdBox.glsl"
@@ -74,27 +75,10 @@ float shapes(vec3 p) {
     return opSmoothUnion(opSmoothUnion(d.x, d.y, BLEND), d.z, BLEND);
 }
 
-// The cost view and the cost readback count map()'s evaluations.
-#ifdef COST_VIEW
-#define COUNT_EVALUATIONS
-#else
-#ifdef COST_OUTPUT
-#define COUNT_EVALUATIONS
-#endif
-#endif
-#ifdef COUNT_EVALUATIONS
-// The renderer's cost readback: map() evaluations per pixel, tallied by the stage that asked.
-vec4 evaluations = vec4(0.0); // primary and reflection marches, normals, shadow march, occlusion taps
-int costStage = 0;
-#define COST_STAGE(stage) costStage = stage
-#else
-#define COST_STAGE(stage)
-#endif
+#include "../render/costCount.glsl"
 
 float map(vec3 p) {
-#ifdef COUNT_EVALUATIONS
-    evaluations[costStage] += 1.0;
-#endif
+    COUNT_EVALUATION();
     return min(shapes(p), sdPlane(p, vec3(0.0, 1.0, 0.0), FLOOR_HEIGHT));
 }
 
@@ -102,3 +86,10 @@ float map(vec3 p) {
 bool onFloor(vec3 p) {
     return sdPlane(p, vec3(0.0, 1.0, 0.0), FLOOR_HEIGHT) < shapes(p);
 }
+
+#ifdef STAGE_MATERIALS
+#include "heroMaterials.glsl"
+#endif
+#ifdef STAGE_REFLECTION
+#include "heroMirror.glsl"
+#endif

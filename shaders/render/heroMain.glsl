@@ -4,9 +4,6 @@
    primary march (t, steps, status) and the sun's shadow at its hit (OCCLUSION_OUTPUT: the occlusion);
    COST_OUTPUT writes map() evaluations by stage (marches, normals, shadow, occlusion), COST_VIEW paints their sum */
 #include "../camera/pinholeRay.glsl"
-#ifdef COST_VIEW
-#include "../color/viridis.glsl"
-#endif
 
 uniform vec2 u_resolution;
 uniform float u_time;
@@ -41,8 +38,7 @@ void main() {
     fragColor = evaluations;
 #else
 #ifdef COST_VIEW
-    // The cost view: every evaluation this pixel asked of map(), on the step-cost colour map.
-    fragColor = vec4(viridis(dot(evaluations, vec4(1.0)) / float(MAX_STEPS)), 1.0);
+    fragColor = vec4(costViewColor(), 1.0);
 #else
     fragColor = vec4(finish(color), 1.0);
 #endif

@@ -2,7 +2,10 @@
 // stages on in order (STAGE_* defines) and the hero is every stage on. Each stage's lines stand in its
 // #ifdef, and its functions in its own file, so a stage that is off is absent from the program.
 /* use: vec3 render(vec3 ro, vec3 rd) — the colour seen along unit rd from ro, in linear light;
-   vec3 finish(vec3 color) — what the display is given. Needs heroField.glsl placed and pixelAngle set */
+   vec3 finish(vec3 color) — what the display is given. Needs a scene placed before it: float map(vec3 p)
+   counting its evaluations (costCount.glsl), and for the materials and reflection stages its surfaces'
+   albedo(p) and mirrorAt(…) (as shaders/fields/heroMaterials.glsl and heroMirror.glsl give them). A scene may #define SHADOW_TMAX,
+   the distance past which the sun ray meets nothing, and FOG_START (skyFog.glsl) */
 
 // A stage needs the ones beneath it.
 #ifdef STAGE_SOFT_SHADOW
@@ -43,7 +46,12 @@ const vec3 SUN_DIRECTION = normalize(vec3(-0.55, 0.72, 0.42));
 const vec3 SUN = vec3(1.0, 0.72, 0.45) * 2.6;             // warm key light
 const vec3 SKY = vec3(0.30, 0.45, 0.80) * 0.55;           // cool fill from above
 const float SHADOW_TMIN = 0.02;
-const float SHADOW_TMAX = 4.0; // past this the sun ray is above every shape
+#ifndef SHADOW_TMAX
+#define SHADOW_TMAX 4.0 // past this the hero's sun ray is above every shape
+#endif
+#ifndef SHADOW_STEPS
+#define SHADOW_STEPS 48
+#endif
 #ifndef SHADOW_K
 #define SHADOW_K 10.0
 #endif

@@ -1,5 +1,5 @@
 // The playground on both back ends, driven as a reader would: typing changes the picture (the
-// sphere's silhouette against the float64 twin), an error shows on its line while the picture stays,
+// sphere's silhouette and its colours with each set of Level 4's stages against the float64 twin), an error shows on its line while the picture stays,
 // an annotated uniform becomes a slider that redraws without compiling, the palette types a call,
 // the field check flags a field that grows three times faster than distance, a link round-trips,
 // hostile links change nothing, a lost context is recovered from without rerunning the code that
@@ -18,6 +18,7 @@ import { PRESETS } from '../../lib/playground/presets.ts';
 import { PALETTE } from '../../lib/playground/palette.ts';
 import { length, scale } from '../../lib/vec.ts';
 import { playgroundPixel } from '../../lib/playground/render.ts';
+import { STAGES, type Stage } from '../../lib/render/stages.ts';
 import { renderWidget } from '../helpers/widgets.ts';
 
 const PAGE = 'levels/5-worlds.html';
@@ -29,7 +30,8 @@ type Shown = { running: { source: string }; guard: { blocked: string | null }; s
 
 const running = (page: Page) => page.locator(FIG).evaluate((f) => (window.signedDistance.widgets.get(f as HTMLElement) as unknown as Shown).running.source);
 const waitRunning = (page: Page, source: string) => page.waitForFunction(
-    (text) => (window.signedDistance.widgets.get(document.querySelector('figure[data-widget="playground"]')!) as unknown as Shown).running.source === text, source, { timeout: 20_000 });
+    // The widget may not be made yet on a page just opened.
+    (text) => (window.signedDistance?.widgets.get(document.querySelector('figure[data-widget="playground"]')!) as unknown as Shown | undefined)?.running.source === text, source, { timeout: 20_000 });
 
 /** Replaces the editor's text as a reader pasting it would. */
 async function typeSource(page: Page, text: string): Promise<void> {
@@ -72,6 +74,26 @@ async function checkOf(page: Page, source: string): Promise<{ kind: string; text
     return page.locator(`${FIG} .playground-check`).evaluate((n) => ({ kind: (n as HTMLElement).dataset.verdict!, text: n.textContent! }));
 }
 
+/** Pixels (off the silhouette) whose colour with these stages on differs from the twin's by more than 3/255, of those compared. */
+async function colourMisses(page: Page, stages: readonly Stage[]): Promise<{ off: number; compared: number }> {
+    await page.locator(FIG).evaluate((f, on) => window.signedDistance.widgets.get(f as HTMLElement)!.set(Object.fromEntries(on)), STAGES.map((s) => [s, stages.includes(s)]));
+    const image = await renderWidget(page, 'playground', W, H);
+    const twin = twinHits(1);
+    let off = 0;
+    let compared = 0;
+    for (let y = 0; y < H; y++) {
+        for (let x = 0; x < W; x++) {
+            const i = (H - 1 - y) * W + x; // renderWidget's rows run top-down
+            if (onBorder(W, H, x, y, (nx, ny) => twin[ny * W + nx] !== twin[y * W + x])) continue;
+            const colour = playgroundPixel((p) => length(p) - 1, [x + 0.5, y + 0.5], [W, H], orbitEye(camera), [0, 0, 0], new Set(stages));
+            compared++;
+            // Before the tone map, light can be brighter than the display shows: the canvas clamps it.
+            if (colour.some((c, k) => Math.abs(255 * Math.min(Math.max(c, 0), 1) - image.data[4 * i + k]) > 3)) off++;
+        }
+    }
+    return { off, compared };
+}
+
 /** Opens the page at this address with the playground on screen and ready. */
 async function openPlayground(session: { browser: Browser; site: { url: string } }, address: string) {
     const opened = await openPage(session.browser, address);
@@ -87,21 +109,11 @@ forEachBackend('the playground', PAGE, (session) => {
         assert.equal(await running(page), PRESETS[0].source);
         const before = await gpuHits(page);
         assert.equal(disagreements(before, twinHits(1)), 0);
-        // The lit colours too: the GPU's picture against the twin of shaders/playground/render.glsl.
-        const image = await renderWidget(page, 'playground', W, H);
-        const twin = twinHits(1);
-        let off = 0;
-        let compared = 0;
-        for (let y = 0; y < H; y++) {
-            for (let x = 0; x < W; x++) {
-                const i = (H - 1 - y) * W + x; // renderWidget's rows run top-down
-                if (onBorder(W, H, x, y, (nx, ny) => twin[ny * W + nx] !== twin[y * W + x])) continue;
-                const colour = playgroundPixel((p) => length(p) - 1, [x + 0.5, y + 0.5], [W, H], orbitEye(camera), [0, 0, 0], PLAYGROUND.march);
-                compared++;
-                if (colour.some((c, k) => Math.abs(255 * c - image.data[4 * i + k]) > 3)) off++;
-            }
+        // The colours too, with Level 4's stages switched on one by one: the GPU against the renderer's twin.
+        for (let i = 0; i <= STAGES.length; i++) {
+            const { off, compared } = await colourMisses(page, STAGES.slice(0, i));
+            assert.ok(off <= 0.01 * compared, `${STAGES.slice(0, i).join(', ') || 'silhouette'}: ${off} of ${compared} pixels differ from the twin by more than 3/255`);
         }
-        assert.ok(off <= 0.01 * compared, `${off} of ${compared} pixels differ from the twin by more than 3/255`);
         const smaller = 'float map(vec3 p) {\n    return sdSphere(p, 0.6);\n}\n';
         await typeSource(page, smaller);
         await waitRunning(page, smaller);

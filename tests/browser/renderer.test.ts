@@ -169,6 +169,30 @@ forEachBackend('the renderer', PAGE, (session) => {
         for (let i = 1; i < lines.length; i++) assert.ok(lines[i] > lines[i - 1], `line counts ${lines}`);
     });
 
+    test('moving k and the probe compiles no program: the stages\' program is found again', async () => {
+        await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, softShadow: true });
+        const frames = () => page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(done, 100)))));
+        await frames();
+        await page.evaluate(() => {
+            const counter = window as unknown as { compiles: number };
+            counter.compiles = 0;
+            const compile = WebGL2RenderingContext.prototype.compileShader;
+            WebGL2RenderingContext.prototype.compileShader = function (shader) {
+                counter.compiles++;
+                compile.call(this, shader);
+            };
+        });
+        await page.locator('#renderer input[type=range]').first().focus();
+        for (let i = 0; i < 3; i++) {
+            await page.keyboard.press('ArrowRight');
+            await frames();
+        }
+        await page.locator('#renderer .stage').focus();
+        await page.keyboard.press('ArrowLeft');
+        await frames();
+        assert.equal(await page.evaluate(() => (window as unknown as { compiles: number }).compiles), 0);
+    });
+
     test('the probe follows a click, a finger and the arrow keys, and says what it found', async () => {
         await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, softShadow: true, probeX: 0, probeY: 0 });
         const stage = page.locator('#renderer .stage');

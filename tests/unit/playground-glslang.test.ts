@@ -1,24 +1,25 @@
 // The playground's programs through glslangValidator: every preset and every palette insert,
-// linked by the reader's-program wrapper with the renderer, and each one's Shadertoy export
-// inside Shadertoy's own prelude; and compile errors mapped back to the reader's lines.
+// linked by the reader's-program wrapper with Level 4's renderer (every stage on, and each set of
+// stages in the order they are switched on), and each one's Shadertoy export inside Shadertoy's own
+// prelude; and compile errors mapped back to the reader's lines.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { composeShader } from '../../lib/glsl/compose.ts';
 import { programIssues } from '../../lib/playground/issues.ts';
 import { PALETTE } from '../../lib/playground/palette.ts';
 import { PRESETS } from '../../lib/playground/presets.ts';
-import { linkProgram } from '../../lib/playground/program.ts';
+import { linkProgram, stagedProgram } from '../../lib/playground/program.ts';
 import { exportShadertoy } from '../../lib/playground/shadertoy.ts';
-import { marchDefines } from '../../lib/march-knobs.ts';
+import { STAGES, type Stage } from '../../lib/render/stages.ts';
 import { validate } from '../helpers/glslang.ts';
 
-const knobs = marchDefines({ maxSteps: 128, epsilon: 1e-3, far: 30 });
-
 /** Compiles the reader's code in the playground's renderer; returns the mapped issues (none when it compiles). */
-function compileProgram(source: string, features: Record<string, boolean> = {}) {
+function compileProgram(source: string, features: Record<string, boolean> = {}, stages: readonly Stage[] = STAGES) {
     const link = linkProgram(source);
     assert.ok(link.ok, link.ok ? '' : link.message);
-    const composed = composeShader(link.linked, { ...knobs, ...features });
+    const { COST_VIEW: costView = false, ...rest } = features;
+    const program = stagedProgram(link.linked, { stages: new Set(stages), costView });
+    const composed = composeShader(program.scene, { ...program.defines, ...rest });
     const result = validate(composed.source, 'frag');
     return { result, issues: result.ok ? [] : programIssues(result.log, composed.files) };
 }
@@ -46,8 +47,14 @@ describe('the playground’s programs compile', () => {
                 assert.ok(result.ok, JSON.stringify(issues));
             });
         }
+        test(`preset ${preset.id} compiles with the stages switched on one by one`, () => {
+            for (let i = 0; i < STAGES.length; i++) {
+                const { result, issues } = compileProgram(preset.source, {}, STAGES.slice(0, i));
+                assert.ok(result.ok, `${STAGES.slice(0, i).join(', ') || 'silhouette'}: ${JSON.stringify(issues)}`);
+            }
+        });
         test(`preset ${preset.id}'s Shadertoy export compiles inside Shadertoy's prelude`, () => {
-            const exported = exportShadertoy(preset.source, { defines: knobs, sliders: {}, camera: { eye: [0, 1, 4], target: [0, 0, 0] } });
+            const exported = exportShadertoy(preset.source, { stages: new Set(STAGES), sliders: {}, camera: { eye: [0, 1, 4], target: [0, 0, 0] } });
             assert.ok(exported.ok, exported.ok ? '' : exported.message);
             assert.doesNotMatch(exported.code, /#version|#include|#line|\buniform\b|\bu_(time|resolution)\b|precision/);
             const result = validate(`${SHADERTOY_PRELUDE}\n${exported.code}\n${SHADERTOY_MAIN}`, 'frag');

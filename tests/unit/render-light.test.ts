@@ -90,8 +90,8 @@ describe('light twins', () => {
 
     test('fog leaves near colours alone and sinks far ones into the sky; gamma maps 0 to 0 and lifts the middle', () => {
         const rd = normalize<Vec3>([0, 0.1, -1]);
-        assert.deepEqual(fog([0.5, 0.5, 0.5], rd, 3), [0.5, 0.5, 0.5]);
-        const far = fog([0.5, 0.5, 0.5], rd, 20);
+        assert.deepEqual(fog([0.5, 0.5, 0.5], rd, 3, HERO.fogStart), [0.5, 0.5, 0.5]);
+        const far = fog([0.5, 0.5, 0.5], rd, 20, HERO.fogStart);
         background(rd).forEach((c, i) => assert.ok(Math.abs(far[i] - c) < 1e-6));
         assert.deepEqual(displayColor([0, 0, 0]), [0, 0, 0]);
         const [mid] = displayColor([0.2, 0.2, 0.2]);

@@ -32,7 +32,7 @@ const STAGE_FUNCTIONS: Partial<Record<Stage, string[]>> = {
     softShadow: ['float softShadow('],
     occlusion: ['float ambientOcclusion(', 'ambientOcclusion(p, n)'],
     materials: ['vec3 albedo(', 'float highlight('],
-    reflection: ['vec3 reflection('],
+    reflection: ['vec3 reflection(', 'bool mirrorAt('],
     skyFog: ['vec3 fog(vec3 color, vec3 rd, float t) {\n    float haze'],
     gamma: ['vec3 displayColor('],
 };
@@ -69,6 +69,12 @@ describe('the renderer\'s stages', () => {
             assert.doesNotMatch(source, /#\s*ifn?def\s+(STAGE_\w+|PENUMBRA_IMPROVED|COST_VIEW)\b/);
             previous = lines;
         }
+    });
+
+    test('the same stages give the same program object, so a frame finds its compiled program by identity', () => {
+        const first = stageProgram(scene, ['softShadow'], { penumbra: 'classic', costView: false }).scene;
+        assert.equal(stageProgram(scene, ['normals', 'softShadow'], { penumbra: 'classic', costView: false }).scene, first);
+        assert.notEqual(stageProgram(scene, ['softShadow'], { penumbra: 'improved', costView: false }).scene, first);
     });
 
     test('pruning keeps each kept line under its own file and line number', () => {

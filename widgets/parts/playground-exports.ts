@@ -5,8 +5,8 @@ import type { FieldGrid } from '../../lib/playground/marching-cubes.ts';
 import { exportStl } from '../../lib/playground/stl-export.ts';
 import { exportShadertoy } from '../../lib/playground/shadertoy.ts';
 import { PLAYGROUND } from '../../lib/playground/schema.ts';
-import { marchDefines } from '../../lib/march-knobs.ts';
 import type { Vec3 } from '../../lib/vec.ts';
+import type { Stage } from '../../lib/render/stages.ts';
 import { element } from './figure.ts';
 import { type GridSampler, sampleGrid } from './playground-grid.ts';
 
@@ -20,12 +20,12 @@ export type Exportable = {
     extent: number;
 };
 
-type Exporter = GridSampler & { running: { source: string }; sliders: { uniforms: Record<string, number> }; eye: Vec3 };
+type Exporter = GridSampler & { running: { source: string }; sliders: { uniforms: Record<string, number> }; eye: Vec3; renderView: { stages: ReadonlySet<Stage> } };
 
 /** What the playground exports: the program drawn now, at the sliders and the camera as they are. */
 export function playgroundExports(widget: Exporter, workerUrl: URL): Exportable {
     return {
-        shadertoy: () => exportShadertoy(widget.running.source, { defines: marchDefines(PLAYGROUND.march), sliders: widget.sliders.uniforms, camera: { eye: widget.eye, target: [0, 0, 0] } }),
+        shadertoy: () => exportShadertoy(widget.running.source, { stages: widget.renderView.stages, sliders: widget.sliders.uniforms, camera: { eye: widget.eye, target: [0, 0, 0] } }),
         sampleGrid: (n, progress) => sampleGrid(widget, n, progress),
         grids: PLAYGROUND.stlGrids,
         extent: PLAYGROUND.stlExtent,

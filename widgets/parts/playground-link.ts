@@ -1,12 +1,13 @@
-// The playground's Copy link: the source, the reader's slider values and the camera, compressed
-// into the hash (#playground?code=…), or a plain word when the link would be too long; and the
-// link read back when the page opens with one. Compression is asynchronous, so the link is made
+// The playground's Copy link: the source, the reader's slider values, the camera and the renderer's
+// switches, compressed into the hash (#playground?code=…), or a plain word when the link would be
+// too long; and the link read back when the page opens with one. Compression is asynchronous, so the link is made
 // ahead after every change, and a click finds it ready and writes the address at once.
 import { type Decoded, type Encoded, type PlaygroundLink, decodeLink, encodeLink } from '../../lib/playground/permalink.ts';
 import { linkPayload } from './playground-store.ts';
+import { STAGES } from '../../lib/render/stages.ts';
 
 type Shares = {
-    state: { yaw: number; pitch: number; distance: number };
+    state: { yaw: number; pitch: number; distance: number; stepCost: boolean } & Record<(typeof STAGES)[number], boolean>;
     view: { editor: { value: string }; note(text: string): void };
     sliders: { uniforms: Record<string, number> };
 };
@@ -24,8 +25,9 @@ export class LinkMaker {
 
     /** Makes the link for what the reader sees now, unless it is made already. */
     refresh(): Promise<Encoded> {
-        const { yaw, pitch, distance } = this.widget.state;
-        const link: PlaygroundLink = { source: this.widget.view.editor.value, knobs: this.widget.sliders.uniforms, camera: { yaw, pitch, distance } };
+        const { state } = this.widget;
+        const switches = Object.fromEntries([...STAGES, 'stepCost' as const].map((name) => [name, state[name]]));
+        const link: PlaygroundLink = { source: this.widget.view.editor.value, knobs: this.widget.sliders.uniforms, camera: { yaw: state.yaw, pitch: state.pitch, distance: state.distance }, switches };
         const key = JSON.stringify(link);
         if (this.made?.key !== key) this.made = { key, encoded: encodeLink(link) };
         return this.made.encoded;

@@ -1,6 +1,7 @@
 // The playground's layout: the preset row, the editor with the library beside the picture and its
-// knobs, the field check's verdict, a note for what happened to the reader's code, and the
-// figure's action row with the playground's own Copy link and its exports.
+// knobs (the reader's sliders, the camera, the renderer's stage switches and the cost view's key),
+// the field check's verdict, a note for what happened to the reader's code, and the figure's action
+// row with the playground's own Copy link and its exports.
 import type { FieldVerdict } from '../../lib/playground/field-check.ts';
 import { PRESETS } from '../../lib/playground/presets.ts';
 import { type CodeEditor, mountCodeEditor } from './code-editor.ts';
@@ -9,6 +10,8 @@ import type { FigureParts } from './figure.ts';
 import { mountPalette } from './playground-palette.ts';
 import { type Exportable, mountExports } from './playground-exports.ts';
 import { playgroundStore } from './playground-store.ts';
+import { type StageSet, StageSwitches } from './stage-switches.ts';
+import { CostLegend } from './cost-legend.ts';
 
 export type PlaygroundView = {
     editor: CodeEditor;
@@ -20,6 +23,8 @@ export type PlaygroundView = {
     clearNote(): void;
     /** Shows the field check's verdict; null clears it while a new program waits for its check. */
     showCheck(verdict: FieldVerdict | null): void;
+    /** Shows the stages on, and the cost view's key while the cost view is on. */
+    showRenderer(stages: StageSet, costView: boolean, maxSteps: number): void;
 };
 
 export type ViewHandlers = {
@@ -27,6 +32,7 @@ export type ViewHandlers = {
     reset(source: string): void;
     rerun(): void;
     share(button: HTMLButtonElement): void;
+    stages(stages: StageSet): void;
     exports: Exportable;
 };
 
@@ -53,6 +59,8 @@ export function mountPlaygroundView(widget: { figure: HTMLElement; parts: Figure
     const slidersBox = element('div', 'playground-slider-box');
     const cameraBox = element('div', 'playground-camera');
     parts.knobs.append(slidersBox, cameraBox);
+    const switches = new StageSwitches(parts.knobs, handlers.stages);
+    const legend = new CostLegend(parts.knobs);
     const check = element('p', 'playground-check');
     check.setAttribute('aria-live', 'polite');
     const noteBox = element('div', 'playground-note');
@@ -97,6 +105,11 @@ export function mountPlaygroundView(widget: { figure: HTMLElement; parts: Figure
         showCheck(verdict) {
             check.textContent = verdict?.message ?? '';
             check.dataset.verdict = verdict?.kind ?? 'pending';
+        },
+        showRenderer(stages, costView, maxSteps) {
+            switches.show(stages);
+            legend.show(costView, maxSteps);
+            legend.root.hidden = !costView;
         },
     };
 }
