@@ -56,7 +56,7 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
         this.bindToggle('costView', row);
         this.legendBox = element('div', 'renderer-legend');
         this.parts.knobs.append(this.legendBox);
-        this.legend = new CostLegend(this.legendBox);
+        this.legend = new CostLegend(this.legendBox, 'evaluations per pixel');
         this.picker = new ProbePicker(this.parts.stage, () => [this.state.probeX, this.state.probeY], (probeX, probeY) => {
             this.governor.moved();
             this.set({ probeX, probeY });

@@ -10,7 +10,8 @@ export class CostLegend {
     private readonly costKey = element('div', 'cost-legend-scale');
     private readonly plainKey = element('p', 'cost-legend-key');
 
-    constructor(container: HTMLElement) {
+    /** `counted`: what the colour counts (a march's steps, or a whole renderer's evaluations of map()). */
+    constructor(container: HTMLElement, counted = 'steps per pixel') {
         this.bar.width = 256;
         this.bar.height = 1;
         this.bar.setAttribute('aria-hidden', 'true');
@@ -23,7 +24,7 @@ export class CostLegend {
             }
             context.putImageData(image, 0, 0);
         }
-        this.costKey.append(element('span', 'cost-legend-title', 'steps per pixel'), this.bar, this.ticks);
+        this.costKey.append(element('span', 'cost-legend-title', counted), this.bar, this.ticks);
         this.plainKey.append(
             swatch('swatch-hit'), 'hit ', swatch('swatch-miss'), 'miss (passed the far limit) ', swatch('swatch-out'), 'out of steps',
         );

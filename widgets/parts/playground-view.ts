@@ -60,7 +60,7 @@ export function mountPlaygroundView(widget: { figure: HTMLElement; parts: Figure
     const cameraBox = element('div', 'playground-camera');
     parts.knobs.append(slidersBox, cameraBox);
     const switches = new StageSwitches(parts.knobs, handlers.stages);
-    const legend = new CostLegend(parts.knobs);
+    const legend = new CostLegend(parts.knobs, 'evaluations per pixel');
     const check = element('p', 'playground-check');
     check.setAttribute('aria-live', 'polite');
     const noteBox = element('div', 'playground-note');
