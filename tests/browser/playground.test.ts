@@ -20,6 +20,7 @@ import { length, scale } from '../../lib/vec.ts';
 import { playgroundPixel } from '../../lib/playground/render.ts';
 import { STAGES, type Stage } from '../../lib/render/stages.ts';
 import { renderWidget } from '../helpers/widgets.ts';
+import { countCompiles } from '../helpers/compile-count.ts';
 
 const PAGE = 'levels/5-worlds.html';
 const FIG = 'figure[data-widget="playground"]';
@@ -143,19 +144,11 @@ forEachBackend('the playground', PAGE, (session) => {
         const slider = page.getByRole('slider', { name: /^size, your slider/ });
         assert.equal(await slider.count(), 1);
         assert.equal(disagreements(await gpuHits(page), twinHits(0.5)), 0);
-        await page.evaluate(() => {
-            const counter = window as unknown as { compiles: number };
-            counter.compiles = 0;
-            const compile = WebGL2RenderingContext.prototype.compileShader;
-            WebGL2RenderingContext.prototype.compileShader = function (shader) {
-                counter.compiles++;
-                compile.call(this, shader);
-            };
-        });
+        const compiles = await countCompiles(page);
         await slider.focus();
         await page.keyboard.press('End');
         assert.equal(disagreements(await gpuHits(page), twinHits(1.2)), 0);
-        assert.equal(await page.evaluate(() => (window as unknown as { compiles: number }).compiles), 0);
+        assert.equal(await compiles(), 0);
         assert.match(await page.locator(`${FIG} .playground-slider-box`).innerText(), /size = 1\.20/);
     });
 

@@ -17,6 +17,7 @@ import { type RenderKnobs, plainStageColor } from '../../lib/render/shading.ts';
 import { type Probe, probePixel } from '../../lib/render/probe.ts';
 import { HERO, heroMap, heroPixelRay } from '../../lib/scenes/hero.ts';
 import { MARCH_STATUS_BY_CODE, raymarch } from '../../lib/march.ts';
+import { countCompiles } from '../helpers/compile-count.ts';
 
 const PAGE = 'levels/4-light.html';
 const ALL = Object.fromEntries(STAGES.map((s) => [s, true]));
@@ -173,15 +174,7 @@ forEachBackend('the renderer', PAGE, (session) => {
         await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, softShadow: true });
         const frames = () => page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(done, 100)))));
         await frames();
-        await page.evaluate(() => {
-            const counter = window as unknown as { compiles: number };
-            counter.compiles = 0;
-            const compile = WebGL2RenderingContext.prototype.compileShader;
-            WebGL2RenderingContext.prototype.compileShader = function (shader) {
-                counter.compiles++;
-                compile.call(this, shader);
-            };
-        });
+        const compiles = await countCompiles(page);
         await page.locator('#renderer input[type=range]').first().focus();
         for (let i = 0; i < 3; i++) {
             await page.keyboard.press('ArrowRight');
@@ -190,7 +183,7 @@ forEachBackend('the renderer', PAGE, (session) => {
         await page.locator('#renderer .stage').focus();
         await page.keyboard.press('ArrowLeft');
         await frames();
-        assert.equal(await page.evaluate(() => (window as unknown as { compiles: number }).compiles), 0);
+        assert.equal(await compiles(), 0);
     });
 
     test('the probe follows a click, a finger and the arrow keys, and says what it found', async () => {
