@@ -50,3 +50,70 @@ export class FrameBudget {
         this.learnt = Math.min(GOVERNOR.maxScale, Math.max(GOVERNOR.minScale, next));
     }
 }
+
+/** A frame whose fence has not been seen signalled yet: when it was drawn and the scale it was drawn at. */
+type PendingFrame<F> = { fence: F; drawnAt: number; scale: number };
+/** A moving frame's own GPU time, in milliseconds, and the scale it was drawn at. */
+export type FrameTime = { ms: number; scale: number };
+
+export const FENCES = {
+    /** At most this many frames wait for their fences; a frame drawn beyond them pushes out the oldest. */
+    maxPending: 8,
+    /** A fence not seen signalled for this long (a lost context's never is) is given up, with every one after it. */
+    giveUpMs: 2000,
+};
+
+/**
+ * Turns GPU fences into each frame's own cost. A fence signals once every command before it is
+ * done, so a frame queued behind earlier ones would be charged their work too: its own time starts
+ * at the later of its draw and the previous fence's signal. Signals are seen by polling, and several
+ * may be seen at one poll (while the GPU's thread is busy the page cannot look): frames seen together
+ * share the time since the first of them could start. Generic in the fence, so it runs without a GPU.
+ */
+export class FenceClock<F> {
+    private pending: PendingFrame<F>[] = [];
+    private lastSignal = -Infinity;
+    /** False after frames went unseen (pushed out or given up): the next signal then only restarts the chain. */
+    private chained = true;
+
+    constructor(private readonly release: (fence: F) => void = () => {}) {}
+
+    /** How many frames wait for their fences. */
+    get waiting(): number {
+        return this.pending.length;
+    }
+
+    /** A frame was drawn at `drawnAt` and `fence` put after it. */
+    drawn(fence: F, drawnAt: number, scale: number): void {
+        if (this.pending.length >= FENCES.maxPending) this.drop(1);
+        this.pending.push({ fence, drawnAt, scale });
+    }
+
+    /** Looks at the fences at time `now`, oldest first (they signal in order), and returns the times of the frames now done. */
+    seen(signalled: (fence: F) => boolean, now: number): FrameTime[] {
+        let done = 0;
+        while (done < this.pending.length && signalled(this.pending[done].fence)) done++;
+        if (done === 0) {
+            if (this.pending.length > 0 && now - this.pending[0].drawnAt > FENCES.giveUpMs) this.drop(this.pending.length);
+            return [];
+        }
+        const frames = this.pending.splice(0, done);
+        for (const frame of frames) this.release(frame.fence);
+        const start = Math.max(frames[0].drawnAt, this.lastSignal);
+        const chained = this.chained;
+        this.lastSignal = now;
+        this.chained = true;
+        if (!chained) return [];
+        return frames.map((frame) => ({ ms: (now - start) / frames.length, scale: frame.scale }));
+    }
+
+    /** Forgets every waiting frame without releasing its fence (a lost context took them). */
+    clear(): void {
+        this.pending = [];
+    }
+
+    private drop(count: number): void {
+        for (const frame of this.pending.splice(0, count)) this.release(frame.fence);
+        this.chained = false;
+    }
+}

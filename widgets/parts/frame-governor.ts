@@ -1,24 +1,26 @@
-// Measures a moving widget's frames and tells lib/frame-governor.ts about them. A frame's cost is
-// the time from its draw call until the GPU fence after it signals. The browser paces animation
-// frames without waiting for the GPU, so the interval between frames does not show a software
-// rasterizer's cost, and llvmpipe's timer query reports a fraction of it (about 8 ms for a 70 ms
-// frame of the hero); a fence signals when the work is done, which is what the reader waits for.
+// Measures a moving widget's frames and tells lib/frame-governor.ts about them. Each frame drawn on
+// the canvas is followed by a GPU fence, and a frame's cost is its own GPU work, from the later of
+// its draw and the previous fence's signal to its own (lib/frame-governor.ts FenceClock). The
+// browser paces animation frames without waiting for the GPU, so the interval between frames does
+// not show a software rasterizer's cost, and llvmpipe's timer query reports a fraction of it (about
+// 8 ms for a 70 ms frame of the hero). A fence's state changes only between tasks, so while fences
+// wait a short timer looks at them: a signal is seen within a few milliseconds, not at the next
+// frame's draw, with no busy loop and no wait that would hold the page up.
 // When no motion has come for REST_MS the picture is at rest: one frame at full resolution follows
 // if the last one was drawn smaller.
-import { FrameBudget } from '../../lib/frame-governor.ts';
+import { FenceClock, FrameBudget } from '../../lib/frame-governor.ts';
 
 const REST_MS = 150;
-/** At most this many frames are timed at once; a frame drawn while they are all pending goes untimed. */
-const MAX_PENDING = 4;
-
-/** A frame being timed: its fence, when it was drawn and the scale it was drawn at. */
-type Pending = { fence: WebGLSync; drawnAt: number; scale: number };
+/** How often waiting fences are looked at; browsers stretch nested timers to 4 ms. */
+const POLL_MS = 2;
 
 export class FrameGovernor {
     private readonly budget = new FrameBudget();
     private restTimer: ReturnType<typeof setTimeout> | null = null;
+    private pollTimer: ReturnType<typeof setTimeout> | null = null;
     private drawnScale = 1;
-    private pending: Pending[] = [];
+    private gl: WebGL2RenderingContext | null = null;
+    private readonly clock = new FenceClock<WebGLSync>((fence) => this.gl?.deleteSync(fence));
 
     /** `redraw` schedules a frame (the widget's invalidate); `rested` runs each time the motion stops. */
     constructor(private readonly redraw: () => void, private readonly rested: () => void = () => {}) {}
@@ -31,7 +33,7 @@ export class FrameGovernor {
 
     /** On a new context (the first, or one after a loss): fences of a lost context are gone. */
     reset(): void {
-        this.pending = [];
+        this.clock.clear();
     }
 
     /** The picture moved (a drag, a key): frames are drawn at the learnt scale until it rests. */
@@ -43,24 +45,33 @@ export class FrameGovernor {
 
     /** Runs a frame's draw calls on the canvas and times them (the base calls it; offscreen renders go untimed). */
     timed(gl: WebGL2RenderingContext, draw: () => void): void {
-        this.collect(gl);
+        this.gl = gl;
+        this.collect();
         const drawnAt = performance.now();
         draw();
-        if (this.pending.length >= MAX_PENDING) return;
         const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
-        if (fence) this.pending.push({ fence, drawnAt, scale: this.drawnScale });
+        if (!fence) return;
+        this.clock.drawn(fence, drawnAt, this.drawnScale);
         gl.flush(); // a fence is only reached once the commands before it are on their way
+        this.poll();
+    }
+
+    /** Looks at the waiting fences again in a moment, as long as any wait. */
+    private poll(): void {
+        if (this.pollTimer !== null || this.clock.waiting === 0) return;
+        this.pollTimer = setTimeout(() => {
+            this.pollTimer = null;
+            this.collect();
+            this.poll();
+        }, POLL_MS);
     }
 
     /** Feeds the frame times that have come back, oldest first. */
-    private collect(gl: WebGL2RenderingContext): void {
-        while (this.pending.length > 0) {
-            const next = this.pending[0];
-            if (gl.getSyncParameter(next.fence, gl.SYNC_STATUS) !== gl.SIGNALED) return;
-            this.budget.measured(performance.now() - next.drawnAt, next.scale);
-            gl.deleteSync(next.fence);
-            this.pending.shift();
-        }
+    private collect(): void {
+        const gl = this.gl;
+        if (!gl) return;
+        const signalled = (fence: WebGLSync) => gl.getSyncParameter(fence, gl.SYNC_STATUS) === gl.SIGNALED;
+        for (const frame of this.clock.seen(signalled, performance.now())) this.budget.measured(frame.ms, frame.scale);
     }
 
     private rest(): void {
