@@ -9,10 +9,11 @@ export type UniformSnapshot = { name: string; type: number; value: number[] };
 export type BareRequest = { vertex: string; fragment: string; uniforms: UniformSnapshot[]; width: number; height: number; rect: { left: number; top: number; width: number; height: number } };
 export type FrameKind = 'input' | 'forced' | 'bare' | 'after-input' | 'after-forced';
 /** One timed frame: the input handler's ms (0 without input), the frame's ms (the handler's plus those
- * from its first animation-frame callback to the readback's return), and the ms up to the first draw call. */
-export type FrameSample = { handlerMs: number; frameMs: number; beforeDrawMs: number; drew: boolean };
+ * from its first animation-frame callback to the readback's return), the ms up to the first draw call,
+ * and whether the widget's drawing buffer had the bare canvas's size. */
+export type FrameSample = { handlerMs: number; frameMs: number; beforeDrawMs: number; drew: boolean; sameSize: boolean };
 
-type BenchWindow = Window & {
+export type BenchWindow = Window & {
     benchBare?: { gl: WebGL2RenderingContext; pixel: Uint8Array };
     benchKnob?: { figure: HTMLElement; redraw: () => void; input: HTMLInputElement | null; flip: boolean; drawAt: number };
     benchPress?: () => void;
@@ -159,6 +160,7 @@ export async function timedFrame(which: FrameKind): Promise<FrameSample> {
     const widgetDraws = which === 'input' || which === 'forced';
     return new Promise((resolve) => requestAnimationFrame(() => {
         let drawAt = knob.drawAt;
+        let sameSize = true;
         if (!widgetDraws) {
             drawAt = performance.now();
             bare.gl.drawArrays(bare.gl.TRIANGLES, 0, 3);
@@ -166,9 +168,10 @@ export async function timedFrame(which: FrameKind): Promise<FrameSample> {
         } else {
             const gl = knob.figure.querySelector('canvas')!.getContext('webgl2')!;
             gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, bare.pixel);
+            sameSize = gl.drawingBufferWidth === bare.gl.drawingBufferWidth && gl.drawingBufferHeight === bare.gl.drawingBufferHeight;
         }
         const end = performance.now();
         // A knob that did not make the widget draw would time an empty frame: the sample says so.
-        resolve({ handlerMs, frameMs: handlerMs + end - start, beforeDrawMs: handlerMs + (drawAt || end) - start, drew: drawAt > 0 });
+        resolve({ handlerMs, frameMs: handlerMs + end - start, beforeDrawMs: handlerMs + (drawAt || end) - start, drew: drawAt > 0, sameSize });
     }));
 }

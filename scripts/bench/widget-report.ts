@@ -1,6 +1,6 @@
 // The widget and hit-depth sections of bench/REPORT.md, and the widget target's verdict.
 import type { HitDepthRow } from './hit-depth.ts';
-import { BROKEN_BASELINE_RATIO, ROUNDS_PER_RUN, RUNS, SUSPECT_MOVES, type Spread, type WidgetRow } from './widgets.ts';
+import { BROKEN_BASELINE_RATIO, ROUNDS_PER_RUN, RUNS, SETTLE_FRAMES, SUSPECT_MOVES, type Spread, type WidgetRow } from './widgets.ts';
 
 const fixed = (x: number, digits = 2) => x.toFixed(digits);
 const pct = (x: number) => `${(100 * x).toFixed(1)} %`;
@@ -10,7 +10,7 @@ function table(header: string[], body: (string | number)[][]): string {
     return [`| ${header.join(' | ')} |`, `| ${header.map(() => '---').join(' | ')} |`, ...body.map((r) => `| ${r.join(' | ')} |`)].join('\n');
 }
 
-const broken = (widgets: WidgetRow[]) => widgets.filter((w) => w.ratio.median < BROKEN_BASELINE_RATIO || w.forcedRatio.median < BROKEN_BASELINE_RATIO);
+const broken = (widgets: WidgetRow[]) => widgets.filter((w) => w.ratio.median < BROKEN_BASELINE_RATIO || w.forcedRatio.median < BROKEN_BASELINE_RATIO || w.resized > 0);
 const over = (widgets: WidgetRow[]) => widgets.filter((w) => w.ratio.median > 1.1);
 
 /** The target row: every widget's frame after an input within 1.10× of its shader alone; a broken baseline is no result. */
@@ -19,7 +19,7 @@ export function widgetTarget(widgets: WidgetRow[]): string[] {
     const bad = broken(widgets);
     const measured = widgets.length === 0 ? 'no widgets found'
         : `${slow.length === 0 ? 'none over 1.10×' : slow.map((w) => `${w.widget} ${ratioCell(w.ratio)}, with no input ${fixed(w.forcedRatio.median)}×`).join(', ')}`
-            + `${bad.length > 0 ? `; broken baseline (below ${BROKEN_BASELINE_RATIO}×): ${bad.map((w) => w.widget).join(', ')}` : ''} (${widgets.length} widgets)`;
+            + `${bad.length > 0 ? `; broken baseline (below ${BROKEN_BASELINE_RATIO}×, or frames at another size than the bare canvas): ${bad.map((w) => w.widget).join(', ')}` : ''} (${widgets.length} widgets)`;
     const verdict = widgets.length === 0 || bad.length > 0 ? '**not measured** (broken baseline)' : slow.length === 0 ? 'met' : '**missed**';
     return ['every widget\'s frame after an input within 1.10× of its shader alone', measured, verdict];
 }
@@ -38,14 +38,16 @@ function overlayLines(widgets: WidgetRow[]): string {
 
 export function widgetSection(widgets: WidgetRow[]): string {
     if (widgets.length === 0) return 'No widgets were found.';
-    const rows = widgets.map((w) => [w.page, w.widget, `${w.width} × ${w.height}`, w.undrawn > 0 ? `${w.knob} (**${w.undrawn} frames drew nothing**)` : w.knob,
+    const notes = (w: WidgetRow) => [w.undrawn > 0 ? `**${w.undrawn} frames drew nothing**` : '', w.resized > 0 ? `**${w.resized} frames at another size than the bare canvas**` : ''].filter(Boolean);
+    const rows = widgets.map((w) => [w.page, w.widget, `${w.width} × ${w.height}${w.governedScale === null ? '' : ` (governed, scale ${fixed(w.governedScale)})`}`,
+        notes(w).length > 0 ? `${w.knob} (${notes(w).join(', ')})` : w.knob,
         fixed(w.inputMs), fixed(w.forcedMs), fixed(w.bareMs), fixed(w.afterInputMs), fixed(w.afterForcedMs), ratioCell(w.ratio), ratioCell(w.forcedRatio),
         fixed(w.handlerMs), fixed(w.beforeDrawMs), fixed(w.forcedLayoutMs, 3), fixed(w.cleanReadMs, 3), fixed(w.lookupMs, 3),
         `${(w.bytesPerFrame / 1024).toFixed(1)} KiB`, fixed(w.compileMs, 1), w.sourceLines, w.exhaustedShare === null ? '—' : pct(w.exhaustedShare)]);
     return `Every \`figure[data-widget]\` of the built pages, at its canvas size in a 1100 × 900 window. The baseline is a bare
 canvas added to the **same page**, on screen over the widget's canvas (so both run in the front tab and are composited
 alike), that replays the widget's composed program with the widget's uniform values at its drawing-buffer size
-(\`scripts/bench/in-page.ts\`). Every timed frame starts after two idle animation frames (the last frame's paint and
+(\`scripts/bench/in-page.ts\`), both read after one of the widget's own frames. Every timed frame starts after two idle animation frames (the last frame's paint and
 raster done) and runs from a marker animation-frame callback to a one-texel \`readPixels\` that waits for the GPU.
 
 - An **input** frame is the frame as the reader gets it: between two frames (in a task, as a reader's event comes) the bench
@@ -54,6 +56,11 @@ raster done) and runs from a marker animation-frame callback to a one-texel \`re
   else an arrow key on the canvas; the knob column names it), so the widget's own handler runs (state, readouts, overlays,
   scheduling); the next frame's callbacks then run in order (the marker, the widget's draw, the readback). Its ms are the
   handler's plus that frame's.
+- A **governed** widget (one with a frame governor, \`lib/frame-governor.ts\`) draws moving frames smaller, at a scale
+  it learns from their GPU time, and at rest one frame at full size. Before it is timed, its knob moves in ${SETTLE_FRAMES} animation
+  frames in a row, as a hand drags it, and the scale its governor settles at is then held for every frame, its rest held off
+  (\`scripts/bench/pin-governor.ts\`): the **size** column gives the buffer every frame of the row was drawn at, and that scale.
+  Each timed widget frame checks its buffer against the bare canvas's; a frame of another size would mark the row a broken baseline.
 - A **forced** frame is the widget's frame with no input (\`invalidate()\`): no handler, no readout changes, the same draw.
 - A **bare** frame is a draw of the replayed program and the same readback. **after input** is a bare frame timed in the
   frame after an input frame: what the readouts' and overlays' paint and raster, done after the input frame, and the

@@ -1,7 +1,8 @@
 // The benchmark's widget rows: every figure[data-widget] of the built pages, its whole frame as the
 // reader gets it (after a real input on a knob, overlays and readouts included), the same widget's
 // frame forced with no input, and a bare canvas in the same page replaying its program, uniforms
-// and buffer size (scripts/bench/in-page.ts), interleaved over repeated runs; what an input's paint
+// and buffer size (scripts/bench/in-page.ts), interleaved over repeated runs; a governed widget held
+// at the scale its governor settles at while the knob moves (scripts/bench/pin-governor.ts); what an input's paint
 // leaves to the next frame; the suspects of a slow frame and a 2D overlay's share, timed alone; its
 // compile-and-link time, composed source lines and, where its RAW_OUTPUT writes (t, steps, status), exhausted rays.
 import type { Browser, Locator, Page } from 'playwright-core';
@@ -9,6 +10,7 @@ import { openPage } from '../../tests/helpers/browser.ts';
 import fullscreenVertex from '../../shaders/common/fullscreen.vert';
 import { composeShader } from '../../lib/glsl/compose.ts';
 import { type BareRequest, type FrameKind, type FrameSample, type UniformSnapshot, installBare, installKnob, timedFrame } from './in-page.ts';
+import { pinGovernor } from './pin-governor.ts';
 import { type OverlayMode, setOverlayMode, timeSuspects } from './suspects.ts';
 import { allocatedBytes } from './allocations.ts';
 
@@ -19,6 +21,8 @@ export const ROUNDS_PER_RUN = 4;
 export const SUSPECT_MOVES = 8;
 /** A widget frame this much cheaper than its own shader alone means the baseline is broken, not the widget fast. */
 export const BROKEN_BASELINE_RATIO = 0.9;
+/** Knob moves in a row, one an animation frame, over which a governed widget's scale settles before it is held. */
+export const SETTLE_FRAMES = 30;
 const KINDS: FrameKind[] = ['input', 'forced', 'bare', 'after-input', 'after-forced'];
 
 /** A median over runs and the runs' lowest and highest. */
@@ -29,7 +33,8 @@ export type OverlayShare = Record<OverlayMode, { inputMs: number; afterMs: numbe
 const OVERLAY_MODES: OverlayMode[] = ['as-drawn', 'left-out', 'every-frame'];
 
 export type WidgetRow = {
-    page: string; widget: string; width: number; height: number; knob: string;
+    /** The drawing buffer every frame was timed at, and for a governed widget the scale its governor settled at and was held at. */
+    page: string; widget: string; width: number; height: number; governedScale: number | null; knob: string;
     /** Median frames of each kind, ms. */
     inputMs: number; forcedMs: number; bareMs: number; afterInputMs: number; afterForcedMs: number;
     /** The reader's frame over the bare frame, and the forced frame over the bare frame, per run. */
@@ -37,8 +42,8 @@ export type WidgetRow = {
     handlerMs: number; beforeDrawMs: number; forcedLayoutMs: number; cleanReadMs: number; lookupMs: number;
     /** JS heap bytes allocated per input frame beyond a bare frame's, from the sampling heap profiler. */
     bytesPerFrame: number;
-    /** Timed input or forced frames in which the widget made no draw call. */
-    undrawn: number;
+    /** Timed input or forced frames in which the widget made no draw call, or drew a buffer of another size than the bare canvas's. */
+    undrawn: number; resized: number;
     overlay: OverlayShare | null;
     compileMs: number; sourceLines: number;
     /** Share of out-of-steps rays in the RAW_OUTPUT readback, or null when the widget has none. */
@@ -49,17 +54,22 @@ export const median = (values: number[]) => [...values].sort((a, b) => a - b)[Ma
 
 type Prepared = { name: string; width: number; height: number; rect: BareRequest['rect']; fragment: string; uniforms: UniformSnapshot[]; exhaustedShare: number | null };
 
-/** Brings the widget on screen and reads what its bare canvas needs: size, source, uniform values. */
-async function prepareWidget(page: Page, figure: Locator): Promise<Prepared | null> {
+/** Brings the widget on screen and waits until it is ready; false for a figure that is no widget. */
+async function bringOnScreen(page: Page, figure: Locator): Promise<boolean> {
     // Off-screen widgets may have handed their context back to the page's budget: bring this one on screen.
     await figure.scrollIntoViewIfNeeded();
     await page.waitForFunction((node) => node?.getAttribute('data-state') === 'ready', await figure.elementHandle(), { timeout: 20_000 });
-    return figure.evaluate((node) => {
-        const widget = window.signedDistance.widgets.get(node as HTMLElement);
-        const canvas = node.querySelector('canvas');
-        if (!widget || !canvas) return null;
+    return figure.evaluate((node) => window.signedDistance.widgets.has(node as HTMLElement) && node.querySelector('canvas') !== null);
+}
+
+/** Reads what the bare canvas needs after one of the widget's own frames: its buffer size, source and uniform values. */
+function prepareWidget(figure: Locator): Promise<Prepared> {
+    return figure.evaluate(async (node) => {
+        const widget = window.signedDistance.widgets.get(node as HTMLElement)!;
+        const canvas = node.querySelector('canvas')!;
         const gl = canvas.getContext('webgl2')!;
-        widget.snapshot(() => undefined);
+        widget.invalidate(); // a frame as any other, at the scale the timed frames are drawn at
+        for (let i = 0; i < 2; i++) await new Promise((resolve) => requestAnimationFrame(resolve));
         const program = gl.getParameter(gl.CURRENT_PROGRAM) as WebGLProgram;
         const uniforms: UniformSnapshot[] = [];
         const count = gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS) as number;
@@ -68,9 +78,11 @@ async function prepareWidget(page: Page, figure: Locator): Promise<Prepared | nu
             const value = gl.getUniform(program, gl.getUniformLocation(program, info.name)!);
             uniforms.push({ name: info.name, type: info.type, value: typeof value === 'number' || typeof value === 'boolean' ? [Number(value)] : Array.from(value as ArrayLike<number>) });
         }
+        const [width, height] = [gl.drawingBufferWidth, gl.drawingBufferHeight];
         let exhaustedShare: number | null = null;
         try {
-            const raw = widget.renderPixels(gl.drawingBufferWidth, gl.drawingBufferHeight, { float: true, defines: { RAW_OUTPUT: true } }).data;
+            // At the canvas's full size, as a still is drawn.
+            const raw = widget.renderPixels(Math.round(canvas.clientWidth * devicePixelRatio), Math.round(canvas.clientHeight * devicePixelRatio), { float: true, defines: { RAW_OUTPUT: true } }).data;
             let marched = 0;
             let exhausted = 0;
             for (let i = 0; i < raw.length; i += 4) {
@@ -83,8 +95,8 @@ async function prepareWidget(page: Page, figure: Locator): Promise<Prepared | nu
         } catch {
             exhaustedShare = null; // the widget has no RAW_OUTPUT variant
         }
-        const { left, top, width, height } = canvas.getBoundingClientRect();
-        return { name: (node as HTMLElement).dataset.widget ?? '', width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, rect: { left, top, width, height }, fragment: widget.source?.source ?? '', uniforms, exhaustedShare };
+        const { left, top, width: cssWidth, height: cssHeight } = canvas.getBoundingClientRect();
+        return { name: (node as HTMLElement).dataset.widget ?? '', width, height, rect: { left, top, width: cssWidth, height: cssHeight }, fragment: widget.source?.source ?? '', uniforms, exhaustedShare };
     });
 }
 
@@ -141,21 +153,23 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
         const figures = page.locator('figure[data-widget]');
         for (let i = 0; i < (await figures.count()); i++) {
             const figure = figures.nth(i);
-            if (!(await prepareWidget(page, figure))) continue;
+            if (!(await bringOnScreen(page, figure))) continue;
             const knob = await figure.evaluate(installKnob as (node: Element) => string);
-            const widget = (await prepareWidget(page, figure))!;
+            const governedScale = await page.evaluate(pinGovernor, SETTLE_FRAMES);
+            const widget = await prepareWidget(figure);
             const compileMs = await page.evaluate(installBare, { vertex, fragment: widget.fragment, uniforms: widget.uniforms, width: widget.width, height: widget.height, rect: widget.rect });
             const { all, ratios, forcedRatios } = await interleavedRuns(page);
             const suspects = await page.evaluate(timeSuspects, SUSPECT_MOVES);
             const overlay = await overlayShare(page);
             const bytesPerFrame = Math.max(0, (await allocatedBytes(page, () => frame(page, 'input'), SUSPECT_MOVES)) - (await allocatedBytes(page, () => frame(page, 'bare'), SUSPECT_MOVES)));
             const row: WidgetRow = {
-                page: path, widget: widget.name, width: widget.width, height: widget.height, knob,
+                page: path, widget: widget.name, width: widget.width, height: widget.height, governedScale, knob,
                 inputMs: medianMs(all.input), forcedMs: medianMs(all.forced), bareMs: medianMs(all.bare), afterInputMs: medianMs(all['after-input']), afterForcedMs: medianMs(all['after-forced']),
                 ratio: spread(ratios), forcedRatio: spread(forcedRatios),
                 handlerMs: median(all.input.map((s) => s.handlerMs)), beforeDrawMs: median(all.input.map((s) => s.beforeDrawMs)),
                 forcedLayoutMs: median(suspects.forcedLayoutMs), cleanReadMs: median(suspects.cleanReadMs), lookupMs: median(suspects.lookupMs),
-                bytesPerFrame, undrawn: [...all.input, ...all.forced].filter((s) => !s.drew).length, overlay,
+                bytesPerFrame, undrawn: [...all.input, ...all.forced].filter((s) => !s.drew).length,
+                resized: [...all.input, ...all.forced].filter((s) => !s.sameSize).length, overlay,
                 compileMs, sourceLines: widget.fragment.split('\n').length - 1, exhaustedShare: widget.exhaustedShare,
             };
             rows.push(row);
