@@ -1,17 +1,18 @@
 // widgets/sphere-stepper.ts — Level 3, showpiece A: the reader aims a ray across a slice of the
 // blob and watches sphere tracing leap from safety circle to safety circle. The picture is the
-// GPU's; the circles and points come from the float64 twin's march (the GPU draws them, and its own
-// march's end point must match), the ray and its handles from the drawing layer above.
+// GPU's; the circles and points come from the float64 twin, whose end point the GPU's must match.
 import { FullscreenWidget } from './base/fullscreen-widget.ts';
 import { type MarchOptions, type MarchResult, raymarch } from '../lib/march.ts';
 import { MARCH_KEYS, marchDefines, marchOptionsOf } from '../lib/march-knobs.ts';
 import { fieldDefines, firstLightField, planeTilt, sliceField } from '../lib/scenes/blob.ts';
-import { STEPPER_SCHEMA, type PlaneRay, type Visit, rayDirection2, stepperColor, stepperPixelSize, stepperPoint, visitUniform } from '../lib/scenes/sphere-stepper.ts';
+import { MIN_GRADIENT, STEPPER_SCHEMA, type PlaneRay, rayDirection2, stepperPixelSize, stepperPoint } from '../lib/scenes/sphere-stepper.ts';
+import { gradientLength2 } from '../lib/analysis.ts';
+import { distanceColor } from '../lib/color.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/sphere-stepper.frag';
 import { addButton } from './parts/knobs.ts';
 import { type SharedRay, knobsOf, linkSets, sharedRayOf, viewOf } from './parts/shared-ray.ts';
-import { StepperOverlay } from './parts/stepper-overlay.ts';
+import { StepperOverlay, type Visit } from './parts/stepper-overlay.ts';
 import { ConvergencePlot } from './parts/convergence-plot.ts';
 import { element } from './parts/figure.ts';
 
@@ -128,19 +129,18 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
             u_planeOrigin: plane.origin, u_planeX: plane.axisX, u_planeY: plane.axisY,
             u_rayOrigin: [this.state.originX, this.state.originY], u_rayDir: rayDirection2(this.state.angle),
             u_showEnd: this.shown >= this.marched.visits.length ? 1 : 0,
-            u_visits: visitUniform(this.marched.visits.slice(0, this.shown)), u_shownVisits: this.shown, u_pixelRatio: devicePixelRatio,
         };
     }
 
-    /** Without WebGL2: the twin's picture of the slice and the steps shown, with the drawing layer over it as usual. */
+    /** Without WebGL2: the slice's distance picture from the twin, with the drawing layer over it as usual. */
     protected override stillColor(fragCoord: Vec2, resolution: Vec2) {
+        const q = stepperPoint(fragCoord, resolution);
         const pixel = stepperPixelSize(resolution);
-        const mark = stepperPixelSize([this.parts.stage.clientWidth, this.parts.stage.clientHeight]);
-        return stepperColor(this.field, stepperPoint(fragCoord, resolution), pixel, mark, this.planeRay, this.marched.visits.slice(0, this.shown));
+        return distanceColor(this.field(q), pixel * Math.max(gradientLength2(this.field, q, pixel), MIN_GRADIENT));
     }
 
     protected override drawOverlay(): void {
-        this.overlay.draw(this.planeRay);
+        this.overlay.draw(this.planeRay, this.marched.visits, this.shown);
     }
 
     private step(): void {

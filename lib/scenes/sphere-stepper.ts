@@ -1,10 +1,7 @@
-// Twin of shaders/scenes/sphere-stepper.frag: the window onto the slice plane, the stepper's ray
-// given in that plane's 2D coordinates, and its picture: the slice's distances and the safety circles.
+// Twin of shaders/scenes/sphere-stepper.frag: the window onto the slice plane, and the stepper's
+// ray given in that plane's 2D coordinates.
 import type { MarchOptions } from '../march.ts';
-import { type Vec2, along } from '../vec.ts';
-import { type Rgb, distanceColor } from '../color.ts';
-import { gradientLength2 } from '../analysis.ts';
-import { drawSafetyCircle } from '../draw.ts';
+import type { Vec2 } from '../vec.ts';
 import type { Schema } from '../state.ts';
 import { marchSchema } from '../march-knobs.ts';
 import { FIELD_CHOICE } from './blob.ts';
@@ -48,26 +45,6 @@ export const MIN_GRADIENT = 0.05;
 /** The plane units one canvas pixel spans. */
 export function stepperPixelSize(resolution: Vec2): number {
     return (2 * STEPPER.halfHeight) / Math.min(resolution[0], resolution[1]);
-}
-
-/** One evaluation of the march: where along the ray, and the safe radius the field gave there. */
-export type Visit = { t: number; d: number };
-
-/**
- * The shader's colour at plane point q, pixel plane units across (mark: one CSS pixel): the field's
- * distance picture under the safety circles of the steps shown so far, each at its point on the ray.
- */
-export function stepperColor(field: (q: Vec2) => number, q: Vec2, pixel: number, mark: number, ray: PlaneRay, shown: readonly Visit[]): Rgb {
-    let color = distanceColor(field(q), pixel * Math.max(gradientLength2(field, q, pixel), MIN_GRADIENT));
-    const direction = rayDirection2(ray.angle);
-    for (const { t, d } of shown) color = drawSafetyCircle(color, q, along(ray.origin, direction, t), Math.max(d, 0), mark, pixel);
-    return color;
-}
-
-/** The shown visits as the shader's u_visits: (t, d) pairs two to a vector, padded to whole vectors (at least one). */
-export function visitUniform(shown: readonly Visit[]): number[] {
-    const flat = shown.flatMap(({ t, d }) => [t, d]);
-    return flat.length % 4 === 0 && flat.length > 0 ? flat : [...flat, 0, 0, 0, 0].slice(0, flat.length + 4 - (flat.length % 4));
 }
 
 const { x, y } = STEPPER.originRange;

@@ -1,8 +1,7 @@
 #version 300 es
 // shaders/scenes/sphere-stepper.frag — widgets/sphere-stepper.ts (levels/3-march.html): Level 3's
-// scene cut by a slice plane, painted as a Level-1 distance picture, the safety circles of the steps
-// shown so far (from the twin's march), and the reader's ray marched by the library's 2D raymarch()
-// with its end point ringed. Twin: lib/scenes/sphere-stepper.ts.
+// scene cut by a slice plane, painted as a Level-1 distance picture, and the reader's ray marched
+// by the library's 2D raymarch() with its end point ringed. Twin: lib/scenes/sphere-stepper.ts.
 precision highp float;
 #include "../fields/blobFieldSwitched.glsl"
 
@@ -16,10 +15,6 @@ uniform vec2 u_rayOrigin;
 uniform vec2 u_rayDir;
 // 1 once the march is shown to its end: before that, the end ring would give the answer away.
 uniform float u_showEnd;
-// The steps shown so far, (t, d) pairs two to a vector, and how many; a CSS pixel in buffer pixels.
-uniform vec4 u_visits[(MAX_STEPS + 1) / 2];
-uniform int u_shownVisits;
-uniform float u_pixelRatio;
 out vec4 fragColor;
 
 const vec2 VIEW_CENTRE = vec2(-0.25, 0.0);
@@ -34,7 +29,6 @@ float map(vec2 q) {
 #include "../march/raymarch2.glsl"
 #include "../color/distanceColor.glsl"
 #include "../analysis/gradientLength2.glsl"
-#include "../draw/drawSafetyCircle.glsl"
 
 // Where the blend's necks flatten the field (|∇f| < 1), lines as thin in f would swell on screen:
 // scaling the pixel by |∇f| inks them at a constant width in f / |∇f|, about one pixel everywhere.
@@ -52,12 +46,6 @@ void main() {
     fragColor = vec4(map(q), m.t, float(m.steps), float(m.status));
 #else
     vec3 color = distanceColor(map(q), pixel * max(gradientLength2(q, pixel), MIN_GRADIENT));
-    for (int i = 0; i < MAX_STEPS; i++) {
-        if (i >= u_shownVisits) break;
-        vec4 pair = u_visits[i / 2];
-        vec2 visit = i % 2 == 0 ? pair.xy : pair.zw;
-        color = drawSafetyCircle(color, q, u_rayOrigin + visit.x * u_rayDir, max(visit.y, 0.0), u_pixelRatio * pixel, pixel);
-    }
     // The GPU's end point: a green ring the twin's yellow circles must end inside.
     float ring = abs(length(q - (u_rayOrigin + m.t * u_rayDir)) - 4.0 * pixel);
     color = mix(color, END_POINT, u_showEnd * (1.0 - smoothstep(0.6 * pixel, 1.6 * pixel, ring)));

@@ -6,7 +6,7 @@
 import { FLOAT32_RESOLUTION, type MarchOptions, type MarchResult } from '../../lib/march.ts';
 import { raymarchAutoRelaxed, raymarchOverRelaxed } from '../../lib/march-relaxed.ts';
 import type { Vec2 } from '../../lib/vec.ts';
-import type { Visit } from '../../lib/scenes/sphere-stepper.ts';
+import type { Visit } from './stepper-overlay.ts';
 import { element } from './figure.ts';
 import { type Slider, addSlider } from './knobs.ts';
 import { formatFixed } from '../../lib/format.ts';

@@ -1,10 +1,13 @@
-// The stepper's drawing layer over its WebGL picture: the ray and the handles the reader drags (the
-// ray's start and its aim) with pointer events, or moves with the keyboard. The picture under it
-// carries each step's safety circle.
+// The stepper's drawing layer over its WebGL picture: the ray, each step's yellow safety circle
+// and the point reached, drawn from the float64 twin; and the handles the reader drags (the ray's
+// start and its aim) with pointer events, or moves with the keyboard.
 import { type Vec2, add, scale, sub, wrapAngle } from '../../lib/vec.ts';
-import { type PlaneRay, rayDirection2, stepperCanvasPoint, stepperPoint } from '../../lib/scenes/sphere-stepper.ts';
+import { type PlaneRay, rayDirection2, stepperCanvasPoint, stepperPixelSize, stepperPoint } from '../../lib/scenes/sphere-stepper.ts';
 import { element } from './figure.ts';
 import { GRAB_RADIUS_CSS, arrowDirection, pointerOffset, sizeDrawingBuffer, startDrag } from './input.ts';
+
+/** One evaluation of the march: where along the ray, and the safe radius the field gave there. */
+export type Visit = { t: number; d: number };
 
 const AIM_LENGTH = 0.42; // plane units from the start to the aim handle
 const START_MARGIN_CSS = 10; // the start handle's radius and ring, kept inside the picture
@@ -21,7 +24,7 @@ export type OverlayInput = {
 export class StepperOverlay {
     readonly canvas = element('canvas', 'stepper-overlay');
     private dragging: 'origin' | 'aim' | null = null;
-    /** What the canvas holds: its size and the ray drawn on it. */
+    /** What the canvas holds: its size and the ray and visits drawn on it. */
     private shown: number[] = [];
 
     constructor(stage: HTMLElement, private readonly input: OverlayInput) {
@@ -40,16 +43,15 @@ export class StepperOverlay {
     }
 
     /**
-     * Draws the ray and its two handles; sizes itself to the stage at the device's pixel ratio. Only
-     * when what it shows changed: each redraw is rastered and composited again in the next frame.
-     * The safety circles are the GPU's (shaders/draw/drawSafetyCircle.glsl), drawn with the picture.
+     * Draws the ray and the first `shown` visits; sizes itself to the stage at the device's pixel ratio.
+     * Only when what it shows changed: each redraw is rastered and composited again in the next frame.
      */
-    draw(ray: PlaneRay): void {
+    draw(ray: PlaneRay, visits: readonly Visit[], shown: number): void {
         const ratio = sizeDrawingBuffer(this.canvas);
         const { width, height } = this.canvas;
         const size: Vec2 = [this.canvas.clientWidth, this.canvas.clientHeight];
-        const shows = [width, height, ratio, ...size, ...ray.origin, ray.angle];
-        if (shows.every((x, i) => x === this.shown[i])) return;
+        const shows = [width, height, ratio, ...size, ...ray.origin, ray.angle, ...visits.slice(0, shown).flatMap((v) => [v.t, v.d])];
+        if (shows.length === this.shown.length && shows.every((x, i) => x === this.shown[i])) return;
         const context = this.canvas.getContext('2d');
         if (!context) return;
         this.shown = shows;
@@ -57,6 +59,7 @@ export class StepperOverlay {
         context.clearRect(0, 0, width, height);
         context.setTransform(ratio, 0, 0, ratio, 0, 0);
         const toCanvas = (q: Vec2) => stepperCanvasPoint(q, size);
+        const perUnit = 1 / stepperPixelSize(size);
         const direction = rayDirection2(ray.angle);
         const start = toCanvas(ray.origin);
         const end = toCanvas(add(ray.origin, scale(direction, 20)));
@@ -67,6 +70,17 @@ export class StepperOverlay {
         line(context, start, end);
         context.setLineDash([]);
 
+        for (const visit of visits.slice(0, shown)) {
+            const centre = toCanvas(add(ray.origin, scale(direction, visit.t)));
+            const radius = Math.max(0, visit.d) * perUnit;
+            context.fillStyle = 'rgba(245, 213, 71, 0.10)';
+            context.strokeStyle = 'rgba(245, 213, 71, 0.95)';
+            context.beginPath();
+            context.arc(centre[0], centre[1], radius, 0, 2 * Math.PI);
+            context.fill();
+            context.stroke();
+            dot(context, centre, 3, '#f5d547', '#0e1117');
+        }
         const aim = toCanvas(add(ray.origin, scale(direction, AIM_LENGTH)));
         context.strokeStyle = '#ffffff';
         context.lineWidth = 2;
