@@ -18,6 +18,8 @@ const VIEW_APPROACH = 1.6; // plane units of the primary ray shown before its hi
 export class ProbeSlice {
     readonly canvas = element('canvas', 'probe-slice');
     private readonly field = element('canvas');
+    /** The view the field canvas holds: a knob that moves only the marches' numbers (k) paints it no more. */
+    private painted = '';
 
     constructor(container: HTMLElement) {
         this.canvas.setAttribute('role', 'img');
@@ -87,11 +89,14 @@ export class ProbeSlice {
     }
 
     private paintField(plane: ReturnType<typeof probePlane>, centre: Vec2, span: number, size: Vec2): void {
+        const view = JSON.stringify([plane, centre, span, size]);
+        if (view === this.painted) return;
         const scaleDown = Math.min(1, Math.sqrt(FIELD_PIXELS / (size[0] * size[1])));
         this.field.width = Math.max(1, Math.round(size[0] * scaleDown));
         this.field.height = Math.max(1, Math.round(size[1] * scaleDown));
         const context = this.field.getContext('2d');
         if (!context) return;
+        this.painted = view;
         const map = heroMap(HERO.stillTime);
         const unit = span / scaleDown; // plane units per field pixel
         paintPixels(context, this.field.width, this.field.height, ([x, y]) => {
