@@ -1,6 +1,8 @@
 // A widget's compiled programs, one per scene and set of defines (a knob that changes a define
 // compiles a new one), the fullscreen vertex shader beside each; the oldest goes past eight.
 // Keyed by the scene and its define lines, so a frame composes the whole source only on a miss.
+// A scene is known by identity: a widget that derives its scene (the renderer's stages pruned,
+// lib/render/stages.ts) must hand back the same object for the same switches, or every frame compiles.
 import { type ComposedShader, type Defines, composeShader, defineLines } from '../../lib/glsl/compose.ts';
 import type { LinkedShader } from '../../lib/glsl/link.ts';
 import { type Program, createProgram } from '../../lib/gl/program.ts';
