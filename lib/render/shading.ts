@@ -19,7 +19,7 @@ export type StageSurfaces = { albedo(p: Vec3): Rgb; mirrorShare(p: Vec3): number
  * (SHADOW_TMAX), where fog starts (FOG_START), and its surfaces for the materials and reflection stages. */
 export type StageScene = { map: Field3; march: MarchOptions; shadowTmax: number; fogStart: number; surfaces?: StageSurfaces };
 
-export const LIGHTS = {
+const LIGHTS = {
     sun: [1.0 * 2.6, 0.72 * 2.6, 0.45 * 2.6] as Rgb,
     sky: [0.30 * 0.55, 0.45 * 0.55, 0.80 * 0.55] as Rgb,
     bounce: [0.3, 0.2, 0.12] as Rgb,
@@ -77,7 +77,7 @@ function highlight(n: Vec3, rd: Vec3, l: Vec3): number {
 }
 
 /** light() in heroShading.glsl: the surface lit by the sun (shadowed), sky and bounce, in its own colour once materials are on. */
-export function stageLight(scene: StageScene, p: Vec3, n: Vec3, rd: Vec3, t: number, knobs: RenderKnobs, withShadows = true): Rgb {
+function stageLight(scene: StageScene, p: Vec3, n: Vec3, rd: Vec3, t: number, knobs: RenderKnobs, withShadows = true): Rgb {
     const stages = withNeeds(knobs.stages);
     const surfaces = stages.has('materials') ? scene.surfaces : undefined;
     const base: Rgb = surfaces ? surfaces.albedo(p) : [LIGHTS.grey, LIGHTS.grey, LIGHTS.grey];
