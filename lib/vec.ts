@@ -27,8 +27,9 @@ export function dot(a: Vec, b: Vec): number {
     return sum;
 }
 
+/** GLSL's length, the square root of the dot product (Math.hypot with a spread is several times slower). */
 export function length(a: Vec): number {
-    return Math.hypot(...a);
+    return Math.sqrt(dot(a, a));
 }
 
 export function normalize<V extends Vec>(a: V): V {

@@ -15,6 +15,7 @@ import scene from '../shaders/scenes/live-glyph.frag';
 import { element } from './parts/figure.ts';
 import { addReadout } from './parts/knobs.ts';
 import { ZoomPan } from './parts/zoom-pan.ts';
+import { clientSize } from './parts/input.ts';
 import { rasterizeLetter } from './parts/font-glyph.ts';
 
 const fixed1 = formatFixed(1);
@@ -77,7 +78,7 @@ export default class LiveGlyph extends FullscreenWidget<typeof LIVE_GLYPH_SCHEMA
         }
         this.labels[0].textContent = `bitmap ${size} × ${size}`;
         this.labels[1].textContent = `distance ${size} × ${size}`;
-        const texel = texelPixels(this.parts.canvas.clientHeight || this.parts.canvas.height, zoom, Number(size));
+        const texel = texelPixels(clientSize(this.parts.canvas)[1] || this.parts.canvas.height, zoom, Number(size));
         this.readout.textContent = `one texel spans ${fixed1(texel)} screen pixels · each texture ${Number(size) ** 2} bytes · ${describeEffect(effect)}`;
     }
 

@@ -10,6 +10,7 @@ import { mixRgb } from '../lib/color.ts';
 import { formatFixed } from '../lib/format.ts';
 import { marchDefines } from '../lib/march-knobs.ts';
 import type { Vec2 } from '../lib/vec.ts';
+import { clientSize } from './parts/input.ts';
 import scene from '../shaders/scenes/look-at-camera.frag';
 import { paintPixels } from './base/still.ts';
 import { addReadout } from './parts/knobs.ts';
@@ -74,7 +75,8 @@ export default class LookAtCamera extends GLWidget<typeof LOOK_AT_SCHEMA> {
             u_eye: orbitEye(this.orbit), u_target: LOOK.target, u_focal: this.state.focal, u_picked: this.picked,
         });
         gl.drawArrays(gl.TRIANGLES, 0, 3);
-        this.outside.draw(this.orbit, this.parts.canvas.clientWidth / Math.max(1, this.parts.canvas.clientHeight), this.picked);
+        const [width, height] = clientSize(this.parts.canvas);
+        this.outside.draw(this.orbit, width / Math.max(1, height), this.picked);
     }
 
     protected override hasFallback(): boolean {

@@ -162,8 +162,10 @@ export abstract class GLWidget<S extends Schema> {
             gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
             const drawFrame = () => this.draw(gl, program, { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight });
             if (this.governor) this.governor.timed(gl, drawFrame); else drawFrame();
-            this.parts.showError(null);
-            this.setStatus('ready');
+            if (this.figure.dataset.state !== 'ready') {
+                this.parts.showError(null);
+                this.setStatus('ready');
+            }
         } catch (error) {
             this.parts.showError(error instanceof Error ? error.message : String(error));
             this.setStatus('error');

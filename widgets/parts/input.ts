@@ -1,6 +1,6 @@
 // The reader's hands on a canvas, the same in every widget: which way an arrow key points, how
 // near a press must come to a handle to grab it, pointer capture for a drag, and a canvas's
-// drawing buffer sized to its CSS box at the device's pixel ratio.
+// drawing buffer sized to its CSS box at the device's pixel ratio, that box's size kept from a ResizeObserver.
 import type { Vec2 } from '../../lib/vec.ts';
 
 /** How close, in CSS pixels, a press must be to a handle to grab it rather than act where it lands. */
@@ -29,10 +29,30 @@ export function startDrag(target: HTMLElement, event: PointerEvent): void {
     target.setPointerCapture(event.pointerId);
 }
 
+// Each box's client size as its ResizeObserver last reported it. A frame drawn after a knob changed
+// the readouts would otherwise read clientWidth from a dirty layout and force the page's style and
+// layout pass before its draw call; kept here, that pass runs after the draw, beside the GPU's work.
+const clientSizes = new WeakMap<Element, Vec2>();
+const sizeObserver = new ResizeObserver((entries) => {
+    for (const { target } of entries) clientSizes.set(target, [target.clientWidth, target.clientHeight]);
+});
+
+/** The element's clientWidth and clientHeight: read from layout the first time, then kept up to date by a ResizeObserver. */
+export function clientSize(element: HTMLElement): Vec2 {
+    let size = clientSizes.get(element);
+    if (!size) {
+        size = [element.clientWidth, element.clientHeight];
+        clientSizes.set(element, size);
+        sizeObserver.observe(element);
+    }
+    return size;
+}
+
 /** The drawing buffer's size for the canvas's CSS size × devicePixelRatio × scale, never below one pixel. */
 export function drawingBufferSize(canvas: HTMLCanvasElement, scale = 1): Vec2 {
     const ratio = (window.devicePixelRatio || 1) * scale;
-    return [Math.max(1, Math.round(canvas.clientWidth * ratio)), Math.max(1, Math.round(canvas.clientHeight * ratio))];
+    const [width, height] = clientSize(canvas);
+    return [Math.max(1, Math.round(width * ratio)), Math.max(1, Math.round(height * ratio))];
 }
 
 /** Sets the drawing buffer to drawingBufferSize(canvas, scale); returns the pixel ratio used. */

@@ -37,14 +37,18 @@ export function addSlider(container: HTMLElement, spec: SliderSpec): Slider {
     label.append(text, input);
     container.append(label);
 
+    // Every knob shows the state again after any change: only what differs is written, so a knob
+    // that did not move leaves the page's layout alone.
     const show = (value: number) => {
         const shown = `${spec.label} = ${spec.format(value)}`;
+        if (text.textContent === shown) return;
         text.textContent = shown;
         input.setAttribute('aria-valuetext', shown);
     };
     const set = (value: number) => {
         const safe = clamp(value, spec.min, spec.max);
-        input.value = String(toInput(safe));
+        const position = String(toInput(safe));
+        if (input.value !== position) input.value = position;
         show(safe);
     };
     input.addEventListener('input', () => {

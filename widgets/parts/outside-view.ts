@@ -6,6 +6,7 @@ import { frustum, project, projectedRadius, rayEnd, sceneLines, sparseGrid } fro
 import type { Vec2, Vec3 } from '../../lib/vec.ts';
 import { along } from '../../lib/vec.ts';
 import { element } from './figure.ts';
+import { drawingBufferSize } from './input.ts';
 
 const INK = { scene: 'rgba(200, 210, 225, 0.35)', sphere: 'rgba(242, 150, 90, 0.9)', sphereFill: 'rgba(242, 150, 90, 0.3)', box: 'rgba(110, 165, 240, 0.9)',
     camera: '#ffffff', ray: 'rgba(120, 220, 160, 0.55)', picked: '#7dffa8', spheres: 'rgba(125, 255, 168, 0.4)', faintSpheres: 'rgba(120, 220, 160, 0.07)', label: 'rgba(200, 210, 225, 0.7)' };
@@ -28,7 +29,7 @@ export class OutsideView {
         const c = this.context;
         if (!c) return;
         const ratio = window.devicePixelRatio || 1;
-        const [width, height] = [Math.max(1, Math.round(this.canvas.clientWidth * ratio)), Math.max(1, Math.round(this.canvas.clientHeight * ratio))];
+        const [width, height] = drawingBufferSize(this.canvas);
         if (this.canvas.width !== width || this.canvas.height !== height) [this.canvas.width, this.canvas.height] = [width, height];
         const unit = Math.min(width, height) / 2;
         const toCanvas = (p: Vec3): [number, number] | null => {

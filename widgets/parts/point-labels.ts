@@ -3,6 +3,7 @@
 import { planeToPointer } from '../../lib/plane.ts';
 import type { Vec2 } from '../../lib/vec.ts';
 import { element } from './figure.ts';
+import { clientSize } from './input.ts';
 
 export class PointLabels {
     private readonly labels: HTMLElement[];
@@ -18,7 +19,7 @@ export class PointLabels {
 
     /** Puts each name just above and right of its point, in percent of the stage so a resize keeps it there. */
     place(points: readonly Vec2[]): void {
-        const size: Vec2 = [this.stage.clientWidth, this.stage.clientHeight];
+        const size = clientSize(this.stage);
         if (size[0] === 0 || size[1] === 0) return;
         points.forEach((point, i) => {
             const [x, y] = planeToPointer(point, size, this.halfHeight);

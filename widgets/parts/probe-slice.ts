@@ -8,6 +8,7 @@ import { HERO, heroMap } from '../../lib/scenes/hero.ts';
 import { planeCoordinates, planePoint } from '../../lib/scenes/blob.ts';
 import { type Vec2, add, along, scale } from '../../lib/vec.ts';
 import { element } from './figure.ts';
+import { clientSize } from './input.ts';
 import { paintPixels } from '../base/still.ts';
 
 const FIELD_PIXELS = 14_000; // the painted field, scaled up: enough to read the shapes
@@ -28,7 +29,8 @@ export class ProbeSlice {
 
     draw(probe: Probe, k: number): void {
         const ratio = window.devicePixelRatio || 1;
-        const size: Vec2 = [Math.max(1, this.canvas.clientWidth), Math.max(1, this.canvas.clientHeight)];
+        const [width, height] = clientSize(this.canvas);
+        const size: Vec2 = [Math.max(1, width), Math.max(1, height)];
         this.canvas.width = Math.round(size[0] * ratio);
         this.canvas.height = Math.round(size[1] * ratio);
         const context = this.canvas.getContext('2d');

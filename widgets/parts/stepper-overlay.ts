@@ -4,7 +4,7 @@
 import { type Vec2, add, scale, sub, wrapAngle } from '../../lib/vec.ts';
 import { type PlaneRay, rayDirection2, stepperCanvasPoint, stepperPixelSize, stepperPoint } from '../../lib/scenes/sphere-stepper.ts';
 import { element } from './figure.ts';
-import { GRAB_RADIUS_CSS, arrowDirection, pointerOffset, sizeDrawingBuffer, startDrag } from './input.ts';
+import { GRAB_RADIUS_CSS, arrowDirection, clientSize, pointerOffset, sizeDrawingBuffer, startDrag } from './input.ts';
 
 /** One evaluation of the march: where along the ray, and the safe radius the field gave there. */
 export type Visit = { t: number; d: number };
@@ -49,7 +49,7 @@ export class StepperOverlay {
     draw(ray: PlaneRay, visits: readonly Visit[], shown: number): void {
         const ratio = sizeDrawingBuffer(this.canvas);
         const { width, height } = this.canvas;
-        const size: Vec2 = [this.canvas.clientWidth, this.canvas.clientHeight];
+        const size = clientSize(this.canvas);
         const shows = [width, height, ratio, ...size, ...ray.origin, ray.angle, ...visits.slice(0, shown).flatMap((v) => [v.t, v.d])];
         if (shows.length === this.shown.length && shows.every((x, i) => x === this.shown[i])) return;
         const context = this.canvas.getContext('2d');
@@ -91,7 +91,7 @@ export class StepperOverlay {
 
     /** The ray with its start moved inside what the canvas shows at its aspect now, so touch can always grab it again. */
     private keepVisible(ray: PlaneRay): PlaneRay {
-        const size: Vec2 = [this.canvas.clientWidth, this.canvas.clientHeight];
+        const size = clientSize(this.canvas);
         if (size[0] <= 2 * START_MARGIN_CSS || size[1] <= 2 * START_MARGIN_CSS) return ray;
         const low = stepperPoint([START_MARGIN_CSS, START_MARGIN_CSS], size);
         const high = stepperPoint([size[0] - START_MARGIN_CSS, size[1] - START_MARGIN_CSS], size);
