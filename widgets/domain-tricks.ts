@@ -7,6 +7,7 @@ import { formatFixed } from '../lib/format.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/domain-tricks.frag';
 import { type Slider, addReadout } from './parts/knobs.ts';
+import { element } from './parts/figure.ts';
 
 const fixed2 = formatFixed(2);
 
@@ -17,6 +18,9 @@ export default class DomainTricks extends FullscreenWidget<typeof DOMAIN_SCHEMA>
     private readonly divide: HTMLInputElement;
     private readonly formula: HTMLOutputElement;
     private readonly honesty: HTMLOutputElement;
+    private readonly verdictText: HTMLSpanElement;
+    private readonly measuredText: HTMLSpanElement;
+    private measured: object | null = null; // the state the largest |∇f| was last measured for
 
     constructor(figure: HTMLElement) {
         super(figure, scene, DOMAIN_SCHEMA);
@@ -28,6 +32,9 @@ export default class DomainTricks extends FullscreenWidget<typeof DOMAIN_SCHEMA>
         this.bindToggle('gradientView');
         this.formula = addReadout(this.parts.knobs, 'the field');
         this.honesty = addReadout(this.parts.knobs, 'what the trick does to the Lipschitz promise');
+        this.verdictText = element('span');
+        this.measuredText = element('span');
+        this.honesty.append(this.verdictText, this.measuredText);
     }
 
     protected override stateChanged(): void {
@@ -37,7 +44,17 @@ export default class DomainTricks extends FullscreenWidget<typeof DOMAIN_SCHEMA>
         this.amplitude.input.parentElement!.hidden = s.trick !== 'wave';
         this.divide.parentElement!.hidden = s.trick !== 'wave';
         this.formula.textContent = this.describeField();
-        this.honesty.textContent = `${this.verdict()} · largest |∇f| on screen ≈ ${fixed2(largestGradient(s))}`;
+        this.verdictText.textContent = this.verdict();
+    }
+
+    /**
+     * The largest |∇f| is measured by the twin over 13,000 points: in the frame, once the pass is on
+     * its way to the GPU, so the measuring and the drawing overlap and both show in the same frame.
+     */
+    protected override drawOverlay(): void {
+        if (this.measured === this.state) return;
+        this.measured = this.state;
+        this.measuredText.textContent = ` · largest |∇f| on screen ≈ ${fixed2(largestGradient(this.state))}`;
     }
 
     private describeField(): string {

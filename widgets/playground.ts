@@ -103,10 +103,10 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         this.invalidate();
     }
 
-    /** After every change the reader makes: the link for it is made ahead of a click. */
+    /** After every change the reader makes: the link for it is made ahead of a click, once the changes pause. */
     protected override stateChanged(): void {
         this.view.showRenderer(this.state, this.state.stepCost, PLAYGROUND.march.maxSteps);
-        void this.links.refresh();
+        this.links.refreshSoon();
     }
 
     protected override programSpec(): ProgramSpec { return stagedProgram(this.running.linked, this.renderView); }

@@ -2,7 +2,8 @@
 // (the distance still to cover, at most) against the evaluation number on a log scale, as an SVG
 // built with DOM calls: the library's march (ω = 1) beside the same ray over-relaxed with the
 // overlap fall-back (Keinert et al. 2014, ω on a slider) and automatically relaxed (Bán & Valasek
-// 2023). The dashed line is the hit threshold ε·t.
+// 2023). The dashed line is the hit threshold ε·t. Inside a closed box it waits: the plot is built
+// when the box opens (or the page is printed), not on every move of the stepper's ray.
 import { FLOAT32_RESOLUTION, type MarchOptions, type MarchResult } from '../../lib/march.ts';
 import { raymarchAutoRelaxed, raymarchOverRelaxed } from '../../lib/march-relaxed.ts';
 import type { Vec2 } from '../../lib/vec.ts';
@@ -30,6 +31,8 @@ export class ConvergencePlot {
     private readonly omegaSlider: Slider;
     private omega = OMEGA_RANGE.default;
     private ray: PlotRay | null = null;
+    private stale = false;
+    private readonly box: HTMLDetailsElement | null;
 
     constructor(host: HTMLElement) {
         this.svg.setAttribute('viewBox', `0 0 ${WIDTH} ${HEIGHT}`);
@@ -46,11 +49,25 @@ export class ConvergencePlot {
             },
         });
         host.append(this.svg, knobs, this.caption);
+        this.box = host.closest('details');
+        this.box?.addEventListener('toggle', () => this.box!.open && this.catchUp());
+        window.addEventListener('beforeprint', () => this.catchUp());
     }
 
-    /** Marches the stepper's ray the two relaxed ways and plots all three. */
+    /** Marches the stepper's ray the two relaxed ways and plots all three (once its box is open). */
     showRay(ray: PlotRay): void {
         this.ray = ray;
+        this.stale = this.box !== null && !this.box.open;
+        if (!this.stale) this.plot(ray);
+    }
+
+    private catchUp(): void {
+        if (!this.stale || !this.ray) return;
+        this.stale = false;
+        this.plot(this.ray);
+    }
+
+    private plot(ray: PlotRay): void {
         this.omegaSlider.set(this.omega);
         const relaxedVisits: Visit[] = [];
         const relaxed = raymarchOverRelaxed(ray.map, ray.ro, ray.rd, { ...ray.options, omega: this.omega }, (t, d) => relaxedVisits.push({ t, d }));

@@ -2,7 +2,7 @@
 // with a ring over the picture marking the pixel (SVG, placed by attributes: the page's CSP allows no inline style).
 import type { Vec2 } from '../../lib/vec.ts';
 import { roundScreen } from './renderer-state.ts';
-import { SHIFT_FACTOR, arrowDirection, startDrag } from './input.ts';
+import { SHIFT_FACTOR, arrowDirection, clientSize, startDrag } from './input.ts';
 
 const SVG = 'http://www.w3.org/2000/svg';
 
@@ -45,8 +45,8 @@ export class ProbePicker {
     }
 
     private size(): Vec2 {
-        const box = this.stage.getBoundingClientRect();
-        return [box.width || 2, box.height || 1];
+        const [width, height] = clientSize(this.stage);
+        return [width || 2, height || 1];
     }
 
     private pickAt(event: PointerEvent): void {
