@@ -33,9 +33,7 @@ export function startDrag(target: HTMLElement, event: PointerEvent): void {
 // the readouts would otherwise read clientWidth from a dirty layout and force the page's style and
 // layout pass before its draw call; kept here, that pass runs after the draw, beside the GPU's work.
 const clientSizes = new WeakMap<Element, Vec2>();
-const sizeObserver = new ResizeObserver((entries) => {
-    for (const { target } of entries) clientSizes.set(target, [target.clientWidth, target.clientHeight]);
-});
+let sizeObserver: ResizeObserver | null = null; // made on first use: this module is also imported outside a page
 
 /** The element's clientWidth and clientHeight: read from layout the first time, then kept up to date by a ResizeObserver. */
 export function clientSize(element: HTMLElement): Vec2 {
@@ -43,6 +41,9 @@ export function clientSize(element: HTMLElement): Vec2 {
     if (!size) {
         size = [element.clientWidth, element.clientHeight];
         clientSizes.set(element, size);
+        sizeObserver ??= new ResizeObserver((entries) => {
+            for (const { target } of entries) clientSizes.set(target, [target.clientWidth, target.clientHeight]);
+        });
         sizeObserver.observe(element);
     }
     return size;
