@@ -131,8 +131,8 @@ export function installKnob(figure: HTMLElement): string {
 /**
  * One timed frame of this kind. A reader's input arrives in a task between frames: the knob moves
  * there (its handler timed), after a marker animation-frame callback was registered, so in the next
- * frame the marker starts the clock, the widget draws (its forced layout included), and a callback
- * registered after the handler reads one texel back. 'forced' asks the widget for a frame with no
+ * frame the marker starts the clock, the widget draws, and a callback registered after the
+ * handler reads one texel back. 'forced' asks the widget for a frame with no
  * input; 'bare' draws the bare canvas instead; 'after-input' and 'after-forced' move the knob (or
  * not), let the widget draw, and time a bare frame in the frame after.
  */

@@ -12,14 +12,14 @@ type SuspectWindow = Window & {
  * style and layout) against reading it again (clean), and the frame's program lookup (find the
  * program for the current defines in the cache, bind it), over `count` knob moves.
  */
-export function timeSuspects(count: number): Promise<{ forcedLayoutMs: number[]; cleanReadMs: number[]; lookupMs: number[] }> {
+export function timeSuspects(count: number): Promise<{ readoutLayoutMs: number[]; cleanReadMs: number[]; lookupMs: number[] }> {
     const w = window as SuspectWindow;
     const figure = w.benchKnob!.figure;
     const canvas = figure.querySelector('canvas')!;
     const gl = canvas.getContext('webgl2')!;
     // programSpec and useProgram are the frame's own (protected and private in TypeScript).
     const widget = window.signedDistance.widgets.get(figure) as unknown as { programSpec(): { defines: unknown }; useProgram(gl: WebGL2RenderingContext, defines: unknown, shownInPanel: boolean): void };
-    const result = { forcedLayoutMs: [] as number[], cleanReadMs: [] as number[], lookupMs: [] as number[] };
+    const result = { readoutLayoutMs: [] as number[], cleanReadMs: [] as number[], lookupMs: [] as number[] };
     return new Promise((resolve) => {
         const next = () => requestAnimationFrame(() => {
             w.benchPress!();
@@ -30,7 +30,7 @@ export function timeSuspects(count: number): Promise<{ forcedLayoutMs: number[];
             const c = performance.now();
             widget.useProgram(gl, widget.programSpec().defines, false);
             const d = performance.now();
-            result.forcedLayoutMs.push(b - a);
+            result.readoutLayoutMs.push(b - a);
             result.cleanReadMs.push(c - b);
             result.lookupMs.push(d - c);
             if (result.lookupMs.length < count) requestAnimationFrame(next); else requestAnimationFrame(() => resolve(result));

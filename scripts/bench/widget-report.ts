@@ -42,7 +42,7 @@ export function widgetSection(widgets: WidgetRow[]): string {
     const rows = widgets.map((w) => [w.page, w.widget, `${w.width} × ${w.height}${w.governedScale === null ? '' : ` (governed, scale ${fixed(w.governedScale)})`}`,
         notes(w).length > 0 ? `${w.knob} (${notes(w).join(', ')})` : w.knob,
         fixed(w.inputMs), fixed(w.forcedMs), fixed(w.bareMs), fixed(w.afterInputMs), fixed(w.afterForcedMs), ratioCell(w.ratio), ratioCell(w.forcedRatio),
-        fixed(w.handlerMs), fixed(w.beforeDrawMs), fixed(w.forcedLayoutMs, 3), fixed(w.cleanReadMs, 3), fixed(w.lookupMs, 3),
+        fixed(w.handlerMs), fixed(w.beforeDrawMs), fixed(w.readoutLayoutMs, 3), fixed(w.cleanReadMs, 3), fixed(w.lookupMs, 3),
         `${(w.bytesPerFrame / 1024).toFixed(1)} KiB`, fixed(w.compileMs, 1), w.sourceLines, w.exhaustedShare === null ? '—' : pct(w.exhaustedShare)]);
     return `Every \`figure[data-widget]\` of the built pages, at its canvas size in a 1100 × 900 window. The baseline is a bare
 canvas added to the **same page**, on screen over the widget's canvas (so both run in the front tab and are composited
@@ -70,14 +70,16 @@ raster done) and runs from a marker animation-frame callback to a one-texel \`re
   frame, the median ratio over the runs and the runs' spread. A ratio below ${BROKEN_BASELINE_RATIO}× cannot be a result (a widget
   cannot draw its own shader faster than the shader alone): it is reported as a **broken baseline**.
 - **handler ms** is the knob's input handler; **before draw** is the handler plus the frame's JS up to its first draw call.
-- The suspects, each timed alone over ${SUSPECT_MOVES} knob moves: **forced layout** is reading the canvas's \`clientWidth\` right after
-  the handler changed the readouts (what the frame's size check, \`sizeDrawingBuffer\` in \`widgets/parts/input.ts\`, pays when
-  it reads the canvas's size from layout), against **clean read**, the same read again; **lookup** is the frame's program lookup (\`useProgram\`:
+- The suspects, each timed alone over ${SUSPECT_MOVES} knob moves: **readout layout** is reading the canvas's \`clientWidth\` right after
+  the handler changed the readouts, which forces the style and layout pass their new text needs, against **clean read**, the
+  same read again. No frame pays it before its draw call: the frame's size check (\`sizeDrawingBuffer\` in \`widgets/parts/input.ts\`)
+  reads the size a ResizeObserver keeps, so the browser runs that pass after the frame's callbacks, while the GPU draws,
+  and the readback that ends a timed frame comes before it: it is in neither **input** nor **after input**, and is given here. **lookup** is the frame's program lookup (\`useProgram\`:
   the cache keyed by scene and defines, the program bound). **alloc / frame** is the JS heap an input frame allocates beyond
   a bare frame's (V8's sampling heap profiler, 256-byte interval, collected objects included, over ${SUSPECT_MOVES} frames each).
 - Compile + link is one compile of the composed source with a unique comment appended, so no program cache answers.
 
-${table(['page', 'widget', 'size', 'knob', 'input ms', 'forced ms', 'bare ms', 'after input ms', 'after forced ms', 'ratio (runs)', 'no input (runs)', 'handler ms', 'before draw ms', 'forced layout ms', 'clean read ms', 'lookup ms', 'alloc / frame', 'compile + link ms', 'composed lines', 'exhausted rays (RAW_OUTPUT)'], rows)}${overlayLines(widgets)}`;
+${table(['page', 'widget', 'size', 'knob', 'input ms', 'forced ms', 'bare ms', 'after input ms', 'after forced ms', 'ratio (runs)', 'no input (runs)', 'handler ms', 'before draw ms', 'readout layout ms', 'clean read ms', 'lookup ms', 'alloc / frame', 'compile + link ms', 'composed lines', 'exhausted rays (RAW_OUTPUT)'], rows)}${overlayLines(widgets)}`;
 }
 
 export function hitDepthSection(rows: HitDepthRow[]): string {

@@ -39,7 +39,7 @@ export type WidgetRow = {
     inputMs: number; forcedMs: number; bareMs: number; afterInputMs: number; afterForcedMs: number;
     /** The reader's frame over the bare frame, and the forced frame over the bare frame, per run. */
     ratio: Spread; forcedRatio: Spread;
-    handlerMs: number; beforeDrawMs: number; forcedLayoutMs: number; cleanReadMs: number; lookupMs: number;
+    handlerMs: number; beforeDrawMs: number; readoutLayoutMs: number; cleanReadMs: number; lookupMs: number;
     /** JS heap bytes allocated per input frame beyond a bare frame's, from the sampling heap profiler. */
     bytesPerFrame: number;
     /** Timed input or forced frames in which the widget made no draw call, or drew a buffer of another size than the bare canvas's. */
@@ -167,7 +167,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
                 inputMs: medianMs(all.input), forcedMs: medianMs(all.forced), bareMs: medianMs(all.bare), afterInputMs: medianMs(all['after-input']), afterForcedMs: medianMs(all['after-forced']),
                 ratio: spread(ratios), forcedRatio: spread(forcedRatios),
                 handlerMs: median(all.input.map((s) => s.handlerMs)), beforeDrawMs: median(all.input.map((s) => s.beforeDrawMs)),
-                forcedLayoutMs: median(suspects.forcedLayoutMs), cleanReadMs: median(suspects.cleanReadMs), lookupMs: median(suspects.lookupMs),
+                readoutLayoutMs: median(suspects.readoutLayoutMs), cleanReadMs: median(suspects.cleanReadMs), lookupMs: median(suspects.lookupMs),
                 bytesPerFrame, undrawn: [...all.input, ...all.forced].filter((s) => !s.drew).length,
                 resized: [...all.input, ...all.forced].filter((s) => !s.sameSize).length, overlay,
                 compileMs, sourceLines: widget.fragment.split('\n').length - 1, exhaustedShare: widget.exhaustedShare,
