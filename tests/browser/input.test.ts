@@ -4,7 +4,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
-import { openPage, waitForWidgets } from '../helpers/browser.ts';
+import { openPage, reopen, waitForWidget, waitForWidgets } from '../helpers/browser.ts';
 import { describeWithSite } from '../helpers/suite.ts';
 import { PAGES, widgetsOn } from '../helpers/pages.ts';
 
@@ -53,6 +53,8 @@ describeWithSite('reader input on llvmpipe', 'llvmpipe', (session) => {
         test(`${path}: each widget's state round-trips through its permalink`, async () => {
             const { page } = await openPage(session.browser, session.site.url + path);
             await waitForWidgets(page);
+            // One more page opens each link in turn, afresh: a widget reads its permalink only at load.
+            const shared = await session.browser.newPage({ viewport: { width: 1100, height: 900 } });
             for (const [index, name] of widgetsOn(path).entries()) {
                 const figure = page.locator('figure[data-widget]').nth(index);
                 const slider = figure.locator('input[type="range"]').first();
@@ -64,33 +66,35 @@ describeWithSite('reader input on llvmpipe', 'llvmpipe', (session) => {
                 await figure.getByRole('button', { name: 'Copy link' }).click();
                 const url = page.url();
                 assert.match(url, new RegExp(`#${name}`));
+                // A permalink addresses only the first figure of its kind on the page.
+                if (widgetsOn(path).indexOf(name) !== index) continue;
                 const state = await figure.evaluate((f) => JSON.stringify(window.signedDistance.widgets.get(f as HTMLElement)!.state));
-                const shared = await session.browser.newPage({ viewport: { width: 1100, height: 900 } });
-                await shared.goto(url);
-                await waitForWidgets(shared);
+                await reopen(shared, url);
+                await waitForWidget(shared, index);
                 const reopened = await shared.locator('figure[data-widget]').nth(index).evaluate((f) => JSON.stringify(window.signedDistance.widgets.get(f as HTMLElement)!.state));
-                if (widgetsOn(path).indexOf(name) === index) assert.equal(reopened, state, `${name}: permalink lost the state`);
-                await shared.close();
+                assert.equal(reopened, state, `${name}: permalink lost the state`);
             }
+            await shared.close();
             await page.close();
         });
 
         test(`${path}: garbage, NaN, huge numbers and markup in the URL fall back to defaults`, async () => {
             const [first] = widgetsOn(path);
-            const { page: clean } = await openPage(session.browser, session.site.url + path);
-            await waitForWidgets(clean);
-            const defaults = await clean.locator('figure[data-widget]').first().evaluate((f) => JSON.stringify(window.signedDistance.widgets.get(f as HTMLElement)!.state));
-            await clean.close();
-            for (const hash of [`${first}?%%%`, `${first}?sliceZ=NaN&steps=1e999`, `${first}?x=<img src=x onerror=alert(1)>`, '%E0%A4%A', `${first}?${'a=1&'.repeat(500)}`]) {
-                const { page, problems } = await openPage(session.browser, `${session.site.url}${path}#${hash}`);
-                await waitForWidgets(page);
+            // One page, loaded clean and then afresh with each hostile hash; only the first widget is addressed by them.
+            const { page, problems } = await openPage(session.browser, session.site.url + path);
+            await waitForWidget(page, 0);
+            const defaults = await page.locator('figure[data-widget]').first().evaluate((f) => JSON.stringify(window.signedDistance.widgets.get(f as HTMLElement)!.state));
+            // Markup and a flood of unknown keys both parse and must both leave the defaults, so they share a load.
+            for (const hash of [`${first}?%%%`, `${first}?sliceZ=NaN&steps=1e999`, `${first}?x=<img src=x onerror=alert(1)>&${'a=1&'.repeat(500)}`, '%E0%A4%A']) {
+                await reopen(page, `${session.site.url}${path}#${hash}`);
+                await waitForWidget(page, 0);
                 const state = await page.locator('figure[data-widget]').first().evaluate((f) => window.signedDistance.widgets.get(f as HTMLElement)!.state as Record<string, unknown>);
                 for (const value of Object.values(state)) assert.ok(typeof value !== 'number' || Number.isFinite(value), `${hash}: ${JSON.stringify(state)}`);
                 if (!hash.includes('=NaN')) assert.equal(JSON.stringify(state), defaults, hash);
                 assert.equal(await page.locator('img[src="x"]').count(), 0);
                 assert.deepEqual(problems.console, [], hash);
-                await page.close();
             }
+            await page.close();
         });
 
         test(`${path}: every widget's picture is saved as a PNG with every layer the reader sees`, async () => {

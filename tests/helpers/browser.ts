@@ -61,12 +61,37 @@ export async function rendererOf(page: Page): Promise<string> {
     });
 }
 
-/** Scrolls each widget figure into view and waits until none is still loading. */
+/** Waits until every figure's widget is built, then scrolls each into view and waits until none is still loading. */
 export async function waitForWidgets(page: Page): Promise<void> {
-    for (const figure of await page.locator('figure[data-widget]').all()) {
-        await figure.scrollIntoViewIfNeeded();
-        await page.waitForFunction((node) => node?.getAttribute('data-state') !== 'loading', await figure.elementHandle(), { timeout: 20_000 });
-    }
+    await waitForMounting(page);
+    for (let index = 0; index < (await page.locator('figure[data-widget]').count()); index++) await waitForFigure(page, index);
+}
+
+/**
+ * Waits until every figure's widget is built (each read the permalink and joined what it shares in
+ * its constructor), then until the index-th one, scrolled into view, is no longer loading. The
+ * others get no context: for a test that looks at that one widget only.
+ */
+export async function waitForWidget(page: Page, index: number): Promise<void> {
+    await waitForMounting(page);
+    await waitForFigure(page, index);
+}
+
+async function waitForMounting(page: Page): Promise<void> {
+    await page.waitForFunction(() => [...document.querySelectorAll<HTMLElement>('figure[data-widget]')]
+        .every((figure) => window.signedDistance?.widgets.has(figure) || figure.dataset.state === 'error'), undefined, { timeout: 20_000 });
+}
+
+async function waitForFigure(page: Page, index: number): Promise<void> {
+    const figure = page.locator('figure[data-widget]').nth(index);
+    await figure.scrollIntoViewIfNeeded();
+    await page.waitForFunction((node) => node?.getAttribute('data-state') !== 'loading', await figure.elementHandle(), { timeout: 20_000 });
+}
+
+/** Loads `url` afresh in `page`, even where it differs from the page's address only in its hash (a widget reads its permalink only at load). */
+export async function reopen(page: Page, url: string): Promise<void> {
+    await page.goto('about:blank');
+    await page.goto(url);
 }
 
 export type BrowserSite = { browser: Browser; site: Site };
