@@ -1,9 +1,9 @@
 // Every page for every reader: labelled controls, a visible keyboard focus, text contrast at WCAG AA
 // in the light and the dark theme, and layouts without sideways scrolling from phone to wide desktop.
-import { test } from 'node:test';
+import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
-import { waitForWidgets } from '../helpers/browser.ts';
+import { reopen, waitForWidgets } from '../helpers/browser.ts';
 import { describeWithSite } from '../helpers/suite.ts';
 import { PAGES } from '../helpers/pages.ts';
 
@@ -37,42 +37,47 @@ function lowContrast(page: Page): Promise<string[]> {
 
 describeWithSite('accessibility on llvmpipe', 'llvmpipe', (session) => {
     for (const path of PAGES) {
-        test(`${path}: every control has an accessible name`, async () => {
-            const page = await session.browser.newPage();
-            await page.goto(session.site.url + path);
-            await waitForWidgets(page);
-            const unnamed = await page.locator('input, button, select, summary, [tabindex]').evaluateAll((nodes) =>
-                nodes.filter((node) => {
-                    const input = node as HTMLInputElement;
-                    const labelled = node.getAttribute('aria-label') || node.getAttribute('aria-labelledby') || input.labels?.length || node.textContent?.trim();
-                    return !labelled;
-                }).map((node) => node.outerHTML.slice(0, 80)));
-            assert.deepEqual(unnamed, []);
-            await page.close();
-        });
-
-        for (const colorScheme of ['light', 'dark'] as const) {
-            test(`${path}: text contrast meets WCAG AA in the ${colorScheme} theme`, async () => {
-                const page = await session.browser.newPage({ colorScheme });
+        describe(path, () => {
+            // One page per path, its tests in turn: the dark theme is CSS alone (prefers-color-scheme),
+            // so emulating it restyles the page as loading it dark would; each width loads it afresh.
+            let page: Page;
+            before(async () => {
+                page = await session.browser.newPage({ colorScheme: 'light' });
                 await page.goto(session.site.url + path);
                 await waitForWidgets(page);
-                await page.locator('details').evaluateAll((all) => all.forEach((d) => ((d as HTMLDetailsElement).open = true)));
-                assert.deepEqual(await lowContrast(page), []);
-                const pageLuminance = await page.evaluate(() => getComputedStyle(document.documentElement).backgroundColor);
-                assert.equal(Number(/rgb\((\d+)/.exec(pageLuminance)![1]) < 100, colorScheme === 'dark', `background ${pageLuminance}`);
-                await page.close();
             });
-        }
+            after(() => page.close());
 
-        test(`${path}: no sideways scrolling from a 360 px phone to a 1600 px desktop`, async () => {
-            for (const width of [360, 768, 1600]) {
-                const page = await session.browser.newPage({ viewport: { width, height: 800 } });
-                await page.goto(session.site.url + path);
-                await waitForWidgets(page);
-                const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
-                assert.ok(overflow <= 0, `${width} px: ${overflow} px too wide`);
-                await page.close();
+            test(`${path}: every control has an accessible name`, async () => {
+                const unnamed = await page.locator('input, button, select, summary, [tabindex]').evaluateAll((nodes) =>
+                    nodes.filter((node) => {
+                        const input = node as HTMLInputElement;
+                        const labelled = node.getAttribute('aria-label') || node.getAttribute('aria-labelledby') || input.labels?.length || node.textContent?.trim();
+                        return !labelled;
+                    }).map((node) => node.outerHTML.slice(0, 80)));
+                assert.deepEqual(unnamed, []);
+            });
+
+            for (const colorScheme of ['light', 'dark'] as const) {
+                test(`${path}: text contrast meets WCAG AA in the ${colorScheme} theme`, async () => {
+                    await page.emulateMedia({ colorScheme });
+                    await page.locator('details').evaluateAll((all) => all.forEach((d) => ((d as HTMLDetailsElement).open = true)));
+                    assert.deepEqual(await lowContrast(page), []);
+                    const pageLuminance = await page.evaluate(() => getComputedStyle(document.documentElement).backgroundColor);
+                    assert.equal(Number(/rgb\((\d+)/.exec(pageLuminance)![1]) < 100, colorScheme === 'dark', `background ${pageLuminance}`);
+                });
             }
+
+            test(`${path}: no sideways scrolling from a 360 px phone to a 1600 px desktop`, async () => {
+                await page.emulateMedia({ colorScheme: 'light' });
+                for (const width of [360, 768, 1600]) {
+                    await page.setViewportSize({ width, height: 800 });
+                    await reopen(page, session.site.url + path);
+                    await waitForWidgets(page);
+                    const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+                    assert.ok(overflow <= 0, `${width} px: ${overflow} px too wide`);
+                }
+            });
         });
     }
 
