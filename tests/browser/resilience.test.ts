@@ -1,12 +1,13 @@
 // What a browser can do to a page: lose every widget's context and give it back (same pixels
 // after), hold many widgets on one page (never more than 8 live contexts), and leave the page idle
 // (nothing draws).
-import { test } from 'node:test';
+import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { cpSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { openPage, waitForWidgets } from '../helpers/browser.ts';
+import type { Page } from 'playwright-core';
+import { type PageProblems, waitForWidgets, watchPage } from '../helpers/browser.ts';
 import { describeWithSite } from '../helpers/suite.ts';
 import { DIST, PAGES, widgetsOn } from '../helpers/pages.ts';
 import { renderWidget } from '../helpers/widgets.ts';
@@ -15,23 +16,39 @@ import { countDrawCalls, drawCallsDuring, loseAndRestore } from '../helpers/cont
 import { serve } from '../../scripts/static-server.mjs';
 
 describeWithSite('resilience on llvmpipe', 'llvmpipe', (session) => {
-    for (const path of PAGES.filter((p) => widgetsOn(p).length > 0)) {
-        test(`${path}: every widget recovers from a lost context with the same pixels`, async () => {
-            const { page, problems } = await openPage(session.browser, session.site.url + path);
-            // Animated widgets hold one moment, so the pixels before and after the loss can be compared.
-            await page.emulateMedia({ reducedMotion: 'reduce' });
-            await waitForWidgets(page);
-            const names = widgetsOn(path);
-            for (const [index, name] of names.entries()) {
-                const ofItsKind = names.slice(0, index).filter((other) => other === name).length;
-                await page.locator('figure[data-widget]').nth(index).scrollIntoViewIfNeeded();
-                const before = await renderWidget(page, name, 96, 64, ofItsKind);
-                await loseAndRestore(page, 'figure[data-widget]', index);
-                const afterLoss = await renderWidget(page, name, 96, 64, ofItsKind);
-                assert.deepEqual(afterLoss.data, before.data, `${name}: pixels differ after the context came back`);
-            }
-            assert.deepEqual(problems.console, []);
-            await page.close();
+    for (const path of PAGES) {
+        describe(path, () => {
+            // One page per path, held still from its load (reduced motion) and counting its draws:
+            // it is first left idle, then each of its widgets loses its context.
+            let page: Page, problems: PageProblems;
+            before(async () => {
+                page = await session.browser.newPage({ viewport: { width: 1100, height: 900 }, reducedMotion: 'reduce' });
+                problems = watchPage(page, session.site.url);
+                await page.addInitScript(countDrawCalls);
+                await page.goto(session.site.url + path);
+                await waitForWidgets(page);
+            });
+            after(() => page.close());
+
+            test(`${path}: nothing draws while the page is idle (reduced motion)`, async () => {
+                await page.waitForTimeout(300);
+                const draws = await drawCallsDuring(page, 1000);
+                assert.equal(draws, 0, `${draws} draws in an idle second`);
+            });
+
+            if (widgetsOn(path).length === 0) return;
+            test(`${path}: every widget recovers from a lost context with the same pixels`, async () => {
+                const names = widgetsOn(path);
+                for (const [index, name] of names.entries()) {
+                    const ofItsKind = names.slice(0, index).filter((other) => other === name).length;
+                    await page.locator('figure[data-widget]').nth(index).scrollIntoViewIfNeeded();
+                    const before = await renderWidget(page, name, 96, 64, ofItsKind);
+                    await loseAndRestore(page, 'figure[data-widget]', index);
+                    const afterLoss = await renderWidget(page, name, 96, 64, ofItsKind);
+                    assert.deepEqual(afterLoss.data, before.data, `${name}: pixels differ after the context came back`);
+                }
+                assert.deepEqual(problems.console, []);
+            });
         });
     }
 
@@ -74,17 +91,4 @@ describeWithSite('resilience on llvmpipe', 'llvmpipe', (session) => {
         await page.close();
         await manySite.close();
     });
-
-    for (const path of PAGES) {
-        test(`${path}: nothing draws while the page is idle (reduced motion)`, async () => {
-            const page = await session.browser.newPage({ viewport: { width: 1100, height: 900 }, reducedMotion: 'reduce' });
-            await page.addInitScript(countDrawCalls);
-            await page.goto(session.site.url + path);
-            await waitForWidgets(page);
-            await page.waitForTimeout(300);
-            const draws = await drawCallsDuring(page, 1000);
-            assert.equal(draws, 0, `${draws} draws in an idle second`);
-            await page.close();
-        });
-    }
 });

@@ -37,6 +37,13 @@ export type PageProblems = { console: string[]; foreignRequests: string[] };
 
 export async function openPage(browser: Browser, url: string, viewport = { width: 1100, height: 900 }): Promise<{ page: Page; problems: PageProblems }> {
     const page = await browser.newPage({ viewport });
+    const problems = watchPage(page, url);
+    await page.goto(url);
+    return { page, problems };
+}
+
+/** Collects what `page` says and asks for from now on, foreign meaning outside `url`'s origin. */
+export function watchPage(page: Page, url: string): PageProblems {
     const problems: PageProblems = { console: [], foreignRequests: [] };
     const origin = new URL(url).origin;
     page.on('console', (message) => {
@@ -47,8 +54,7 @@ export async function openPage(browser: Browser, url: string, viewport = { width
         const requested = new URL(request.url());
         if (!['data:', 'blob:'].includes(requested.protocol) && requested.origin !== origin) problems.foreignRequests.push(request.url());
     });
-    await page.goto(url);
-    return { page, problems };
+    return problems;
 }
 
 /** The renderer string of the page's WebGL2, so a test fails when the back end is not the one asked for. */
