@@ -4,7 +4,8 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
-import { openPage, waitForWidgets } from '../helpers/browser.ts';
+import { type PageProblems, openPage, reopen, waitForWidget } from '../helpers/browser.ts';
+import { widgetsOn } from '../helpers/pages.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
 import { type RawPixels, renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
@@ -201,6 +202,8 @@ forEachBackend('first light', 'levels/3-march.html', (session) => {
         await setWidgetState(session.page, 'sphere-stepper', { angle: (await readStepperAngle(session.page)) + 0.05 });
         const moved = await view(session.page);
         assert.equal(moved.plane, picked.plane);
+        // One page opens each link in turn, afresh; only the two figures that share the ray are looked at.
+        let linked: { page: Page; problems: PageProblems } | null = null;
         for (const when of ['moved', 'picked'] as const) {
             // Picked again, now from the camera the moved ray gives.
             if (when === 'picked') await pick(session.page, [60.5, 30.5], [width, height]);
@@ -209,8 +212,10 @@ forEachBackend('first light', 'levels/3-march.html', (session) => {
             for (const name of ['sphere-stepper', 'first-light']) {
                 const url = await linkOf(name);
                 assert.doesNotMatch(url, /e-\d/, `no number a hair from zero in ${url}`);
-                const { page, problems } = await openPage(session.browser, url);
-                await waitForWidgets(page);
+                if (linked) await reopen(linked.page, url);
+                else linked = await openPage(session.browser, url);
+                const { page, problems }: { page: Page; problems: PageProblems } = linked;
+                for (const sharing of ['sphere-stepper', 'first-light']) await waitForWidget(page, widgetsOn('levels/3-march.html').indexOf(sharing));
                 const reopened = await view(page);
                 const where = `${when}, ${name}'s link ${url}`;
                 // The link's fifteen digits put the slice back to float64 rounding: what the readouts show is exact.
@@ -226,9 +231,9 @@ forEachBackend('first light', 'levels/3-march.html', (session) => {
                 assert.deepEqual(reopened.firstLightPixels, expected.firstLightPixels, `first light's pixels: ${where}`);
                 assert.deepEqual(reopened.stepperPixels, expected.stepperPixels, `the stepper's pixels: ${where}`);
                 assert.deepEqual(problems.console, [], where);
-                await page.close();
             }
         }
+        await linked?.page.close();
     });
 
     test('a click on a pixel puts its ray into the stepper, which shows the tilted slice', async () => {
