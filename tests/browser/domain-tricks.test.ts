@@ -3,7 +3,8 @@
 // shows exactly where the twin says the promise breaks, and the knobs by hand.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { type Backend, openPage, waitForWidgets } from '../helpers/browser.ts';
+import { type Backend, reopen, waitForWidget, waitForWidgets } from '../helpers/browser.ts';
+import { widgetsOn } from '../helpers/pages.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { compareImages } from '../helpers/images.ts';
 import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
@@ -142,9 +143,12 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
     });
 
     test('the figure keeps its height as the tricks and their readouts change, at desktop and phone width', async () => {
+        // One page, loaded afresh at each width; only this figure is looked at.
+        const page = await session.browser.newPage();
         for (const viewport of [{ width: 1100, height: 900 }, { width: 580, height: 900 }, { width: 390, height: 844 }]) {
-            const { page } = await openPage(session.browser, `${session.site.url}levels/2-algebra.html`, viewport);
-            await waitForWidgets(page);
+            await page.setViewportSize(viewport);
+            await reopen(page, `${session.site.url}levels/2-algebra.html`);
+            await waitForWidget(page, widgetsOn('levels/2-algebra.html').indexOf(WIDGET));
             const figure = page.locator(`[data-widget="${WIDGET}"]`);
             await figure.scrollIntoViewIfNeeded();
             const heights: number[] = [];
@@ -162,7 +166,7 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
             }
             // Sub-pixel differences come from rounding line boxes; a jump is a line or more.
             assert.ok(Math.max(...heights) - Math.min(...heights) < 1, `${viewport.width} px: heights ${heights}`);
-            await page.close();
         }
+        await page.close();
     });
 });
