@@ -6,7 +6,8 @@ import { before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
-import { openPage, waitForWidgets } from '../helpers/browser.ts';
+import { openPage, waitForWidget } from '../helpers/browser.ts';
+import { widgetsOn } from '../helpers/pages.ts';
 import { GOLDEN_DIR, TOLERANCE, compareImages, readPng } from '../helpers/images.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { countDrawCalls, drawCallsDuring, loseAndRestore } from '../helpers/context-loss.ts';
@@ -257,12 +258,13 @@ forEachBackend('the renderer', PAGE, (session) => {
     if (backend === 'llvmpipe') {
         test('a permalink restores the stages, k, the penumbra and the probed pixel; garbage gives defaults', async () => {
             const { page: linked, problems } = await openPage(session.browser, `${session.site.url}${PAGE}#renderer?normals=1&lambert=1&hardShadow=1&softShadow=1&k=32&penumbra=improved&probeX=0.1&probeY=-0.25`);
-            await waitForWidgets(linked);
+            // Only the renderer reads this link and is looked at.
+            await waitForWidget(linked, widgetsOn(PAGE).indexOf('renderer'));
             const { state } = await view(linked);
             assert.deepEqual([STAGES.filter((s) => state[s]), state.k, state.penumbra, state.probeX, state.probeY], [['normals', 'lambert', 'hardShadow', 'softShadow'], 32, 'improved', 0.1, -0.25]);
             await linked.goto(`${session.site.url}${PAGE}#renderer?k=NaN&probeX=1e300&penumbra=<b>&shadowSteps=-4`);
             await linked.reload();
-            await waitForWidgets(linked);
+            await waitForWidget(linked, widgetsOn(PAGE).indexOf('renderer'));
             const garbage = (await view(linked)).state;
             assert.deepEqual([garbage.k, garbage.probeX, garbage.penumbra, garbage.shadowSteps], [10, 2.5, 'classic', 4]);
             assert.deepEqual(problems.console, []);
