@@ -80,17 +80,19 @@ describeWithSite('reader input on llvmpipe', 'llvmpipe', (session) => {
 
         test(`${path}: garbage, NaN, huge numbers and markup in the URL fall back to defaults`, async () => {
             const [first] = widgetsOn(path);
-            // One page, loaded clean and then afresh with each hostile hash; only the first widget is addressed by them.
-            const { page, problems } = await openPage(session.browser, session.site.url + path);
-            await waitForWidget(page, 0);
-            const defaults = await page.locator('figure[data-widget]').first().evaluate((f) => JSON.stringify(window.signedDistance.widgets.get(f as HTMLElement)!.state));
-            // Markup and a flood of unknown keys both parse and must both leave the defaults, so they share a load.
-            for (const hash of [`${first}?%%%`, `${first}?sliceZ=NaN&steps=1e999`, `${first}?x=<img src=x onerror=alert(1)>&${'a=1&'.repeat(500)}`, '%E0%A4%A']) {
-                await reopen(page, `${session.site.url}${path}#${hash}`);
+            // One page, loaded afresh with each hostile hash; only the first widget is addressed by them.
+            // What each schema field makes of such values is tests/unit/widget-permalinks.test.ts's.
+            const hashes = [`${first}?%%%`, `${first}?sliceZ=NaN&steps=1e999&x=<img src=x onerror=alert(1)>&${'a=1&'.repeat(500)}`, '%E0%A4%A'];
+            const { page, problems } = await openPage(session.browser, `${session.site.url}${path}#${hashes[0]}`);
+            for (const hash of hashes) {
+                if (hash !== hashes[0]) await reopen(page, `${session.site.url}${path}#${hash}`);
                 await waitForWidget(page, 0);
-                const state = await page.locator('figure[data-widget]').first().evaluate((f) => window.signedDistance.widgets.get(f as HTMLElement)!.state as Record<string, unknown>);
+                const [state, defaults] = await page.locator('figure[data-widget]').first().evaluate((f) => {
+                    const widget = window.signedDistance.widgets.get(f as HTMLElement)!;
+                    return [widget.state as Record<string, unknown>, Object.fromEntries(Object.entries(widget.schema).map(([key, field]) => [key, field.default]))];
+                });
                 for (const value of Object.values(state)) assert.ok(typeof value !== 'number' || Number.isFinite(value), `${hash}: ${JSON.stringify(state)}`);
-                if (!hash.includes('=NaN')) assert.equal(JSON.stringify(state), defaults, hash);
+                if (!hash.includes('=NaN')) assert.equal(JSON.stringify(state), JSON.stringify(defaults), hash);
                 assert.equal(await page.locator('img[src="x"]').count(), 0);
                 assert.deepEqual(problems.console, [], hash);
             }
