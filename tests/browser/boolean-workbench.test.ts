@@ -2,7 +2,7 @@
 // every operation, goldens, and the shapes dragged by mouse and keys with honest labels in the readout.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { waitForWidgets } from '../helpers/browser.ts';
+import { waitForWidget } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, mouseDrag, widgetState } from '../helpers/plane.ts';
@@ -33,7 +33,7 @@ forEachBackend('Boolean workbench', 'levels/2-algebra.html', (session) => {
 
     test('the operation is picked with radio buttons, and the readout says where the result is exact', async () => {
         await session.page.reload();
-        await waitForWidgets(session.page);
+        await waitForWidget(session.page, WIDGET);
         const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
         const honesty = figure.locator('output').nth(1);
         assert.match(await honesty.textContent() ?? '', /^bound, L = 1: exact outside the result/);
@@ -53,7 +53,7 @@ forEachBackend('Boolean workbench', 'levels/2-algebra.html', (session) => {
 
     test('on the focused picture, Space selects the other shape and the arrow keys move it', async () => {
         await session.page.reload();
-        await waitForWidgets(session.page);
+        await waitForWidget(session.page, WIDGET);
         await session.page.locator(`[data-widget="${WIDGET}"] canvas`).focus();
         await session.page.keyboard.press(' ');
         for (let i = 0; i < 5; i++) await session.page.keyboard.press('ArrowUp');
@@ -65,7 +65,7 @@ forEachBackend('Boolean workbench', 'levels/2-algebra.html', (session) => {
 
     test('dragged apart, the readout drops the crossing corners and the bite, as the GPU picture does', async () => {
         await session.page.reload();
-        await waitForWidgets(session.page);
+        await waitForWidget(session.page, WIDGET);
         const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
         const honesty = figure.locator('output').nth(1);
         /** Pixels inside the result, the circle and the box in the GPU's own field values. */

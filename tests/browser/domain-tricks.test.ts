@@ -3,8 +3,7 @@
 // shows exactly where the twin says the promise breaks, and the knobs by hand.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { type Backend, reopen, waitForWidget, waitForWidgets } from '../helpers/browser.ts';
-import { widgetsOn } from '../helpers/pages.ts';
+import { type Backend, reopen, waitForWidget } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { compareImages } from '../helpers/images.ts';
 import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
@@ -74,7 +73,7 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
 
     test('the trick, its knob and the toggles are form controls, and the readout follows what they do to the promise', async () => {
         await session.page.reload();
-        await waitForWidgets(session.page);
+        await waitForWidget(session.page, WIDGET);
         const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
         const honesty = figure.locator('output').nth(1);
         assert.match(await honesty.textContent() ?? '', /^exact, L = 1/);
@@ -99,7 +98,7 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
 
     test('the mirror readout follows what the picture holds as the offset is moved by keys, to its ends and through 0', async () => {
         await session.page.reload();
-        await waitForWidgets(session.page);
+        await waitForWidget(session.page, WIDGET);
         const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
         const honesty = figure.locator('output').nth(1);
         await figure.getByLabel('mirror (abs)').check();
@@ -136,7 +135,7 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
 
     test('the centred repetition names the cell the point falls in, in plain words', async () => {
         await session.page.reload();
-        await waitForWidgets(session.page);
+        await waitForWidget(session.page, WIDGET);
         const honesty = session.page.locator(`[data-widget="${WIDGET}"] output`).nth(1);
         assert.match(await honesty.textContent() ?? '', /the one in the cell the point falls in/);
         assert.doesNotMatch(await honesty.textContent() ?? '', /own cell/);
@@ -148,7 +147,7 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
         for (const viewport of [{ width: 1100, height: 900 }, { width: 580, height: 900 }, { width: 390, height: 844 }]) {
             await page.setViewportSize(viewport);
             await reopen(page, `${session.site.url}levels/2-algebra.html`);
-            await waitForWidget(page, widgetsOn('levels/2-algebra.html').indexOf(WIDGET));
+            await waitForWidget(page, WIDGET);
             const figure = page.locator(`[data-widget="${WIDGET}"]`);
             await figure.scrollIntoViewIfNeeded();
             const heights: number[] = [];

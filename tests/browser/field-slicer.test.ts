@@ -4,7 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
-import { waitForWidgets } from '../helpers/browser.ts';
+import { waitForWidget } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
 import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
@@ -85,7 +85,7 @@ forEachBackend('field slicer', 'levels/3-march.html', (session) => {
 
     test('the plane follows the slider by pointer and by keyboard', async () => {
         await session.page.reload();
-        await waitForWidgets(session.page);
+        await waitForWidget(session.page, 'field-slicer');
         const slider = session.page.locator('[data-widget="field-slicer"] input[type="range"]');
         const readout = session.page.locator('[data-widget="field-slicer"] output');
         await slider.scrollIntoViewIfNeeded();
@@ -127,7 +127,7 @@ forEachBackend('field slicer', 'levels/3-march.html', (session) => {
 
     test('at the pole the readout names the single point the slice still draws, and past it nothing', async () => {
         await session.page.reload();
-        await waitForWidgets(session.page);
+        await waitForWidget(session.page, 'field-slicer');
         const slider = session.page.locator('[data-widget="field-slicer"] input[type="range"]');
         const readout = session.page.locator('[data-widget="field-slicer"] output');
         await slider.focus();
@@ -146,7 +146,7 @@ forEachBackend('field slicer', 'levels/3-march.html', (session) => {
 
     test('at both ends of the slider the plane stays inside the 3D panel, whose rim keeps the background', async () => {
         await session.page.reload();
-        await waitForWidgets(session.page);
+        await waitForWidget(session.page, 'field-slicer');
         const slider = session.page.locator('[data-widget="field-slicer"] input[type="range"]');
         await slider.focus();
         for (const [key, size] of [['Home', [192, 96]], ['End', [192, 96]], ['Home', [100, 160]], ['End', [100, 160]]] as const) {

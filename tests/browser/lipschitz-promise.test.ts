@@ -2,7 +2,7 @@
 // circles never crossing the box in the GPU's own field, and both probes moved by pointer and keys.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { waitForWidgets } from '../helpers/browser.ts';
+import { waitForWidget } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, mouseDrag, pagePoint, widgetState } from '../helpers/plane.ts';
@@ -46,7 +46,7 @@ forEachBackend('Lipschitz promise', 'levels/1-distance.html', (session) => {
 
     test('the readout states both sides of the promise, and dragging q with the mouse changes them as the geometry says', async () => {
         await session.page.reload();
-        await waitForWidgets(session.page);
+        await waitForWidget(session.page, WIDGET);
         const target: Vec2 = [0.2, 0.1];
         await mouseDrag(session.page, WIDGET, [0.95, -0.6], target, PROMISE.halfHeight);
         const state = await widgetState(session.page, WIDGET);
@@ -60,7 +60,7 @@ forEachBackend('Lipschitz promise', 'levels/1-distance.html', (session) => {
 
     test('p starts selected, Space switches to q, and the arrow keys move only the selected probe', async () => {
         await session.page.reload();
-        await waitForWidgets(session.page);
+        await waitForWidget(session.page, WIDGET);
         await setWidgetState(session.page, WIDGET, { px: -1, py: 0.5, qx: 1, qy: -0.5 });
         await session.page.locator(`[data-widget="${WIDGET}"] canvas`).focus();
         await session.page.keyboard.press('ArrowRight');
@@ -74,7 +74,7 @@ forEachBackend('Lipschitz promise', 'levels/1-distance.html', (session) => {
 
     test('the picture names its probes p and q beside them, and the names follow a drag', async () => {
         await session.page.reload();
-        await waitForWidgets(session.page);
+        await waitForWidget(session.page, WIDGET);
         const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
         const state = await widgetState(session.page, WIDGET);
         const target: Vec2 = [-1.1, -0.7];

@@ -75,11 +75,13 @@ export async function waitForWidgets(page: Page): Promise<void> {
 
 /**
  * Waits until every figure's widget is built (each read the permalink and joined what it shares in
- * its constructor), then until the index-th one, scrolled into view, is no longer loading. The
- * others get no context: for a test that looks at that one widget only.
+ * its constructor), then until one figure (the index-th, or the first of a widget's name), scrolled
+ * into view, is no longer loading. The others get no context: for a test that looks at one widget only.
  */
-export async function waitForWidget(page: Page, index: number): Promise<void> {
+export async function waitForWidget(page: Page, which: number | string): Promise<void> {
     await waitForMounting(page);
+    const index = typeof which === 'number' ? which : await page.locator('figure[data-widget]').evaluateAll((figures, name) => figures.findIndex((f) => (f as HTMLElement).dataset.widget === name), which);
+    if (index < 0) throw new Error(`no figure of ${which} on the page`);
     await waitForFigure(page, index);
 }
 
