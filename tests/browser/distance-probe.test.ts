@@ -2,7 +2,7 @@
 // goldens, the yellow ruler where the geometry puts it, and the probe moved by mouse, touch and keys.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { waitForWidgets } from '../helpers/browser.ts';
+import { waitForWidget } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { compareImages } from '../helpers/images.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
@@ -54,7 +54,7 @@ forEachBackend('distance probe', 'levels/1-distance.html', (session) => {
 
     test('dragging with the mouse moves the probe to the pointer, and the readout gives f there', async () => {
         await session.page.reload();
-        await waitForWidgets(session.page);
+        await waitForWidget(session.page, WIDGET);
         const target: Vec2 = [-0.8, -0.3];
         await mouseDrag(session.page, WIDGET, [1.1, 0.45], target, PROBE.halfHeight);
         const state = await widgetState(session.page, WIDGET);
@@ -78,7 +78,7 @@ forEachBackend('distance probe', 'levels/1-distance.html', (session) => {
         const context = await session.browser.newContext({ viewport: { width: 900, height: 700 }, deviceScaleFactor: 2 });
         const hiDpi = await context.newPage();
         await hiDpi.goto(`${session.site.url}levels/1-distance.html`);
-        await waitForWidgets(hiDpi);
+        await waitForWidget(hiDpi, WIDGET);
         const canvas = hiDpi.locator(`[data-widget="${WIDGET}"] canvas`);
         const sizes = await canvas.evaluate((c: HTMLCanvasElement) => [c.width, c.height, c.clientWidth, c.clientHeight]);
         assert.ok(Math.abs(sizes[0] - 2 * sizes[2]) <= 1 && Math.abs(sizes[1] - 2 * sizes[3]) <= 1, `buffer ${sizes}`);

@@ -2,7 +2,7 @@
 // paintings, and the shape and paint chosen with real form controls, labels taken from the registry.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { waitForWidgets } from '../helpers/browser.ts';
+import { waitForWidget } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { compareImages } from '../helpers/images.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
@@ -47,7 +47,7 @@ forEachBackend('field views', 'levels/1-distance.html', (session) => {
 
     test('the radio buttons pick the shape and the paint, the readout gives the registry label, the program its define', async () => {
         await session.page.reload();
-        await waitForWidgets(session.page);
+        await waitForWidget(session.page, WIDGET);
         const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
         const readout = figure.locator('output');
         assert.match(await readout.textContent() ?? '', /sdBox2\(p, vec2\(0\.9, 0\.55\)\) · exact, L = 1$/);

@@ -4,7 +4,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
-import { waitForWidgets } from '../helpers/browser.ts';
+import { waitForWidget } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { TOLERANCE, compareImages } from '../helpers/images.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
@@ -37,7 +37,7 @@ forEachBackend('generative art', 'levels/2-algebra.html', (session) => {
 
     test('each knob is a slider that changes the picture', async () => {
         await session.page.reload();
-        await waitForWidgets(session.page);
+        await waitForWidget(session.page, WIDGET);
         const before = await renderWidget(session.page, WIDGET, 160, 80);
         for (const description of ['size of the repeated cell', 'blend radius of the smooth union', 'amplitude of the wave', 'contour bands per unit of distance', 'where the palette starts']) {
             const slider = session.page.locator(`[data-widget="${WIDGET}"]`).getByLabel(description);

@@ -5,7 +5,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
-import { openPage, waitForWidgets } from '../helpers/browser.ts';
+import { openPage, waitForWidget } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { compareImages } from '../helpers/images.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
@@ -102,7 +102,7 @@ forEachBackend('gradient needles', PAGE, (session) => {
 
     test('the estimator and h are form controls; the readout names the cost and follows every change', async () => {
         await session.page.reload();
-        await waitForWidgets(session.page);
+        await waitForWidget(session.page, WIDGET);
         const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
         const readout = figure.locator('output');
         assert.match(await readout.textContent() ?? '', /^4 evaluations per needle/);
@@ -124,7 +124,7 @@ forEachBackend('gradient needles', PAGE, (session) => {
 
     test('a permalink restores the estimator and h; nothing went to the console', async () => {
         const { page: linked, problems: linkedProblems } = await openPage(session.browser, `${session.site.url}${PAGE}#${WIDGET}?estimator=forward&h=0.00002`);
-        await waitForWidgets(linked);
+        await waitForWidget(linked, WIDGET);
         assert.deepEqual(await widgetState(linked, WIDGET), { estimator: 'forward', h: 0.00002 });
         assert.match(await linked.locator(`[data-widget="${WIDGET}"] .knob-label`).last().textContent() ?? '', /h = 2\.0e-5/);
         await linked.close();

@@ -5,7 +5,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
-import { openPage, waitForWidgets } from '../helpers/browser.ts';
+import { openPage, waitForWidget } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
@@ -154,7 +154,7 @@ forEachBackend('look-at camera', PAGE, (session) => {
     test('a permalink restores the orbit, the focal length and the highlighted pixel; nothing went to the console', async () => {
         const hash = `#${WIDGET}?azimuth=-90&elevation=40&focal=2.5&pickX=0.25&pickY=0.1`;
         const { page: linked, problems: linkedProblems } = await openPage(session.browser, `${session.site.url}${PAGE}${hash}`);
-        await waitForWidgets(linked);
+        await waitForWidget(linked, WIDGET);
         assert.deepEqual(await widgetState(linked, WIDGET), { azimuth: -90, elevation: 40, focal: 2.5, pickX: 0.25, pickY: 0.1 });
         await linked.close();
         assert.deepEqual(linkedProblems.console, []);
