@@ -3,7 +3,7 @@
 // shows exactly where the twin says the promise breaks, and the knobs by hand.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { type Backend, openPage, waitForWidgets } from '../helpers/browser.ts';
+import { type Backend, reopen, waitForWidget } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { compareImages } from '../helpers/images.ts';
 import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
@@ -73,7 +73,7 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
 
     test('the trick, its knob and the toggles are form controls, and the readout follows what they do to the promise', async () => {
         await session.page.reload();
-        await waitForWidgets(session.page);
+        await waitForWidget(session.page, WIDGET);
         const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
         const honesty = figure.locator('output').nth(1);
         assert.match(await honesty.textContent() ?? '', /^exact, L = 1/);
@@ -98,7 +98,7 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
 
     test('the mirror readout follows what the picture holds as the offset is moved by keys, to its ends and through 0', async () => {
         await session.page.reload();
-        await waitForWidgets(session.page);
+        await waitForWidget(session.page, WIDGET);
         const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
         const honesty = figure.locator('output').nth(1);
         await figure.getByLabel('mirror (abs)').check();
@@ -135,16 +135,19 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
 
     test('the centred repetition names the cell the point falls in, in plain words', async () => {
         await session.page.reload();
-        await waitForWidgets(session.page);
+        await waitForWidget(session.page, WIDGET);
         const honesty = session.page.locator(`[data-widget="${WIDGET}"] output`).nth(1);
         assert.match(await honesty.textContent() ?? '', /the one in the cell the point falls in/);
         assert.doesNotMatch(await honesty.textContent() ?? '', /own cell/);
     });
 
     test('the figure keeps its height as the tricks and their readouts change, at desktop and phone width', async () => {
+        // One page, loaded afresh at each width; only this figure is looked at.
+        const page = await session.browser.newPage();
         for (const viewport of [{ width: 1100, height: 900 }, { width: 580, height: 900 }, { width: 390, height: 844 }]) {
-            const { page } = await openPage(session.browser, `${session.site.url}levels/2-algebra.html`, viewport);
-            await waitForWidgets(page);
+            await page.setViewportSize(viewport);
+            await reopen(page, `${session.site.url}levels/2-algebra.html`);
+            await waitForWidget(page, WIDGET);
             const figure = page.locator(`[data-widget="${WIDGET}"]`);
             await figure.scrollIntoViewIfNeeded();
             const heights: number[] = [];
@@ -162,7 +165,7 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
             }
             // Sub-pixel differences come from rounding line boxes; a jump is a line or more.
             assert.ok(Math.max(...heights) - Math.min(...heights) < 1, `${viewport.width} px: heights ${heights}`);
-            await page.close();
         }
+        await page.close();
     });
 });

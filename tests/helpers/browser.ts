@@ -37,6 +37,13 @@ export type PageProblems = { console: string[]; foreignRequests: string[] };
 
 export async function openPage(browser: Browser, url: string, viewport = { width: 1100, height: 900 }): Promise<{ page: Page; problems: PageProblems }> {
     const page = await browser.newPage({ viewport });
+    const problems = watchPage(page, url);
+    await page.goto(url);
+    return { page, problems };
+}
+
+/** Collects what `page` says and asks for from now on, foreign meaning outside `url`'s origin. */
+export function watchPage(page: Page, url: string): PageProblems {
     const problems: PageProblems = { console: [], foreignRequests: [] };
     const origin = new URL(url).origin;
     page.on('console', (message) => {
@@ -47,8 +54,7 @@ export async function openPage(browser: Browser, url: string, viewport = { width
         const requested = new URL(request.url());
         if (!['data:', 'blob:'].includes(requested.protocol) && requested.origin !== origin) problems.foreignRequests.push(request.url());
     });
-    await page.goto(url);
-    return { page, problems };
+    return problems;
 }
 
 /** The renderer string of the page's WebGL2, so a test fails when the back end is not the one asked for. */
@@ -61,12 +67,39 @@ export async function rendererOf(page: Page): Promise<string> {
     });
 }
 
-/** Scrolls each widget figure into view and waits until none is still loading. */
+/** Waits until every figure's widget is built, then scrolls each into view and waits until none is still loading. */
 export async function waitForWidgets(page: Page): Promise<void> {
-    for (const figure of await page.locator('figure[data-widget]').all()) {
-        await figure.scrollIntoViewIfNeeded();
-        await page.waitForFunction((node) => node?.getAttribute('data-state') !== 'loading', await figure.elementHandle(), { timeout: 20_000 });
-    }
+    await waitForMounting(page);
+    for (let index = 0; index < (await page.locator('figure[data-widget]').count()); index++) await waitForFigure(page, index);
+}
+
+/**
+ * Waits until every figure's widget is built (each read the permalink and joined what it shares in
+ * its constructor), then until one figure (the index-th, or the first of a widget's name), scrolled
+ * into view, is no longer loading. The others get no context: for a test that looks at one widget only.
+ */
+export async function waitForWidget(page: Page, which: number | string): Promise<void> {
+    await waitForMounting(page);
+    const index = typeof which === 'number' ? which : await page.locator('figure[data-widget]').evaluateAll((figures, name) => figures.findIndex((f) => (f as HTMLElement).dataset.widget === name), which);
+    if (index < 0) throw new Error(`no figure of ${which} on the page`);
+    await waitForFigure(page, index);
+}
+
+async function waitForMounting(page: Page): Promise<void> {
+    await page.waitForFunction(() => [...document.querySelectorAll<HTMLElement>('figure[data-widget]')]
+        .every((figure) => window.signedDistance?.widgets.has(figure) || figure.dataset.state === 'error'), undefined, { timeout: 20_000 });
+}
+
+async function waitForFigure(page: Page, index: number): Promise<void> {
+    const figure = page.locator('figure[data-widget]').nth(index);
+    await figure.scrollIntoViewIfNeeded();
+    await page.waitForFunction((node) => node?.getAttribute('data-state') !== 'loading', await figure.elementHandle(), { timeout: 20_000 });
+}
+
+/** Loads `url` afresh in `page`, even where it differs from the page's address only in its hash (a widget reads its permalink only at load). */
+export async function reopen(page: Page, url: string): Promise<void> {
+    await page.goto('about:blank');
+    await page.goto(url);
 }
 
 export type BrowserSite = { browser: Browser; site: Site };
