@@ -8,12 +8,8 @@ const TYPES = {
     '.map': 'application/json', '.json': 'application/json', '.svg': 'image/svg+xml', '.png': 'image/png', '.ico': 'image/x-icon',
 };
 
-// Cross-origin isolation gives the pages performance.now() at a few microseconds instead of 100:
-// the benchmark times frames of a few milliseconds and handlers of a tenth of one.
-const ISOLATED = { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' };
-
-/** Starts a static server for `dir`; port 0 picks a free one; `isolated` sends the cross-origin isolation headers. Resolves to { url, close }. */
-export function serve(dir, port = 0, { isolated = false } = {}) {
+/** Starts a static server for `dir`; port 0 picks a free one. Resolves to { url, close }. */
+export function serve(dir, port = 0) {
     const server = createServer((request, response) => {
         const path = decodeURIComponent(new URL(request.url ?? '/', 'http://localhost').pathname);
         let file = normalize(join(dir, path));
@@ -24,7 +20,7 @@ export function serve(dir, port = 0, { isolated = false } = {}) {
         } catch {
             return notFound(response);
         }
-        response.writeHead(200, { 'Content-Type': TYPES[extname(file)] ?? 'application/octet-stream', 'Cache-Control': 'no-cache', ...(isolated ? ISOLATED : {}) });
+        response.writeHead(200, { 'Content-Type': TYPES[extname(file)] ?? 'application/octet-stream', 'Cache-Control': 'no-cache' });
         createReadStream(file).pipe(response);
     });
     return new Promise((resolve, reject) => {

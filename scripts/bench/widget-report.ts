@@ -47,8 +47,7 @@ export function widgetSection(widgets: WidgetRow[]): string {
     return `Every \`figure[data-widget]\` of the built pages, at its canvas size in a 1100 × 900 window. The baseline is a bare
 canvas added to the **same page**, on screen over the widget's canvas (so both run in the front tab and are composited
 alike), that replays the widget's composed program with the widget's uniform values at its drawing-buffer size
-(\`scripts/bench/in-page.ts\`), both read after one of the widget's own frames. The pages are served cross-origin isolated, so their
-clock reads microseconds (not the 0.1 ms it is rounded to otherwise). Every timed frame starts after two idle animation frames (the last frame's paint and
+(\`scripts/bench/in-page.ts\`), both read after one of the widget's own frames. Every timed frame starts after two idle animation frames (the last frame's paint and
 raster done) and runs from a marker animation-frame callback to a one-texel \`readPixels\` that waits for the GPU.
 
 - An **input** frame is the frame as the reader gets it: between two frames (in a task, as a reader's event comes) the bench
