@@ -10,12 +10,13 @@ export type BareRequest = { vertex: string; fragment: string; uniforms: UniformS
 export type FrameKind = 'input' | 'forced' | 'bare' | 'after-input' | 'after-forced';
 /** One timed frame: the input handler's ms (0 without input), the frame's ms (the handler's plus those
  * from its first animation-frame callback to the readback's return), the ms up to the first draw call,
- * and whether the widget's drawing buffer had the bare canvas's size. */
-export type FrameSample = { handlerMs: number; frameMs: number; beforeDrawMs: number; drew: boolean; sameSize: boolean };
+ * whether the widget's drawing buffer had the bare canvas's size, and the other figures that drew in the frame
+ * (a linked figure redraws with the one whose knob moved). */
+export type FrameSample = { handlerMs: number; frameMs: number; beforeDrawMs: number; drew: boolean; sameSize: boolean; othersDrawn: string[] };
 
 export type BenchWindow = Window & {
     benchBare?: { gl: WebGL2RenderingContext; pixel: Uint8Array };
-    benchKnob?: { figure: HTMLElement; redraw: () => void; input: HTMLInputElement | null; flip: boolean; drawAt: number };
+    benchKnob?: { figure: HTMLElement; redraw: () => void; input: HTMLInputElement | null; flip: boolean; drawAt: number; othersDrawn: Set<string> };
     benchPress?: () => void;
 };
 
@@ -96,13 +97,18 @@ export function installKnob(figure: HTMLElement): string {
     }
     const radios = [...figure.querySelectorAll<HTMLInputElement>('input[type=radio]')];
     const group = chosen ? [] : radios.filter((radio) => radio.name === radios[0].name);
-    const knob = { figure, redraw: () => widget.invalidate(), input: chosen, flip: chosen !== null && chosen.value === chosen.max, drawAt: 0 };
-    const gl = figure.querySelector('canvas')!.getContext('webgl2')! as WebGL2RenderingContext & { benchHooked?: boolean };
-    if (!gl.benchHooked) {
+    const knob = { figure, redraw: () => widget.invalidate(), input: chosen, flip: chosen !== null && chosen.value === chosen.max, drawAt: 0, othersDrawn: new Set<string>() };
+    // Every live widget context of the page notes its draws: the first draw of the timed widget, and
+    // which other figures drew. A context is taken from its widget (\`life.live\`, private in TypeScript), so none is made here.
+    for (const [other, candidate] of window.signedDistance.widgets) {
+        const gl = (candidate as unknown as { life?: { live: WebGL2RenderingContext | null } }).life?.live as (WebGL2RenderingContext & { benchHooked?: boolean }) | null | undefined;
+        if (!gl || gl.benchHooked) continue;
         for (const name of ['drawArrays', 'drawElements'] as const) {
             const original = gl[name].bind(gl) as (...args: unknown[]) => void;
             (gl as unknown as Record<string, unknown>)[name] = (...args: unknown[]) => {
-                if (w.benchKnob && w.benchKnob.drawAt === 0) w.benchKnob.drawAt = performance.now();
+                const timed = w.benchKnob;
+                if (timed && timed.figure === other && timed.drawAt === 0) timed.drawAt = performance.now();
+                if (timed && timed.figure !== other) timed.othersDrawn.add(other.dataset.widget ?? '?');
                 original(...args);
             };
         }
@@ -151,6 +157,7 @@ export async function timedFrame(which: FrameKind): Promise<FrameSample> {
     let start = 0;
     requestAnimationFrame(() => { start = performance.now(); });
     knob.drawAt = 0;
+    knob.othersDrawn.clear();
     let handlerMs = 0;
     if (which === 'input') {
         const before = performance.now();
@@ -172,6 +179,6 @@ export async function timedFrame(which: FrameKind): Promise<FrameSample> {
         }
         const end = performance.now();
         // A knob that did not make the widget draw would time an empty frame: the sample says so.
-        resolve({ handlerMs, frameMs: handlerMs + end - start, beforeDrawMs: handlerMs + (drawAt || end) - start, drew: drawAt > 0, sameSize });
+        resolve({ handlerMs, frameMs: handlerMs + end - start, beforeDrawMs: handlerMs + (drawAt || end) - start, drew: drawAt > 0, sameSize, othersDrawn: [...knob.othersDrawn] });
     }));
 }

@@ -38,7 +38,8 @@ function overlayLines(widgets: WidgetRow[]): string {
 
 export function widgetSection(widgets: WidgetRow[]): string {
     if (widgets.length === 0) return 'No widgets were found.';
-    const notes = (w: WidgetRow) => [w.undrawn > 0 ? `**${w.undrawn} frames drew nothing**` : '', w.resized > 0 ? `**${w.resized} frames at another size than the bare canvas**` : ''].filter(Boolean);
+    const notes = (w: WidgetRow) => [w.undrawn > 0 ? `**${w.undrawn} frames drew nothing**` : '', w.resized > 0 ? `**${w.resized} frames at another size than the bare canvas**` : '',
+        w.alsoDrawn.length > 0 ? `its input frames also draw ${w.alsoDrawn.join(', ')}, linked to it` : ''].filter(Boolean);
     const rows = widgets.map((w) => [w.page, w.widget, `${w.width} × ${w.height}${w.governedScale === null ? '' : ` (governed, scale ${fixed(w.governedScale)})`}`,
         notes(w).length > 0 ? `${w.knob} (${notes(w).join(', ')})` : w.knob,
         fixed(w.inputMs), fixed(w.forcedMs), fixed(w.bareMs), fixed(w.afterInputMs), fixed(w.afterForcedMs), ratioCell(w.ratio), ratioCell(w.forcedRatio),
@@ -61,6 +62,8 @@ raster done) and runs from a marker animation-frame callback to a one-texel \`re
   frames in a row, as a hand drags it, and the scale its governor settles at is then held for every frame, its rest held off
   (\`scripts/bench/pin-governor.ts\`): the **size** column gives the buffer every frame of the row was drawn at, and that scale.
   Each timed widget frame checks its buffer against the bare canvas's; a frame of another size would mark the row a broken baseline.
+- An input that moves a knob two figures share (the stepper's and first light's march knobs) redraws both in the same frame,
+  and the input frame waits for both: the knob column then names the other figure. Its bare canvas replays one shader only.
 - A **forced** frame is the widget's frame with no input (\`invalidate()\`): no handler, no readout changes, the same draw.
 - A **bare** frame is a draw of the replayed program and the same readback. **after input** is a bare frame timed in the
   frame after an input frame: what the readouts' and overlays' paint and raster, done after the input frame, and the

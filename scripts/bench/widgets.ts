@@ -44,6 +44,8 @@ export type WidgetRow = {
     bytesPerFrame: number;
     /** Timed input or forced frames in which the widget made no draw call, or drew a buffer of another size than the bare canvas's. */
     undrawn: number; resized: number;
+    /** Other figures that drew in at least half the input frames: linked to this one, they redraw with its knob. */
+    alsoDrawn: string[];
     overlay: OverlayShare | null;
     compileMs: number; sourceLines: number;
     /** Share of out-of-steps rays in the RAW_OUTPUT readback, or null when the widget has none. */
@@ -102,6 +104,7 @@ function prepareWidget(figure: Locator): Promise<Prepared> {
 
 const frame = (page: Page, which: FrameKind): Promise<FrameSample> => page.evaluate(timedFrame, which);
 const medianMs = (samples: FrameSample[]) => median(samples.map((s) => s.frameMs));
+const drawnInHalf = (samples: FrameSample[]) => [...new Set(samples.flatMap((s) => s.othersDrawn))].filter((name) => 2 * samples.filter((s) => s.othersDrawn.includes(name)).length >= samples.length);
 const spread = (values: number[]): Spread => ({ median: median(values), low: Math.min(...values), high: Math.max(...values) });
 
 type Samples = Record<FrameKind, FrameSample[]>;
@@ -169,7 +172,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
                 handlerMs: median(all.input.map((s) => s.handlerMs)), beforeDrawMs: median(all.input.map((s) => s.beforeDrawMs)),
                 readoutLayoutMs: median(suspects.readoutLayoutMs), cleanReadMs: median(suspects.cleanReadMs), lookupMs: median(suspects.lookupMs),
                 bytesPerFrame, undrawn: [...all.input, ...all.forced].filter((s) => !s.drew).length,
-                resized: [...all.input, ...all.forced].filter((s) => !s.sameSize).length, overlay,
+                resized: [...all.input, ...all.forced].filter((s) => !s.sameSize).length, alsoDrawn: drawnInHalf(all.input), overlay,
                 compileMs, sourceLines: widget.fragment.split('\n').length - 1, exhaustedShare: widget.exhaustedShare,
             };
             rows.push(row);
