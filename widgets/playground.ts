@@ -103,10 +103,10 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         this.invalidate();
     }
 
-    /** After every change the reader makes: the link for it is made ahead of a click, once the changes pause. */
+    /** After every change the reader makes: the link for it is made ahead of a click. */
     protected override stateChanged(): void {
         this.view.showRenderer(this.state, this.state.stepCost, PLAYGROUND.march.maxSteps);
-        this.links.refreshSoon();
+        void this.links.refresh();
     }
 
     protected override programSpec(): ProgramSpec { return stagedProgram(this.running.linked, this.renderView); }

@@ -1,7 +1,7 @@
 // The playground's Copy link: the source, the reader's slider values, the camera and the renderer's
 // switches, compressed into the hash (#playground?code=…), or a plain word when the link would be
 // too long; and the link read back when the page opens with one. Compression is asynchronous, so the link is made
-// ahead once the reader's changes pause (not on every move of a drag), and a click finds it ready and writes the address at once.
+// ahead after every change, and a click finds it ready and writes the address at once.
 import { type Decoded, type Encoded, type PlaygroundLink, decodeLink, encodeLink } from '../../lib/playground/permalink.ts';
 import { linkPayload } from './playground-store.ts';
 import { STAGES } from '../../lib/render/stages.ts';
@@ -12,9 +12,6 @@ type Shares = {
     sliders: { uniforms: Record<string, number> };
 };
 
-/** How long the reader's changes must pause before the link is made ahead. */
-const SETTLE_MS = 200;
-
 /** The decoded link of this hash, or null when the hash holds no playground link. */
 export function readPlaygroundLink(hash: string): Promise<Decoded> | null {
     const payload = linkPayload(hash);
@@ -23,15 +20,8 @@ export function readPlaygroundLink(hash: string): Promise<Decoded> | null {
 
 export class LinkMaker {
     private made: { key: string; encoded: Promise<Encoded> } | null = null;
-    private settling: ReturnType<typeof setTimeout> | undefined;
 
     constructor(private readonly widget: Shares) {}
-
-    /** Makes the link ahead once the changes have paused for SETTLE_MS. */
-    refreshSoon(): void {
-        clearTimeout(this.settling);
-        this.settling = setTimeout(() => void this.refresh(), SETTLE_MS);
-    }
 
     /** Makes the link for what the reader sees now, unless it is made already. */
     refresh(): Promise<Encoded> {
