@@ -24,8 +24,7 @@ export function addChoice<T extends string>(container: HTMLElement, legend: stri
         return input;
     });
     container.append(fieldset);
-    // Only a button whose state differs is written: the state is shown again after every change.
-    const set = (next: T) => inputs.forEach((input) => input.checked !== (input.value === next) && (input.checked = input.value === next));
+    const set = (next: T) => inputs.forEach((input) => (input.checked = input.value === next));
     set(value);
     return { set };
 }
@@ -37,7 +36,7 @@ export function addSelect<T extends string>(container: HTMLElement, labelText: s
     select.addEventListener('change', () => onChange(select.value as T));
     label.append(element('span', 'knob-label', labelText), select);
     container.append(label);
-    const set = (next: T) => select.value !== next && (select.value = next);
+    const set = (next: T) => (select.value = next);
     set(value);
     return { set };
 }

@@ -47,8 +47,7 @@ export function addSlider(container: HTMLElement, spec: SliderSpec): Slider {
     };
     const set = (value: number) => {
         const safe = clamp(value, spec.min, spec.max);
-        const position = String(toInput(safe));
-        if (input.value !== position) input.value = position;
+        input.value = String(toInput(safe));
         show(safe);
     };
     input.addEventListener('input', () => {
