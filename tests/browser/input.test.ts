@@ -7,6 +7,7 @@ import { PNG } from 'pngjs';
 import { openPage, reopen, waitForWidget, waitForWidgets } from '../helpers/browser.ts';
 import { describeWithSite } from '../helpers/suite.ts';
 import { PAGES, widgetsOn } from '../helpers/pages.ts';
+import { type Schema, defaultState } from '../../lib/state.ts';
 
 const BROKEN = /NaN|Infinity|undefined|null/;
 // A saved still is drawn at full resolution where the screen may show a half-resolution frame, so
@@ -87,10 +88,12 @@ describeWithSite('reader input on llvmpipe', 'llvmpipe', (session) => {
             for (const hash of hashes) {
                 if (hash !== hashes[0]) await reopen(page, `${session.site.url}${path}#${hash}`);
                 await waitForWidget(page, 0);
-                const [state, defaults] = await page.locator('figure[data-widget]').first().evaluate((f) => {
+                // The schema crosses to Node as data (its formatting functions left behind), for defaultState there.
+                const [state, schema] = await page.locator('figure[data-widget]').first().evaluate((f) => {
                     const widget = window.signedDistance.widgets.get(f as HTMLElement)!;
-                    return [widget.state as Record<string, unknown>, Object.fromEntries(Object.entries(widget.schema).map(([key, field]) => [key, field.default]))];
+                    return [widget.state as Record<string, unknown>, JSON.parse(JSON.stringify(widget.schema)) as Schema];
                 });
+                const defaults = defaultState(schema);
                 for (const value of Object.values(state)) assert.ok(typeof value !== 'number' || Number.isFinite(value), `${hash}: ${JSON.stringify(state)}`);
                 if (!hash.includes('=NaN')) assert.equal(JSON.stringify(state), JSON.stringify(defaults), hash);
                 assert.equal(await page.locator('img[src="x"]').count(), 0);
