@@ -5,6 +5,7 @@ import { LOOK, type Orbit, type RayPath, rayPath } from '../../lib/scenes/look-a
 import { frustum, project, projectedRadius, rayEnd, sceneLines, sparseGrid } from '../../lib/scenes/outside-view.ts';
 import type { Vec2, Vec3 } from '../../lib/vec.ts';
 import { along } from '../../lib/vec.ts';
+import { cpuContext } from './cpu-canvas.ts';
 import { element } from './figure.ts';
 import { drawingBufferSize } from './input.ts';
 
@@ -14,6 +15,7 @@ const INK = { scene: 'rgba(200, 210, 225, 0.35)', sphere: 'rgba(242, 150, 90, 0.
 export class OutsideView {
     readonly canvas = element('canvas', 'outside-view');
     private readonly context: CanvasRenderingContext2D | null;
+    private shown: number[] = [];
 
     constructor(stage: HTMLElement, private readonly movePicked: (step: Vec2) => void) {
         this.canvas.tabIndex = 0;
@@ -21,15 +23,18 @@ export class OutsideView {
         this.canvas.setAttribute('aria-label', 'The scene from outside: the camera, its frustum and its rays; the arrow keys move the highlighted pixel');
         this.canvas.addEventListener('keydown', (event) => this.keyDown(event));
         stage.append(this.canvas);
-        this.context = this.canvas.getContext('2d');
+        this.context = cpuContext(this.canvas);
     }
 
-    /** Repaints for this camera; aspect is the picture's width / height, picked the highlighted pixel's screen point. */
+    /** Repaints for this camera, if anything it shows changed; aspect is the picture's width / height, picked the highlighted pixel's screen point. */
     draw(orbit: Orbit, aspect: number, picked: Vec2): void {
         const c = this.context;
         if (!c) return;
         const ratio = window.devicePixelRatio || 1;
         const [width, height] = drawingBufferSize(this.canvas);
+        const shows = [orbit.azimuth, orbit.elevation, orbit.focal, aspect, ...picked, width, height, ratio];
+        if (shows.every((x, i) => x === this.shown[i])) return;
+        this.shown = shows;
         if (this.canvas.width !== width || this.canvas.height !== height) [this.canvas.width, this.canvas.height] = [width, height];
         const unit = Math.min(width, height) / 2;
         const toCanvas = (p: Vec3): [number, number] | null => {

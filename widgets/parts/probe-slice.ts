@@ -7,6 +7,7 @@ import { probePlane } from '../../lib/render/probe.ts';
 import { HERO, heroMap } from '../../lib/scenes/hero.ts';
 import { planeCoordinates, planePoint } from '../../lib/scenes/blob.ts';
 import { type Vec2, add, along, scale } from '../../lib/vec.ts';
+import { cpuContext } from './cpu-canvas.ts';
 import { element } from './figure.ts';
 import { clientSize } from './input.ts';
 import { paintPixels } from '../base/still.ts';
@@ -33,7 +34,7 @@ export class ProbeSlice {
         const size: Vec2 = [Math.max(1, width), Math.max(1, height)];
         this.canvas.width = Math.round(size[0] * ratio);
         this.canvas.height = Math.round(size[1] * ratio);
-        const context = this.canvas.getContext('2d');
+        const context = cpuContext(this.canvas);
         if (!context) return;
         const plane = probePlane(probe);
         const shadow = probe.hit?.shadow ?? null;
@@ -96,7 +97,7 @@ export class ProbeSlice {
         const scaleDown = Math.min(1, Math.sqrt(FIELD_PIXELS / (size[0] * size[1])));
         this.field.width = Math.max(1, Math.round(size[0] * scaleDown));
         this.field.height = Math.max(1, Math.round(size[1] * scaleDown));
-        const context = this.field.getContext('2d');
+        const context = cpuContext(this.field);
         if (!context) return;
         this.painted = view;
         const map = heroMap(HERO.stillTime);
