@@ -106,7 +106,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
     /** After every change the reader makes: the link for it is made ahead of a click. */
     protected override stateChanged(): void {
         this.view.showRenderer(this.state, this.state.stepCost, PLAYGROUND.march.maxSteps);
-        void this.links.refresh();
+        this.links.refreshAfterFrame();
     }
 
     protected override programSpec(): ProgramSpec { return stagedProgram(this.running.linked, this.renderView); }

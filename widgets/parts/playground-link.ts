@@ -1,7 +1,8 @@
 // The playground's Copy link: the source, the reader's slider values, the camera and the renderer's
 // switches, compressed into the hash (#playground?code=…), or a plain word when the link would be
 // too long; and the link read back when the page opens with one. Compression is asynchronous, so the link is made
-// ahead after every change, and a click finds it ready and writes the address at once.
+// ahead after every change, once the frame that shows the change is drawn, and a click finds it ready and writes
+// the address at once.
 import { type Decoded, type Encoded, type PlaygroundLink, decodeLink, encodeLink } from '../../lib/playground/permalink.ts';
 import { linkPayload } from './playground-store.ts';
 import { STAGES } from '../../lib/render/stages.ts';
@@ -20,6 +21,7 @@ export function readPlaygroundLink(hash: string): Promise<Decoded> | null {
 
 export class LinkMaker {
     private made: { key: string; encoded: Promise<Encoded> } | null = null;
+    private due = false;
 
     constructor(private readonly widget: Shares) {}
 
@@ -31,6 +33,16 @@ export class LinkMaker {
         const key = JSON.stringify(link);
         if (this.made?.key !== key) this.made = { key, encoded: encodeLink(link) };
         return this.made.encoded;
+    }
+
+    /** Makes the link in a task after the next frame: a change's frame does not wait for its link (1.4 ms). */
+    refreshAfterFrame(): void {
+        if (this.due) return;
+        this.due = true;
+        requestAnimationFrame(() => setTimeout(() => {
+            this.due = false;
+            void this.refresh();
+        }));
     }
 
     async share(button: HTMLButtonElement): Promise<void> {
