@@ -1,13 +1,15 @@
 // The benchmark's code that runs inside a site page (passed to page.evaluate, so each function is
 // self-contained): a bare canvas beside the widget that replays the widget's program, uniforms and
-// buffer size, and the timed frames, each after two settling animation frames (so the last frame's
-// paint and raster are done), timed from a marker callback to a one-texel readback: the widget's
-// after a real input on a knob, the widget's forced with no input, the bare canvas's, and the bare
-// canvas's in the frame after an input or after a forced frame (what their paint leaves to the next frame).
+// buffer size (and one more for each linked figure an input also redraws), and the timed frames, each
+// after two settling animation frames (so the last frame's paint and raster are done), timed from a
+// marker callback to a one-texel readback: the widget's after a real input on a knob, the widget's
+// forced with no input, the bare canvas's, every bare canvas's, and the bare canvas's in the frame
+// after an input or after a forced frame (what their paint leaves to the next frame).
 export type UniformSnapshot = { name: string; type: number; value: number[] };
-/** rect: where the widget's canvas sits in the viewport, so the bare canvas is composited like it. */
-export type BareRequest = { vertex: string; fragment: string; uniforms: UniformSnapshot[]; width: number; height: number; rect: { left: number; top: number; width: number; height: number } };
-export type FrameKind = 'input' | 'forced' | 'bare' | 'after-input' | 'after-forced';
+/** rect: where the widget's canvas sits in the viewport, so the bare canvas is composited like it; linked: a canvas added for a linked figure, beside the widget's own. */
+export type BareRequest = { vertex: string; fragment: string; uniforms: UniformSnapshot[]; width: number; height: number; rect: { left: number; top: number; width: number; height: number }; linked: boolean };
+/** 'bare-linked' draws the widget's bare canvas and every linked figure's, as an input that redraws them all. */
+export type FrameKind = 'input' | 'forced' | 'bare' | 'bare-linked' | 'after-input' | 'after-forced';
 /** One timed frame: the input handler's ms (0 without input), the frame's ms (the handler's plus those
  * from its first animation-frame callback to the readback's return), the ms up to the first draw call,
  * whether the widget's drawing buffer had the bare canvas's size, and the other figures that drew in the frame
@@ -15,15 +17,19 @@ export type FrameKind = 'input' | 'forced' | 'bare' | 'after-input' | 'after-for
 export type FrameSample = { handlerMs: number; frameMs: number; beforeDrawMs: number; drew: boolean; sameSize: boolean; othersDrawn: string[] };
 
 export type BenchWindow = Window & {
-    benchBare?: { gl: WebGL2RenderingContext; pixel: Uint8Array };
+    /** The widget's own bare canvas first, then the linked figures'. */
+    benchBare?: { gl: WebGL2RenderingContext; pixel: Uint8Array }[];
     benchKnob?: { figure: HTMLElement; redraw: () => void; input: HTMLInputElement | null; flip: boolean; drawAt: number; othersDrawn: Set<string> };
     benchPress?: () => void;
 };
 
-/** Compiles the widget's source on a new canvas in the same page and sets its uniforms; returns compile-and-link ms. */
+/** Compiles a figure's source on a new canvas in the same page and sets its uniforms; returns compile-and-link ms. */
 export function installBare(request: BareRequest): number {
     const w = window as BenchWindow;
-    document.querySelector('canvas[data-bench-bare]')?.remove();
+    if (!request.linked) {
+        for (const old of document.querySelectorAll('canvas[data-bench-bare]')) old.remove();
+        w.benchBare = [];
+    }
     const canvas = document.createElement('canvas');
     canvas.dataset.benchBare = '';
     canvas.width = request.width;
@@ -65,7 +71,7 @@ export function installBare(request: BareRequest): number {
         else gl.uniform1iv(at, v); // int, bool and sampler units
     }
     gl.viewport(0, 0, request.width, request.height);
-    w.benchBare = { gl, pixel: new Uint8Array(4) };
+    w.benchBare!.push({ gl, pixel: new Uint8Array(4) });
     return compileMs;
 }
 
@@ -139,13 +145,14 @@ export function installKnob(figure: HTMLElement): string {
  * there (its handler timed), after a marker animation-frame callback was registered, so in the next
  * frame the marker starts the clock, the widget draws, and a callback registered after the
  * handler reads one texel back. 'forced' asks the widget for a frame with no
- * input; 'bare' draws the bare canvas instead; 'after-input' and 'after-forced' move the knob (or
+ * input; 'bare' draws the bare canvas instead, 'bare-linked' every bare canvas; 'after-input' and 'after-forced' move the knob (or
  * not), let the widget draw, and time a bare frame in the frame after.
  */
 export async function timedFrame(which: FrameKind): Promise<FrameSample> {
     const w = window as BenchWindow;
     const knob = w.benchKnob!;
-    const bare = w.benchBare!;
+    const bares = w.benchBare!;
+    const bare = bares[0];
     const nextFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
     await nextFrame();
     await nextFrame();
@@ -170,8 +177,9 @@ export async function timedFrame(which: FrameKind): Promise<FrameSample> {
         let sameSize = true;
         if (!widgetDraws) {
             drawAt = performance.now();
-            bare.gl.drawArrays(bare.gl.TRIANGLES, 0, 3);
-            bare.gl.readPixels(0, 0, 1, 1, bare.gl.RGBA, bare.gl.UNSIGNED_BYTE, bare.pixel);
+            const drawn = which === 'bare-linked' ? bares : [bare];
+            for (const { gl } of drawn) gl.drawArrays(gl.TRIANGLES, 0, 3);
+            for (const { gl, pixel } of drawn) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
         } else {
             const gl = knob.figure.querySelector('canvas')!.getContext('webgl2')!;
             gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, bare.pixel);

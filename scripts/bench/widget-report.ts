@@ -42,7 +42,7 @@ export function widgetSection(widgets: WidgetRow[]): string {
         w.alsoDrawn.length > 0 ? `its input frames also draw ${w.alsoDrawn.join(', ')}, linked to it` : ''].filter(Boolean);
     const rows = widgets.map((w) => [w.page, w.widget, `${w.width} × ${w.height}${w.governedScale === null ? '' : ` (governed, scale ${fixed(w.governedScale)})`}`,
         notes(w).length > 0 ? `${w.knob} (${notes(w).join(', ')})` : w.knob,
-        fixed(w.inputMs), fixed(w.forcedMs), fixed(w.bareMs), fixed(w.afterInputMs), fixed(w.afterForcedMs), ratioCell(w.ratio), ratioCell(w.forcedRatio),
+        fixed(w.inputMs), fixed(w.forcedMs), fixed(w.bareMs), w.linkedBareMs === null ? '—' : fixed(w.linkedBareMs), fixed(w.afterInputMs), fixed(w.afterForcedMs), ratioCell(w.ratio), ratioCell(w.forcedRatio),
         fixed(w.handlerMs), fixed(w.beforeDrawMs), fixed(w.readoutLayoutMs, 3), fixed(w.cleanReadMs, 3), fixed(w.lookupMs, 3),
         `${(w.bytesPerFrame / 1024).toFixed(1)} KiB`, fixed(w.compileMs, 1), w.sourceLines, w.exhaustedShare === null ? '—' : pct(w.exhaustedShare)]);
     return `Every \`figure[data-widget]\` of the built pages, at its canvas size in a 1100 × 900 window. The baseline is a bare
@@ -62,15 +62,19 @@ raster done) and runs from a marker animation-frame callback to a one-texel \`re
   frames in a row, as a hand drags it, and the scale its governor settles at is then held for every frame, its rest held off
   (\`scripts/bench/pin-governor.ts\`): the **size** column gives the buffer every frame of the row was drawn at, and that scale.
   Each timed widget frame checks its buffer against the bare canvas's; a frame of another size would mark the row a broken baseline.
-- An input that moves a knob two figures share (the stepper's and first light's march knobs) redraws both in the same frame,
-  and the input frame waits for both: the knob column then names the other figure. Its bare canvas replays one shader only.
+- An input that moves a knob two figures share (the stepper's and first light's march knobs, their shared ray) redraws
+  both in the same frame, and the input frame waits for both: the knob column then names the other figure. A few input
+  frames first find such linked figures; each gets a bare canvas of its own, over its canvas, replaying its program, and
+  the **linked bare** frame draws every bare canvas and reads each back. Such a row's ratio is its input frame over the
+  linked bare frame: the work the input asks for, drawn bare. **bare ms** stays its own shader alone.
 - A **forced** frame is the widget's frame with no input (\`invalidate()\`): no handler, no readout changes, the same draw.
 - A **bare** frame is a draw of the replayed program and the same readback. **after input** is a bare frame timed in the
   frame after an input frame: what the readouts' and overlays' paint and raster, done after the input frame, and the
   widget's own draw cost the next one; **after forced** is the same after a forced frame (the widget's draw, no DOM change).
-- The five kinds take turns (the order turning each round) in ${RUNS} runs of ${ROUNDS_PER_RUN} rounds; each run's **ratio** is the median
-  input frame over the median bare frame, **no input** the median forced frame over it. The table gives medians over every
-  frame, the median ratio over the runs and the runs' spread. A ratio below ${BROKEN_BASELINE_RATIO}× cannot be a result (a widget
+- The kinds take turns (the order turning each round) in ${RUNS} runs of ${ROUNDS_PER_RUN} rounds. The **ratio** is the median input
+  frame over the median bare (or linked bare) frame, **no input** the median forced frame over the median bare frame, each
+  median over every frame of the runs; in brackets the lowest and highest of the same ratio taken run by run. The table's ms
+  are medians over every frame. A ratio below ${BROKEN_BASELINE_RATIO}× cannot be a result (a widget
   cannot draw its own shader faster than the shader alone): it is reported as a **broken baseline**.
 - **handler ms** is the knob's input handler; **before draw** is the handler plus the frame's JS up to its first draw call.
 - The suspects, each timed alone over ${SUSPECT_MOVES} knob moves: **readout layout** is reading the canvas's \`clientWidth\` right after
@@ -82,7 +86,7 @@ raster done) and runs from a marker animation-frame callback to a one-texel \`re
   a bare frame's (V8's sampling heap profiler, 256-byte interval, collected objects included, over ${SUSPECT_MOVES} frames each).
 - Compile + link is one compile of the composed source with a unique comment appended, so no program cache answers.
 
-${table(['page', 'widget', 'size', 'knob', 'input ms', 'forced ms', 'bare ms', 'after input ms', 'after forced ms', 'ratio (runs)', 'no input (runs)', 'handler ms', 'before draw ms', 'readout layout ms', 'clean read ms', 'lookup ms', 'alloc / frame', 'compile + link ms', 'composed lines', 'exhausted rays (RAW_OUTPUT)'], rows)}${overlayLines(widgets)}`;
+${table(['page', 'widget', 'size', 'knob', 'input ms', 'forced ms', 'bare ms', 'linked bare ms', 'after input ms', 'after forced ms', 'ratio (runs)', 'no input (runs)', 'handler ms', 'before draw ms', 'readout layout ms', 'clean read ms', 'lookup ms', 'alloc / frame', 'compile + link ms', 'composed lines', 'exhausted rays (RAW_OUTPUT)'], rows)}${overlayLines(widgets)}`;
 }
 
 export function hitDepthSection(rows: HitDepthRow[]): string {

@@ -1,7 +1,8 @@
 // The benchmark's widget rows: every figure[data-widget] of the built pages, its whole frame as the
 // reader gets it (after a real input on a knob, overlays and readouts included), the same widget's
 // frame forced with no input, and a bare canvas in the same page replaying its program, uniforms
-// and buffer size (scripts/bench/in-page.ts), interleaved over repeated runs; a governed widget held
+// and buffer size (scripts/bench/in-page.ts), with one more for each linked figure the input also
+// redraws, interleaved over repeated runs; a governed widget held
 // at the scale its governor settles at while the knob moves (scripts/bench/pin-governor.ts); what an input's paint
 // leaves to the next frame; the suspects of a slow frame and a 2D overlay's share, timed alone; its
 // compile-and-link time, composed source lines and, where its RAW_OUTPUT writes (t, steps, status), exhausted rays.
@@ -14,9 +15,9 @@ import { pinGovernor } from './pin-governor.ts';
 import { type OverlayMode, setOverlayMode, timeSuspects } from './suspects.ts';
 import { allocatedBytes } from './allocations.ts';
 
-export const RUNS = 5;
+export const RUNS = 6;
 /** Rounds per run; each round times one frame of every kind, the order turning round by round. */
-export const ROUNDS_PER_RUN = 4;
+export const ROUNDS_PER_RUN = 6;
 /** Knob moves over which each suspect and the allocations are timed. */
 export const SUSPECT_MOVES = 8;
 /** A widget frame this much cheaper than its own shader alone means the baseline is broken, not the widget fast. */
@@ -24,8 +25,10 @@ export const BROKEN_BASELINE_RATIO = 0.9;
 /** Knob moves in a row, one an animation frame, over which a governed widget's scale settles before it is held. */
 export const SETTLE_FRAMES = 30;
 const KINDS: FrameKind[] = ['input', 'forced', 'bare', 'after-input', 'after-forced'];
+/** Input frames timed to find the linked figures an input also redraws, before the bare canvases are made. */
+const LINK_PROBES = 4;
 
-/** A median over runs and the runs' lowest and highest. */
+/** A ratio of medians over every frame of the runs, and the runs' own lowest and highest. */
 export type Spread = { median: number; low: number; high: number };
 
 /** A 2D overlay's share: median input frames and the bare frames after them, per way of drawing the overlay. */
@@ -35,16 +38,16 @@ const OVERLAY_MODES: OverlayMode[] = ['as-drawn', 'left-out', 'every-frame'];
 export type WidgetRow = {
     /** The drawing buffer every frame was timed at, and for a governed widget the scale its governor settled at and was held at. */
     page: string; widget: string; width: number; height: number; governedScale: number | null; knob: string;
-    /** Median frames of each kind, ms. */
-    inputMs: number; forcedMs: number; bareMs: number; afterInputMs: number; afterForcedMs: number;
-    /** The reader's frame over the bare frame, and the forced frame over the bare frame, per run. */
+    /** Median frames of each kind, ms; linkedBareMs every bare canvas drawn in one frame (null without linked figures). */
+    inputMs: number; forcedMs: number; bareMs: number; linkedBareMs: number | null; afterInputMs: number; afterForcedMs: number;
+    /** Per run: the reader's frame over what it draws bare (its own shader, and the linked figures' with it), and the forced frame over its own shader. */
     ratio: Spread; forcedRatio: Spread;
     handlerMs: number; beforeDrawMs: number; readoutLayoutMs: number; cleanReadMs: number; lookupMs: number;
     /** JS heap bytes allocated per input frame beyond a bare frame's, from the sampling heap profiler. */
     bytesPerFrame: number;
     /** Timed input or forced frames in which the widget made no draw call, or drew a buffer of another size than the bare canvas's. */
     undrawn: number; resized: number;
-    /** Other figures that drew in at least half the input frames: linked to this one, they redraw with its knob. */
+    /** Other figures that drew in at least half the input frames: linked to this one, they redraw with its knob, and their programs are replayed in the linked bare frame. */
     alsoDrawn: string[];
     overlay: OverlayShare | null;
     compileMs: number; sourceLines: number;
@@ -64,7 +67,7 @@ async function bringOnScreen(page: Page, figure: Locator): Promise<boolean> {
     return figure.evaluate((node) => window.signedDistance.widgets.has(node as HTMLElement) && node.querySelector('canvas') !== null);
 }
 
-/** Reads what the bare canvas needs after one of the widget's own frames: its buffer size, source and uniform values. */
+/** Reads what a bare canvas needs after one of the widget's own frames: its buffer size, source and uniform values. */
 function prepareWidget(figure: Locator): Promise<Prepared> {
     return figure.evaluate(async (node) => {
         const widget = window.signedDistance.widgets.get(node as HTMLElement)!;
@@ -105,29 +108,38 @@ function prepareWidget(figure: Locator): Promise<Prepared> {
 const frame = (page: Page, which: FrameKind): Promise<FrameSample> => page.evaluate(timedFrame, which);
 const medianMs = (samples: FrameSample[]) => median(samples.map((s) => s.frameMs));
 const drawnInHalf = (samples: FrameSample[]) => [...new Set(samples.flatMap((s) => s.othersDrawn))].filter((name) => 2 * samples.filter((s) => s.othersDrawn.includes(name)).length >= samples.length);
-const spread = (values: number[]): Spread => ({ median: median(values), low: Math.min(...values), high: Math.max(...values) });
+const spread = (ratio: number, runs: number[]): Spread => ({ median: ratio, low: Math.min(...runs), high: Math.max(...runs) });
 
 type Samples = Record<FrameKind, FrameSample[]>;
+const noSamples = (): Samples => ({ input: [], forced: [], bare: [], 'bare-linked': [], 'after-input': [], 'after-forced': [] });
 
-/** RUNS runs of ROUNDS_PER_RUN rounds of every frame kind, the order turning each round. */
-async function interleavedRuns(page: Page): Promise<{ all: Samples; ratios: number[]; forcedRatios: number[] }> {
-    const all: Samples = { input: [], forced: [], bare: [], 'after-input': [], 'after-forced': [] };
-    for (const kind of [...KINDS, ...KINDS]) await frame(page, kind); // warm-up
+/** RUNS runs of ROUNDS_PER_RUN rounds of every frame kind, the order turning each round; with linked figures, their bare frame too. */
+async function interleavedRuns(page: Page, linked: boolean): Promise<{ all: Samples; ratios: number[]; forcedRatios: number[] }> {
+    const kinds: FrameKind[] = linked ? [...KINDS, 'bare-linked'] : KINDS;
+    const all = noSamples();
+    for (const kind of [...kinds, ...kinds]) await frame(page, kind); // warm-up
     const ratios: number[] = [];
     const forcedRatios: number[] = [];
     for (let run = 0; run < RUNS; run++) {
-        const samples: Samples = { input: [], forced: [], bare: [], 'after-input': [], 'after-forced': [] };
+        const samples = noSamples();
         for (let round = 0; round < ROUNDS_PER_RUN; round++) {
-            for (let k = 0; k < KINDS.length; k++) {
-                const kind = KINDS[(k + round) % KINDS.length];
+            for (let k = 0; k < kinds.length; k++) {
+                const kind = kinds[(k + round) % kinds.length];
                 samples[kind].push(await frame(page, kind));
             }
         }
-        ratios.push(medianMs(samples.input) / medianMs(samples.bare));
+        ratios.push(medianMs(samples.input) / medianMs(linked ? samples['bare-linked'] : samples.bare));
         forcedRatios.push(medianMs(samples.forced) / medianMs(samples.bare));
-        for (const kind of KINDS) all[kind].push(...samples[kind]);
+        for (const kind of kinds) all[kind].push(...samples[kind]);
     }
     return { all, ratios, forcedRatios };
+}
+
+/** The figures an input on this widget also redraws (its linked figures), from a few input frames. */
+async function linkedFigures(page: Page): Promise<string[]> {
+    const samples: FrameSample[] = [];
+    for (let i = 0; i < LINK_PROBES; i++) samples.push(await frame(page, 'input'));
+    return drawnInHalf(samples);
 }
 
 /** The overlay's share, if the widget has one: input frames and the frames after, for each way of drawing it, interleaved. */
@@ -160,15 +172,20 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
             const knob = await figure.evaluate(installKnob as (node: Element) => string);
             const governedScale = await page.evaluate(pinGovernor, SETTLE_FRAMES);
             const widget = await prepareWidget(figure);
-            const compileMs = await page.evaluate(installBare, { vertex, fragment: widget.fragment, uniforms: widget.uniforms, width: widget.width, height: widget.height, rect: widget.rect });
-            const { all, ratios, forcedRatios } = await interleavedRuns(page);
+            const bareOf = (prepared: Prepared, linked: boolean): BareRequest => ({ vertex, fragment: prepared.fragment, uniforms: prepared.uniforms, width: prepared.width, height: prepared.height, rect: prepared.rect, linked });
+            const compileMs = await page.evaluate(installBare, bareOf(widget, false));
+            const linked = await linkedFigures(page);
+            for (const name of linked) await page.evaluate(installBare, bareOf(await prepareWidget(page.locator(`figure[data-widget="${name}"]`)), true));
+            const { all, ratios, forcedRatios } = await interleavedRuns(page, linked.length > 0);
             const suspects = await page.evaluate(timeSuspects, SUSPECT_MOVES);
             const overlay = await overlayShare(page);
             const bytesPerFrame = Math.max(0, (await allocatedBytes(page, () => frame(page, 'input'), SUSPECT_MOVES)) - (await allocatedBytes(page, () => frame(page, 'bare'), SUSPECT_MOVES)));
             const row: WidgetRow = {
                 page: path, widget: widget.name, width: widget.width, height: widget.height, governedScale, knob,
-                inputMs: medianMs(all.input), forcedMs: medianMs(all.forced), bareMs: medianMs(all.bare), afterInputMs: medianMs(all['after-input']), afterForcedMs: medianMs(all['after-forced']),
-                ratio: spread(ratios), forcedRatio: spread(forcedRatios),
+                inputMs: medianMs(all.input), forcedMs: medianMs(all.forced), bareMs: medianMs(all.bare),
+                linkedBareMs: linked.length > 0 ? medianMs(all['bare-linked']) : null, afterInputMs: medianMs(all['after-input']), afterForcedMs: medianMs(all['after-forced']),
+                ratio: spread(medianMs(all.input) / medianMs(linked.length > 0 ? all['bare-linked'] : all.bare), ratios),
+                forcedRatio: spread(medianMs(all.forced) / medianMs(all.bare), forcedRatios),
                 handlerMs: median(all.input.map((s) => s.handlerMs)), beforeDrawMs: median(all.input.map((s) => s.beforeDrawMs)),
                 readoutLayoutMs: median(suspects.readoutLayoutMs), cleanReadMs: median(suspects.cleanReadMs), lookupMs: median(suspects.lookupMs),
                 bytesPerFrame, undrawn: [...all.input, ...all.forced].filter((s) => !s.drew).length,
@@ -176,7 +193,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
                 compileMs, sourceLines: widget.fragment.split('\n').length - 1, exhaustedShare: widget.exhaustedShare,
             };
             rows.push(row);
-            log(`  ${path} ${row.widget}: input ${row.inputMs.toFixed(2)} ms, forced ${row.forcedMs.toFixed(2)} ms, bare ${row.bareMs.toFixed(2)} ms: ${row.ratio.median.toFixed(2)}× (${row.ratio.low.toFixed(2)}–${row.ratio.high.toFixed(2)}), forced ${row.forcedRatio.median.toFixed(2)}×`);
+            log(`  ${path} ${row.widget}: input ${row.inputMs.toFixed(2)} ms, forced ${row.forcedMs.toFixed(2)} ms, bare ${row.bareMs.toFixed(2)} ms${row.linkedBareMs === null ? '' : `, with ${linked.join(', ')} ${row.linkedBareMs.toFixed(2)} ms`}: ${row.ratio.median.toFixed(2)}× (${row.ratio.low.toFixed(2)}–${row.ratio.high.toFixed(2)}), forced ${row.forcedRatio.median.toFixed(2)}×`);
         }
         await page.close();
     }
