@@ -1,6 +1,8 @@
 // widgets/gradient-needles.ts — Level 4: the gradient of a distance field estimated on the GPU at a
 // lattice of needles, with the offset h and the estimator to choose; the readout scores the GPU's own
-// float32 estimates (read back) against the exact gradient, so it always describes the picture.
+// float32 estimates (read back) against the exact gradient, so it always describes the picture. While
+// the reader moves a knob the estimates come back a frame or two later, and the ring and the readout
+// follow then; a still (Save PNG, print, tests) waits for them.
 import { GLWidget, type ProgramSpec, type Target } from './base/gl-widget.ts';
 import { type Program, setUniforms } from '../lib/gl/program.ts';
 import { EVALUATIONS, GRADIENT_NEEDLES_SCHEMA, type NeedleSummary, cellCentre, estimateGradient, needleStillColor, summarizeNeedles, visibleCells } from '../lib/scenes/gradient-needles.ts';
@@ -16,6 +18,8 @@ export default class GradientNeedles extends GLWidget<typeof GRADIENT_NEEDLES_SC
     private readonly readout: HTMLOutputElement;
     private readback: FloatReadback | null = null;
     private summary: { key: string; result: NeedleSummary | null } = { key: '', result: null };
+    /** The key of the estimates on their way back, if any. */
+    private awaited: string | null = null;
 
     constructor(figure: HTMLElement) {
         super(figure, GRADIENT_NEEDLES_SCHEMA);
@@ -32,6 +36,7 @@ export default class GradientNeedles extends GLWidget<typeof GRADIENT_NEEDLES_SC
     protected override setup(gl: WebGL2RenderingContext): void {
         this.readback = new FloatReadback(gl, scene);
         this.summary = { key: '', result: null };
+        this.awaited = null;
     }
 
     protected programSpec(): ProgramSpec {
@@ -39,9 +44,13 @@ export default class GradientNeedles extends GLWidget<typeof GRADIENT_NEEDLES_SC
     }
 
     protected draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
-        const summary = this.measure(program, [target.width, target.height]);
-        setUniforms(gl, program, { u_resolution: [target.width, target.height], u_h: this.state.h, u_ringed: summary?.worstCell ?? NO_RING });
+        // The first picture waits for its scores, so it never shows without its ring and readout.
+        const resolution: Vec2 = [target.width, target.height];
+        const soon = target.live && this.summary.key !== '';
+        const summary = soon ? this.summary.result : this.measure(program, resolution);
+        setUniforms(gl, program, { u_resolution: resolution, u_h: this.state.h, u_ringed: summary?.worstCell ?? NO_RING });
         gl.drawArrays(gl.TRIANGLES, 0, 3);
+        if (soon) this.measureSoon(program, resolution);
     }
 
     protected override hasFallback(): boolean {
@@ -55,20 +64,46 @@ export default class GradientNeedles extends GLWidget<typeof GRADIENT_NEEDLES_SC
         this.show(summary, 'in float64 on the CPU');
     }
 
-    /** Reads the GPU's estimate at every visible needle back and scores it; once per state and aspect. */
+    /** Reads the GPU's estimate at every visible needle back and scores it, waiting for it; once per state and aspect. */
     private measure(program: Program, resolution: Vec2): NeedleSummary | null {
-        const cells = visibleCells(resolution);
-        const key = `${this.state.estimator} ${this.state.h} ${cells.first} ${cells.columns} ${cells.rows}`;
+        const { key, cells, defines, uniforms } = this.needleRead(resolution);
         if (key === this.summary.key) return this.summary.result;
-        let result: NeedleSummary | null = null;
-        if (this.readback?.available) {
-            const defines = { ...this.programSpec().defines, NEEDLE_READBACK: true };
-            const data = this.readback.read(defines, { u_h: this.state.h, u_firstCell: cells.first }, cells.columns, cells.rows, program);
-            result = summarizeNeedles((cell) => {
-                const i = ((cell[1] - cells.first[1]) * cells.columns + (cell[0] - cells.first[0])) * 4;
-                return [data[i], data[i + 1]];
-            }, resolution);
-        }
+        const data = this.readback?.available ? this.readback.read(defines, uniforms, cells.columns, cells.rows, program) : null;
+        return this.score(key, data, resolution);
+    }
+
+    /** For a new state or aspect, starts the read that scores it in a later task (and draws again if the ring moves). */
+    private measureSoon(program: Program, resolution: Vec2): void {
+        const { key, cells, defines, uniforms } = this.needleRead(resolution);
+        if (key === this.summary.key || key === this.awaited) return;
+        if (!this.readback?.available) return void this.score(key, null, resolution);
+        this.awaited = key;
+        const readback = this.readback;
+        // In a task after this frame, so the frame does not wait for the read's pass; by then a newer state may have its own.
+        setTimeout(() => this.awaited === key && void readback.readSoon(defines, uniforms, cells.columns, cells.rows, program).then((data) => {
+            if (this.awaited !== key) return;
+            this.awaited = null;
+            const ringedBefore = this.summary.result?.worstCell;
+            const ringed = data ? this.score(key, data, resolution)?.worstCell : undefined;
+            if (ringed?.[0] !== ringedBefore?.[0] || ringed?.[1] !== ringedBefore?.[1]) this.invalidate(); // the ring moves
+        }));
+    }
+
+    private needleRead(resolution: Vec2) {
+        const cells = visibleCells(resolution);
+        return {
+            key: `${this.state.estimator} ${this.state.h} ${cells.first} ${cells.columns} ${cells.rows}`, cells,
+            defines: { ...this.programSpec().defines, NEEDLE_READBACK: true }, uniforms: { u_h: this.state.h, u_firstCell: cells.first },
+        };
+    }
+
+    /** Scores the estimates read back (null: none could be), keeps the scores for this key and shows them. */
+    private score(key: string, data: Float32Array | null, resolution: Vec2): NeedleSummary | null {
+        const { first, columns } = visibleCells(resolution);
+        const result = data && summarizeNeedles((cell) => {
+            const i = ((cell[1] - first[1]) * columns + (cell[0] - first[0])) * 4;
+            return [data[i], data[i + 1]];
+        }, resolution);
         this.summary = { key, result };
         this.show(result, 'on the GPU in float32');
         return result;

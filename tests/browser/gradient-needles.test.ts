@@ -122,6 +122,30 @@ forEachBackend('gradient needles', PAGE, (session) => {
         assert.equal(await readout.getAttribute('aria-label'), 'how far the estimated gradients are from the exact ones');
     });
 
+    test('while h moves the scores come back after the frame, and once it rests the ring and readout are the canvas\'s own', async () => {
+        await session.page.reload();
+        await waitForWidget(session.page, WIDGET);
+        const slider = session.page.locator(`[data-widget="${WIDGET}"]`).getByLabel('the offset h between the samples');
+        await slider.focus();
+        for (let i = 0; i < 6; i++) await session.page.keyboard.press('ArrowRight');
+        // Settled: no read on its way, and the scores are those of the state and the canvas's own size.
+        const settled = await session.page.waitForFunction((w) => {
+            const figure = document.querySelector(`[data-widget="${w}"]`) as HTMLElement;
+            const widget = window.signedDistance.widgets.get(figure) as unknown as { awaited: string | null; summary: { key: string }; state: { estimator: string; h: number } };
+            const canvas = figure.querySelector('canvas')!;
+            if (widget.awaited !== null || !widget.summary.key.startsWith(`${widget.state.estimator} ${widget.state.h} `)) return null;
+            return { key: widget.summary.key, width: canvas.width, height: canvas.height, text: figure.querySelector('output')!.textContent ?? '' };
+        }, WIDGET).then((handle) => handle.jsonValue() as Promise<{ key: string; width: number; height: number; text: string }>);
+        const live = (await lastSummary(session.page))!;
+        const { h } = await widgetState(session.page, WIDGET);
+        const { first, columns, rows } = visibleCells([settled.width, settled.height]);
+        assert.equal(settled.key, `central ${h} ${first} ${columns} ${rows}`);
+        assert.ok(settled.text.includes(`${live.trueLength} of ${live.needles} needles`), settled.text);
+        // A still waits for its scores: the same state drawn offscreen at the canvas's size scores the same.
+        await renderWidget(session.page, WIDGET, settled.width, settled.height);
+        assert.deepEqual(await lastSummary(session.page), live);
+    });
+
     test('a permalink restores the estimator and h; nothing went to the console', async () => {
         const { page: linked, problems: linkedProblems } = await openPage(session.browser, `${session.site.url}${PAGE}#${WIDGET}?estimator=forward&h=0.00002`);
         await waitForWidget(linked, WIDGET);

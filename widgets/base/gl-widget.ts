@@ -24,8 +24,8 @@ export type WidgetState = 'loading' | 'ready' | 'error' | 'no-webgl2';
 /** What a widget compiles: its scene and the defines (knobs and switched-on features) for it now. */
 export type ProgramSpec = { scene: LinkedShader; defines: Defines };
 
-/** The size of what is being drawn: the canvas's drawing buffer, or an offscreen target in tests. */
-export type Target = { width: number; height: number };
+/** What is being drawn: the canvas's drawing buffer (live while the next frame will replace it), or a still (Save PNG, print, an offscreen target). */
+export type Target = { width: number; height: number; live: boolean };
 
 export abstract class GLWidget<S extends Schema> {
     readonly parts: FigureParts;
@@ -94,7 +94,7 @@ export abstract class GLWidget<S extends Schema> {
             return renderOffscreen(gl, width, height, options.float === true, () => {
                 const program = this.useProgram(gl, { ...this.programSpec().defines, ...options.defines }, false);
                 gl.viewport(0, 0, width, height);
-                this.draw(gl, program, { width, height });
+                this.draw(gl, program, { width, height, live: false });
             }, options.only);
         } finally {
             this.invalidate();
@@ -160,7 +160,7 @@ export abstract class GLWidget<S extends Schema> {
         try {
             const program = this.useProgram(gl, this.programSpec().defines, true);
             gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
-            const drawFrame = () => this.draw(gl, program, { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight });
+            const drawFrame = () => this.draw(gl, program, { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, live: !force });
             if (this.governor) this.governor.timed(gl, drawFrame); else drawFrame();
             if (this.figure.dataset.state !== 'ready') {
                 this.parts.showError(null);
