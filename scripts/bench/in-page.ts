@@ -6,8 +6,13 @@
 // forced with no input, the bare canvas's, every bare canvas's, and the bare canvas's in the frame
 // after an input or after a forced frame (what their paint leaves to the next frame).
 export type UniformSnapshot = { name: string; type: number; value: number[] };
-/** rect: where the widget's canvas sits in the viewport, so the bare canvas is composited like it; linked: a canvas added for a linked figure, beside the widget's own. */
-export type BareRequest = { vertex: string; fragment: string; uniforms: UniformSnapshot[]; width: number; height: number; rect: { left: number; top: number; width: number; height: number }; linked: boolean };
+/**
+ * rect: where the widget's canvas sits in the viewport, so the bare canvas is composited like it; linked: a canvas added
+ * for a linked figure, beside the widget's own; figure: its index among the page's figures, whose context's textures are replayed.
+ */
+export type BareRequest = { vertex: string; fragment: string; uniforms: UniformSnapshot[]; width: number; height: number; rect: { left: number; top: number; width: number; height: number }; linked: boolean; figure: number };
+/** A 2D texture's last upload (texImage2D's arguments) and the parameters set on it since. */
+type TextureUpload = { image: unknown[]; parameters: [number, number][] };
 /** 'bare-linked' draws the widget's bare canvas and every linked figure's, as an input that redraws them all. */
 export type FrameKind = 'input' | 'forced' | 'bare' | 'bare-linked' | 'after-input' | 'after-forced';
 /** One timed frame: the input handler's ms (0 without input), the frame's ms (the handler's plus those
@@ -21,9 +26,31 @@ export type BenchWindow = Window & {
     benchBare?: { gl: WebGL2RenderingContext; pixel: Uint8Array }[];
     benchKnob?: { figure: HTMLElement; redraw: () => void; input: HTMLInputElement | null; flip: boolean; drawAt: number; othersDrawn: Set<string> };
     benchPress?: () => void;
+    benchTextures?: WeakMap<WebGLTexture, TextureUpload>;
 };
 
-/** Compiles a figure's source on a new canvas in the same page and sets its uniforms; returns compile-and-link ms. */
+/** Runs before the page's own scripts: every 2D texture upload is noted on its texture, so a bare canvas can replay the textures a widget samples. */
+export function noteTextureUploads(): void {
+    const uploads = new WeakMap<WebGLTexture, TextureUpload>();
+    (window as BenchWindow).benchTextures = uploads;
+    const proto = WebGL2RenderingContext.prototype as unknown as Record<string, (this: WebGL2RenderingContext, ...args: unknown[]) => unknown>;
+    const bound = (gl: WebGL2RenderingContext) => gl.getParameter(gl.TEXTURE_BINDING_2D) as WebGLTexture | null;
+    const texImage2D = proto.texImage2D;
+    proto.texImage2D = function (...args) {
+        const texture = bound(this);
+        const copy = (a: unknown) => (ArrayBuffer.isView(a) ? new (a.constructor as new (from: ArrayBufferView) => ArrayBufferView)(a) : a);
+        if (texture && args[0] === this.TEXTURE_2D) uploads.set(texture, { image: args.map(copy), parameters: [] });
+        return texImage2D.apply(this, args);
+    };
+    const texParameteri = proto.texParameteri;
+    proto.texParameteri = function (...args) {
+        const texture = bound(this);
+        if (texture && args[0] === this.TEXTURE_2D) uploads.get(texture)?.parameters.push([args[1] as number, args[2] as number]);
+        return texParameteri.apply(this, args);
+    };
+}
+
+/** Compiles a figure's source on a new canvas in the same page, sets its uniforms and uploads the textures its samplers read; returns compile-and-link ms. */
 export function installBare(request: BareRequest): number {
     const w = window as BenchWindow;
     if (!request.linked) {
@@ -70,6 +97,20 @@ export function installBare(request: BareRequest): number {
         else if (type === gl.INT_VEC4) gl.uniform4iv(at, v);
         else gl.uniform1iv(at, v); // int, bool and sampler units
     }
+    const widgetGl = document.querySelectorAll('figure[data-widget]')[request.figure].querySelector('canvas')!.getContext('webgl2')!;
+    const activeBefore = widgetGl.getParameter(widgetGl.ACTIVE_TEXTURE) as number;
+    const samplers: number[] = [gl.SAMPLER_2D, gl.INT_SAMPLER_2D, gl.UNSIGNED_INT_SAMPLER_2D];
+    for (const { type, value: [unit] } of request.uniforms.filter((u) => samplers.includes(u.type))) {
+        widgetGl.activeTexture(widgetGl.TEXTURE0 + unit);
+        const upload = w.benchTextures?.get(widgetGl.getParameter(widgetGl.TEXTURE_BINDING_2D) as WebGLTexture);
+        if (!upload) throw new Error(`figure ${request.figure}: the texture on unit ${unit} (sampler type ${type}) was uploaded before it could be noted`);
+        gl.activeTexture(gl.TEXTURE0 + unit);
+        gl.bindTexture(gl.TEXTURE_2D, gl.createTexture());
+        gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1); // the widgets upload tightly packed rows
+        (gl.texImage2D as (...args: unknown[]) => void)(...upload.image);
+        for (const [name, value] of upload.parameters) gl.texParameteri(gl.TEXTURE_2D, name, value);
+    }
+    widgetGl.activeTexture(activeBefore);
     gl.viewport(0, 0, request.width, request.height);
     w.benchBare!.push({ gl, pixel: new Uint8Array(4) });
     return compileMs;

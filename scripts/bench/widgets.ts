@@ -10,7 +10,7 @@ import type { Browser, Locator, Page } from 'playwright-core';
 import { openPage } from '../../tests/helpers/browser.ts';
 import fullscreenVertex from '../../shaders/common/fullscreen.vert';
 import { composeShader } from '../../lib/glsl/compose.ts';
-import { type BareRequest, type FrameKind, type FrameSample, type UniformSnapshot, installBare, installKnob, timedFrame } from './in-page.ts';
+import { type BareRequest, type FrameKind, type FrameSample, type UniformSnapshot, installBare, installKnob, noteTextureUploads, timedFrame } from './in-page.ts';
 import { pinGovernor } from './pin-governor.ts';
 import { type OverlayMode, setOverlayMode, timeSuspects } from './suspects.ts';
 import { allocatedBytes } from './allocations.ts';
@@ -57,7 +57,7 @@ export type WidgetRow = {
 
 export const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
 
-type Prepared = { name: string; width: number; height: number; rect: BareRequest['rect']; fragment: string; uniforms: UniformSnapshot[]; exhaustedShare: number | null };
+type Prepared = { name: string; index: number; width: number; height: number; rect: BareRequest['rect']; fragment: string; uniforms: UniformSnapshot[]; exhaustedShare: number | null };
 
 /** Brings the widget on screen and waits until it is ready; false for a figure that is no widget. */
 async function bringOnScreen(page: Page, figure: Locator): Promise<boolean> {
@@ -101,7 +101,7 @@ function prepareWidget(figure: Locator): Promise<Prepared> {
             exhaustedShare = null; // the widget has no RAW_OUTPUT variant
         }
         const { left, top, width: cssWidth, height: cssHeight } = canvas.getBoundingClientRect();
-        return { name: (node as HTMLElement).dataset.widget ?? '', width, height, rect: { left, top, width: cssWidth, height: cssHeight }, fragment: widget.source?.source ?? '', uniforms, exhaustedShare };
+        return { name: (node as HTMLElement).dataset.widget ?? '', index: [...document.querySelectorAll('figure[data-widget]')].indexOf(node), width, height, rect: { left, top, width: cssWidth, height: cssHeight }, fragment: widget.source?.source ?? '', uniforms, exhaustedShare };
     });
 }
 
@@ -162,7 +162,9 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
     const rows: WidgetRow[] = [];
     const vertex = composeShader(fullscreenVertex).source;
     for (const path of pages) {
-        const { page } = await openPage(browser, siteUrl + path);
+        const { page } = await openPage(browser, 'about:blank');
+        await page.addInitScript(noteTextureUploads);
+        await page.goto(siteUrl + path);
         // An animating widget (the landing hero) would draw its own frames between the timed ones; hold it still.
         await page.emulateMedia({ reducedMotion: 'reduce' });
         const figures = page.locator('figure[data-widget]');
@@ -172,7 +174,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
             const knob = await figure.evaluate(installKnob as (node: Element) => string);
             const governedScale = await page.evaluate(pinGovernor, SETTLE_FRAMES);
             const widget = await prepareWidget(figure);
-            const bareOf = (prepared: Prepared, linked: boolean): BareRequest => ({ vertex, fragment: prepared.fragment, uniforms: prepared.uniforms, width: prepared.width, height: prepared.height, rect: prepared.rect, linked });
+            const bareOf = (prepared: Prepared, linked: boolean): BareRequest => ({ vertex, fragment: prepared.fragment, uniforms: prepared.uniforms, width: prepared.width, height: prepared.height, rect: prepared.rect, linked, figure: prepared.index });
             const compileMs = await page.evaluate(installBare, bareOf(widget, false));
             const linked = await linkedFigures(page);
             for (const name of linked) await page.evaluate(installBare, bareOf(await prepareWidget(page.locator(`figure[data-widget="${name}"]`)), true));
