@@ -7,6 +7,7 @@ import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/boolean-workbench.frag';
 import { addReadout } from './parts/knobs.ts';
 import type { DragPoints } from './parts/drag-points.ts';
+import { showText } from './parts/figure.ts';
 
 const fixed2 = formatFixed(2);
 
@@ -36,9 +37,9 @@ export default class BooleanWorkbench extends FullscreenWidget<typeof WORKBENCH_
 
     protected override stateChanged(): void {
         const op = OPERATIONS[this.state.op];
-        this.result.textContent = `${op.call} = ${op.formula} · circle a at (${fixed2(this.state.ax)}, ${fixed2(this.state.ay)}) · box b at (${fixed2(this.state.bx)}, ${fixed2(this.state.by)})`;
+        showText(this.result, `${op.call} = ${op.formula} · circle a at (${fixed2(this.state.ax)}, ${fixed2(this.state.ay)}) · box b at (${fixed2(this.state.bx)}, ${fixed2(this.state.by)})`);
         const where = shapesOverlap(this.circleCentre, this.boxCentre) ? op.exactWhere.overlapping : op.exactWhere.apart;
-        this.honesty.textContent = `${op.label.kind}, L = ${op.label.lipschitz}: ${where}`;
+        showText(this.honesty, `${op.label.kind}, L = ${op.label.lipschitz}: ${where}`);
     }
 
     protected uniforms() {

@@ -8,6 +8,7 @@ import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/distance-probe.frag';
 import { addReadout } from './parts/knobs.ts';
 import type { DragPoints } from './parts/drag-points.ts';
+import { showText } from './parts/figure.ts';
 
 const fixed3 = formatFixed(3);
 
@@ -34,9 +35,9 @@ export default class DistanceProbe extends FullscreenWidget<typeof PROBE_SCHEMA>
         // The words follow the number shown: a value that shows as 0.000 is on the boundary.
         const shown = fixed3(f);
         const where = Number(shown) === 0 ? 'on the boundary' : f < 0 ? 'inside' : 'outside';
-        this.value.textContent = `p = (${fixed3(this.state.px)}, ${fixed3(this.state.py)}) · f(p) = ${shown}, ${where}`;
+        showText(this.value, `p = (${fixed3(this.state.px)}, ${fixed3(this.state.py)}) · f(p) = ${shown}, ${where}`);
         const length = Math.hypot(this.state.px - nearest[0], this.state.py - nearest[1]);
-        this.ruler.textContent = `ruler to (${fixed3(nearest[0])}, ${fixed3(nearest[1])}): length ${fixed3(length)}`;
+        showText(this.ruler, `ruler to (${fixed3(nearest[0])}, ${fixed3(nearest[1])}): length ${fixed3(length)}`);
     }
 
     protected uniforms() {

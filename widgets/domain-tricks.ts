@@ -7,7 +7,7 @@ import { formatFixed } from '../lib/format.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/domain-tricks.frag';
 import { type Slider, addReadout } from './parts/knobs.ts';
-import { element } from './parts/figure.ts';
+import { element, showText } from './parts/figure.ts';
 
 const fixed2 = formatFixed(2);
 
@@ -43,8 +43,8 @@ export default class DomainTricks extends FullscreenWidget<typeof DOMAIN_SCHEMA>
         this.offset.input.parentElement!.hidden = s.trick !== 'mirror';
         this.amplitude.input.parentElement!.hidden = s.trick !== 'wave';
         this.divide.parentElement!.hidden = s.trick !== 'wave';
-        this.formula.textContent = this.describeField();
-        this.verdictText.textContent = this.verdict();
+        showText(this.formula, this.describeField());
+        showText(this.verdictText, this.verdict());
     }
 
     /**
@@ -54,7 +54,7 @@ export default class DomainTricks extends FullscreenWidget<typeof DOMAIN_SCHEMA>
     protected override drawOverlay(): void {
         if (this.measured === this.state) return;
         this.measured = this.state;
-        this.measuredText.textContent = ` · largest |∇f| on screen ≈ ${fixed2(largestGradient(this.state))}`;
+        showText(this.measuredText, ` · largest |∇f| on screen ≈ ${fixed2(largestGradient(this.state))}`);
     }
 
     private describeField(): string {

@@ -6,6 +6,7 @@ import { marchDefines } from '../lib/march-knobs.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/field-slicer.frag';
 import { addReadout } from './parts/knobs.ts';
+import { showText } from './parts/figure.ts';
 
 export default class FieldSlicer extends FullscreenWidget<typeof SLICER_SCHEMA> {
     private readonly readout: HTMLOutputElement;
@@ -19,9 +20,9 @@ export default class FieldSlicer extends FullscreenWidget<typeof SLICER_SCHEMA> 
     protected override stateChanged(): void {
         const radius = sliceRadius(this.state.sliceZ);
         // At the pole the circle has shrunk to the one point the picture still draws as a dot.
-        if (radius === null) this.readout.textContent = 'slice: empty — the plane has passed the pole';
-        else if (radius.toFixed(3) === '0.000') this.readout.textContent = 'slice: a single point — the plane touches the pole';
-        else this.readout.textContent = `slice: a circle of radius ${radius.toFixed(3)}`;
+        if (radius === null) showText(this.readout, 'slice: empty — the plane has passed the pole');
+        else if (radius.toFixed(3) === '0.000') showText(this.readout, 'slice: a single point — the plane touches the pole');
+        else showText(this.readout, `slice: a circle of radius ${radius.toFixed(3)}`);
     }
 
     protected override defines() {

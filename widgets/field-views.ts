@@ -5,6 +5,7 @@ import { FIELD_VIEWS_SCHEMA, type PaintName, SHAPES, SHAPE_FIELDS, fieldViewsSti
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/field-views.frag';
 import { addReadout } from './parts/knobs.ts';
+import { showText } from './parts/figure.ts';
 
 const PAINT_DEFINES: Record<PaintName, string | null> = { sign: null, stripes: 'PAINT_STRIPES', grey: 'PAINT_GREY' };
 
@@ -20,7 +21,7 @@ export default class FieldViews extends FullscreenWidget<typeof FIELD_VIEWS_SCHE
 
     protected override stateChanged(): void {
         const { formula, label } = SHAPE_FIELDS[this.state.shape];
-        this.label.textContent = `f(p) = ${formula} · ${label.kind}, L = ${label.lipschitz}`;
+        showText(this.label, `f(p) = ${formula} · ${label.kind}, L = ${label.lipschitz}`);
     }
 
     protected override defines() {

@@ -11,7 +11,7 @@ import scene from '../shaders/scenes/first-light.frag';
 import { type SharedRay, knobsOf, linkSets, sharedRayOf, viewOf } from './parts/shared-ray.ts';
 import { fieldDefines } from '../lib/scenes/blob.ts';
 import { CostLegend } from './parts/cost-legend.ts';
-import { element } from './parts/figure.ts';
+import { element, showText } from './parts/figure.ts';
 import { SHIFT_FACTOR, arrowDirection, pointerOffset } from './parts/input.ts';
 
 const PICK_STEP = 0.02; // screen units per arrow key press
@@ -98,7 +98,7 @@ export default class FirstLight extends FullscreenWidget<typeof FIRST_LIGHT_SCHE
         const { eye, forward } = this.shared.camera;
         const format = (v: readonly number[]) => `(${v.map((x) => x.toFixed(2).replace(/^-(0\.00)$/, '$1')).join(', ')})`;
         const picked = this.shared.pickedPixel;
-        this.cameraNote.textContent = `Camera at ${format(eye)}, looking along ${format(forward)}.` +
-            (picked ? ' The ringed pixel’s ray is in the stepper.' : ' The ringed centre pixel’s ray is the stepper’s.');
+        showText(this.cameraNote, `Camera at ${format(eye)}, looking along ${format(forward)}.` +
+            (picked ? ' The ringed pixel’s ray is in the stepper.' : ' The ringed centre pixel’s ray is the stepper’s.'));
     }
 }

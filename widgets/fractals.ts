@@ -15,6 +15,7 @@ import { channelMeans, shareOf } from './parts/gpu-count.ts';
 import { type Slider, addReadout } from './parts/knobs.ts';
 import { addOrbitDrag, yawPitchOrbit } from './parts/orbit-drag.ts';
 import { FrameGovernor } from './parts/frame-governor.ts';
+import { showText } from './parts/figure.ts';
 
 /** The GPU count is made on a small target: the mean barely depends on the resolution. */
 const COUNT_SIZE = [96, 48] as const;
@@ -83,9 +84,9 @@ export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
         this.legend.show(this.state.stepCost, FRACTALS.march.maxSteps);
         // The lit picture needs no key; the step-cost view does.
         this.legend.root.hidden = !this.state.stepCost;
-        this.label.textContent = menger
+        showText(this.label, menger
             ? 'f = the cube’s distance after the folds, ÷ 3 per fold · a bound, L = 1: each step is f'
-            : `f = 0.5·log(r)·r/dr · not a bound (|∇f| up to ${MANDELBULB_LIPSCHITZ} just outside): each step is f / ${this.state.lipschitz.toFixed(2)}`;
+            : `f = 0.5·log(r)·r/dr · not a bound (|∇f| up to ${MANDELBULB_LIPSCHITZ} just outside): each step is f / ${this.state.lipschitz.toFixed(2)}`);
     }
 
     protected override defines() {
@@ -113,7 +114,7 @@ export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
     private showCount(): void {
         if (!this.gl || this.gl.isContextLost()) return;
         const { evaluations, outOfSteps } = this.countEvaluations();
-        this.cost.textContent = `${evaluations.toFixed(1)} evaluations of the field per pixel (counted on the GPU)` +
-            (outOfSteps > 0 ? `; ${(100 * outOfSteps).toFixed(1)} % of pixels out of steps` : '');
+        showText(this.cost, `${evaluations.toFixed(1)} evaluations of the field per pixel (counted on the GPU)` +
+            (outOfSteps > 0 ? `; ${(100 * outOfSteps).toFixed(1)} % of pixels out of steps` : ''));
     }
 }

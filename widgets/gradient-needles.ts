@@ -11,6 +11,7 @@ import scene from '../shaders/scenes/gradient-needles.frag';
 import { paintPixels } from './base/still.ts';
 import { FloatReadback } from './parts/float-readback.ts';
 import { addReadout } from './parts/knobs.ts';
+import { showText } from './parts/figure.ts';
 
 const NO_RING: Vec2 = [1e6, 1e6];
 
@@ -112,7 +113,7 @@ export default class GradientNeedles extends GLWidget<typeof GRADIENT_NEEDLES_SC
     private show(summary: NeedleSummary | null, where: string): void {
         const { estimator } = this.state;
         if (!summary) {
-            this.readout.textContent = `${EVALUATIONS[estimator]} evaluations per needle. This GPU cannot hand its float estimates back, so they are not scored.`;
+            showText(this.readout, `${EVALUATIONS[estimator]} evaluations per needle. This GPU cannot hand its float estimates back, so they are not scored.`);
             return;
         }
         const degrees = (x: number) => `${x < 0.01 ? x.toExponential(1) : x.toPrecision(3)}°`;

@@ -8,6 +8,7 @@ import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/hero.frag';
 import { type Slider, addButton, addReadout } from './parts/knobs.ts';
 import { FrameGovernor } from './parts/frame-governor.ts';
+import { showText } from './parts/figure.ts';
 
 // Without WebGL2 the twin paints the still on the CPU: about this many pixels, scaled up.
 const FALLBACK_PIXELS = 6_000;
@@ -64,16 +65,16 @@ export default class Hero extends FullscreenWidget<typeof HERO_SCHEMA> {
 
     protected override stateChanged(): void {
         this.playedFrom = performance.now();
-        this.playButton.textContent = this.state.paused ? '▶ Play' : '❚❚ Pause';
+        showText(this.playButton, this.state.paused ? '▶ Play' : '❚❚ Pause');
         this.playButton.setAttribute('aria-label', this.state.paused ? 'play the animation' : 'pause the animation');
         this.slider.set(this.moment());
         this.showNote();
     }
 
     private showNote(): void {
-        this.note.textContent = this.state.paused && this.reducedMotion.matches
+        showText(this.note, this.state.paused && this.reducedMotion.matches
             ? 'Held still because your system asks for reduced motion; Play animates it anyway.'
-            : '';
+            : '');
     }
 
     protected override defines() {

@@ -8,6 +8,7 @@ import scene from '../shaders/scenes/lipschitz-promise.frag';
 import { addReadout } from './parts/knobs.ts';
 import type { DragPoints } from './parts/drag-points.ts';
 import { PointLabels } from './parts/point-labels.ts';
+import { showText } from './parts/figure.ts';
 
 const fixed3 = formatFixed(3);
 
@@ -37,9 +38,9 @@ export default class LipschitzPromise extends FullscreenWidget<typeof PROMISE_SC
     }
 
     protected override stateChanged(): void {
-        this.values.textContent = `f(p) = ${fixed3(promiseField(this.p))} · f(q) = ${fixed3(promiseField(this.q))}`;
+        showText(this.values, `f(p) = ${fixed3(promiseField(this.p))} · f(q) = ${fixed3(promiseField(this.q))}`);
         const { change, distance } = promiseSides(this.p, this.q);
-        this.promise.textContent = `|f(p) − f(q)| = ${fixed3(change)} ${change <= distance ? '≤' : '>'} |p − q| = ${fixed3(distance)}`;
+        showText(this.promise, `|f(p) − f(q)| = ${fixed3(change)} ${change <= distance ? '≤' : '>'} |p − q| = ${fixed3(distance)}`);
         this.names.place([this.p, this.q]);
     }
 

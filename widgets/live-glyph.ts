@@ -12,7 +12,7 @@ import { type GlyphSource, type GlyphTexture, buildGlyphTexture, glyphSource } f
 import { LIVE_GLYPH, LIVE_GLYPH_SCHEMA, type GlyphView, describeEffect, liveGlyphColor, texelPixels } from '../lib/scenes/live-glyph.ts';
 import { uploadGlyphTexture } from '../lib/gl/upload-glyph.ts';
 import scene from '../shaders/scenes/live-glyph.frag';
-import { element } from './parts/figure.ts';
+import { element, showText } from './parts/figure.ts';
 import { addReadout } from './parts/knobs.ts';
 import { ZoomPan } from './parts/zoom-pan.ts';
 import { clientSize } from './parts/input.ts';
@@ -76,10 +76,10 @@ export default class LiveGlyph extends FullscreenWidget<typeof LIVE_GLYPH_SCHEMA
             this.texture = buildGlyphTexture(this.glyph, Number(size));
             this.textureGlyph = this.glyph;
         }
-        this.labels[0].textContent = `bitmap ${size} × ${size}`;
-        this.labels[1].textContent = `distance ${size} × ${size}`;
+        showText(this.labels[0], `bitmap ${size} × ${size}`);
+        showText(this.labels[1], `distance ${size} × ${size}`);
         const texel = texelPixels(clientSize(this.parts.canvas)[1] || this.parts.canvas.height, zoom, Number(size));
-        this.readout.textContent = `one texel spans ${fixed1(texel)} screen pixels · each texture ${Number(size) ** 2} bytes · ${describeEffect(effect)}`;
+        showText(this.readout, `one texel spans ${fixed1(texel)} screen pixels · each texture ${Number(size) ** 2} bytes · ${describeEffect(effect)}`);
     }
 
     protected override defines(): Defines {

@@ -17,6 +17,7 @@ import { addReadout } from './parts/knobs.ts';
 import { addOrbitDrag } from './parts/orbit-drag.ts';
 import { OutsideView } from './parts/outside-view.ts';
 import { FrameGovernor } from './parts/frame-governor.ts';
+import { showText } from './parts/figure.ts';
 
 const fixed2 = formatFixed(2);
 const wrapDegrees = (a: number) => ((((a + 180) % 360) + 360) % 360) - 180;
@@ -61,8 +62,8 @@ export default class LookAtCamera extends GLWidget<typeof LOOK_AT_SCHEMA> {
 
     protected override stateChanged(): void {
         const eye = orbitEye(this.orbit).map(fixed2).join(', ');
-        this.readout.textContent = `Field of view ${fieldOfView(this.state.focal).toFixed(0)}° across the shorter side. ` +
-            `The camera stands at (${eye}), azimuth ${this.state.azimuth.toFixed(0)}°, elevation ${this.state.elevation.toFixed(0)}°, looking at the target.`;
+        showText(this.readout, `Field of view ${fieldOfView(this.state.focal).toFixed(0)}° across the shorter side. ` +
+            `The camera stands at (${eye}), azimuth ${this.state.azimuth.toFixed(0)}°, elevation ${this.state.elevation.toFixed(0)}°, looking at the target.`);
     }
 
     protected programSpec(): ProgramSpec {

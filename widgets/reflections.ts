@@ -13,6 +13,7 @@ import { CostBars } from './parts/cost-bars.ts';
 import { channelMeans } from './parts/gpu-count.ts';
 import { addReadout } from './parts/knobs.ts';
 import { FrameGovernor } from './parts/frame-governor.ts';
+import { showText } from './parts/figure.ts';
 
 /** The GPU count is made on a small target: the means barely depend on the resolution. */
 const COUNT_SIZE = [120, 60] as const;
@@ -80,7 +81,7 @@ export default class Reflections extends FullscreenWidget<typeof REFLECTIONS_SCH
         this.bars.show(shown.map((v, i) => (i <= this.state.bounces ? v : null)), (x) => x.toFixed(1));
         const total = (cost: BounceCost) => cost.reduce((sum, v) => sum + v, 0);
         const saved = 1 - total(traced) / total(marched);
-        this.comparison.textContent = `${total(marched).toFixed(1)} evaluations per pixel with the sphere marched, ` +
-            `${total(traced).toFixed(1)} with it traced: ${(100 * saved).toFixed(0)}\u00a0% saved.`;
+        showText(this.comparison, `${total(marched).toFixed(1)} evaluations per pixel with the sphere marched, ` +
+            `${total(traced).toFixed(1)} with it traced: ${(100 * saved).toFixed(0)}\u00a0% saved.`);
     }
 }

@@ -20,7 +20,7 @@ import { ProbePicker } from './parts/probe-picker.ts';
 import { probeFragCoord, probeReadout } from './parts/renderer-state.ts';
 import { drawingBufferSize } from './parts/input.ts';
 import { FrameGovernor } from './parts/frame-governor.ts';
-import { element } from './parts/figure.ts';
+import { element, showText } from './parts/figure.ts';
 
 const COST_SAMPLE = 0.125; // the cost readback draws this share of the full picture's width and height
 const STILL_PIXELS = 6_000; // without WebGL2 the twin paints about this many pixels, scaled up
@@ -79,7 +79,7 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
         const probe = probePixel(this.probeTarget.fragCoord, resolution, this.knobs);
         this.probe = probe;
         this.slice.draw(probe, this.state.k);
-        this.readout.textContent = probeReadout(probe);
+        showText(this.readout, probeReadout(probe));
         this.slice.canvas.setAttribute('aria-label', `Slice through the probed pixel's ray and the sun: ${this.readout.textContent}`);
         this.scheduleCost();
     }

@@ -7,6 +7,7 @@ import { formatFixed } from '../lib/format.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/smooth-union.frag';
 import { addReadout } from './parts/knobs.ts';
+import { showText } from './parts/figure.ts';
 
 export default class SmoothUnion extends FullscreenWidget<typeof SMOOTH_SCHEMA> {
     private readonly readout: HTMLOutputElement;
@@ -20,8 +21,8 @@ export default class SmoothUnion extends FullscreenWidget<typeof SMOOTH_SCHEMA> 
     protected override stateChanged(): void {
         const { k } = this.state;
         const label = operatorLabels.opSmoothUnion;
-        this.readout.textContent = `left: min(a, b) · right: opSmoothUnion(a, b, ${formatFixed(2)(k)}), ${label.kind}, L = ${label.lipschitz} · ` +
-            `it blends where |a − b| < k and lowers the field by up to k/4 = ${formatFixed(3)(k / 4)}`;
+        showText(this.readout, `left: min(a, b) · right: opSmoothUnion(a, b, ${formatFixed(2)(k)}), ${label.kind}, L = ${label.lipschitz} · ` +
+            `it blends where |a − b| < k and lowers the field by up to k/4 = ${formatFixed(3)(k / 4)}`);
     }
 
     protected uniforms() {

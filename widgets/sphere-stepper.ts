@@ -14,7 +14,7 @@ import { addButton } from './parts/knobs.ts';
 import { type SharedRay, knobsOf, linkSets, sharedRayOf, viewOf } from './parts/shared-ray.ts';
 import { StepperOverlay, type Visit } from './parts/stepper-overlay.ts';
 import { ConvergencePlot } from './parts/convergence-plot.ts';
-import { element } from './parts/figure.ts';
+import { element, showText } from './parts/figure.ts';
 
 const STEP_INTERVAL_MS = 300;
 
@@ -102,9 +102,9 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
         this.plot?.showRay({ map: field, ro: ray.origin, rd: rayDirection2(ray.angle), options: this.marchOptions, visits, result });
         const tilt = planeTilt(this.shared.plane);
         this.levelButton.hidden = tilt < 1e-9;
-        this.planeNote.textContent = tilt < 1e-9
+        showText(this.planeNote, tilt < 1e-9
             ? 'Slice: the camera’s horizontal plane, y = 0.2, seen from above.'
-            : `Slice: the plane through the pixel you picked in first light and the camera’s right vector, tilted ${(tilt * 180 / Math.PI).toFixed(1)}° from the horizontal. Levelling it keeps the ray as drawn here, so first light’s camera turns to look along it.`;
+            : `Slice: the plane through the pixel you picked in first light and the camera’s right vector, tilted ${(tilt * 180 / Math.PI).toFixed(1)}° from the horizontal. Levelling it keeps the ray as drawn here, so first light’s camera turns to look along it.`);
         this.showProgress();
         this.invalidate();
     }
@@ -181,13 +181,13 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
 
     private showProgress(): void {
         const { result, visits } = this.marched;
-        this.counter.textContent = `steps = ${this.shown}`;
-        this.playButton.textContent = this.playing ? 'Pause' : 'Play';
+        showText(this.counter, `steps = ${this.shown}`);
+        showText(this.playButton, this.playing ? 'Pause' : 'Play');
         const far = this.marchOptions.far;
-        this.status.textContent = this.shown === 0 && visits.length > 0 ? 'ready: press Step or Play'
+        showText(this.status, this.shown === 0 && visits.length > 0 ? 'ready: press Step or Play'
             : this.shown < visits.length ? 'marching…'
             : result.status === 'hit' ? `hit at t = ${result.t.toFixed(3)}`
             : result.status === 'miss' ? `miss: t = ${result.t.toFixed(2)} passed the far limit ${far.toFixed(1)}`
-            : `out of steps: all MAX_STEPS = ${this.marchOptions.maxSteps} used, stopped at t = ${result.t.toFixed(3)}`;
+            : `out of steps: all MAX_STEPS = ${this.marchOptions.maxSteps} used, stopped at t = ${result.t.toFixed(3)}`);
     }
 }

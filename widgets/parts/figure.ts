@@ -69,3 +69,8 @@ export function element<K extends keyof HTMLElementTagNameMap>(tag: K, className
     if (text !== undefined) node.textContent = text;
     return node;
 }
+
+/** Writes a readout's text only when it changed: the same text written again still costs the page a style and layout pass. */
+export function showText(node: HTMLElement, text: string): void {
+    if (node.textContent !== text) node.textContent = text;
+}
