@@ -45,16 +45,20 @@ export default class DomainTricks extends FullscreenWidget<typeof DOMAIN_SCHEMA>
         this.divide.parentElement!.hidden = s.trick !== 'wave';
         showText(this.formula, this.describeField());
         showText(this.verdictText, this.verdict());
+        this.measureAfterFrame();
     }
 
     /**
-     * The largest |∇f| is measured by the twin over 13,000 points: in the frame, once the pass is on
-     * its way to the GPU, so the measuring and the drawing overlap and both show in the same frame.
+     * The largest |∇f|, measured by the twin over 13,000 points (about 2.6 ms), in a task after the
+     * frame that shows the state: the frame does not wait for it, and in a drag only the latest state is measured.
      */
-    protected override drawOverlay(): void {
-        if (this.measured === this.state) return;
-        this.measured = this.state;
-        showText(this.measuredText, ` · largest |∇f| on screen ≈ ${fixed2(largestGradient(this.state))}`);
+    private measureAfterFrame(): void {
+        const state = this.state;
+        if (this.measured === state) return;
+        this.measured = state;
+        requestAnimationFrame(() => setTimeout(() => {
+            if (this.measured === state) showText(this.measuredText, ` · largest |∇f| on screen ≈ ${fixed2(largestGradient(state))}`);
+        }));
     }
 
     private describeField(): string {

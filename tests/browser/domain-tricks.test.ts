@@ -8,7 +8,7 @@ import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { compareImages } from '../helpers/images.ts';
 import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, twinImage, widgetSource, widgetState } from '../helpers/plane.ts';
-import { DOMAIN, type TrickState, trickField, trickGradient, trickStillColor } from '../../lib/scenes/domain-tricks.ts';
+import { DOMAIN, type TrickState, largestGradient, trickField, trickGradient, trickStillColor } from '../../lib/scenes/domain-tricks.ts';
 import { planePoint } from '../../lib/plane.ts';
 import { waveLipschitz } from '../../lib/ops.ts';
 
@@ -131,6 +131,20 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
         assert.match(await honesty.textContent() ?? '', /^exact, L = 1: the circle is centred on the mirror/);
         await session.page.keyboard.press('End');
         assert.match(await honesty.textContent() ?? '', /^exact, L = 1: the circle keeps to its own side/);
+    });
+
+    test('the largest |∇f| the readout gives is the twin\'s for the state on screen, once the frame showing it is drawn', async () => {
+        await session.page.reload();
+        await waitForWidget(session.page, WIDGET);
+        const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
+        await figure.getByLabel('wave (sin)').check();
+        const amplitude = figure.getByLabel('amplitude of the wave');
+        await amplitude.focus();
+        for (const key of ['End', 'ArrowLeft', 'ArrowLeft']) await session.page.keyboard.press(key);
+        const state = await widgetState(session.page, WIDGET) as TrickState;
+        const expected = ` · largest |∇f| on screen ≈ ${largestGradient(state).toFixed(2)}`;
+        await session.page.waitForFunction(([w, text]) => document.querySelectorAll(`[data-widget="${w}"] output`)[1]?.lastElementChild?.textContent === text, [WIDGET, expected] as const);
+        assert.ok(largestGradient(state) > 1.5, `the wave at amplitude ${state.amplitude} should overestimate`);
     });
 
     test('the centred repetition names the cell the point falls in, in plain words', async () => {
