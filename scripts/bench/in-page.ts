@@ -24,7 +24,7 @@ export type FrameSample = { handlerMs: number; frameMs: number; beforeDrawMs: nu
 export type BenchWindow = Window & {
     /** The widget's own bare canvas first, then the linked figures'. */
     benchBare?: { gl: WebGL2RenderingContext; pixel: Uint8Array }[];
-    benchKnob?: { figure: HTMLElement; redraw: () => void; input: HTMLInputElement | null; flip: boolean; drawAt: number; othersDrawn: Set<string> };
+    benchKnob?: { figure: HTMLElement; redraw: () => void; input: HTMLInputElement | null; flip: boolean; framing: boolean; drawAt: number; othersDrawn: Set<string> };
     benchPress?: () => void;
     benchTextures?: WeakMap<WebGLTexture, TextureUpload>;
 };
@@ -144,7 +144,7 @@ export function installKnob(figure: HTMLElement): string {
     }
     const radios = [...figure.querySelectorAll<HTMLInputElement>('input[type=radio]')];
     const group = chosen ? [] : radios.filter((radio) => radio.name === radios[0].name);
-    const knob = { figure, redraw: () => widget.invalidate(), input: chosen, flip: chosen !== null && chosen.value === chosen.max, drawAt: 0, othersDrawn: new Set<string>() };
+    const knob = { figure, redraw: () => widget.invalidate(), input: chosen, flip: chosen !== null && chosen.value === chosen.max, framing: false, drawAt: 0, othersDrawn: new Set<string>() };
     // Every live widget context of the page notes its draws: the first draw of the timed widget, and
     // which other figures drew. A context is taken from its widget (\`life.live\`, private in TypeScript), so none is made here.
     for (const [other, candidate] of window.signedDistance.widgets) {
@@ -154,7 +154,8 @@ export function installKnob(figure: HTMLElement): string {
             const original = gl[name].bind(gl) as (...args: unknown[]) => void;
             (gl as unknown as Record<string, unknown>)[name] = (...args: unknown[]) => {
                 const timed = w.benchKnob;
-                if (timed && timed.figure === other && timed.drawAt === 0) timed.drawAt = performance.now();
+                // The first draw of the timed frame, not one the handler made (a readback) before the frame began.
+                if (timed && timed.framing && timed.figure === other && timed.drawAt === 0) timed.drawAt = performance.now();
                 if (timed && timed.figure !== other) timed.othersDrawn.add(other.dataset.widget ?? '?');
                 original(...args);
             };
@@ -203,7 +204,11 @@ export async function timedFrame(which: FrameKind): Promise<FrameSample> {
         await nextFrame();
     }
     let start = 0;
-    requestAnimationFrame(() => { start = performance.now(); });
+    knob.framing = false;
+    requestAnimationFrame(() => {
+        start = performance.now();
+        knob.framing = true;
+    });
     knob.drawAt = 0;
     knob.othersDrawn.clear();
     let handlerMs = 0;
