@@ -31,8 +31,8 @@ export class FloatReadback {
 
     /**
      * The same pixels without waiting for the GPU: they are copied into a buffer behind a fence, and
-     * the promise resolves once the fence has signalled (looked at every POLL_MS), or with null if it
-     * never does (a lost context).
+     * the promise resolves once the fence has signalled (looked at every POLL_MS), or with null if the
+     * context is lost meanwhile or the fence never signals.
      */
     readSoon(defines: Defines, uniforms: Record<string, UniformValue>, columns: number, rows: number, restore: Program): Promise<Float32Array | null> {
         const gl = this.gl;
@@ -48,7 +48,9 @@ export class FloatReadback {
         const startedAt = performance.now();
         return new Promise((resolve) => {
             const look = () => {
-                const done = fence !== null && gl.getSyncParameter(fence, gl.SYNC_STATUS) === gl.SIGNALED;
+                // A fence and buffer of a context lost since belong to no context: they are dropped, not asked.
+                if (fence === null || gl.isContextLost() || !gl.isSync(fence)) return resolve(null);
+                const done = gl.getSyncParameter(fence, gl.SYNC_STATUS) === gl.SIGNALED;
                 if (!done && performance.now() - startedAt < GIVE_UP_MS) return void setTimeout(look, POLL_MS);
                 let data: Float32Array | null = null;
                 if (done) {

@@ -41,24 +41,33 @@ export class OutsideView {
             const q = project(p);
             return q && [width / 2 + q.at[0] * unit, height / 2 - q.at[1] * unit];
         };
+        // Styles are set only when they change: a colour string is parsed each time it is set, and the view sets some 1,400.
+        let [strokeNow, widthNow, fillNow] = ['', 0, ''];
+        const stroke = (style: string, widthPx: number) => {
+            if (style !== strokeNow) c.strokeStyle = strokeNow = style;
+            if (widthPx !== widthNow) c.lineWidth = (widthNow = widthPx) * ratio;
+            c.stroke();
+        };
+        const fill = (style: string) => {
+            if (style !== fillNow) c.fillStyle = fillNow = style;
+            c.fill();
+        };
         const line = (a: Vec3, b: Vec3, style: string, widthPx = 1) => {
             const [pa, pb] = [toCanvas(a), toCanvas(b)];
             if (!pa || !pb) return;
-            c.strokeStyle = style;
-            c.lineWidth = widthPx * ratio;
             c.beginPath();
             c.moveTo(...pa);
             c.lineTo(...pb);
-            c.stroke();
+            stroke(style, widthPx);
         };
-        const circle = (centre: Vec3, r: number, style: string, fill = false) => {
+        const circle = (centre: Vec3, r: number, style: string, filled = false) => {
             const q = project(centre), at = toCanvas(centre);
             if (!q || !at) return;
             c.beginPath();
             c.arc(at[0], at[1], Math.max(projectedRadius(r, q.depth) * unit, 0.5), 0, 2 * Math.PI);
-            if (fill) { c.fillStyle = style; c.fill(); } else { c.strokeStyle = style; c.lineWidth = ratio; c.stroke(); }
+            if (filled) fill(style); else stroke(style, 1);
         };
-        c.fillStyle = '#07090c';
+        c.fillStyle = fillNow = '#07090c';
         c.fillRect(0, 0, width, height);
         const lines = sceneLines();
         lines.slice(0, 14).forEach(([a, b]) => line(a, b, INK.scene));
