@@ -80,14 +80,20 @@ export default class GradientNeedles extends GLWidget<typeof GRADIENT_NEEDLES_SC
         if (!this.readback?.available) return void this.score(key, null, resolution);
         this.awaited = key;
         const readback = this.readback;
-        // In a task after this frame, so the frame does not wait for the read's pass; by then a newer state may have its own.
-        setTimeout(() => this.awaited === key && void readback.readSoon(defines, uniforms, cells.columns, cells.rows, program).then((data) => {
-            if (this.awaited !== key) return;
-            this.awaited = null;
-            const ringedBefore = this.summary.result?.worstCell;
-            const ringed = data ? this.score(key, data, resolution)?.worstCell : undefined;
-            if (ringed?.[0] !== ringedBefore?.[0] || ringed?.[1] !== ringedBefore?.[1]) this.invalidate(); // the ring moves
-        }));
+        // In a task after this frame, so the frame does not wait for the read's pass.
+        setTimeout(() => {
+            if (this.awaited !== key) return; // a newer state has started its own read
+            void readback.readSoon(defines, uniforms, cells.columns, cells.rows, program).then((data) => this.landed(key, data, resolution));
+        });
+    }
+
+    /** A read started by measureSoon is back (null: it could not be made): scored, and drawn again if the ring moves. */
+    private landed(key: string, data: Float32Array | null, resolution: Vec2): void {
+        if (this.awaited !== key) return;
+        this.awaited = null;
+        const ringedBefore = this.summary.result?.worstCell;
+        const ringed = data ? this.score(key, data, resolution)?.worstCell : undefined;
+        if (ringed?.[0] !== ringedBefore?.[0] || ringed?.[1] !== ringedBefore?.[1]) this.invalidate();
     }
 
     private needleRead(resolution: Vec2) {
