@@ -8,6 +8,7 @@ import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/domain-tricks.frag';
 import { type Slider, addReadout } from './parts/knobs.ts';
 import { element, showText } from './parts/figure.ts';
+import { afterNextFrame } from './parts/after-frame.ts';
 
 const fixed2 = formatFixed(2);
 
@@ -56,9 +57,9 @@ export default class DomainTricks extends FullscreenWidget<typeof DOMAIN_SCHEMA>
         const state = this.state;
         if (this.measured === state) return;
         this.measured = state;
-        requestAnimationFrame(() => setTimeout(() => {
+        afterNextFrame(() => {
             if (this.measured === state) showText(this.measuredText, ` · largest |∇f| on screen ≈ ${fixed2(largestGradient(state))}`);
-        }));
+        });
     }
 
     private describeField(): string {

@@ -6,6 +6,7 @@
 import { type Decoded, type Encoded, type PlaygroundLink, decodeLink, encodeLink } from '../../lib/playground/permalink.ts';
 import { linkPayload } from './playground-store.ts';
 import { STAGES } from '../../lib/render/stages.ts';
+import { afterNextFrame } from './after-frame.ts';
 
 type Shares = {
     state: { yaw: number; pitch: number; distance: number; stepCost: boolean } & Record<(typeof STAGES)[number], boolean>;
@@ -39,10 +40,10 @@ export class LinkMaker {
     refreshAfterFrame(): void {
         if (this.due) return;
         this.due = true;
-        requestAnimationFrame(() => setTimeout(() => {
+        afterNextFrame(() => {
             this.due = false;
             void this.refresh();
-        }));
+        });
     }
 
     async share(button: HTMLButtonElement): Promise<void> {
