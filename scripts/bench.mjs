@@ -18,7 +18,7 @@ await build({
     entryPoints: [join(root, 'scripts/bench/run.ts')], outfile, bundle: true, platform: 'node', format: 'esm', target: 'node20',
     packages: 'external', plugins: [shaderPlugin(root)], logLevel: 'error',
 });
-const [site, pages] = await Promise.all([serve(dist), serve(pagesDir)]);
+const [site, pages] = await Promise.all([serve(dist, 0, { isolated: true }), serve(pagesDir)]);
 process.env.SIGNED_DISTANCE_ROOT = root; // where the test helpers look for dist/
 try {
     const { runBench } = await import(pathToFileURL(outfile).href);

@@ -8,8 +8,12 @@ const TYPES = {
     '.map': 'application/json', '.json': 'application/json', '.svg': 'image/svg+xml', '.png': 'image/png', '.ico': 'image/x-icon',
 };
 
-/** Starts a static server for `dir`; port 0 picks a free one. Resolves to { url, close }. */
-export function serve(dir, port = 0) {
+/**
+ * Starts a static server for `dir`; port 0 picks a free one. Resolves to { url, close }. `isolated`
+ * makes its pages cross-origin isolated (the benchmark's: there performance.now() counts in 5 µs, not 100 µs).
+ */
+export function serve(dir, port = 0, { isolated = false } = {}) {
+    const isolation = isolated ? { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' } : {};
     const server = createServer((request, response) => {
         const path = decodeURIComponent(new URL(request.url ?? '/', 'http://localhost').pathname);
         let file = normalize(join(dir, path));
@@ -20,7 +24,7 @@ export function serve(dir, port = 0) {
         } catch {
             return notFound(response);
         }
-        response.writeHead(200, { 'Content-Type': TYPES[extname(file)] ?? 'application/octet-stream', 'Cache-Control': 'no-cache' });
+        response.writeHead(200, { 'Content-Type': TYPES[extname(file)] ?? 'application/octet-stream', 'Cache-Control': 'no-cache', ...isolation });
         createReadStream(file).pipe(response);
     });
     return new Promise((resolve, reject) => {

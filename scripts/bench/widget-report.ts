@@ -49,7 +49,8 @@ export function widgetSection(widgets: WidgetRow[]): string {
 canvas added to the **same page**, on screen over the widget's canvas (so both run in the front tab and are composited
 alike), that replays the widget's composed program with the widget's uniform values at its drawing-buffer size
 (\`scripts/bench/in-page.ts\`), both read after one of the widget's own frames. Every timed frame starts after two idle animation frames (the last frame's paint and
-raster done) and runs from a marker animation-frame callback to a one-texel \`readPixels\` that waits for the GPU.
+raster done) and runs from a marker animation-frame callback to a one-texel \`readPixels\` that waits for the GPU. The pages
+are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 µs (100 µs otherwise).
 
 - An **input** frame is the frame as the reader gets it: between two frames (in a task, as a reader's event comes) the bench
   moves a knob the way a reader does (\`stepUp()\`/\`stepDown()\` and an \`input\` event on the figure's first slider whose

@@ -18,6 +18,7 @@ import { type PixelReadback, renderOffscreen } from './offscreen.ts';
 import { paintHalfSize } from './still.ts';
 import { stagePicture } from '../parts/stage-picture.ts';
 import type { FrameGovernor } from '../parts/frame-governor.ts';
+import { requestDrawingFrame, runWaitingWork, workWaiting } from '../parts/frame-work.ts';
 
 export type WidgetState = 'loading' | 'ready' | 'error' | 'no-webgl2';
 
@@ -63,9 +64,10 @@ export abstract class GLWidget<S extends Schema> {
     /** Merges a change into the state, each value clamped to its schema, and schedules one frame. */
     set(patch: Partial<StateOf<S>> | Record<string, unknown>): void {
         this.state = { ...this.state, ...sanitizePatch(this.schema, patch) };
+        // The frame is asked for first, so work that follows the state can wait for it (frame-work.ts).
+        if (!this.fallbackContext) this.invalidate();
         this.showState();
         if (this.fallbackContext) paintHalfSize(this.fallbackContext, (context, width, height) => this.drawFallback(context, width, height));
-        else this.invalidate();
     }
 
     /** Draws a frame now and hands `use` the picture with every layer the reader sees over it (Save PNG, print). */
@@ -73,6 +75,7 @@ export abstract class GLWidget<S extends Schema> {
         if (!this.fallbackContext) this.life.ensure();
         // A saved or printed picture is a still: drawn at full resolution, whatever a moving frame's scale.
         if (this.life.live) this.frame(true, 1);
+        runWaitingWork();
         use(stagePicture(this.parts.stage, this.parts.canvas));
     }
 
@@ -81,10 +84,7 @@ export abstract class GLWidget<S extends Schema> {
         this.pendingDraw = true;
         if (this.frameRequested || !this.life.visible || !this.life.live) return;
         this.frameRequested = true;
-        requestAnimationFrame(() => {
-            this.frameRequested = false;
-            this.frame();
-        });
+        requestDrawingFrame(() => (this.frameRequested = false, this.frame()));
     }
 
     /** Draws once into an offscreen target of exactly this size (or only its pixel `only`, GL rows bottom-up) and reads it back (tests, export). */
@@ -92,7 +92,8 @@ export abstract class GLWidget<S extends Schema> {
         const gl = this.life.require();
         try {
             return renderOffscreen(gl, width, height, options.float === true, () => {
-                const program = this.useProgram(gl, { ...this.programSpec().defines, ...options.defines }, false);
+                const { scene, defines } = this.programSpec();
+                const program = this.useProgram(gl, { scene, defines: { ...defines, ...options.defines } }, false);
                 gl.viewport(0, 0, width, height);
                 this.draw(gl, program, { width, height, live: false });
             }, options.only);
@@ -143,9 +144,7 @@ export abstract class GLWidget<S extends Schema> {
         return this.controls.choice(key, container, kind);
     }
 
-    protected setStatus(status: WidgetState): void {
-        this.figure.dataset.state = status;
-    }
+    protected setStatus(status: WidgetState): void { this.figure.dataset.state = status; }
 
     private showState(): void {
         this.controls.show();
@@ -158,10 +157,11 @@ export abstract class GLWidget<S extends Schema> {
         this.pendingDraw = false;
         sizeDrawingBuffer(this.parts.canvas, scale);
         try {
-            const program = this.useProgram(gl, this.programSpec().defines, true);
+            const program = this.useProgram(gl, this.programSpec(), true);
             gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
             const drawFrame = () => this.draw(gl, program, { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, live: !force });
             if (this.governor) this.governor.timed(gl, drawFrame); else drawFrame();
+            if (workWaiting()) gl.flush(); // the GPU draws while the work that waits for this frame runs
             if (this.figure.dataset.state !== 'ready') {
                 this.parts.showError(null);
                 this.setStatus('ready');
@@ -174,13 +174,12 @@ export abstract class GLWidget<S extends Schema> {
         if (this.animating()) this.invalidate();
     }
 
-    /** Takes from the cache (or composes and compiles) and binds the program for these defines. */
-    private useProgram(gl: WebGL2RenderingContext, defines: Defines, shownInPanel: boolean): Program {
-        const spec = this.programSpec();
-        const entry = this.programs.entry(gl, spec.scene, defines);
+    /** Takes from the cache (or composes and compiles) and binds the program for this scene and defines. */
+    private useProgram(gl: WebGL2RenderingContext, { scene, defines }: ProgramSpec, shownInPanel: boolean): Program {
+        const entry = this.programs.entry(gl, scene, defines);
         if (shownInPanel && entry.composed.source !== this.composed?.source) {
             this.composed = entry.composed;
-            this.codePanel.show(spec.scene, defines, entry.composed.source);
+            this.codePanel.show(scene, defines, entry.composed.source);
         }
         return this.programs.use(gl, entry);
     }

@@ -47,7 +47,8 @@ export function addSlider(container: HTMLElement, spec: SliderSpec): Slider {
     };
     const set = (value: number) => {
         const safe = clamp(value, spec.min, spec.max);
-        input.value = String(toInput(safe));
+        const shown = String(toInput(safe));
+        if (input.value !== shown) input.value = shown; // a value written, even unchanged, costs a style pass
         show(safe);
     };
     input.addEventListener('input', () => {
