@@ -76,7 +76,6 @@ export default class LookAtCamera extends GLWidget<typeof LOOK_AT_SCHEMA> {
             u_eye: orbitEye(this.orbit), u_target: LOOK.target, u_focal: this.state.focal, u_picked: this.picked,
         });
         gl.drawArrays(gl.TRIANGLES, 0, 3);
-        gl.flush(); // the GPU draws the picture while the outside view is drawn on the CPU
         const [width, height] = clientSize(this.parts.canvas);
         this.outside.draw(this.orbit, width / Math.max(1, height), this.picked);
     }

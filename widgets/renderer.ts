@@ -21,8 +21,6 @@ import { probeFragCoord, probeReadout } from './parts/renderer-state.ts';
 import { drawingBufferSize } from './parts/input.ts';
 import { FrameGovernor } from './parts/frame-governor.ts';
 import { element, showText } from './parts/figure.ts';
-import { inDrawingFrame } from './parts/frame-work.ts';
-import { afterNextFrame } from './parts/after-frame.ts';
 
 const COST_SAMPLE = 0.125; // the cost readback draws this share of the full picture's width and height
 const STILL_PIXELS = 6_000; // without WebGL2 the twin paints about this many pixels, scaled up
@@ -38,9 +36,9 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
     protected override readonly governor = new FrameGovernor(() => this.invalidate());
     private costPending = false;
     private gl: WebGL2RenderingContext | null = null; // the cost is read back only where a context already exists
-    /** The pixel and drawing buffer the probe is for. */
-    probeTarget: { fragCoord: Vec2; resolution: Vec2 } = { fragCoord: [0, 0], resolution: [1, 1] };
-    private probeNow: Probe | null = null;
+    /** The probed pixel's marches (the twin's), and the pixel and drawing buffer they are for. */
+    probe: Probe | null = null;
+    probeTarget: { fragCoord: Vec2; resolution: Vec2 } | null = null;
 
     constructor(figure: HTMLElement) {
         super(figure, scene, RENDERER_SCHEMA);
@@ -65,11 +63,6 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
         });
     }
 
-    /** The probed pixel's marches (the twin's), marched when first asked for after a change. */
-    get probe(): Probe {
-        return (this.probeNow ??= probePixel(this.probeTarget.fragCoord, this.probeTarget.resolution, this.knobs));
-    }
-
     get knobs(): RenderKnobs {
         const { penumbra, k, shadowSteps, shadowOffset } = this.state;
         return { stages: stagesOf(this.state), penumbra, k, shadowSteps, shadowOffset };
@@ -83,18 +76,12 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
         // The probe is the still's pixel: the picture at rest is drawn at full resolution.
         const resolution = drawingBufferSize(this.parts.canvas);
         this.probeTarget = { fragCoord: probeFragCoord(this.state, resolution), resolution };
-        this.probeNow = null;
-        // The twin's marches and the slice are CPU work: they run with the frame, while the GPU draws it.
-        inDrawingFrame(this.slice, () => this.showProbe());
-        this.scheduleCost();
-    }
-
-    private showProbe(): void {
-        const probe = this.probe;
+        const probe = probePixel(this.probeTarget.fragCoord, resolution, this.knobs);
+        this.probe = probe;
         this.slice.draw(probe, this.state.k);
-        const text = probeReadout(probe);
-        showText(this.readout, text);
-        this.slice.canvas.setAttribute('aria-label', `Slice through the probed pixel's ray and the sun: ${text}`);
+        showText(this.readout, probeReadout(probe));
+        this.slice.canvas.setAttribute('aria-label', `Slice through the probed pixel's ray and the sun: ${this.readout.textContent}`);
+        this.scheduleCost();
     }
 
     protected override setup(gl: WebGL2RenderingContext): void {
@@ -112,11 +99,11 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
         return { u_time: HERO.stillTime, u_shadowK: this.state.k, u_shadowOffset: this.state.shadowOffset, u_shadowSteps: this.state.shadowSteps };
     }
 
-    /** After a change, once, after the frame that shows it: the GPU counts every pixel's evaluations by stage on a smaller frame. */
+    /** After a change, once: the GPU counts every pixel's evaluations by stage on a smaller frame. */
     private scheduleCost(): void {
         if (this.costPending) return;
         this.costPending = true;
-        afterNextFrame(() => {
+        setTimeout(() => {
             this.costPending = false;
             if (!this.gl || this.gl.isContextLost()) return;
             const [fullWidth, fullHeight] = drawingBufferSize(this.parts.canvas);
@@ -131,7 +118,7 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
                 // Without float targets the counts cannot be read back; the picture does not need them.
                 this.costBar.unavailable(error instanceof Error ? error.message : String(error));
             }
-        });
+        }, 0);
     }
 
     /** Without WebGL2: the twin's picture of the stages that are on, the hero's own once materials are. */

@@ -18,7 +18,7 @@ export function timeSuspects(count: number): Promise<{ readoutLayoutMs: number[]
     const canvas = figure.querySelector('canvas')!;
     const gl = canvas.getContext('webgl2')!;
     // programSpec and useProgram are the frame's own (protected and private in TypeScript).
-    const widget = window.signedDistance.widgets.get(figure) as unknown as { programSpec(): { defines: unknown }; useProgram(gl: WebGL2RenderingContext, defines: unknown, shownInPanel: boolean): void };
+    const widget = window.signedDistance.widgets.get(figure) as unknown as { programSpec(): unknown; useProgram(gl: WebGL2RenderingContext, spec: unknown, shownInPanel: boolean): void };
     const result = { readoutLayoutMs: [] as number[], cleanReadMs: [] as number[], lookupMs: [] as number[] };
     return new Promise((resolve) => {
         const next = () => requestAnimationFrame(() => {
@@ -28,7 +28,7 @@ export function timeSuspects(count: number): Promise<{ readoutLayoutMs: number[]
             const b = performance.now();
             void canvas.clientWidth;
             const c = performance.now();
-            widget.useProgram(gl, widget.programSpec().defines, false);
+            widget.useProgram(gl, widget.programSpec(), false);
             const d = performance.now();
             result.readoutLayoutMs.push(b - a);
             result.cleanReadMs.push(c - b);

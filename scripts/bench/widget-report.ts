@@ -82,8 +82,8 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   the handler changed the readouts, which forces the style and layout pass their new text needs, against **clean read**, the
   same read again. No frame pays it before its draw call: the frame's size check (\`sizeDrawingBuffer\` in \`widgets/parts/input.ts\`)
   reads the size a ResizeObserver keeps, so the browser runs that pass after the frame's callbacks, while the GPU draws,
-  and the readback that ends a timed frame comes before it: it is in neither **input** nor **after input**, and is given here. **lookup** is the frame's program lookup (\`useProgram\`:
-  the cache keyed by scene and defines, the program bound). **alloc / frame** is the JS heap an input frame allocates beyond
+  and the readback that ends a timed frame comes before it: it is in neither **input** nor **after input**, and is given here. **lookup** is the frame's program lookup (\`programSpec\`
+  and \`useProgram\`: the scene and defines for the state, the cache keyed by them, the program bound). **alloc / frame** is the JS heap an input frame allocates beyond
   a bare frame's (V8's sampling heap profiler, 256-byte interval, collected objects included, over ${SUSPECT_MOVES} frames each).
 - Compile + link is one compile of the composed source with a unique comment appended, so no program cache answers.
 

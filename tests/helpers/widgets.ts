@@ -1,25 +1,17 @@
 // Drives a mounted widget from a test: set its state, render it offscreen at an exact size, read
 // its pixels back (RGBA8 for goldens, RGBA32F for the raw march values of RAW_OUTPUT).
-import type { Locator, Page } from 'playwright-core';
+import type { Page } from 'playwright-core';
 import type { Rgba } from './images.ts';
 import { flipRows } from './images.ts';
 
 export type RawPixels = { width: number; height: number; data: number[] };
 
-// `index` picks the n-th figure of that kind on the page (0 = the first). Resolves once the frame
-// the change asked for has drawn, and with it the work that waits for it (widgets/parts/frame-work.ts).
+// `index` picks the n-th figure of that kind on the page (0 = the first).
 export async function setWidgetState(page: Page, widget: string, patch: Record<string, unknown>, index = 0): Promise<void> {
     await page.evaluate(({ widget, patch, index }) => {
         const figure = document.querySelectorAll<HTMLElement>(`figure[data-widget="${widget}"]`)[index];
         window.signedDistance.widgets.get(figure)!.set(patch);
-        return new Promise((resolve) => requestAnimationFrame(resolve));
     }, { widget, patch, index });
-}
-
-/** A readout's text once the frame the last input asked for has drawn: one drawn with the frame (the renderer's probe) is written then. */
-export async function shownText(readout: Locator): Promise<string> {
-    await readout.page().evaluate(() => new Promise((resolve) => requestAnimationFrame(resolve)));
-    return (await readout.textContent()) ?? '';
 }
 
 /** Renders the widget at exactly width × height and returns top-down RGBA8. */

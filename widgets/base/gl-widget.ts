@@ -18,7 +18,6 @@ import { type PixelReadback, renderOffscreen } from './offscreen.ts';
 import { paintHalfSize } from './still.ts';
 import { stagePicture } from '../parts/stage-picture.ts';
 import type { FrameGovernor } from '../parts/frame-governor.ts';
-import { requestDrawingFrame, runWaitingWork, workWaiting } from '../parts/frame-work.ts';
 
 export type WidgetState = 'loading' | 'ready' | 'error' | 'no-webgl2';
 
@@ -64,10 +63,9 @@ export abstract class GLWidget<S extends Schema> {
     /** Merges a change into the state, each value clamped to its schema, and schedules one frame. */
     set(patch: Partial<StateOf<S>> | Record<string, unknown>): void {
         this.state = { ...this.state, ...sanitizePatch(this.schema, patch) };
-        // The frame is asked for first, so work that follows the state can wait for it (frame-work.ts).
-        if (!this.fallbackContext) this.invalidate();
         this.showState();
         if (this.fallbackContext) paintHalfSize(this.fallbackContext, (context, width, height) => this.drawFallback(context, width, height));
+        else this.invalidate();
     }
 
     /** Draws a frame now and hands `use` the picture with every layer the reader sees over it (Save PNG, print). */
@@ -75,7 +73,6 @@ export abstract class GLWidget<S extends Schema> {
         if (!this.fallbackContext) this.life.ensure();
         // A saved or printed picture is a still: drawn at full resolution, whatever a moving frame's scale.
         if (this.life.live) this.frame(true, 1);
-        runWaitingWork();
         use(stagePicture(this.parts.stage, this.parts.canvas));
     }
 
@@ -84,7 +81,10 @@ export abstract class GLWidget<S extends Schema> {
         this.pendingDraw = true;
         if (this.frameRequested || !this.life.visible || !this.life.live) return;
         this.frameRequested = true;
-        requestDrawingFrame(() => (this.frameRequested = false, this.frame()));
+        requestAnimationFrame(() => {
+            this.frameRequested = false;
+            this.frame();
+        });
     }
 
     /** Draws once into an offscreen target of exactly this size (or only its pixel `only`, GL rows bottom-up) and reads it back (tests, export). */
@@ -144,7 +144,9 @@ export abstract class GLWidget<S extends Schema> {
         return this.controls.choice(key, container, kind);
     }
 
-    protected setStatus(status: WidgetState): void { this.figure.dataset.state = status; }
+    protected setStatus(status: WidgetState): void {
+        this.figure.dataset.state = status;
+    }
 
     private showState(): void {
         this.controls.show();
@@ -161,7 +163,6 @@ export abstract class GLWidget<S extends Schema> {
             gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
             const drawFrame = () => this.draw(gl, program, { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, live: !force });
             if (this.governor) this.governor.timed(gl, drawFrame); else drawFrame();
-            if (workWaiting()) gl.flush(); // the GPU draws while the work that waits for this frame runs
             if (this.figure.dataset.state !== 'ready') {
                 this.parts.showError(null);
                 this.setStatus('ready');
