@@ -12,6 +12,9 @@ import { drawingBufferSize } from './input.ts';
 const INK = { scene: 'rgba(200, 210, 225, 0.35)', sphere: 'rgba(242, 150, 90, 0.9)', sphereFill: 'rgba(242, 150, 90, 0.3)', box: 'rgba(110, 165, 240, 0.9)',
     camera: '#ffffff', ray: 'rgba(120, 220, 160, 0.55)', picked: '#7dffa8', spheres: 'rgba(125, 255, 168, 0.4)', faintSpheres: 'rgba(120, 220, 160, 0.07)', label: 'rgba(200, 210, 225, 0.7)' };
 
+/** A sphere in the scene, drawn as the circle it projects to. */
+type Circle = { centre: Vec3; r: number };
+
 export class OutsideView {
     readonly canvas = element('canvas', 'outside-view');
     private readonly context: CanvasRenderingContext2D | null;
@@ -37,62 +40,67 @@ export class OutsideView {
         this.shown = shows;
         if (this.canvas.width !== width || this.canvas.height !== height) [this.canvas.width, this.canvas.height] = [width, height];
         const unit = Math.min(width, height) / 2;
-        const toCanvas = (p: Vec3): [number, number] | null => {
-            const q = project(p);
-            return q && [width / 2 + q.at[0] * unit, height / 2 - q.at[1] * unit];
-        };
-        // Styles are set only when they change: a colour string is parsed each time it is set, and the view sets some 1,400.
-        let [strokeNow, widthNow, fillNow] = ['', 0, ''];
-        const stroke = (style: string, widthPx: number) => {
-            if (style !== strokeNow) c.strokeStyle = strokeNow = style;
-            if (widthPx !== widthNow) c.lineWidth = (widthNow = widthPx) * ratio;
-            c.stroke();
-        };
-        const fill = (style: string) => {
-            if (style !== fillNow) c.fillStyle = fillNow = style;
-            c.fill();
+        const toCanvas = (at: Vec2): [number, number] => [width / 2 + at[0] * unit, height / 2 - at[1] * unit];
+        const ink = (style: string, widthPx: number | null) => {
+            if (widthPx === null) {
+                c.fillStyle = style;
+                c.fill();
+            } else {
+                c.strokeStyle = style;
+                c.lineWidth = widthPx * ratio;
+                c.stroke();
+            }
         };
         const line = (a: Vec3, b: Vec3, style: string, widthPx = 1) => {
-            const [pa, pb] = [toCanvas(a), toCanvas(b)];
+            const [pa, pb] = [project(a), project(b)];
             if (!pa || !pb) return;
             c.beginPath();
-            c.moveTo(...pa);
-            c.lineTo(...pb);
-            stroke(style, widthPx);
+            c.moveTo(...toCanvas(pa.at));
+            c.lineTo(...toCanvas(pb.at));
+            ink(style, widthPx);
         };
-        const circle = (centre: Vec3, r: number, style: string, filled = false) => {
-            const q = project(centre), at = toCanvas(centre);
-            if (!q || !at) return;
+        // Circles of one style go in one path, inked by one call: the view has some 1,400, and a call
+        // each cost more than their pixels. Inside a path overlaps do not add up, which changes only the
+        // pixels where two outlines cross or two dots touch.
+        const circles = (shapes: Circle[], style: string, filled = false) => {
             c.beginPath();
-            c.arc(at[0], at[1], Math.max(projectedRadius(r, q.depth) * unit, 0.5), 0, 2 * Math.PI);
-            if (filled) fill(style); else stroke(style, 1);
+            for (const { centre, r } of shapes) {
+                const q = project(centre);
+                if (!q) continue;
+                const [x, y] = toCanvas(q.at);
+                const radius = Math.max(projectedRadius(r, q.depth) * unit, 0.5);
+                c.moveTo(x + radius, y);
+                c.arc(x, y, radius, 0, 2 * Math.PI);
+            }
+            ink(style, filled ? null : 1);
         };
-        c.fillStyle = fillNow = '#07090c';
+        c.fillStyle = '#07090c';
         c.fillRect(0, 0, width, height);
         const lines = sceneLines();
         lines.slice(0, 14).forEach(([a, b]) => line(a, b, INK.scene));
         lines.slice(14).forEach(([a, b]) => line(a, b, INK.box, 1.5));
-        circle(LOOK.sphere.centre, LOOK.sphere.radius, INK.sphereFill, true);
-        circle(LOOK.sphere.centre, LOOK.sphere.radius, INK.sphere);
+        const sphere = [{ centre: LOOK.sphere.centre, r: LOOK.sphere.radius }];
+        circles(sphere, INK.sphereFill, true);
+        circles(sphere, INK.sphere);
         const view = frustum(orbit, aspect);
         for (const corner of view.corners) line(view.eye, corner, INK.camera);
         view.corners.forEach((corner, i) => line(corner, view.corners[(i + 1) % 4], INK.camera, 1.5));
-        for (const uv of sparseGrid(aspect)) this.drawRay(rayPath(orbit, uv), line, circle, false);
-        this.drawRay(rayPath(orbit, picked), line, circle, true);
-        circle(view.eye, 0.06, INK.camera, true);
+        this.drawRays(sparseGrid(aspect).map((uv) => rayPath(orbit, uv)), line, circles, false);
+        this.drawRays([rayPath(orbit, picked)], line, circles, true);
+        circles([{ centre: view.eye, r: 0.06 }], INK.camera, true);
         c.fillStyle = INK.label;
         c.font = `${12 * ratio}px system-ui, sans-serif`;
         c.fillText('outside view: the camera, its frustum and its rays', 8 * ratio, 18 * ratio);
     }
 
-    private drawRay(path: RayPath, line: (a: Vec3, b: Vec3, style: string, w?: number) => void,
-        circle: (centre: Vec3, r: number, style: string, fill?: boolean) => void, picked: boolean): void {
-        line(path.eye, rayEnd(path), picked ? INK.picked : INK.ray, picked ? 2 : 1);
-        for (const { t, d } of path.samples) {
-            circle(along(path.eye, path.rd, t), d, picked ? INK.spheres : INK.faintSpheres);
-            circle(along(path.eye, path.rd, t), 0.015, picked ? INK.picked : INK.ray, true);
-        }
-        if (path.march.status === 'hit') circle(rayEnd(path), picked ? 0.06 : 0.035, picked ? INK.picked : INK.ray, true);
+    private drawRays(paths: RayPath[], line: (a: Vec3, b: Vec3, style: string, w?: number) => void,
+        circles: (shapes: Circle[], style: string, filled?: boolean) => void, picked: boolean): void {
+        for (const path of paths) line(path.eye, rayEnd(path), picked ? INK.picked : INK.ray, picked ? 2 : 1);
+        const samples = paths.flatMap((path) => path.samples.map(({ t, d }) => ({ centre: along(path.eye, path.rd, t), d })));
+        circles(samples.map(({ centre, d }) => ({ centre, r: d })), picked ? INK.spheres : INK.faintSpheres);
+        circles(samples.map(({ centre }) => ({ centre, r: 0.015 })), picked ? INK.picked : INK.ray, true);
+        const hits = paths.filter((path) => path.march.status === 'hit');
+        circles(hits.map((path) => ({ centre: rayEnd(path), r: picked ? 0.06 : 0.035 })), picked ? INK.picked : INK.ray, true);
     }
 
     private keyDown(event: KeyboardEvent): void {
