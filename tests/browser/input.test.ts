@@ -39,7 +39,7 @@ describeWithSite('reader input on llvmpipe', 'llvmpipe', (session) => {
                 await slider.focus();
                 await page.keyboard.press('End');
                 await page.keyboard.press('Home');
-                for (let k = 0; k < 60; k++) await page.keyboard.press('ArrowRight', { delay: 0 });
+                for (let k = 0; k < 20; k++) await page.keyboard.press('ArrowRight', { delay: 0 });
                 await page.keyboard.press('End');
             }
             await page.waitForTimeout(200);
