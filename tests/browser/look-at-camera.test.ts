@@ -151,12 +151,16 @@ forEachBackend('look-at camera', PAGE, (session) => {
         }, undefined, { timeout: 10_000 });
     });
 
-    test('a permalink restores the orbit, the focal length and the highlighted pixel, and its outside view is the one a reader reached them by; nothing went to the console', async () => {
+    test('a permalink restores the orbit, the focal length and the highlighted pixel, and its outside view is, pixel for pixel, the one a reader reached them by; nothing went to the console', async () => {
         const linkedState = { azimuth: -90, elevation: 40, focal: 2.5, pickX: 0.25, pickY: 0.1 };
+        // The outside view's pixels as a 32-bit FNV-1a digest, so that a page sends a number, not half a million.
         const outsidePixels = async (page: Page) => {
             await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
-            return page.locator(`[data-widget="${WIDGET}"] canvas.outside-view`).evaluate((view: HTMLCanvasElement) =>
-                Array.from(view.getContext('2d')!.getImageData(0, 0, view.width, view.height).data));
+            return page.locator(`[data-widget="${WIDGET}"] canvas.outside-view`).evaluate((view: HTMLCanvasElement) => {
+                let hash = 0x811c9dc5;
+                for (const byte of view.getContext('2d')!.getImageData(0, 0, view.width, view.height).data) hash = Math.imul(hash ^ byte, 0x01000193);
+                return hash >>> 0;
+            });
         };
         // Here the camera moves first and the picked pixel after it, as a reader's orbit and hover come.
         await setWidgetState(session.page, WIDGET, DEFAULTS);
@@ -171,10 +175,8 @@ forEachBackend('look-at camera', PAGE, (session) => {
         assert.deepEqual(await widgetState(linked, WIDGET), linkedState);
         const opened = await outsidePixels(linked);
         await linked.close();
-        const differing = (a: number[], b: number[]) => a.filter((value, i) => value !== b[i]).length;
-        assert.ok(differing(reached, beforePick) > 0, 'moving the picked pixel repaints its ray');
-        assert.equal(reached.length, opened.length);
-        assert.equal(differing(reached, opened), 0, 'channels that differ from the outside view the link opens with');
+        assert.notEqual(reached, beforePick, 'moving the picked pixel repaints its ray');
+        assert.equal(reached, opened, 'the outside view reached against the one the link opens with');
         assert.deepEqual(linkedProblems.console, []);
         assert.deepEqual(session.problems.console, []);
     });
