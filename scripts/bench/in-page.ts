@@ -18,8 +18,9 @@ export type FrameKind = 'input' | 'forced' | 'bare' | 'bare-linked' | 'after-inp
 /** One timed frame: the input handler's ms (0 without input), the frame's ms (the handler's plus those
  * from its first animation-frame callback to the readback's return), the ms up to the first draw call,
  * whether the widget's drawing buffer had the bare canvas's size, and the other figures that drew in the frame
- * (a linked figure redraws with the one whose knob moved). */
-export type FrameSample = { handlerMs: number; frameMs: number; beforeDrawMs: number; drew: boolean; sameSize: boolean; othersDrawn: string[] };
+ * (a linked figure redraws with the one whose knob moved), and paintedMs: the handler's plus those from the marker to the end of
+ * the frame's rendering update on the main thread (style, layout, paint, a 2D canvas's raster), seen by a message posted at the readback. */
+export type FrameSample = { handlerMs: number; frameMs: number; paintedMs: number; beforeDrawMs: number; drew: boolean; sameSize: boolean; othersDrawn: string[] };
 
 export type BenchWindow = Window & {
     /** The widget's own bare canvas first, then the linked figures'. */
@@ -232,7 +233,14 @@ export async function timedFrame(which: FrameKind): Promise<FrameSample> {
             sameSize = gl.drawingBufferWidth === bare.gl.drawingBufferWidth && gl.drawingBufferHeight === bare.gl.drawingBufferHeight;
         }
         const end = performance.now();
-        // A knob that did not make the widget draw would time an empty frame: the sample says so.
-        resolve({ handlerMs, frameMs: handlerMs + end - start, beforeDrawMs: handlerMs + (drawAt || end) - start, drew: drawAt > 0, sameSize, othersDrawn: [...knob.othersDrawn] });
+        const othersDrawn = [...knob.othersDrawn];
+        // A message posted now runs once this frame's rendering update (its paint included) is done.
+        const painted = new MessageChannel();
+        painted.port1.onmessage = () => {
+            painted.port1.close();
+            // A knob that did not make the widget draw would time an empty frame: the sample says so.
+            resolve({ handlerMs, frameMs: handlerMs + end - start, paintedMs: handlerMs + performance.now() - start, beforeDrawMs: handlerMs + (drawAt || end) - start, drew: drawAt > 0, sameSize, othersDrawn });
+        };
+        painted.port2.postMessage(null);
     }));
 }

@@ -42,7 +42,7 @@ export function widgetSection(widgets: WidgetRow[]): string {
         w.alsoDrawn.length > 0 ? `its input frames also draw ${w.alsoDrawn.join(', ')}, linked to it` : ''].filter(Boolean);
     const rows = widgets.map((w) => [w.page, w.widget, `${w.width} × ${w.height}${w.governedScale === null ? '' : ` (governed, scale ${fixed(w.governedScale)})`}`,
         notes(w).length > 0 ? `${w.knob} (${notes(w).join(', ')})` : w.knob,
-        fixed(w.inputMs), fixed(w.forcedMs), fixed(w.bareMs), w.linkedBareMs === null ? '—' : fixed(w.linkedBareMs), fixed(w.afterInputMs), fixed(w.afterForcedMs), ratioCell(w.ratio), ratioCell(w.forcedRatio),
+        fixed(w.inputMs), fixed(w.forcedMs), fixed(w.bareMs), w.linkedBareMs === null ? '—' : fixed(w.linkedBareMs), fixed(w.afterInputMs), fixed(w.afterForcedMs), ratioCell(w.ratio), `${fixed(w.inputPaintedMs)} / ${fixed(w.barePaintedMs)}: ${ratioCell(w.paintedRatio)}`, ratioCell(w.forcedRatio),
         fixed(w.handlerMs), fixed(w.beforeDrawMs), fixed(w.readoutLayoutMs, 3), fixed(w.cleanReadMs, 3), fixed(w.lookupMs, 3),
         `${(w.bytesPerFrame / 1024).toFixed(1)} KiB`, fixed(w.compileMs, 1), w.sourceLines, w.exhaustedShare === null ? '—' : pct(w.exhaustedShare)]);
     return `Every \`figure[data-widget]\` of the built pages, at its canvas size in a 1100 × 900 window. The baseline is a bare
@@ -72,6 +72,10 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
 - A **bare** frame is a draw of the replayed program and the same readback. **after input** is a bare frame timed in the
   frame after an input frame: what the readouts' and overlays' paint and raster, done after the input frame, and the
   widget's own draw cost the next one; **after forced** is the same after a forced frame (the widget's draw, no DOM change).
+- **Through paint** times the input frame and the bare (or linked bare) frame on to the end of their frame's rendering update
+  on the main thread (style, layout, paint, and the raster of a 2D canvas drawn in the frame), seen by a message posted at the
+  readback: the main-thread cost of the readouts and overlays an input changed, which the readback comes before. The GPU's
+  raster of the page's changed tiles and the composite still come after it; they show in **after input**.
 - The kinds take turns (the order turning each round) in ${RUNS} runs of ${ROUNDS_PER_RUN} rounds. The **ratio** is the median input
   frame over the median bare (or linked bare) frame, **no input** the median forced frame over the median bare frame, each
   median over every frame of the runs; in brackets the lowest and highest of the same ratio taken run by run. The table's ms
@@ -82,12 +86,12 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   the handler changed the readouts, which forces the style and layout pass their new text needs, against **clean read**, the
   same read again. No frame pays it before its draw call: the frame's size check (\`sizeDrawingBuffer\` in \`widgets/parts/input.ts\`)
   reads the size a ResizeObserver keeps, so the browser runs that pass after the frame's callbacks, while the GPU draws,
-  and the readback that ends a timed frame comes before it: it is in neither **input** nor **after input**, and is given here. **lookup** is the frame's program lookup (\`programSpec\`
+  and the readback that ends a timed frame comes before it: it is not in **input** but in **through paint**, and is given here alone. **lookup** is the frame's program lookup (\`programSpec\`
   and \`useProgram\`: the scene and defines for the state, the cache keyed by them, the program bound). **alloc / frame** is the JS heap an input frame allocates beyond
   a bare frame's (V8's sampling heap profiler, 256-byte interval, collected objects included, over ${SUSPECT_MOVES} frames each).
 - Compile + link is one compile of the composed source with a unique comment appended, so no program cache answers.
 
-${table(['page', 'widget', 'size', 'knob', 'input ms', 'forced ms', 'bare ms', 'linked bare ms', 'after input ms', 'after forced ms', 'ratio (runs)', 'no input (runs)', 'handler ms', 'before draw ms', 'readout layout ms', 'clean read ms', 'lookup ms', 'alloc / frame', 'compile + link ms', 'composed lines', 'exhausted rays (RAW_OUTPUT)'], rows)}${overlayLines(widgets)}`;
+${table(['page', 'widget', 'size', 'knob', 'input ms', 'forced ms', 'bare ms', 'linked bare ms', 'after input ms', 'after forced ms', 'ratio (runs)', 'through paint: input / bare ms, ratio (runs)', 'no input (runs)', 'handler ms', 'before draw ms', 'readout layout ms', 'clean read ms', 'lookup ms', 'alloc / frame', 'compile + link ms', 'composed lines', 'exhausted rays (RAW_OUTPUT)'], rows)}${overlayLines(widgets)}`;
 }
 
 export function hitDepthSection(rows: HitDepthRow[]): string {

@@ -40,8 +40,10 @@ export type WidgetRow = {
     page: string; widget: string; width: number; height: number; governedScale: number | null; knob: string;
     /** Median frames of each kind, ms; linkedBareMs every bare canvas drawn in one frame (null without linked figures). */
     inputMs: number; forcedMs: number; bareMs: number; linkedBareMs: number | null; afterInputMs: number; afterForcedMs: number;
-    /** Per run: the reader's frame over what it draws bare (its own shader, and the linked figures' with it), and the forced frame over its own shader. */
-    ratio: Spread; forcedRatio: Spread;
+    /** Median input and bare (or linked bare) frames through their paint, ms: to the end of the frame's rendering update on the main thread. */
+    inputPaintedMs: number; barePaintedMs: number;
+    /** Per run: the reader's frame over what it draws bare (its own shader, and the linked figures' with it), the same through paint, and the forced frame over its own shader. */
+    ratio: Spread; paintedRatio: Spread; forcedRatio: Spread;
     handlerMs: number; beforeDrawMs: number; readoutLayoutMs: number; cleanReadMs: number; lookupMs: number;
     /** JS heap bytes allocated per input frame beyond a bare frame's, from the sampling heap profiler. */
     bytesPerFrame: number;
@@ -107,6 +109,7 @@ function prepareWidget(figure: Locator): Promise<Prepared> {
 
 const frame = (page: Page, which: FrameKind): Promise<FrameSample> => page.evaluate(timedFrame, which);
 const medianMs = (samples: FrameSample[]) => median(samples.map((s) => s.frameMs));
+const medianPaintedMs = (samples: FrameSample[]) => median(samples.map((s) => s.paintedMs));
 const drawnInHalf = (samples: FrameSample[]) => [...new Set(samples.flatMap((s) => s.othersDrawn))].filter((name) => 2 * samples.filter((s) => s.othersDrawn.includes(name)).length >= samples.length);
 const spread = (ratio: number, runs: number[]): Spread => ({ median: ratio, low: Math.min(...runs), high: Math.max(...runs) });
 
@@ -114,11 +117,12 @@ type Samples = Record<FrameKind, FrameSample[]>;
 const noSamples = (): Samples => ({ input: [], forced: [], bare: [], 'bare-linked': [], 'after-input': [], 'after-forced': [] });
 
 /** RUNS runs of ROUNDS_PER_RUN rounds of every frame kind, the order turning each round; with linked figures, their bare frame too. */
-async function interleavedRuns(page: Page, linked: boolean): Promise<{ all: Samples; ratios: number[]; forcedRatios: number[] }> {
+async function interleavedRuns(page: Page, linked: boolean): Promise<{ all: Samples; ratios: number[]; paintedRatios: number[]; forcedRatios: number[] }> {
     const kinds: FrameKind[] = linked ? [...KINDS, 'bare-linked'] : KINDS;
     const all = noSamples();
     for (const kind of [...kinds, ...kinds]) await frame(page, kind); // warm-up
     const ratios: number[] = [];
+    const paintedRatios: number[] = [];
     const forcedRatios: number[] = [];
     for (let run = 0; run < RUNS; run++) {
         const samples = noSamples();
@@ -128,11 +132,13 @@ async function interleavedRuns(page: Page, linked: boolean): Promise<{ all: Samp
                 samples[kind].push(await frame(page, kind));
             }
         }
-        ratios.push(medianMs(samples.input) / medianMs(linked ? samples['bare-linked'] : samples.bare));
+        const bare = linked ? samples['bare-linked'] : samples.bare;
+        ratios.push(medianMs(samples.input) / medianMs(bare));
+        paintedRatios.push(medianPaintedMs(samples.input) / medianPaintedMs(bare));
         forcedRatios.push(medianMs(samples.forced) / medianMs(samples.bare));
         for (const kind of kinds) all[kind].push(...samples[kind]);
     }
-    return { all, ratios, forcedRatios };
+    return { all, ratios, paintedRatios, forcedRatios };
 }
 
 /** The figures an input on this widget also redraws (its linked figures), from a few input frames. */
@@ -178,7 +184,8 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
             const compileMs = await page.evaluate(installBare, bareOf(widget, false));
             const linked = await linkedFigures(page);
             for (const name of linked) await page.evaluate(installBare, bareOf(await prepareWidget(page.locator(`figure[data-widget="${name}"]`)), true));
-            const { all, ratios, forcedRatios } = await interleavedRuns(page, linked.length > 0);
+            const { all, ratios, paintedRatios, forcedRatios } = await interleavedRuns(page, linked.length > 0);
+            const bare = linked.length > 0 ? all['bare-linked'] : all.bare;
             const suspects = await page.evaluate(timeSuspects, SUSPECT_MOVES);
             const overlay = await overlayShare(page);
             const bytesPerFrame = Math.max(0, (await allocatedBytes(page, () => frame(page, 'input'), SUSPECT_MOVES)) - (await allocatedBytes(page, () => frame(page, 'bare'), SUSPECT_MOVES)));
@@ -186,7 +193,9 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
                 page: path, widget: widget.name, width: widget.width, height: widget.height, governedScale, knob,
                 inputMs: medianMs(all.input), forcedMs: medianMs(all.forced), bareMs: medianMs(all.bare),
                 linkedBareMs: linked.length > 0 ? medianMs(all['bare-linked']) : null, afterInputMs: medianMs(all['after-input']), afterForcedMs: medianMs(all['after-forced']),
-                ratio: spread(medianMs(all.input) / medianMs(linked.length > 0 ? all['bare-linked'] : all.bare), ratios),
+                inputPaintedMs: medianPaintedMs(all.input), barePaintedMs: medianPaintedMs(bare),
+                ratio: spread(medianMs(all.input) / medianMs(bare), ratios),
+                paintedRatio: spread(medianPaintedMs(all.input) / medianPaintedMs(bare), paintedRatios),
                 forcedRatio: spread(medianMs(all.forced) / medianMs(all.bare), forcedRatios),
                 handlerMs: median(all.input.map((s) => s.handlerMs)), beforeDrawMs: median(all.input.map((s) => s.beforeDrawMs)),
                 readoutLayoutMs: median(suspects.readoutLayoutMs), cleanReadMs: median(suspects.cleanReadMs), lookupMs: median(suspects.lookupMs),
@@ -195,7 +204,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
                 compileMs, sourceLines: widget.fragment.split('\n').length - 1, exhaustedShare: widget.exhaustedShare,
             };
             rows.push(row);
-            log(`  ${path} ${row.widget}: input ${row.inputMs.toFixed(2)} ms, forced ${row.forcedMs.toFixed(2)} ms, bare ${row.bareMs.toFixed(2)} ms${row.linkedBareMs === null ? '' : `, with ${linked.join(', ')} ${row.linkedBareMs.toFixed(2)} ms`}: ${row.ratio.median.toFixed(2)}× (${row.ratio.low.toFixed(2)}–${row.ratio.high.toFixed(2)}), forced ${row.forcedRatio.median.toFixed(2)}×`);
+            log(`  ${path} ${row.widget}: input ${row.inputMs.toFixed(2)} ms, forced ${row.forcedMs.toFixed(2)} ms, bare ${row.bareMs.toFixed(2)} ms${row.linkedBareMs === null ? '' : `, with ${linked.join(', ')} ${row.linkedBareMs.toFixed(2)} ms`}: ${row.ratio.median.toFixed(2)}× (${row.ratio.low.toFixed(2)}–${row.ratio.high.toFixed(2)}), through paint ${row.paintedRatio.median.toFixed(2)}×, forced ${row.forcedRatio.median.toFixed(2)}×`);
         }
         await page.close();
     }
