@@ -8,6 +8,7 @@ import { along } from '../../lib/vec.ts';
 import { cpuContext } from './cpu-canvas.ts';
 import { element } from './figure.ts';
 import { drawingBufferSize } from './input.ts';
+import { sameNumbers } from './same-numbers.ts';
 
 const INK = { scene: 'rgba(200, 210, 225, 0.35)', sphere: 'rgba(242, 150, 90, 0.9)', sphereFill: 'rgba(242, 150, 90, 0.3)', box: 'rgba(110, 165, 240, 0.9)',
     camera: '#ffffff', ray: 'rgba(120, 220, 160, 0.55)', picked: '#7dffa8', spheres: 'rgba(125, 255, 168, 0.4)', faintSpheres: 'rgba(120, 220, 160, 0.07)', label: 'rgba(200, 210, 225, 0.7)' };
@@ -74,8 +75,6 @@ class Inker {
     }
 }
 
-const sameAs = (a: number[], b: number[]) => a.length === b.length && a.every((x, i) => x === b[i]);
-
 export class OutsideView {
     readonly canvas = element('canvas', 'outside-view');
     private readonly context: CanvasRenderingContext2D | null;
@@ -103,12 +102,12 @@ export class OutsideView {
         const [width, height] = drawingBufferSize(this.canvas);
         const camera = [orbit.azimuth, orbit.elevation, orbit.focal, aspect, width, height, ratio];
         const shows = [...camera, ...picked];
-        if (sameAs(shows, this.shown)) return;
+        if (sameNumbers(shows, this.shown)) return;
         this.shown = shows;
         for (const canvas of [this.canvas, this.cameraLayer]) {
             if (canvas.width !== width || canvas.height !== height) [canvas.width, canvas.height] = [width, height];
         }
-        if (!sameAs(camera, this.cameraShown)) {
+        if (!sameNumbers(camera, this.cameraShown)) {
             this.cameraShown = camera;
             this.paintCamera(new Inker(layer, width, height, ratio), orbit, aspect);
         }

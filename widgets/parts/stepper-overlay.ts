@@ -5,6 +5,7 @@ import { type Vec2, add, scale, sub, wrapAngle } from '../../lib/vec.ts';
 import { type PlaneRay, rayDirection2, stepperCanvasPoint, stepperPixelSize, stepperPoint } from '../../lib/scenes/sphere-stepper.ts';
 import { element } from './figure.ts';
 import { GRAB_RADIUS_CSS, arrowDirection, clientSize, pointerOffset, sizeDrawingBuffer, startDrag } from './input.ts';
+import { sameNumbers } from './same-numbers.ts';
 
 /** One evaluation of the march: where along the ray, and the safe radius the field gave there. */
 export type Visit = { t: number; d: number };
@@ -51,7 +52,7 @@ export class StepperOverlay {
         const { width, height } = this.canvas;
         const size = clientSize(this.canvas);
         const shows = [width, height, ratio, ...size, ...ray.origin, ray.angle, ...visits.slice(0, shown).flatMap((v) => [v.t, v.d])];
-        if (shows.length === this.shown.length && shows.every((x, i) => x === this.shown[i])) return;
+        if (sameNumbers(shows, this.shown)) return;
         const context = this.canvas.getContext('2d');
         if (!context) return;
         this.shown = shows;
