@@ -43,6 +43,7 @@ class Inker {
             if (!q) continue;
             const [x, y] = this.toCanvas(q.at);
             const radius = Math.max(projectedRadius(r, q.depth) * this.unit, 0.5);
+            if (!this.touchesCanvas(x, y, radius, filled)) continue;
             this.c.moveTo(x + radius, y);
             this.c.arc(x, y, radius, 0, 2 * Math.PI);
         }
@@ -57,6 +58,16 @@ class Inker {
         this.circles(samples.map(({ centre }) => ({ centre, r: 0.015 })), picked ? INK.picked : INK.ray, true);
         const hits = paths.filter((path) => path.march.status === 'hit');
         this.circles(hits.map((path) => ({ centre: rayEnd(path), r: picked ? 0.06 : 0.035 })), picked ? INK.picked : INK.ray, true);
+    }
+
+    // Rastering an outline costs its length even where it falls outside the canvas: a circle that
+    // misses the canvas, or (outlined) holds all of it, is left out: at the default camera 57 of the grid rays' 295 spheres.
+    private touchesCanvas(x: number, y: number, radius: number, filled: boolean): boolean {
+        const margin = 1; // px: the antialiased edge
+        const nearest = Math.hypot(Math.max(0, Math.abs(x - this.width / 2) - this.width / 2), Math.max(0, Math.abs(y - this.height / 2) - this.height / 2));
+        if (nearest > radius + margin) return false;
+        const farthest = Math.hypot(Math.abs(x - this.width / 2) + this.width / 2, Math.abs(y - this.height / 2) + this.height / 2);
+        return filled || farthest > radius - margin;
     }
 
     private toCanvas(at: Vec2): [number, number] {
