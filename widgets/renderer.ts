@@ -21,6 +21,7 @@ import { probeFragCoord, probeReadout } from './parts/renderer-state.ts';
 import { drawingBufferSize } from './parts/input.ts';
 import { FrameGovernor } from './parts/frame-governor.ts';
 import { element, showText } from './parts/figure.ts';
+import { afterNextFrame } from './parts/after-frame.ts';
 
 const COST_SAMPLE = 0.125; // the cost readback draws this share of the full picture's width and height
 const STILL_PIXELS = 6_000; // without WebGL2 the twin paints about this many pixels, scaled up
@@ -33,7 +34,7 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
     private readonly slice: ProbeSlice;
     private readonly picker: ProbePicker;
     private readonly readout = element('p', 'probe-readout');
-    protected override readonly governor = new FrameGovernor(() => this.invalidate());
+    protected override readonly governor = new FrameGovernor(() => this.invalidate(), () => this.scheduleCost());
     private costPending = false;
     private gl: WebGL2RenderingContext | null = null; // the cost is read back only where a context already exists
     /** The probed pixel's marches (the twin's), and the pixel and drawing buffer they are for. */
@@ -99,13 +100,17 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
         return { u_time: HERO.stillTime, u_shadowK: this.state.k, u_shadowOffset: this.state.shadowOffset, u_shadowSteps: this.state.shadowSteps };
     }
 
-    /** After a change, once: the GPU counts every pixel's evaluations by stage on a smaller frame. */
+    /**
+     * After a change, once: the GPU counts every pixel's evaluations by stage on a smaller frame. The count
+     * (some 6 ms on llvmpipe) runs after the frame that shows the change, so the picture does not wait for it, and
+     * not while the picture moves: the governor's rest asks for it again.
+     */
     private scheduleCost(): void {
         if (this.costPending) return;
         this.costPending = true;
-        setTimeout(() => {
+        afterNextFrame(() => {
             this.costPending = false;
-            if (!this.gl || this.gl.isContextLost()) return;
+            if (!this.gl || this.gl.isContextLost() || this.governor.moving) return;
             const [fullWidth, fullHeight] = drawingBufferSize(this.parts.canvas);
             const width = Math.max(8, Math.round(fullWidth * COST_SAMPLE));
             const height = Math.max(4, Math.round(fullHeight * COST_SAMPLE));
@@ -118,7 +123,7 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
                 // Without float targets the counts cannot be read back; the picture does not need them.
                 this.costBar.unavailable(error instanceof Error ? error.message : String(error));
             }
-        }, 0);
+        });
     }
 
     /** Without WebGL2: the twin's picture of the stages that are on, the hero's own once materials are. */

@@ -19,8 +19,11 @@ export type FrameKind = 'input' | 'forced' | 'bare' | 'bare-linked' | 'after-inp
  * from its first animation-frame callback to the readback's return), the ms up to the first draw call,
  * whether the widget's drawing buffer had the bare canvas's size, and the other figures that drew in the frame
  * (a linked figure redraws with the one whose knob moved), and paintedMs: the handler's plus those from the marker to the end of
- * the frame's rendering update on the main thread (style, layout, paint, a 2D canvas's raster), seen by a message posted at the readback. */
-export type FrameSample = { handlerMs: number; frameMs: number; paintedMs: number; beforeDrawMs: number; drew: boolean; sameSize: boolean; othersDrawn: string[] };
+ * the frame's rendering update on the main thread (style, layout, paint, a 2D canvas's raster), seen by a message posted at the readback.
+ * queuedMs: from the handler's return (or where it would have run) to a timer queued there, which runs after the tasks and promises
+ * the handler queued, when they all ran before the frame began: the work the frame waited for beyond the handler, with the timer's own
+ * latency (widgets.ts takes the forced frames' as that); null when the frame began first. */
+export type FrameSample = { handlerMs: number; frameMs: number; paintedMs: number; beforeDrawMs: number; drew: boolean; sameSize: boolean; othersDrawn: string[]; queuedMs: number | null };
 
 export type BenchWindow = Window & {
     /** The widget's own bare canvas first, then the linked figures'. */
@@ -218,6 +221,12 @@ export async function timedFrame(which: FrameKind): Promise<FrameSample> {
         w.benchPress!();
         handlerMs = performance.now() - before;
     } else if (which === 'forced') knob.redraw();
+    // A handler may leave work to a later task (a timer, a promise): run before the frame, the frame waits for it.
+    const queuedFrom = performance.now();
+    let queuedMs: number | null = null;
+    setTimeout(() => {
+        if (start === 0) queuedMs = performance.now() - queuedFrom;
+    });
     const widgetDraws = which === 'input' || which === 'forced';
     return new Promise((resolve) => requestAnimationFrame(() => {
         let drawAt = knob.drawAt;
@@ -239,7 +248,7 @@ export async function timedFrame(which: FrameKind): Promise<FrameSample> {
         painted.port1.onmessage = () => {
             painted.port1.close();
             // A knob that did not make the widget draw would time an empty frame: the sample says so.
-            resolve({ handlerMs, frameMs: handlerMs + end - start, paintedMs: handlerMs + performance.now() - start, beforeDrawMs: handlerMs + (drawAt || end) - start, drew: drawAt > 0, sameSize, othersDrawn });
+            resolve({ handlerMs, frameMs: handlerMs + end - start, paintedMs: handlerMs + performance.now() - start, beforeDrawMs: handlerMs + (drawAt || end) - start, drew: drawAt > 0, sameSize, othersDrawn, queuedMs });
         };
         painted.port2.postMessage(null);
     }));

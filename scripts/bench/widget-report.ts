@@ -38,12 +38,13 @@ function overlayLines(widgets: WidgetRow[]): string {
 
 export function widgetSection(widgets: WidgetRow[]): string {
     if (widgets.length === 0) return 'No widgets were found.';
-    const notes = (w: WidgetRow) => [w.undrawn > 0 ? `**${w.undrawn} frames drew nothing**` : '', w.resized > 0 ? `**${w.resized} frames at another size than the bare canvas**` : '',
+    const notes = (w: WidgetRow) => [w.undrawn > 0 ? `**${w.undrawn} frames drew nothing**` : '',
+        w.queuedUnseen > 0 ? `**${w.queuedUnseen} input frames began before the work their handler queued could be timed**` : '', w.resized > 0 ? `**${w.resized} frames at another size than the bare canvas**` : '',
         w.alsoDrawn.length > 0 ? `its input frames also draw ${w.alsoDrawn.join(', ')}, linked to it` : ''].filter(Boolean);
     const rows = widgets.map((w) => [w.page, w.widget, `${w.width} × ${w.height}${w.governedScale === null ? '' : ` (governed, scale ${fixed(w.governedScale)})`}`,
         notes(w).length > 0 ? `${w.knob} (${notes(w).join(', ')})` : w.knob,
         fixed(w.inputMs), fixed(w.forcedMs), fixed(w.bareMs), w.linkedBareMs === null ? '—' : fixed(w.linkedBareMs), fixed(w.afterInputMs), fixed(w.afterForcedMs), ratioCell(w.ratio), `${fixed(w.inputPaintedMs)} / ${fixed(w.barePaintedMs)}: ${ratioCell(w.paintedRatio)}`, ratioCell(w.forcedRatio),
-        fixed(w.handlerMs), fixed(w.beforeDrawMs), fixed(w.readoutLayoutMs, 3), fixed(w.cleanReadMs, 3), fixed(w.lookupMs, 3),
+        fixed(w.handlerMs), fixed(w.queuedMs), fixed(w.beforeDrawMs), fixed(w.readoutLayoutMs, 3), fixed(w.cleanReadMs, 3), fixed(w.lookupMs, 3),
         `${(w.bytesPerFrame / 1024).toFixed(1)} KiB`, fixed(w.compileMs, 1), w.sourceLines, w.exhaustedShare === null ? '—' : pct(w.exhaustedShare)]);
     return `Every \`figure[data-widget]\` of the built pages, at its canvas size in a 1100 × 900 window. The baseline is a bare
 canvas added to the **same page**, on screen over the widget's canvas (so both run in the front tab and are composited
@@ -57,7 +58,9 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   change leaves the composed source alone, else its first slider; without sliders a \`change\` between two radio buttons,
   else an arrow key on the canvas; the knob column names it), so the widget's own handler runs (state, readouts, overlays,
   scheduling); the next frame's callbacks then run in order (the marker, the widget's draw, the readback). Its ms are the
-  handler's plus that frame's.
+  handler's, the **queued** work's and that frame's. Work the handler leaves to a later task (a timer, a promise) runs before the
+  frame and holds it back: a timer the bench queues after the handler runs after it, and the time to that timer, beyond the same
+  timer's latency in the forced frames, is the queued work (a frame that began before the timer ran is counted in the knob column).
 - A **governed** widget (one with a frame governor, \`lib/frame-governor.ts\`) draws moving frames smaller, at a scale
   it learns from their GPU time, and at rest one frame at full size. Before it is timed, its knob moves in ${SETTLE_FRAMES} animation
   frames in a row, as a hand drags it, and the scale its governor settles at is then held for every frame, its rest held off
@@ -81,7 +84,7 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   median over every frame of the runs; in brackets the lowest and highest of the same ratio taken run by run. The table's ms
   are medians over every frame. A ratio below ${BROKEN_BASELINE_RATIO}× cannot be a result (a widget
   cannot draw its own shader faster than the shader alone): it is reported as a **broken baseline**.
-- **handler ms** is the knob's input handler; **before draw** is the handler plus the frame's JS up to its first draw call.
+- **handler ms** is the knob's input handler, **queued ms** the work it queued that the frame waited for; **before draw** is the two plus the frame's JS up to its first draw call.
 - The suspects, each timed alone over ${SUSPECT_MOVES} knob moves: **readout layout** is reading the canvas's \`clientWidth\` right after
   the handler changed the readouts, which forces the style and layout pass their new text needs, against **clean read**, the
   same read again. No frame pays it before its draw call: the frame's size check (\`sizeDrawingBuffer\` in \`widgets/parts/input.ts\`)
@@ -91,7 +94,7 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   a bare frame's (V8's sampling heap profiler, 256-byte interval, collected objects included, over ${SUSPECT_MOVES} frames each).
 - Compile + link is one compile of the composed source with a unique comment appended, so no program cache answers.
 
-${table(['page', 'widget', 'size', 'knob', 'input ms', 'forced ms', 'bare ms', 'linked bare ms', 'after input ms', 'after forced ms', 'ratio (runs)', 'through paint: input / bare ms, ratio (runs)', 'no input (runs)', 'handler ms', 'before draw ms', 'readout layout ms', 'clean read ms', 'lookup ms', 'alloc / frame', 'compile + link ms', 'composed lines', 'exhausted rays (RAW_OUTPUT)'], rows)}${overlayLines(widgets)}`;
+${table(['page', 'widget', 'size', 'knob', 'input ms', 'forced ms', 'bare ms', 'linked bare ms', 'after input ms', 'after forced ms', 'ratio (runs)', 'through paint: input / bare ms, ratio (runs)', 'no input (runs)', 'handler ms', 'queued ms', 'before draw ms', 'readout layout ms', 'clean read ms', 'lookup ms', 'alloc / frame', 'compile + link ms', 'composed lines', 'exhausted rays (RAW_OUTPUT)'], rows)}${overlayLines(widgets)}`;
 }
 
 export function hitDepthSection(rows: HitDepthRow[]): string {

@@ -45,6 +45,8 @@ export type WidgetRow = {
     /** Per run: the reader's frame over what it draws bare (its own shader, and the linked figures' with it), the same through paint, and the forced frame over its own shader. */
     ratio: Spread; paintedRatio: Spread; forcedRatio: Spread;
     handlerMs: number; beforeDrawMs: number; readoutLayoutMs: number; cleanReadMs: number; lookupMs: number;
+    /** Median ms of the work an input's handler left to later tasks that its frame waited for (in inputMs too), and the input frames that began before it could be seen. */
+    queuedMs: number; queuedUnseen: number;
     /** JS heap bytes allocated per input frame beyond a bare frame's, from the sampling heap profiler. */
     bytesPerFrame: number;
     /** Timed input or forced frames in which the widget made no draw call, or drew a buffer of another size than the bare canvas's. */
@@ -113,6 +115,19 @@ const medianPaintedMs = (samples: FrameSample[]) => median(samples.map((s) => s.
 const drawnInHalf = (samples: FrameSample[]) => [...new Set(samples.flatMap((s) => s.othersDrawn))].filter((name) => 2 * samples.filter((s) => s.othersDrawn.includes(name)).length >= samples.length);
 const spread = (ratio: number, runs: number[]): Spread => ({ median: ratio, low: Math.min(...runs), high: Math.max(...runs) });
 
+/**
+ * The input frames with the work their handler left to later tasks counted in, when it ran before the frame: the time
+ * to the bench's timer beyond that timer's own latency (the forced frames', which queue nothing). queuedMs is then that
+ * work's ms, 0 when the frame began before the timer ran (such frames are counted in the row's queuedUnseen).
+ */
+function withQueuedWork(input: FrameSample[], forced: FrameSample[]): FrameSample[] {
+    const timerMs = median(forced.flatMap((s) => (s.queuedMs === null ? [] : [s.queuedMs]))) ?? 0;
+    return input.map((s) => {
+        const held = s.queuedMs === null ? 0 : Math.max(0, s.queuedMs - timerMs);
+        return { ...s, frameMs: s.frameMs + held, paintedMs: s.paintedMs + held, beforeDrawMs: s.beforeDrawMs + held, queuedMs: s.queuedMs === null ? null : held };
+    });
+}
+
 type Samples = Record<FrameKind, FrameSample[]>;
 const noSamples = (): Samples => ({ input: [], forced: [], bare: [], 'bare-linked': [], 'after-input': [], 'after-forced': [] });
 
@@ -132,6 +147,7 @@ async function interleavedRuns(page: Page, linked: boolean): Promise<{ all: Samp
                 samples[kind].push(await frame(page, kind));
             }
         }
+        samples.input = withQueuedWork(samples.input, samples.forced);
         const bare = linked ? samples['bare-linked'] : samples.bare;
         ratios.push(medianMs(samples.input) / medianMs(bare));
         paintedRatios.push(medianPaintedMs(samples.input) / medianPaintedMs(bare));
@@ -198,6 +214,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
                 paintedRatio: spread(medianPaintedMs(all.input) / medianPaintedMs(bare), paintedRatios),
                 forcedRatio: spread(medianMs(all.forced) / medianMs(all.bare), forcedRatios),
                 handlerMs: median(all.input.map((s) => s.handlerMs)), beforeDrawMs: median(all.input.map((s) => s.beforeDrawMs)),
+                queuedMs: median(all.input.map((s) => s.queuedMs ?? 0)), queuedUnseen: all.input.filter((s) => s.queuedMs === null).length,
                 readoutLayoutMs: median(suspects.readoutLayoutMs), cleanReadMs: median(suspects.cleanReadMs), lookupMs: median(suspects.lookupMs),
                 bytesPerFrame, undrawn: [...all.input, ...all.forced].filter((s) => !s.drew).length,
                 resized: [...all.input, ...all.forced].filter((s) => !s.sameSize).length, alsoDrawn: drawnInHalf(all.input), overlay,

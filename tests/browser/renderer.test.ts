@@ -187,6 +187,38 @@ forEachBackend('the renderer', PAGE, (session) => {
         assert.equal(await compiles(), 0);
     });
 
+    test('the evaluation count waits for the picture: none while k moves, one at rest, and the bar shows it', async () => {
+        await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, normals: true, lambert: true, hardShadow: true, softShadow: true });
+        await page.evaluate(() => new Promise((done) => setTimeout(done, 400))); // the state's own count and rest pass
+        await page.evaluate(() => {
+            const widget = window.signedDistance.widgets.get(document.querySelector<HTMLElement>('figure[data-widget="renderer"]')!)!;
+            const hooks = widget as unknown as { frame: (...args: unknown[]) => void; events: string[]; lastTotal: number };
+            hooks.events = [];
+            const frame = hooks.frame.bind(widget);
+            hooks.frame = (...args) => (hooks.events.push('frame'), frame(...args));
+            const renderPixels = widget.renderPixels.bind(widget);
+            widget.renderPixels = (...args) => {
+                hooks.events.push('count');
+                const readback = renderPixels(...args);
+                hooks.lastTotal = Array.from(readback.data).reduce((sum, x) => sum + x, 0) / (readback.width * readback.height);
+                return readback;
+            };
+        });
+        const slider = page.getByRole('slider', { name: /hardness/ });
+        await slider.focus();
+        for (let i = 0; i < 4; i++) await slider.press('ArrowRight'); // each within the governor's rest of the last
+        await page.waitForFunction(() => (window.signedDistance.widgets.get(document.querySelector<HTMLElement>('figure[data-widget="renderer"]')!) as unknown as { events: string[] }).events.includes('count'));
+        await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => setTimeout(done, 50))));
+        const { events, lastTotal, key } = await page.evaluate(() => {
+            const hooks = window.signedDistance.widgets.get(document.querySelector<HTMLElement>('figure[data-widget="renderer"]')!) as unknown as { events: string[]; lastTotal: number };
+            return { events: hooks.events, lastTotal: hooks.lastTotal, key: document.querySelector('#renderer .cost-bar-key')?.textContent ?? '' };
+        });
+        assert.equal(events[0], 'frame', `the first press is drawn before anything is counted: ${events.join(' ')}`);
+        assert.equal(events.filter((e) => e === 'count').length, 1, `one count, at rest: ${events.join(' ')}`);
+        assert.equal(events.at(-1), 'count', `the count comes after the last frame and asks for none of its own: ${events.join(' ')}`);
+        assert.equal(key.split(' per pixel')[0], lastTotal.toFixed(1), 'the bar shows the count made at rest');
+    });
+
     test('the probe follows a click, a finger and the arrow keys, and says what it found', async () => {
         await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, softShadow: true, probeX: 0, probeY: 0 });
         const stage = page.locator('#renderer .stage');

@@ -90,16 +90,13 @@ export abstract class GLWidget<S extends Schema> {
     /** Draws once into an offscreen target of exactly this size (or only its pixel `only`, GL rows bottom-up) and reads it back (tests, export). */
     renderPixels(width: number, height: number, options: { float?: boolean; defines?: Defines; only?: readonly [number, number] } = {}): PixelReadback {
         const gl = this.life.require();
-        try {
-            return renderOffscreen(gl, width, height, options.float === true, () => {
-                const { scene, defines } = this.programSpec();
-                const program = this.useProgram(gl, { scene, defines: { ...defines, ...options.defines } }, false);
-                gl.viewport(0, 0, width, height);
-                this.draw(gl, program, { width, height, live: false });
-            }, options.only);
-        } finally {
-            this.invalidate();
-        }
+        // The canvas keeps its picture: the next frame sets the viewport and program again, so none is asked for.
+        return renderOffscreen(gl, width, height, options.float === true, () => {
+            const { scene, defines } = this.programSpec();
+            const program = this.useProgram(gl, { scene, defines: { ...defines, ...options.defines } }, false);
+            gl.viewport(0, 0, width, height);
+            this.draw(gl, program, { width, height, live: false });
+        }, options.only);
     }
 
     /** The composed fragment source the widget runs now (what its code panel shows). */

@@ -31,6 +31,11 @@ export class FrameGovernor {
         return this.drawnScale;
     }
 
+    /** True from a move until the rest that follows it. */
+    get moving(): boolean {
+        return this.restTimer !== null;
+    }
+
     /** On a new context (the first, or one after a loss): fences of a lost context are gone. */
     reset(): void {
         this.clock.clear();
