@@ -102,7 +102,7 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
 
     /**
      * After a change, once: the GPU counts every pixel's evaluations by stage on a smaller frame. The count
-     * (some 6 ms on llvmpipe) runs after the frame that shows the change, so the picture does not wait for it, and
+     * (some 3.5 ms on llvmpipe) runs after the frame that shows the change, so the picture does not wait for it, and
      * not while the picture moves: the governor's rest asks for it again.
      */
     private scheduleCost(): void {
