@@ -20,7 +20,9 @@ const VIEW_APPROACH = 1.6; // plane units of the primary ray shown before its hi
 export class ProbeSlice {
     readonly canvas = element('canvas', 'probe-slice');
     private readonly field = element('canvas');
-    /** The view the field canvas holds: a knob that moves only the marches' numbers (k) paints it no more. */
+    /** The field scaled up to the canvas's pixels: scaling it smoothly costs some 1.3 ms, a copy of it next to nothing. */
+    private readonly backdrop = element('canvas');
+    /** The view the backdrop holds: a knob that moves only the marches' numbers (k) paints it no more. */
     private painted = '';
 
     constructor(container: HTMLElement) {
@@ -50,10 +52,8 @@ export class ProbeSlice {
         const span = Math.max((Math.max(...xs) - Math.min(...xs) + 0.6) / size[0], (Math.max(...ys) - Math.min(...ys) + 0.6) / size[1]);
         const toCanvas = (q: Vec2): Vec2 => [size[0] / 2 + (q[0] - centre[0]) / span, size[1] / 2 - (q[1] - centre[1]) / span];
 
-        this.paintField(plane, centre, span, size);
-        context.setTransform(1, 0, 0, 1, 0, 0);
-        context.imageSmoothingQuality = 'high';
-        context.drawImage(this.field, 0, 0, this.canvas.width, this.canvas.height);
+        this.paintBackdrop(plane, centre, span, size);
+        context.drawImage(this.backdrop, 0, 0);
         context.setTransform(ratio, 0, 0, ratio, 0, 0);
 
         context.lineWidth = 1.5;
@@ -91,21 +91,32 @@ export class ProbeSlice {
         if (probe.hit) dot(context, toCanvas(hitQ), 5, '#ffffff');
     }
 
-    private paintField(plane: ReturnType<typeof probePlane>, centre: Vec2, span: number, size: Vec2): void {
-        const view = JSON.stringify([plane, centre, span, size]);
+    private paintBackdrop(plane: ReturnType<typeof probePlane>, centre: Vec2, span: number, size: Vec2): void {
+        const [width, height] = [this.canvas.width, this.canvas.height];
+        const view = JSON.stringify([plane, centre, span, size, width, height]);
         if (view === this.painted) return;
+        const backdrop = cpuContext(this.backdrop);
+        if (!backdrop || !this.paintField(plane, centre, span, size)) return;
+        this.painted = view;
+        [this.backdrop.width, this.backdrop.height] = [width, height];
+        backdrop.imageSmoothingQuality = 'high';
+        backdrop.drawImage(this.field, 0, 0, width, height);
+    }
+
+    /** The field in the plane at about FIELD_PIXELS pixels; false without a 2D context. */
+    private paintField(plane: ReturnType<typeof probePlane>, centre: Vec2, span: number, size: Vec2): boolean {
         const scaleDown = Math.min(1, Math.sqrt(FIELD_PIXELS / (size[0] * size[1])));
         this.field.width = Math.max(1, Math.round(size[0] * scaleDown));
         this.field.height = Math.max(1, Math.round(size[1] * scaleDown));
         const context = cpuContext(this.field);
-        if (!context) return;
-        this.painted = view;
+        if (!context) return false;
         const map = heroMap(HERO.stillTime);
         const unit = span / scaleDown; // plane units per field pixel
         paintPixels(context, this.field.width, this.field.height, ([x, y]) => {
             const q: Vec2 = [centre[0] + (x - this.field.width / 2) * unit, centre[1] + (y - this.field.height / 2) * unit];
             return distanceColor(map(planePoint(plane, q)), unit).map((c) => 0.38 * c) as [number, number, number];
         });
+        return true;
     }
 }
 
