@@ -64,9 +64,11 @@ class Inker {
     // misses the canvas, or (outlined) holds all of it, is left out: at the default camera 57 of the grid rays' 295 spheres.
     private touchesCanvas(x: number, y: number, radius: number, filled: boolean): boolean {
         const margin = 1; // px: the antialiased edge
-        const nearest = Math.hypot(Math.max(0, Math.abs(x - this.width / 2) - this.width / 2), Math.max(0, Math.abs(y - this.height / 2) - this.height / 2));
+        const [halfWidth, halfHeight] = [this.width / 2, this.height / 2];
+        const [dx, dy] = [Math.abs(x - halfWidth), Math.abs(y - halfHeight)]; // from the canvas's centre
+        const nearest = Math.hypot(Math.max(0, dx - halfWidth), Math.max(0, dy - halfHeight));
         if (nearest > radius + margin) return false;
-        const farthest = Math.hypot(Math.abs(x - this.width / 2) + this.width / 2, Math.abs(y - this.height / 2) + this.height / 2);
+        const farthest = Math.hypot(dx + halfWidth, dy + halfHeight);
         return filled || farthest > radius - margin;
     }
 
