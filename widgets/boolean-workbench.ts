@@ -35,7 +35,7 @@ export default class BooleanWorkbench extends FullscreenWidget<typeof WORKBENCH_
         return [this.state.bx, this.state.by];
     }
 
-    protected override stateChanged(): void {
+    protected override showReadouts(): void {
         const op = OPERATIONS[this.state.op];
         showText(this.result, `${op.call} = ${op.formula} · circle a at (${fixed2(this.state.ax)}, ${fixed2(this.state.ay)}) · box b at (${fixed2(this.state.bx)}, ${fixed2(this.state.by)})`);
         const where = shapesOverlap(this.circleCentre, this.boxCentre) ? op.exactWhere.overlapping : op.exactWhere.apart;

@@ -29,7 +29,7 @@ export default class DistanceProbe extends FullscreenWidget<typeof PROBE_SCHEMA>
         return [this.state.px, this.state.py];
     }
 
-    protected override stateChanged(): void {
+    protected override showReadouts(): void {
         const f = probeField(this.probe, this.state.radius);
         const nearest = nearestOnCircle(this.probe, this.state.radius);
         // The words follow the number shown: a value that shows as 0.000 is on the boundary.

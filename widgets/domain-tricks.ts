@@ -39,6 +39,10 @@ export default class DomainTricks extends FullscreenWidget<typeof DOMAIN_SCHEMA>
     }
 
     protected override stateChanged(): void {
+        this.measureAfterFrame();
+    }
+
+    protected override showReadouts(): void {
         const s = this.state;
         this.shift.input.parentElement!.hidden = s.trick !== 'repeat';
         this.offset.input.parentElement!.hidden = s.trick !== 'mirror';
@@ -46,7 +50,6 @@ export default class DomainTricks extends FullscreenWidget<typeof DOMAIN_SCHEMA>
         this.divide.parentElement!.hidden = s.trick !== 'wave';
         showText(this.formula, this.describeField());
         showText(this.verdictText, this.verdict());
-        this.measureAfterFrame();
     }
 
     /**

@@ -17,7 +17,7 @@ export default class FieldSlicer extends FullscreenWidget<typeof SLICER_SCHEMA> 
         this.readout = addReadout(this.parts.knobs, 'what the slice holds');
     }
 
-    protected override stateChanged(): void {
+    protected override showReadouts(): void {
         const radius = sliceRadius(this.state.sliceZ);
         // At the pole the circle has shrunk to the one point the picture still draws as a dot.
         if (radius === null) showText(this.readout, 'slice: empty — the plane has passed the pole');

@@ -19,7 +19,7 @@ export default class FieldViews extends FullscreenWidget<typeof FIELD_VIEWS_SCHE
         this.label = addReadout(this.parts.knobs, 'the field and its label');
     }
 
-    protected override stateChanged(): void {
+    protected override showReadouts(): void {
         const { formula, label } = SHAPE_FIELDS[this.state.shape];
         showText(this.label, `f(p) = ${formula} · ${label.kind}, L = ${label.lipschitz}`);
     }

@@ -54,6 +54,9 @@ export default class FirstLight extends FullscreenWidget<typeof FIRST_LIGHT_SCHE
 
     protected override stateChanged(): void {
         this.shared.setKnobs(knobsOf(this.state), 'first-light');
+    }
+
+    protected override showReadouts(): void {
         this.legend.show(this.state.stepCost, this.state.maxSteps);
     }
 

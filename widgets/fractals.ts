@@ -76,7 +76,7 @@ export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
         this.showCount();
     }
 
-    protected override stateChanged(): void {
+    protected override showReadouts(): void {
         const menger = this.state.fractal === 'menger';
         for (const [key, slider] of Object.entries(this.sliders)) {
             slider.input.parentElement!.hidden = key === 'spongeIterations' ? !menger : BULB_ONLY.includes(key) && menger;

@@ -65,6 +65,9 @@ export default class Hero extends FullscreenWidget<typeof HERO_SCHEMA> {
 
     protected override stateChanged(): void {
         this.playedFrom = performance.now();
+    }
+
+    protected override showReadouts(): void {
         showText(this.playButton, this.state.paused ? '▶ Play' : '❚❚ Pause');
         this.playButton.setAttribute('aria-label', this.state.paused ? 'play the animation' : 'pause the animation');
         this.slider.set(this.moment());

@@ -37,16 +37,19 @@ export default class LipschitzPromise extends FullscreenWidget<typeof PROMISE_SC
         return [this.state.qx, this.state.qy];
     }
 
-    protected override stateChanged(): void {
+    protected override showReadouts(): void {
         showText(this.values, `f(p) = ${fixed3(promiseField(this.p))} · f(q) = ${fixed3(promiseField(this.q))}`);
         const { change, distance } = promiseSides(this.p, this.q);
         showText(this.promise, `|f(p) − f(q)| = ${fixed3(change)} ${change <= distance ? '≤' : '>'} |p − q| = ${fixed3(distance)}`);
-        this.names.place([this.p, this.q]);
     }
 
     protected uniforms() {
-        this.names.place([this.p, this.q]); // again at every draw, which a resize also asks for
         return { u_p: this.p, u_q: this.q, u_ringed: this.drag.ringed };
+    }
+
+    /** The names follow the probes at every draw, which a resize also asks for. */
+    protected override drawOverlay(): void {
+        this.names.place([this.p, this.q]);
     }
 
     protected override stillColor(fragCoord: Vec2, resolution: Vec2) {

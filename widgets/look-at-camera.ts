@@ -60,7 +60,7 @@ export default class LookAtCamera extends GLWidget<typeof LOOK_AT_SCHEMA> {
         return { pickX: x, pickY: y };
     }
 
-    protected override stateChanged(): void {
+    protected override showReadouts(): void {
         const eye = orbitEye(this.orbit).map(fixed2).join(', ');
         showText(this.readout, `Field of view ${fieldOfView(this.state.focal).toFixed(0)}° across the shorter side. ` +
             `The camera stands at (${eye}), azimuth ${this.state.azimuth.toFixed(0)}°, elevation ${this.state.elevation.toFixed(0)}°, looking at the target.`);

@@ -18,7 +18,7 @@ export default class SmoothUnion extends FullscreenWidget<typeof SMOOTH_SCHEMA> 
         this.readout = addReadout(this.parts.knobs, 'what the blend does');
     }
 
-    protected override stateChanged(): void {
+    protected override showReadouts(): void {
         const { k } = this.state;
         const label = operatorLabels.opSmoothUnion;
         showText(this.readout, `left: min(a, b) · right: opSmoothUnion(a, b, ${formatFixed(2)(k)}), ${label.kind}, L = ${label.lipschitz} · ` +

@@ -3,7 +3,7 @@
 // shows exactly where the twin says the promise breaks, and the knobs by hand.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { type Backend, reopen, waitForWidget } from '../helpers/browser.ts';
+import { type Backend, nextFrame, reopen, waitForWidget } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { compareImages } from '../helpers/images.ts';
 import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
@@ -82,13 +82,16 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
         const amplitude = figure.getByLabel('amplitude of the wave');
         assert.equal(await amplitude.isVisible(), true);
         assert.equal(await figure.getByLabel("the circle's offset from the centre of its cell").isVisible(), false);
+        await nextFrame(session.page);
         assert.match(await honesty.textContent() ?? '', /^not a bound, L = 1\.62:.* 62 %/);
         await amplitude.focus();
         await session.page.keyboard.press('Home');
+        await nextFrame(session.page);
         assert.match(await honesty.textContent() ?? '', /^exact, L = 1: no wave/);
         await session.page.keyboard.press('End');
         assert.equal((await widgetState(session.page, WIDGET)).amplitude, 0.5);
         await figure.getByLabel('divide by L').check();
+        await nextFrame(session.page);
         assert.match(await honesty.textContent() ?? '', /^a bound, L = 1: .* 2\.41/);
         await figure.getByLabel('gradient length |∇f|').check();
         await session.page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));

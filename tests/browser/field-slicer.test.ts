@@ -4,7 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
-import { waitForWidget } from '../helpers/browser.ts';
+import { nextFrame, waitForWidget } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
 import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
@@ -95,13 +95,17 @@ forEachBackend('field slicer', 'levels/3-march.html', (session) => {
         await session.page.mouse.down();
         await session.page.mouse.move(box.x + box.width * 0.5, box.y + box.height / 2, { steps: 8 });
         await session.page.mouse.up();
+        await nextFrame(session.page);
         assert.match(await readout.textContent() ?? '', /radius 0\.(69|70)\d/);
         await slider.focus();
         await session.page.keyboard.press('End');
+        await nextFrame(session.page);
         assert.match(await readout.textContent() ?? '', /empty/);
         await session.page.keyboard.press('Home');
+        await nextFrame(session.page);
         assert.match(await readout.textContent() ?? '', /empty/);
         for (let i = 0; i < 100; i++) await session.page.keyboard.press('ArrowRight');
+        await nextFrame(session.page);
         assert.match(await readout.textContent() ?? '', /radius 0\.700/);
         assert.match(await session.page.locator('[data-widget="field-slicer"] .knob-label').textContent() ?? '', /^plane z = 0\.00$/);
     });

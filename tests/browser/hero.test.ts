@@ -4,7 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
-import { openPage, waitForWidgets } from '../helpers/browser.ts';
+import { nextFrame, openPage, waitForWidgets } from '../helpers/browser.ts';
 import { compareImages } from '../helpers/images.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
@@ -158,6 +158,7 @@ forEachBackend('landing hero', 'index.html', (session) => {
         await button.click();
         const held = await heroState(session.page);
         assert.equal(held.paused, true);
+        await nextFrame(session.page);
         assert.match(await button.textContent() ?? '', /Play/);
         await session.page.waitForTimeout(300);
         assert.equal(await heroMoment(session.page), held.time, 'the picture moved while paused');
@@ -180,6 +181,7 @@ forEachBackend('landing hero', 'index.html', (session) => {
         await slider.focus();
         for (let i = 0; i < 10; i++) await session.page.keyboard.press('ArrowRight');
         assert.ok(Math.abs((await heroState(session.page)).time - 0.5) < 1e-9);
+        await nextFrame(session.page);
         assert.match(await session.page.locator('[data-widget="hero"] .knob-label').textContent() ?? '', /^time = 0\.5 s$/);
     });
 

@@ -4,6 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
+import { nextFrame } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { onBorder } from '../helpers/twin-compare.ts';
 import { twinImage, widgetSource } from '../helpers/plane.ts';
@@ -152,8 +153,10 @@ forEachBackend('reflections', PAGE, (session) => {
         const slider = session.page.locator('[data-widget="reflections"] input[type="range"]').first();
         await slider.focus();
         await session.page.keyboard.press('ArrowRight');
+        await nextFrame(session.page);
         assert.equal(await slider.getAttribute('aria-valuetext'), 'bounces = 3');
         await session.page.keyboard.press('Home');
+        await nextFrame(session.page);
         assert.equal(await slider.getAttribute('aria-valuetext'), 'bounces = 0');
     });
 

@@ -96,6 +96,11 @@ async function waitForFigure(page: Page, index: number): Promise<void> {
     await page.waitForFunction((node) => node?.getAttribute('data-state') !== 'loading', await figure.elementHandle(), { timeout: 20_000 });
 }
 
+/** Resolves after the page's next animation frame: a widget shows the reader's last change (readouts, knob labels) in the frame it draws. */
+export async function nextFrame(page: Page): Promise<void> {
+    await page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => resolve())));
+}
+
 /** Loads `url` afresh in `page`, even where it differs from the page's address only in its hash (a widget reads its permalink only at load). */
 export async function reopen(page: Page, url: string): Promise<void> {
     await page.goto('about:blank');

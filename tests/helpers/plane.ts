@@ -2,6 +2,7 @@
 // centres, and pointer, touch and keyboard input at field coordinates through lib/plane.ts.
 import type { Page } from 'playwright-core';
 import { renderRaw } from './widgets.ts';
+import { nextFrame } from './browser.ts';
 import { onBorder } from './twin-compare.ts';
 import type { Rgba } from './images.ts';
 import { planeToPointer } from '../../lib/plane.ts';
@@ -75,8 +76,9 @@ export async function touchDrag(page: Page, widget: string, from: Vec2, to: Vec2
     await session.detach();
 }
 
-/** The widget's current state, as its figure holds it. */
+/** The widget's current state, as its figure holds it, once the frame that shows it has run. */
 export async function widgetState(page: Page, widget: string): Promise<Record<string, unknown>> {
+    await nextFrame(page);
     return page.evaluate((widget) => {
         const figure = document.querySelector<HTMLElement>(`figure[data-widget="${widget}"]`)!;
         return { ...window.signedDistance.widgets.get(figure)!.state };

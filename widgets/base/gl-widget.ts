@@ -39,6 +39,7 @@ export abstract class GLWidget<S extends Schema> {
     private frameRequested = false;
     private fallbackContext: CanvasRenderingContext2D | null = null;
     private pendingDraw = true;
+    private readoutsStale = true; // a change the readouts do not show yet
 
     /** The state starts at the schema's defaults, overridden by a permalink naming this figure. */
     constructor(readonly figure: HTMLElement, readonly schema: S) {
@@ -55,17 +56,19 @@ export abstract class GLWidget<S extends Schema> {
             shown: () => this.pendingDraw && this.invalidate(),
             missing: () => this.showFallback(),
         });
-        // A subclass's own fields exist only once its constructor has returned: the knobs and
-        // readouts first show the state just after.
-        queueMicrotask(() => this.showState());
+        // A subclass's fields exist once its constructor returns: the knobs and readouts show the state just after.
+        queueMicrotask(() => (this.controls.show(), this.stateChanged(), this.showStaleReadouts()));
     }
 
     /** Merges a change into the state, each value clamped to its schema, and schedules one frame. */
     set(patch: Partial<StateOf<S>> | Record<string, unknown>): void {
         this.state = { ...this.state, ...sanitizePatch(this.schema, patch) };
-        this.showState();
+        this.controls.show();
+        this.stateChanged();
+        this.readoutsStale = true;
         if (this.fallbackContext) paintHalfSize(this.fallbackContext, (context, width, height) => this.drawFallback(context, width, height));
         else this.invalidate();
+        if (!this.frameRequested) this.showStaleReadouts(); // no frame is coming (off screen, no WebGL2) to show them in
     }
 
     /** Draws a frame now and hands `use` the picture with every layer the reader sees over it (Save PNG, print). */
@@ -114,8 +117,11 @@ export abstract class GLWidget<S extends Schema> {
     /** True while the picture moves on by itself: after each frame the base asks for the next. */
     protected animating(): boolean { return false; }
 
-    /** Called after every set() and once after construction, once the bound knobs show the state: readouts follow it here. */
+    /** Called after every set() and once after construction, once the bound knobs show the state, before the frame: what the frame needs from it (derived values, linked figures). */
     protected stateChanged(): void {}
+
+    /** Writes the readouts for the state: in the frame once its picture is sent, so this DOM work overlaps the GPU's. */
+    protected showReadouts(): void {}
 
     /** Creates what the widget keeps on the GPU besides programs (textures, buffers); runs again after a context loss. */
     protected setup(_gl: WebGL2RenderingContext): void {}
@@ -141,18 +147,17 @@ export abstract class GLWidget<S extends Schema> {
         return this.controls.choice(key, container, kind);
     }
 
-    protected setStatus(status: WidgetState): void {
-        this.figure.dataset.state = status;
-    }
+    protected setStatus(status: WidgetState): void { this.figure.dataset.state = status; }
 
-    private showState(): void {
-        this.controls.show();
-        this.stateChanged();
+    private showStaleReadouts(): void {
+        if (!this.readoutsStale) return;
+        this.readoutsStale = false;
+        this.showReadouts();
     }
 
     private frame(force = false, scale = this.resolutionScale()): void {
         const gl = this.life.live;
-        if (!gl || (!this.life.visible && !force)) return;
+        if (!gl || (!this.life.visible && !force)) return this.showStaleReadouts();
         this.pendingDraw = false;
         sizeDrawingBuffer(this.parts.canvas, scale);
         try {
@@ -168,6 +173,7 @@ export abstract class GLWidget<S extends Schema> {
             this.parts.showError(error instanceof Error ? error.message : String(error));
             this.setStatus('error');
         }
+        this.showStaleReadouts();
         // The base draws on demand: asking for the next frame is what keeps an animation going.
         if (this.animating()) this.invalidate();
     }
@@ -185,10 +191,7 @@ export abstract class GLWidget<S extends Schema> {
     private showFallback(): void {
         this.setStatus('no-webgl2');
         const context = this.hasFallback() ? this.parts.replaceWithCanvas2D() : null;
-        if (!context) {
-            this.parts.showNoWebGL2();
-            return;
-        }
+        if (!context) return this.parts.showNoWebGL2();
         this.fallbackContext = context;
         paintHalfSize(context, (c, width, height) => this.drawFallback(c, width, height));
         this.parts.showNoWebGL2(true);

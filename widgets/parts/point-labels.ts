@@ -7,6 +7,7 @@ import { clientSize } from './input.ts';
 
 export class PointLabels {
     private readonly labels: HTMLElement[];
+    private readonly placed: string[] = []; // each label's last position: an unchanged one is not written again
 
     constructor(private readonly stage: HTMLElement, names: readonly string[], private readonly halfHeight: number) {
         this.labels = names.map((name) => {
@@ -23,8 +24,10 @@ export class PointLabels {
         if (size[0] === 0 || size[1] === 0) return;
         points.forEach((point, i) => {
             const [x, y] = planeToPointer(point, size, this.halfHeight);
-            this.labels[i].style.left = `${(100 * x) / size[0]}%`;
-            this.labels[i].style.top = `${(100 * y) / size[1]}%`;
+            const [left, top] = [`${(100 * x) / size[0]}%`, `${(100 * y) / size[1]}%`];
+            if (this.placed[i] === `${left} ${top}`) return;
+            this.placed[i] = `${left} ${top}`;
+            Object.assign(this.labels[i].style, { left, top });
         });
     }
 }
