@@ -200,6 +200,7 @@ forEachBackend('landing hero', 'index.html', (session) => {
         assert.ok(Math.abs(picked.time - 12) < 0.5, `picked ${picked.time}`);
         await session.page.waitForTimeout(400);
         assert.equal(await heroMoment(session.page), picked.time, 'the picked moment ran away');
+        await nextFrame(session.page);
         assert.equal(await label.textContent(), `time = ${picked.time.toFixed(1)} s`);
 
         await setWidgetState(session.page, 'hero', { paused: false, time: 3 });
@@ -207,6 +208,7 @@ forEachBackend('landing hero', 'index.html', (session) => {
         await session.page.keyboard.press('End');
         assert.deepEqual(await heroState(session.page), { paused: true, time: HERO.period });
         await session.page.waitForTimeout(300);
+        await nextFrame(session.page); // a software back end under load may still be drawing it
         assert.equal(await label.textContent(), 'time = 24.0 s');
         // The end of the loop is its start: the same picture as 0.0 s.
         const end = await renderWidget(session.page, 'hero', 96, 48);

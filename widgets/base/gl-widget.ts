@@ -39,7 +39,7 @@ export abstract class GLWidget<S extends Schema> {
     private frameRequested = false;
     private fallbackContext: CanvasRenderingContext2D | null = null;
     private pendingDraw = true;
-    private readoutsStale = true; // a change the readouts do not show yet
+    private readoutsStale = true; // a change the sliders' labels and readouts do not show yet
 
     /** The state starts at the schema's defaults, overridden by a permalink naming this figure. */
     constructor(readonly figure: HTMLElement, readonly schema: S) {
@@ -57,13 +57,13 @@ export abstract class GLWidget<S extends Schema> {
             missing: () => this.showFallback(),
         });
         // A subclass's fields exist once its constructor returns: the knobs and readouts show the state just after.
-        queueMicrotask(() => (this.controls.show(), this.stateChanged(), this.showStaleReadouts()));
+        queueMicrotask(() => (this.controls.place(), this.stateChanged(), this.showStaleReadouts()));
     }
 
     /** Merges a change into the state, each value clamped to its schema, and schedules one frame. */
     set(patch: Partial<StateOf<S>> | Record<string, unknown>): void {
         this.state = { ...this.state, ...sanitizePatch(this.schema, patch) };
-        this.controls.show();
+        this.controls.place();
         this.stateChanged();
         this.readoutsStale = true;
         if (this.fallbackContext) paintHalfSize(this.fallbackContext, (context, width, height) => this.drawFallback(context, width, height));
@@ -117,10 +117,10 @@ export abstract class GLWidget<S extends Schema> {
     /** True while the picture moves on by itself: after each frame the base asks for the next. */
     protected animating(): boolean { return false; }
 
-    /** Called after every set() and once after construction, once the bound knobs show the state, before the frame: what the frame needs from it (derived values, linked figures). */
+    /** Called after every set() and once after construction, once the bound knobs are set to the state, before the frame: what the frame needs from it (derived values, linked figures). */
     protected stateChanged(): void {}
 
-    /** Writes the readouts for the state: in the frame once its picture is sent, so this DOM work overlaps the GPU's. */
+    /** Writes the readouts for the state, after the sliders' labels: in the frame once its picture is sent, so this DOM work overlaps the GPU's. */
     protected showReadouts(): void {}
 
     /** Creates what the widget keeps on the GPU besides programs (textures, buffers); runs again after a context loss. */
@@ -152,6 +152,7 @@ export abstract class GLWidget<S extends Schema> {
     private showStaleReadouts(): void {
         if (!this.readoutsStale) return;
         this.readoutsStale = false;
+        this.controls.showLabels();
         this.showReadouts();
     }
 

@@ -1,6 +1,7 @@
 // One call binds a knob to a field of a widget's state: the control (slider, toggle, radio group
 // or drop-down) takes its label, range, step, scale and format from the schema field, writes
-// through the widget's set() and shows the state again after every change.
+// through the widget's set() and shows the state again after every change: the controls at once
+// (a key pressed next steps from there), a slider's label with the widget's readouts.
 import type { BooleanField, ChoiceField, Field, NumberField, Schema, StateOf } from '../../lib/state.ts';
 import { type Slider, addSlider, addToggle } from './knobs.ts';
 import { type Choice, addChoice, addSelect } from './choice.ts';
@@ -15,7 +16,8 @@ export type Bindable<S extends Schema> = {
 };
 
 export class Controls<S extends Schema> {
-    private readonly shows: (() => void)[] = [];
+    private readonly places: (() => void)[] = [];
+    private readonly labels: (() => void)[] = [];
 
     constructor(private readonly widget: Bindable<S>) {}
 
@@ -25,15 +27,16 @@ export class Controls<S extends Schema> {
             label: field.label ?? key, description: field.description ?? field.label ?? key,
             min: field.min, max: field.max, step: field.step ?? (field.integer ? 1 : 0.01), scale: field.scale ?? 'linear',
             value: this.value(key) as number, format: field.format ?? String,
-            onInput: (value) => this.widget.set({ [key]: value }),
+            onInput: (value) => this.widget.set({ [key]: value }), labelledByOwner: true,
         });
-        this.shows.push(() => slider.set(this.value(key) as number));
+        this.places.push(() => slider.moveTo(this.value(key) as number));
+        this.labels.push(() => slider.showValue(this.value(key) as number));
         return slider;
     }
 
     toggle(key: KeysOf<S, BooleanField>, container: HTMLElement): HTMLInputElement {
         const input = addToggle(container, this.field(key).label ?? key, this.value(key) as boolean, (on) => this.widget.set({ [key]: on }));
-        this.shows.push(() => (input.checked = this.value(key) as boolean));
+        this.places.push(() => (input.checked = this.value(key) as boolean));
         return input;
     }
 
@@ -43,13 +46,18 @@ export class Controls<S extends Schema> {
         const options = field.options.map((value) => ({ value, label: field.optionLabels?.[value] ?? value }));
         const add = kind === 'radio' ? addChoice : addSelect;
         const choice = add(container, field.label ?? key, options, this.value(key) as string, (value) => this.widget.set({ [key]: value }));
-        this.shows.push(() => choice.set(this.value(key) as string));
+        this.places.push(() => choice.set(this.value(key) as string));
         return choice;
     }
 
-    /** Every bound control shows the state as it is now. */
-    show(): void {
-        for (const show of this.shows) show();
+    /** Every bound control is set to the state as it is now. */
+    place(): void {
+        for (const place of this.places) place();
+    }
+
+    /** Every bound slider's label shows the state's value. */
+    showLabels(): void {
+        for (const label of this.labels) label();
     }
 
     private field(key: string): Field {

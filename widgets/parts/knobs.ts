@@ -17,9 +17,12 @@ export type SliderSpec = {
     scale?: 'linear' | 'log';
     format: (value: number) => string;
     onInput: (value: number) => void;
+    /** Set where onInput shows the value back (a widget's bound knob, whose label follows in its frame): the input alone leaves the label alone. */
+    labelledByOwner?: boolean;
 };
 
-export type Slider = { input: HTMLInputElement; set(value: number): void };
+/** set() moves the thumb and shows the value; moveTo() only moves the thumb and showValue() only writes the label. */
+export type Slider = { input: HTMLInputElement; set(value: number): void; moveTo(value: number): void; showValue(value: number): void };
 
 export function addSlider(container: HTMLElement, spec: SliderSpec): Slider {
     const log = spec.scale === 'log';
@@ -39,25 +42,27 @@ export function addSlider(container: HTMLElement, spec: SliderSpec): Slider {
 
     // Every knob shows the state again after any change: only what differs is written, so a knob
     // that did not move leaves the page's layout alone.
-    const show = (value: number) => {
-        const shown = `${spec.label} = ${spec.format(value)}`;
+    const showValue = (value: number) => {
+        const shown = `${spec.label} = ${spec.format(clamp(value, spec.min, spec.max))}`;
         if (text.textContent === shown) return;
         text.textContent = shown;
         input.setAttribute('aria-valuetext', shown);
     };
-    const set = (value: number) => {
-        const safe = clamp(value, spec.min, spec.max);
-        const shown = String(toInput(safe));
+    const moveTo = (value: number) => {
+        const shown = String(toInput(clamp(value, spec.min, spec.max)));
         if (input.value !== shown) input.value = shown; // writing even the same value costs about 50 µs, reading it 10
-        show(safe);
+    };
+    const set = (value: number) => {
+        moveTo(value);
+        showValue(value);
     };
     input.addEventListener('input', () => {
         const value = fromInput(Number(input.value));
-        show(value);
+        if (!spec.labelledByOwner) showValue(value);
         spec.onInput(value);
     });
     set(spec.value);
-    return { input, set };
+    return { input, set, moveTo, showValue };
 }
 
 export function addToggle(container: HTMLElement, labelText: string, checked: boolean, onChange: (on: boolean) => void): HTMLInputElement {
