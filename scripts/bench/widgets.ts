@@ -15,7 +15,7 @@ import { pinGovernor } from './pin-governor.ts';
 import { type OverlayMode, setOverlayMode, timeSuspects } from './suspects.ts';
 import { allocatedBytes } from './allocations.ts';
 
-export const RUNS = 6;
+export const RUNS = 10;
 /** Rounds per run; each round times one frame of every kind, the order turning round by round. */
 export const ROUNDS_PER_RUN = 6;
 /** Knob moves over which each suspect and the allocations are timed. */
