@@ -38,16 +38,17 @@ export default class DomainTricks extends FullscreenWidget<typeof DOMAIN_SCHEMA>
         this.honesty.append(this.verdictText, this.measuredText);
     }
 
+    /** The trick's own knobs show at once, as every control does: a Tab pressed next finds them. */
     protected override stateChanged(): void {
-        this.measureAfterFrame();
-    }
-
-    protected override showReadouts(): void {
         const s = this.state;
         this.shift.input.parentElement!.hidden = s.trick !== 'repeat';
         this.offset.input.parentElement!.hidden = s.trick !== 'mirror';
         this.amplitude.input.parentElement!.hidden = s.trick !== 'wave';
         this.divide.parentElement!.hidden = s.trick !== 'wave';
+        this.measureAfterFrame();
+    }
+
+    protected override showReadouts(): void {
         showText(this.formula, this.describeField());
         showText(this.verdictText, this.verdict());
     }

@@ -76,15 +76,19 @@ export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
         this.showCount();
     }
 
-    protected override showReadouts(): void {
+    /** The fractal's own knobs show at once, as every control does: a Tab pressed next finds them. */
+    protected override stateChanged(): void {
         const menger = this.state.fractal === 'menger';
         for (const [key, slider] of Object.entries(this.sliders)) {
             slider.input.parentElement!.hidden = key === 'spongeIterations' ? !menger : BULB_ONLY.includes(key) && menger;
         }
+    }
+
+    protected override showReadouts(): void {
         this.legend.show(this.state.stepCost, FRACTALS.march.maxSteps);
         // The lit picture needs no key; the step-cost view does.
         this.legend.root.hidden = !this.state.stepCost;
-        showText(this.label, menger
+        showText(this.label, this.state.fractal === 'menger'
             ? 'f = the cube’s distance after the folds, ÷ 3 per fold · a bound, L = 1: each step is f'
             : `f = 0.5·log(r)·r/dr · not a bound (|∇f| up to ${MANDELBULB_LIPSCHITZ} just outside): each step is f / ${this.state.lipschitz.toFixed(2)}`);
     }

@@ -2,7 +2,7 @@
 // every operation, goldens, and the shapes dragged by mouse and keys with honest labels in the readout.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { waitForWidget } from '../helpers/browser.ts';
+import { nextFrame, waitForWidget } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, mouseDrag, widgetState } from '../helpers/plane.ts';
@@ -38,6 +38,7 @@ forEachBackend('Boolean workbench', 'levels/2-algebra.html', (session) => {
         const honesty = figure.locator('output').nth(1);
         assert.match(await honesty.textContent() ?? '', /^bound, L = 1: exact outside the result/);
         await figure.getByLabel('subtraction max(−a, b)').check();
+        await nextFrame(session.page);
         assert.match(await honesty.textContent() ?? '', /^bound, L = 1: exact inside the result/);
         assert.match(await figure.locator('output').first().textContent() ?? '', /^opSubtraction\(a, b\) = max\(−a, b\)/);
     });
@@ -79,24 +80,29 @@ forEachBackend('Boolean workbench', 'levels/2-algebra.html', (session) => {
         const state = await widgetState(session.page, WIDGET);
         assert.equal(shapesOverlap([Number(state.ax), Number(state.ay)], [0.3, -0.1]), false, JSON.stringify(state));
         await figure.getByLabel('intersection max(a, b)').check();
+        await nextFrame(session.page);
         assert.equal((await insideCounts()).result, 0);
         assert.match(await honesty.textContent() ?? '', /the result is empty/);
         assert.doesNotMatch(await honesty.textContent() ?? '', /corners/);
         await figure.getByLabel('subtraction max(−a, b)').check();
+        await nextFrame(session.page);
         const bitten = await insideCounts();
         assert.equal(bitten.result, bitten.box);
         assert.match(await honesty.textContent() ?? '', /^bound, L = 1: exact everywhere here: .*the whole box/);
         assert.doesNotMatch(await honesty.textContent() ?? '', /near the bite/);
         await figure.getByLabel('union min(a, b)').check();
+        await nextFrame(session.page);
         const joined = await insideCounts();
         assert.equal(joined.result, joined.circle + joined.box);
         assert.match(await honesty.textContent() ?? '', /^bound, L = 1: exact everywhere here/);
 
         await mouseDrag(session.page, WIDGET, [Number(state.ax), Number(state.ay)], [0, 0], WORKBENCH.halfHeight);
         await figure.getByLabel('intersection max(a, b)').check();
+        await nextFrame(session.page);
         assert.ok((await insideCounts()).result > 0);
         assert.match(await honesty.textContent() ?? '', /corners where the outlines cross/);
         await figure.getByLabel('subtraction max(−a, b)').check();
+        await nextFrame(session.page);
         const overlapping = await insideCounts();
         assert.ok(overlapping.result < overlapping.box);
         assert.match(await honesty.textContent() ?? '', /near the bite/);

@@ -113,17 +113,21 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
             for (let i = 0; i < times; i++) await session.page.keyboard.press(key);
         };
         await session.page.keyboard.press('Home');
+        await nextFrame(session.page);
         assert.equal(await insidePixels(), 0);
         assert.match(await honesty.textContent() ?? '', /^nothing to draw/);
         await press('ArrowRight', 15);
+        await nextFrame(session.page);
         assert.equal((await widgetState(session.page, WIDGET)).offset, -0.45);
         assert.equal(await insidePixels(), 0);
         assert.match(await honesty.textContent() ?? '', /^nothing to draw/);
         await press('ArrowRight', 1);
+        await nextFrame(session.page);
         const lens = await insidePixels();
         assert.ok(lens > 0, `${lens} pixels inside at ${JSON.stringify(await widgetState(session.page, WIDGET))}`);
         assert.match(await honesty.textContent() ?? '', /^a bound, L = 1: .*lens/);
         await press('ArrowRight', 44);
+        await nextFrame(session.page);
         assert.equal((await widgetState(session.page, WIDGET)).offset, 0);
         // Centred on the mirror, the folded field is the plain circle's: nothing changes.
         const plain = await compareChannel(session.page, WIDGET, 160, 80, 0, (c, res) => {
@@ -133,6 +137,7 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
         assert.ok(plain.worst < 1e-5, JSON.stringify(plain));
         assert.match(await honesty.textContent() ?? '', /^exact, L = 1: the circle is centred on the mirror/);
         await session.page.keyboard.press('End');
+        await nextFrame(session.page);
         assert.match(await honesty.textContent() ?? '', /^exact, L = 1: the circle keeps to its own side/);
     });
 

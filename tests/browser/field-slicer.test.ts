@@ -142,6 +142,7 @@ forEachBackend('field slicer', 'levels/3-march.html', (session) => {
             const slice = raw.data.filter((_, i) => i % 4 === 0 && raw.data[i + 3] === 1);
             // The slice panel's pixels are 2.4 / 64 field units: the smallest value says how close the outline comes.
             const nearest = Math.min(...slice.map(Math.abs));
+            await nextFrame(session.page);
             assert.match(await readout.textContent() ?? '', words, `z = ${z}`);
             if (z === 0.7) assert.ok(nearest < 0.5 * 2.4 / 64 && slice.every((f) => f >= 0), `z = ${z}: nearest ${nearest}`);
             else assert.ok(slice.some((f) => f < 0), `z = ${z}: no pixel inside`);

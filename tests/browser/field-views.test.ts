@@ -2,7 +2,7 @@
 // paintings, and the shape and paint chosen with real form controls, labels taken from the registry.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { waitForWidget } from '../helpers/browser.ts';
+import { nextFrame, waitForWidget } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { compareImages } from '../helpers/images.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
@@ -52,6 +52,7 @@ forEachBackend('field views', 'levels/1-distance.html', (session) => {
         const readout = figure.locator('output');
         assert.match(await readout.textContent() ?? '', /sdBox2\(p, vec2\(0\.9, 0\.55\)\) · exact, L = 1$/);
         await figure.getByLabel('ellipse').check();
+        await nextFrame(session.page);
         assert.match(await readout.textContent() ?? '', /sdEllipse.* · bound, L = 1$/);
         await figure.getByLabel('contour stripes').check();
         assert.equal((await widgetState(session.page, WIDGET)).paint, 'stripes');
