@@ -117,7 +117,6 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
         assert.equal(await insidePixels(), 0);
         assert.match(await honesty.textContent() ?? '', /^nothing to draw/);
         await press('ArrowRight', 15);
-        await nextFrame(session.page);
         assert.equal((await widgetState(session.page, WIDGET)).offset, -0.45);
         assert.equal(await insidePixels(), 0);
         assert.match(await honesty.textContent() ?? '', /^nothing to draw/);
@@ -127,7 +126,6 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
         assert.ok(lens > 0, `${lens} pixels inside at ${JSON.stringify(await widgetState(session.page, WIDGET))}`);
         assert.match(await honesty.textContent() ?? '', /^a bound, L = 1: .*lens/);
         await press('ArrowRight', 44);
-        await nextFrame(session.page);
         assert.equal((await widgetState(session.page, WIDGET)).offset, 0);
         // Centred on the mirror, the folded field is the plain circle's: nothing changes.
         const plain = await compareChannel(session.page, WIDGET, 160, 80, 0, (c, res) => {
