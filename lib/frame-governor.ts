@@ -1,6 +1,9 @@
 // How many pixels a moving picture can afford: while a figure animates or is dragged, the drawing
 // buffer's scale follows the measured frame time toward a budget (33 ms, 30 frames a second);
 // when the motion stops the scale is 1 again, so a still picture is always drawn at full resolution.
+// The scale drawn is one of a few steps, not the learnt value itself: a new size reallocates the
+// drawing buffer, and on llvmpipe the main thread waits for the GPU there (some 18 ms a frame when
+// the size followed every measurement), so the size holds while the learnt scale wanders inside a step.
 // Pure logic; widgets/parts/frame-governor.ts measures the frames and asks for the still one.
 
 export const GOVERNOR = {
@@ -9,22 +12,46 @@ export const GOVERNOR = {
     /** The smallest scale: below about a third the picture is too coarse to read while it moves. */
     minScale: 0.35,
     maxScale: 1,
-    /** Frame times within this share of the budget leave the scale alone, so it does not hunt. */
+    /** Frame times within this share of the budget leave the learnt scale alone, so it does not hunt. */
     deadband: 0.1,
     /** How much of the correction one frame makes: damped, since one slow frame may be noise. */
-    gain: 0.5,
+    gain: 0.3,
+    /** Each drawn step is this share of the one above it (0.72 of its pixels). */
+    stepRatio: 0.85,
+    /** How far the learnt scale must pass a step's edge, as a share, before the drawn step changes. */
+    hysteresis: 0.08,
 };
+
+/** The scales a moving frame is drawn at, largest first: maxScale, then stepRatio apart, down to minScale. */
+export const SCALE_STEPS: readonly number[] = (() => {
+    const steps = [GOVERNOR.maxScale];
+    while (steps[steps.length - 1] * GOVERNOR.stepRatio > GOVERNOR.minScale) steps.push(steps[steps.length - 1] * GOVERNOR.stepRatio);
+    return [...steps, GOVERNOR.minScale];
+})();
+
+/**
+ * The step to draw at for a learnt scale, from the one drawn now: it is kept while the learnt scale
+ * stays within `hysteresis` of the band from it up to the next step; past that, the largest step
+ * at or below the learnt scale, so a frame does not cost more than the learnt scale allows.
+ */
+export function scaleStep(learnt: number, drawn: number): number {
+    const index = SCALE_STEPS.indexOf(drawn);
+    const above = index > 0 ? SCALE_STEPS[index - 1] : Infinity;
+    if (index >= 0 && learnt >= drawn * (1 - GOVERNOR.hysteresis) && learnt < above * (1 + GOVERNOR.hysteresis)) return drawn;
+    return SCALE_STEPS.find((step) => step <= learnt) ?? GOVERNOR.minScale;
+}
 
 export class FrameBudget {
     private learnt = GOVERNOR.maxScale;
+    private drawn = GOVERNOR.maxScale;
     private moving = false;
 
-    /** The scale to draw the next frame at: the learnt one while the picture moves, 1 once it is still. */
+    /** The scale to draw the next frame at: the learnt one's step while the picture moves, 1 once it is still. */
     get scale(): number {
-        return this.moving ? this.learnt : GOVERNOR.maxScale;
+        return this.moving ? this.drawn : GOVERNOR.maxScale;
     }
 
-    /** The picture starts (or goes on) moving: frames from now on are drawn at the learnt scale. */
+    /** The picture starts (or goes on) moving: frames from now on are drawn at the learnt scale's step. */
     move(): void {
         this.moving = true;
     }
@@ -41,13 +68,14 @@ export class FrameBudget {
      * the learnt scale moves part of the way there (damped, since one slow frame may be noise) and
      * stays in [minScale, maxScale]. Still frames teach nothing.
      */
-    measured(frameMs: number, drawnAt = this.learnt): void {
+    measured(frameMs: number, drawnAt = this.drawn): void {
         if (!this.moving || !(frameMs > 0) || !Number.isFinite(frameMs)) return;
         const ratio = GOVERNOR.budgetMs / frameMs;
         if (Math.abs(ratio - 1) <= GOVERNOR.deadband) return;
         const target = drawnAt * Math.sqrt(ratio);
         const next = this.learnt * Math.pow(target / this.learnt, GOVERNOR.gain);
         this.learnt = Math.min(GOVERNOR.maxScale, Math.max(GOVERNOR.minScale, next));
+        this.drawn = scaleStep(this.learnt, this.drawn);
     }
 }
 

@@ -1,14 +1,15 @@
 // The frame-time governor (lib/frame-governor.ts) as the reader meets it: the landing hero playing
 // on llvmpipe, its drawing buffer's scale and the interval between its frames, frame by frame,
-// against the governor's budget, and then held still: the full-resolution frame that follows. The
-// first half of the playing frames lets the scale settle.
+// against the governor's budget, how often the drawing buffer changed size (each new size reallocates
+// it, and the main thread waits for the GPU there), and then held still: the full-resolution frame
+// that follows. The first half of the playing frames lets the scale settle.
 import type { Browser } from 'playwright-core';
 import { openPage } from '../../tests/helpers/browser.ts';
 import { GOVERNOR } from '../../lib/frame-governor.ts';
 import { median } from './widgets.ts';
 
 export const GOVERNOR_FRAMES = 120;
-export type GovernorRow = { scale: number; lowestScale: number; intervalMs: number; frames: number; stillMs: number };
+export type GovernorRow = { scale: number; lowestScale: number; intervalMs: number; frames: number; sizeChanges: number; stillMs: number };
 
 export async function measureGovernor(browser: Browser, siteUrl: string): Promise<GovernorRow> {
     const { page, problems } = await openPage(browser, siteUrl + 'index.html');
@@ -41,20 +42,26 @@ export async function measureGovernor(browser: Browser, siteUrl: string): Promis
         });
         if (problems.console.length > 0) throw new Error(`the landing page logged: ${problems.console.join('; ')}`);
         const settled = samples.slice(samples.length / 2);
+        const sizeChanges = settled.filter((s, i) => i > 0 && s[0] !== settled[i - 1][0]).length;
         return {
             scale: median(settled.map((s) => s[0])), lowestScale: Math.min(...settled.map((s) => s[0])), intervalMs: median(settled.map((s) => s[1])), frames: settled.length,
-            stillMs: median(stills),
+            sizeChanges, stillMs: median(stills),
         };
     } finally {
         await page.close();
     }
 }
 
-/** The target row: a playing frame within the budget (and its dead band), or the picture at the least scale the governor allows. */
+/** At most this many resizes of the drawing buffer in the settled frames: one in ten. */
+const MOST_SIZE_CHANGES = GOVERNOR_FRAMES / 2 / 10;
+
+/** The target row: a playing frame within the budget (and its dead band), or the picture at the least scale the governor allows, at a size that holds. */
 export function governorTarget(row: GovernorRow): string[] {
     const within = row.intervalMs <= GOVERNOR.budgetMs * (1 + GOVERNOR.deadband);
     const floored = row.scale <= GOVERNOR.minScale + 0.01;
-    return [`the hero playing: frames within ${GOVERNOR.budgetMs} ms (± ${100 * GOVERNOR.deadband} %) or drawn at the governor's least scale ${GOVERNOR.minScale}`,
-        `scale ${row.scale.toFixed(2)} (lowest ${row.lowestScale.toFixed(2)}), ${row.intervalMs.toFixed(1)} ms between frames (medians over the last ${row.frames} of ${2 * row.frames} frames); held still, the full-resolution frame takes ${row.stillMs.toFixed(0)} ms`,
-        within || floored ? 'met' : '**missed**'];
+    const steady = row.sizeChanges <= MOST_SIZE_CHANGES;
+    return [`the hero playing: frames within ${GOVERNOR.budgetMs} ms (± ${100 * GOVERNOR.deadband} %) or drawn at the governor's least scale ${GOVERNOR.minScale}, the drawing buffer resized at most ${MOST_SIZE_CHANGES} times in ${GOVERNOR_FRAMES / 2} frames`,
+        `scale ${row.scale.toFixed(2)} (lowest ${row.lowestScale.toFixed(2)}), ${row.intervalMs.toFixed(1)} ms between frames (medians over the last ${row.frames} of ${2 * row.frames} frames), ` +
+        `the drawing buffer resized ${row.sizeChanges} times in them; held still, the full-resolution frame takes ${row.stillMs.toFixed(0)} ms`,
+        (within || floored) && steady ? 'met' : '**missed**'];
 }

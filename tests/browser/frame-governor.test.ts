@@ -1,6 +1,7 @@
 // The frame-time governor in the landing hero on both back ends: while the hero plays the drawing
 // buffer stays between the governor's least scale and full size (how far it shrinks depends on the
-// machine's speed, which unit tests of lib/frame-governor.ts cover); once paused, one full frame follows.
+// machine's speed, which unit tests of lib/frame-governor.ts cover) and keeps its size frame after
+// frame; once paused, one full frame follows.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
@@ -24,6 +25,20 @@ forEachBackend('frame-time governor in the hero', 'index.html', (session) => {
             const scale = await bufferScale(page);
             assert.ok(scale >= GOVERNOR.minScale - 0.01 && scale <= 1, String(scale));
         }
+    });
+
+    test('playing, the drawing buffer keeps its size: it is resized in few of 60 frames, not in most', async () => {
+        const { page } = session;
+        const widths = await page.locator(CANVAS).evaluate((canvas: HTMLCanvasElement) => new Promise<number[]>((resolve) => {
+            const seen: number[] = [];
+            const tick = () => {
+                seen.push(canvas.width);
+                if (seen.length < 90) requestAnimationFrame(tick); else resolve(seen.slice(30)); // the first 30 let the scale settle
+            };
+            requestAnimationFrame(tick);
+        }));
+        const resizes = widths.filter((width, i) => i > 0 && width !== widths[i - 1]).length;
+        assert.ok(resizes <= 8, `resized ${resizes} times: ${widths.join(' ')}`);
     });
 
     test('paused, the next frame is drawn at full resolution', async () => {

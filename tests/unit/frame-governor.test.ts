@@ -1,12 +1,22 @@
 // The frame-time governor's control loop (lib/frame-governor.ts) against a model of a GPU whose
-// frame time is a fixed cost plus a cost per pixel: it converges to the budget, stays inside its
-// bounds whatever the frames cost, and draws the still frame at full resolution.
+// frame time is a fixed cost plus a cost per pixel: it converges to the largest drawn step that fits
+// the budget, holds that size through noisy frame times, stays inside its bounds whatever the frames
+// cost, and draws the still frame at full resolution.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { FrameBudget, GOVERNOR } from '../../lib/frame-governor.ts';
+import { FrameBudget, GOVERNOR, SCALE_STEPS, scaleStep } from '../../lib/frame-governor.ts';
 
 /** A frame that costs `fixedMs` plus `fullMs` at scale 1, the pixel part growing with scale². */
 const frameTime = (scale: number, fullMs: number, fixedMs = 2) => fixedMs + fullMs * scale * scale;
+
+/** The scale drawn is the largest step whose frame fits the budget (with its dead band), or the least scale. */
+function assertLargestFitting(scale: number, fullMs: number): void {
+    const index = SCALE_STEPS.indexOf(scale);
+    assert.ok(index >= 0, `${scale} is not a step`);
+    const ms = frameTime(scale, fullMs);
+    assert.ok(ms <= GOVERNOR.budgetMs * (1 + GOVERNOR.deadband) || scale === GOVERNOR.minScale, `${ms} ms at scale ${scale}`);
+    if (index > 0) assert.ok(frameTime(SCALE_STEPS[index - 1], fullMs) > GOVERNOR.budgetMs * (1 - GOVERNOR.deadband), `the step above, ${SCALE_STEPS[index - 1]}, would fit too`);
+}
 
 function settle(budget: FrameBudget, fullMs: number, frames = 60): number[] {
     const scales: number[] = [];
@@ -20,11 +30,10 @@ function settle(budget: FrameBudget, fullMs: number, frames = 60): number[] {
 
 describe('frame-time governor', () => {
     for (const fullMs of [60, 100, 150]) {
-        test(`a ${fullMs} ms full-resolution frame converges to within the deadband of ${GOVERNOR.budgetMs} ms`, () => {
+        test(`a ${fullMs} ms full-resolution frame converges to the largest step that fits ${GOVERNOR.budgetMs} ms`, () => {
             const budget = new FrameBudget();
             settle(budget, fullMs, 30);
-            const ms = frameTime(budget.scale, fullMs);
-            assert.ok(Math.abs(GOVERNOR.budgetMs / ms - 1) <= GOVERNOR.deadband + 0.02, `${ms} ms at scale ${budget.scale}`);
+            assertLargestFitting(budget.scale, fullMs);
         });
     }
 
@@ -42,8 +51,33 @@ describe('frame-time governor', () => {
             if (i >= 1) budget.measured(frameTime(drawn[i - 1], 120), drawn[i - 1]);
         }
         for (let i = 1; i < drawn.length; i++) assert.ok(drawn[i] <= drawn[i - 1] + 1e-12, JSON.stringify(drawn));
-        const ms = frameTime(budget.scale, 120);
-        assert.ok(Math.abs(GOVERNOR.budgetMs / ms - 1) <= GOVERNOR.deadband + 0.02, `${ms} ms at scale ${budget.scale}`);
+        assertLargestFitting(budget.scale, 120);
+    });
+
+    test('frame times that wobble by ±25 % around the budget leave the size alone: the learnt scale moves inside its step', () => {
+        const budget = new FrameBudget();
+        settle(budget, 100, 30);
+        let seed = 1;
+        const wobble = () => ((seed = (seed * 48271) % 2147483647) / 2147483647) * 2 - 1;
+        let changes = 0;
+        for (let i = 0; i < 300; i++) {
+            const before = budget.scale;
+            budget.measured(frameTime(before, 100) * (1 + 0.25 * wobble()), before);
+            if (budget.scale !== before) changes++;
+        }
+        assert.ok(changes <= 6, `the drawn size changed ${changes} times in 300 frames`);
+    });
+
+    test('the drawn steps run from 1 down to the least scale, and a step holds until the learnt scale leaves its band by the hysteresis', () => {
+        assert.equal(SCALE_STEPS[0], GOVERNOR.maxScale);
+        assert.equal(SCALE_STEPS.at(-1), GOVERNOR.minScale);
+        for (let i = 1; i < SCALE_STEPS.length; i++) assert.ok(SCALE_STEPS[i] < SCALE_STEPS[i - 1]);
+        const [above, step, below] = SCALE_STEPS.slice(1, 4);
+        assert.equal(scaleStep(step * (1 - GOVERNOR.hysteresis / 2), step), step);
+        assert.equal(scaleStep(above * (1 + GOVERNOR.hysteresis / 2), step), step);
+        assert.equal(scaleStep(step * (1 - 1.5 * GOVERNOR.hysteresis), step), below, 'past the lower edge: the step below');
+        assert.equal(scaleStep(above * (1 + 1.5 * GOVERNOR.hysteresis), step), above, 'past the upper edge: the step at or below the learnt scale');
+        assert.equal(scaleStep(0.5 * (above + step), 0.123), step, 'from a scale that is not a step: the step at or below');
     });
 
     test('it stays inside [minScale, 1] for frames far too slow, far too fast, zero, negative or not a number', () => {
