@@ -71,6 +71,11 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
 
     protected override stateChanged(): void {
         this.switches.show(this.state);
+        this.scheduleCost();
+    }
+
+    /** The legend, the probe's ring, its marches (the twin's), their slice and readout: after the frame's draw call, while the GPU draws. */
+    protected override showReadouts(): void {
         this.legend.show(this.state.costView, HERO.march.maxSteps);
         this.legendBox.hidden = !this.state.costView; // the key of hit, miss and out of steps is first light's, not this picture's
         this.picker.show([this.state.probeX, this.state.probeY]);
@@ -82,7 +87,6 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
         this.slice.draw(probe, this.state.k);
         showText(this.readout, probeReadout(probe));
         this.slice.canvas.setAttribute('aria-label', `Slice through the probed pixel's ray and the sun: ${this.readout.textContent}`);
-        this.scheduleCost();
     }
 
     protected override setup(gl: WebGL2RenderingContext): void {

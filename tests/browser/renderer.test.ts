@@ -6,7 +6,7 @@ import { before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
-import { openPage, waitForWidget } from '../helpers/browser.ts';
+import { nextFrame, openPage, waitForWidget } from '../helpers/browser.ts';
 import { widgetsOn } from '../helpers/pages.ts';
 import { GOLDEN_DIR, TOLERANCE, compareImages, readPng } from '../helpers/images.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
@@ -27,7 +27,9 @@ const DEFAULT_KNOBS = { penumbra: 'classic', k: 10, shadowSteps: 48, shadowOffse
 
 type RendererView = { state: Record<string, unknown>; probe: Probe; probeTarget: { fragCoord: [number, number]; resolution: [number, number] }; source: string };
 
-function view(page: Page): Promise<RendererView> {
+/** The widget's state and probe, once the frame after the last change has shown it (the probe is marched there). */
+async function view(page: Page): Promise<RendererView> {
+    await nextFrame(page);
     return page.evaluate(() => {
         const figure = document.querySelector<HTMLElement>('figure[data-widget="renderer"]')!;
         const widget = window.signedDistance.widgets.get(figure) as unknown as RendererView & { source: { source: string } };
