@@ -59,10 +59,7 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
         this.plot = plotHost ? new ConvergencePlot(plotHost) : null;
         this.shared.subscribe(({ source, what }) => {
             if (what === 'knobs') return source === 'stepper' ? undefined : this.set(this.shared.knobs ?? {});
-            if (source === 'stepper') {
-                this.state = { ...this.state, ...this.shared.view };
-                return this.stateChanged();
-            }
+            if (source === 'stepper') return this.set(this.shared.view); // the ray as the shared plane holds it, marched
             this.applyingShared = true;
             this.set(this.shared.view);
             this.applyingShared = false;
@@ -99,14 +96,19 @@ export default class SphereStepper extends FullscreenWidget<typeof STEPPER_SCHEM
         this.marched = { result, visits };
         this.shown = visits.length;
         this.playing = false;
-        this.plot?.showRay({ map: field, ro: ray.origin, rd: rayDirection2(ray.angle), options: this.marchOptions, visits, result });
+    }
+
+    /** The convergence plot, the slice's note and the march's progress: after the frame's draw call, while the GPU draws. */
+    protected override showReadouts(): void {
+        const ray = this.planeRay;
+        const { result, visits } = this.marched;
+        this.plot?.showRay({ map: this.field, ro: ray.origin, rd: rayDirection2(ray.angle), options: this.marchOptions, visits, result });
         const tilt = planeTilt(this.shared.plane);
         this.levelButton.hidden = tilt < 1e-9;
         showText(this.planeNote, tilt < 1e-9
             ? 'Slice: the camera’s horizontal plane, y = 0.2, seen from above.'
             : `Slice: the plane through the pixel you picked in first light and the camera’s right vector, tilted ${(tilt * 180 / Math.PI).toFixed(1)}° from the horizontal. Levelling it keeps the ray as drawn here, so first light’s camera turns to look along it.`);
         this.showProgress();
-        this.invalidate();
     }
 
     /** The field on the slice, switched as first light's is. */

@@ -4,7 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
-import { type PageProblems, openPage, reopen, waitForWidget } from '../helpers/browser.ts';
+import { type PageProblems, nextFrame, openPage, reopen, waitForWidget } from '../helpers/browser.ts';
 import { widgetsOn } from '../helpers/pages.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
@@ -19,7 +19,9 @@ const DEFAULT_RAY = { originX: STEPPER.defaultRay.origin[0], originY: STEPPER.de
 
 type Shared = { camera: Camera; pickedPixel: { uv: Vec2 } | null };
 
-function readShared(page: Page): Promise<{ camera: Camera; picked: Vec2 | null; stepper: MarchResult; plane: string; options: MarchOptions }> {
+/** The shared view, the stepper's march and its slice note, once the frame after the last change has shown them. */
+async function readShared(page: Page): Promise<{ camera: Camera; picked: Vec2 | null; stepper: MarchResult; plane: string; options: MarchOptions }> {
+    await nextFrame(page);
     return page.evaluate(() => {
         const get = (name: string) => window.signedDistance.widgets.get(document.querySelector<HTMLElement>(`figure[data-widget="${name}"]`)!)! as unknown;
         const stepper = get('sphere-stepper') as { shared: Shared; march: { result: MarchResult }; marchOptions: MarchOptions };

@@ -249,6 +249,7 @@ forEachBackend('the renderer', PAGE, (session) => {
 
     test('its saved picture carries the probe ring where the screen shows it', async () => {
         await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, probeX: 0.3, probeY: -0.4 });
+        await nextFrame(page); // the frame that shows the change moves the ring
         const ring = await page.evaluate(() => {
             const figure = document.querySelector<HTMLElement>('figure[data-widget="renderer"]')!;
             const canvas = figure.querySelector('canvas.stage-canvas')!.getBoundingClientRect();

@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { PNG } from 'pngjs';
-import { openPage, waitForWidgets } from '../helpers/browser.ts';
+import { nextFrame, openPage, waitForWidgets } from '../helpers/browser.ts';
 import { assertGolden, forEachBackend } from '../helpers/suite.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
 import { MARCH_STATUS_BY_CODE, type MarchOptions, type MarchResult, raymarch } from '../../lib/march.ts';
@@ -18,8 +18,9 @@ const DEGREE = Math.PI / 180;
 
 type StepperView = { plane: SlicePlane; field: FieldMode; origin: [number, number]; angle: number; options: MarchOptions; result: MarchResult; shown: string; status: string };
 
-/** What the stepper holds now: its plane, ray, knobs, the twin's march and the readouts. */
-function readStepper(page: Page): Promise<StepperView> {
+/** What the stepper holds once the frame after the last change has shown it: its plane, ray, knobs, the twin's march and the readouts. */
+async function readStepper(page: Page): Promise<StepperView> {
+    await nextFrame(page);
     return page.evaluate(() => {
         const figure = document.querySelector<HTMLElement>('figure[data-widget="sphere-stepper"]')!;
         const widget = window.signedDistance.widgets.get(figure)! as unknown as {
