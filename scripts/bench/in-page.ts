@@ -13,8 +13,11 @@ export type UniformSnapshot = { name: string; type: number; value: number[] };
 export type BareRequest = { vertex: string; fragment: string; uniforms: UniformSnapshot[]; width: number; height: number; rect: { left: number; top: number; width: number; height: number }; linked: boolean; figure: number };
 /** A 2D texture's last upload (texImage2D's arguments) and the parameters set on it since. */
 type TextureUpload = { image: unknown[]; parameters: [number, number][] };
-/** 'bare-linked' draws the widget's bare canvas and every linked figure's, as an input that redraws them all. */
-export type FrameKind = 'input' | 'forced' | 'bare' | 'bare-linked' | 'after-input' | 'after-forced';
+/**
+ * 'bare-linked' draws the widget's bare canvas and every linked figure's, as an input that redraws them all; 'bare-again'
+ * is a bare frame timed as a kind of its own, so the bare frame against itself shows what the timing's noise alone reads.
+ */
+export type FrameKind = 'input' | 'forced' | 'bare' | 'bare-again' | 'bare-linked' | 'after-input' | 'after-forced';
 /** One timed frame: the input handler's ms (0 without input), the frame's ms (the handler's plus those
  * from its first animation-frame callback to the readback's return), the ms up to the first draw call,
  * whether the widget's drawing buffer had the bare canvas's size, and the other figures that drew in the frame

@@ -4,7 +4,8 @@ import { BROKEN_BASELINE_RATIO, ROUNDS_PER_RUN, RUNS, SETTLE_FRAMES, SUSPECT_MOV
 
 const fixed = (x: number, digits = 2) => x.toFixed(digits);
 const pct = (x: number) => `${(100 * x).toFixed(1)} %`;
-const ratioCell = (r: Spread) => `${fixed(r.median)}× (${fixed(r.low)}–${fixed(r.high)})${r.median < BROKEN_BASELINE_RATIO ? ' **broken baseline**' : ''}`;
+const spreadCell = (r: Spread) => `${fixed(r.median)}× (${fixed(r.low)}–${fixed(r.high)})`;
+const ratioCell = (r: Spread) => `${spreadCell(r)}${r.median < BROKEN_BASELINE_RATIO ? ' **broken baseline**' : ''}`;
 
 function table(header: string[], body: (string | number)[][]): string {
     return [`| ${header.join(' | ')} |`, `| ${header.map(() => '---').join(' | ')} |`, ...body.map((r) => `| ${r.join(' | ')} |`)].join('\n');
@@ -13,13 +14,21 @@ function table(header: string[], body: (string | number)[][]): string {
 const broken = (widgets: WidgetRow[]) => widgets.filter((w) => w.ratio.median < BROKEN_BASELINE_RATIO || w.forcedRatio.median < BROKEN_BASELINE_RATIO || w.resized > 0);
 const over = (widgets: WidgetRow[]) => widgets.filter((w) => w.ratio.median > 1.1);
 
+/** The bare frame against itself over the widgets: the medians' lowest and highest, and the runs'. */
+function selfRange(widgets: WidgetRow[]): string {
+    const medians = widgets.map((w) => w.selfRatio.median);
+    const runs = widgets.flatMap((w) => [w.selfRatio.low, w.selfRatio.high]);
+    return `${fixed(Math.min(...medians))}–${fixed(Math.max(...medians))}× (single runs ${fixed(Math.min(...runs))}–${fixed(Math.max(...runs))}×)`;
+}
+
 /** The target row: every widget's frame after an input within 1.10× of its shader alone; a broken baseline is no result. */
 export function widgetTarget(widgets: WidgetRow[]): string[] {
     const slow = over(widgets);
     const bad = broken(widgets);
     const measured = widgets.length === 0 ? 'no widgets found'
         : `${slow.length === 0 ? 'none over 1.10×' : slow.map((w) => `${w.widget} ${ratioCell(w.ratio)}, with no input ${fixed(w.forcedRatio.median)}×`).join(', ')}`
-            + `${bad.length > 0 ? `; broken baseline (below ${BROKEN_BASELINE_RATIO}×, or frames at another size than the bare canvas): ${bad.map((w) => w.widget).join(', ')}` : ''} (${widgets.length} widgets)`;
+            + `${bad.length > 0 ? `; broken baseline (below ${BROKEN_BASELINE_RATIO}×, or frames at another size than the bare canvas): ${bad.map((w) => w.widget).join(', ')}` : ''} (${widgets.length} widgets)`
+            + `; the noise alone: the bare frame against itself read ${selfRange(widgets)}`;
     const verdict = widgets.length === 0 || bad.length > 0 ? '**not measured** (broken baseline)' : slow.length === 0 ? 'met' : '**missed**';
     return ['every widget\'s frame after an input within 1.10× of its shader alone', measured, verdict];
 }
@@ -43,7 +52,7 @@ export function widgetSection(widgets: WidgetRow[]): string {
         w.alsoDrawn.length > 0 ? `its input frames also draw ${w.alsoDrawn.join(', ')}, linked to it` : ''].filter(Boolean);
     const rows = widgets.map((w) => [w.page, w.widget, `${w.width} × ${w.height}${w.governedScale === null ? '' : ` (governed, scale ${fixed(w.governedScale)})`}`,
         notes(w).length > 0 ? `${w.knob} (${notes(w).join(', ')})` : w.knob,
-        fixed(w.inputMs), fixed(w.forcedMs), fixed(w.bareMs), w.linkedBareMs === null ? '—' : fixed(w.linkedBareMs), fixed(w.afterInputMs), fixed(w.afterForcedMs), ratioCell(w.ratio), `${fixed(w.inputPaintedMs)} / ${fixed(w.barePaintedMs)}: ${ratioCell(w.paintedRatio)}`, ratioCell(w.forcedRatio),
+        fixed(w.inputMs), fixed(w.forcedMs), fixed(w.bareMs), w.linkedBareMs === null ? '—' : fixed(w.linkedBareMs), fixed(w.afterInputMs), fixed(w.afterForcedMs), ratioCell(w.ratio), `${fixed(w.inputPaintedMs)} / ${fixed(w.barePaintedMs)}: ${ratioCell(w.paintedRatio)}`, ratioCell(w.forcedRatio), spreadCell(w.selfRatio),
         fixed(w.handlerMs), fixed(w.queuedMs), fixed(w.beforeDrawMs), fixed(w.readoutLayoutMs, 3), fixed(w.cleanReadMs, 3), fixed(w.lookupMs, 3),
         `${(w.bytesPerFrame / 1024).toFixed(1)} KiB`, fixed(w.compileMs, 1), w.sourceLines, w.exhaustedShare === null ? '—' : pct(w.exhaustedShare)]);
     return `Every \`figure[data-widget]\` of the built pages, at its canvas size in a 1100 × 900 window. The baseline is a bare
@@ -84,6 +93,8 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   median over every frame of the runs; in brackets the lowest and highest of the same ratio taken run by run. The table's ms
   are medians over every frame. A ratio below ${BROKEN_BASELINE_RATIO}× cannot be a result (a widget
   cannot draw its own shader faster than the shader alone): it is reported as a **broken baseline**.
+- **Bare against itself** is the bare frame timed a second time in every round, as a kind of its own, over the first: the same
+  draw, so any distance from 1.00× is the timing's noise on this machine, the yardstick for how far the other ratios can be read.
 - **handler ms** is the knob's input handler, **queued ms** the work it queued that the frame waited for; **before draw** is the two plus the frame's JS up to its first draw call.
 - The suspects, each timed alone over ${SUSPECT_MOVES} knob moves: **readout layout** is reading the canvas's \`clientWidth\` right after
   the handler changed the readouts, which forces the style and layout pass their new text needs, against **clean read**, the
@@ -94,7 +105,7 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   a bare frame's (V8's sampling heap profiler, 256-byte interval, collected objects included, over ${SUSPECT_MOVES} frames each).
 - Compile + link is one compile of the composed source with a unique comment appended, so no program cache answers.
 
-${table(['page', 'widget', 'size', 'knob', 'input ms', 'forced ms', 'bare ms', 'linked bare ms', 'after input ms', 'after forced ms', 'ratio (runs)', 'through paint: input / bare ms, ratio (runs)', 'no input (runs)', 'handler ms', 'queued ms', 'before draw ms', 'readout layout ms', 'clean read ms', 'lookup ms', 'alloc / frame', 'compile + link ms', 'composed lines', 'exhausted rays (RAW_OUTPUT)'], rows)}${overlayLines(widgets)}`;
+${table(['page', 'widget', 'size', 'knob', 'input ms', 'forced ms', 'bare ms', 'linked bare ms', 'after input ms', 'after forced ms', 'ratio (runs)', 'through paint: input / bare ms, ratio (runs)', 'no input (runs)', 'bare against itself (runs)', 'handler ms', 'queued ms', 'before draw ms', 'readout layout ms', 'clean read ms', 'lookup ms', 'alloc / frame', 'compile + link ms', 'composed lines', 'exhausted rays (RAW_OUTPUT)'], rows)}${overlayLines(widgets)}`;
 }
 
 export function hitDepthSection(rows: HitDepthRow[]): string {

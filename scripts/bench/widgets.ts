@@ -24,7 +24,7 @@ export const SUSPECT_MOVES = 8;
 export const BROKEN_BASELINE_RATIO = 0.9;
 /** Knob moves in a row, one an animation frame, over which a governed widget's scale settles before it is held. */
 export const SETTLE_FRAMES = 30;
-const KINDS: FrameKind[] = ['input', 'forced', 'bare', 'after-input', 'after-forced'];
+const KINDS: FrameKind[] = ['input', 'forced', 'bare', 'bare-again', 'after-input', 'after-forced'];
 /** Input frames timed to find the linked figures an input also redraws, before the bare canvases are made. */
 const LINK_PROBES = 4;
 
@@ -42,8 +42,11 @@ export type WidgetRow = {
     inputMs: number; forcedMs: number; bareMs: number; linkedBareMs: number | null; afterInputMs: number; afterForcedMs: number;
     /** Median input and bare (or linked bare) frames through their paint, ms: to the end of the frame's rendering update on the main thread. */
     inputPaintedMs: number; barePaintedMs: number;
-    /** Per run: the reader's frame over what it draws bare (its own shader, and the linked figures' with it), the same through paint, and the forced frame over its own shader. */
-    ratio: Spread; paintedRatio: Spread; forcedRatio: Spread;
+    /**
+     * Per run: the reader's frame over what it draws bare (its own shader, and the linked figures' with it), the same through paint,
+     * the forced frame over its own shader, and the bare frame over itself (timed as a kind of its own: the noise alone).
+     */
+    ratio: Spread; paintedRatio: Spread; forcedRatio: Spread; selfRatio: Spread;
     handlerMs: number; beforeDrawMs: number; readoutLayoutMs: number; cleanReadMs: number; lookupMs: number;
     /** Median ms of the work an input's handler left to later tasks that its frame waited for (in inputMs too), and the input frames that began before it could be seen. */
     queuedMs: number; queuedUnseen: number;
@@ -129,16 +132,17 @@ function withQueuedWork(input: FrameSample[], forced: FrameSample[]): FrameSampl
 }
 
 type Samples = Record<FrameKind, FrameSample[]>;
-const noSamples = (): Samples => ({ input: [], forced: [], bare: [], 'bare-linked': [], 'after-input': [], 'after-forced': [] });
+const noSamples = (): Samples => ({ input: [], forced: [], bare: [], 'bare-again': [], 'bare-linked': [], 'after-input': [], 'after-forced': [] });
 
 /** RUNS runs of ROUNDS_PER_RUN rounds of every frame kind, the order turning each round; with linked figures, their bare frame too. */
-async function interleavedRuns(page: Page, linked: boolean): Promise<{ all: Samples; ratios: number[]; paintedRatios: number[]; forcedRatios: number[] }> {
+async function interleavedRuns(page: Page, linked: boolean): Promise<{ all: Samples; ratios: number[]; paintedRatios: number[]; forcedRatios: number[]; selfRatios: number[] }> {
     const kinds: FrameKind[] = linked ? [...KINDS, 'bare-linked'] : KINDS;
     const all = noSamples();
     for (const kind of [...kinds, ...kinds]) await frame(page, kind); // warm-up
     const ratios: number[] = [];
     const paintedRatios: number[] = [];
     const forcedRatios: number[] = [];
+    const selfRatios: number[] = [];
     for (let run = 0; run < RUNS; run++) {
         const samples = noSamples();
         for (let round = 0; round < ROUNDS_PER_RUN; round++) {
@@ -152,9 +156,10 @@ async function interleavedRuns(page: Page, linked: boolean): Promise<{ all: Samp
         ratios.push(medianMs(samples.input) / medianMs(bare));
         paintedRatios.push(medianPaintedMs(samples.input) / medianPaintedMs(bare));
         forcedRatios.push(medianMs(samples.forced) / medianMs(samples.bare));
+        selfRatios.push(medianMs(samples['bare-again']) / medianMs(samples.bare));
         for (const kind of kinds) all[kind].push(...samples[kind]);
     }
-    return { all, ratios, paintedRatios, forcedRatios };
+    return { all, ratios, paintedRatios, forcedRatios, selfRatios };
 }
 
 /** The figures an input on this widget also redraws (its linked figures), from a few input frames. */
@@ -200,7 +205,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
             const compileMs = await page.evaluate(installBare, bareOf(widget, false));
             const linked = await linkedFigures(page);
             for (const name of linked) await page.evaluate(installBare, bareOf(await prepareWidget(page.locator(`figure[data-widget="${name}"]`)), true));
-            const { all, ratios, paintedRatios, forcedRatios } = await interleavedRuns(page, linked.length > 0);
+            const { all, ratios, paintedRatios, forcedRatios, selfRatios } = await interleavedRuns(page, linked.length > 0);
             const bare = linked.length > 0 ? all['bare-linked'] : all.bare;
             const suspects = await page.evaluate(timeSuspects, SUSPECT_MOVES);
             const overlay = await overlayShare(page);
@@ -213,6 +218,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
                 ratio: spread(medianMs(all.input) / medianMs(bare), ratios),
                 paintedRatio: spread(medianPaintedMs(all.input) / medianPaintedMs(bare), paintedRatios),
                 forcedRatio: spread(medianMs(all.forced) / medianMs(all.bare), forcedRatios),
+                selfRatio: spread(medianMs(all['bare-again']) / medianMs(all.bare), selfRatios),
                 handlerMs: median(all.input.map((s) => s.handlerMs)), beforeDrawMs: median(all.input.map((s) => s.beforeDrawMs)),
                 queuedMs: median(all.input.map((s) => s.queuedMs ?? 0)), queuedUnseen: all.input.filter((s) => s.queuedMs === null).length,
                 readoutLayoutMs: median(suspects.readoutLayoutMs), cleanReadMs: median(suspects.cleanReadMs), lookupMs: median(suspects.lookupMs),
@@ -221,7 +227,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
                 compileMs, sourceLines: widget.fragment.split('\n').length - 1, exhaustedShare: widget.exhaustedShare,
             };
             rows.push(row);
-            log(`  ${path} ${row.widget}: input ${row.inputMs.toFixed(2)} ms, forced ${row.forcedMs.toFixed(2)} ms, bare ${row.bareMs.toFixed(2)} ms${row.linkedBareMs === null ? '' : `, with ${linked.join(', ')} ${row.linkedBareMs.toFixed(2)} ms`}: ${row.ratio.median.toFixed(2)}× (${row.ratio.low.toFixed(2)}–${row.ratio.high.toFixed(2)}), through paint ${row.paintedRatio.median.toFixed(2)}×, forced ${row.forcedRatio.median.toFixed(2)}×`);
+            log(`  ${path} ${row.widget}: input ${row.inputMs.toFixed(2)} ms, forced ${row.forcedMs.toFixed(2)} ms, bare ${row.bareMs.toFixed(2)} ms${row.linkedBareMs === null ? '' : `, with ${linked.join(', ')} ${row.linkedBareMs.toFixed(2)} ms`}: ${row.ratio.median.toFixed(2)}× (${row.ratio.low.toFixed(2)}–${row.ratio.high.toFixed(2)}), through paint ${row.paintedRatio.median.toFixed(2)}×, forced ${row.forcedRatio.median.toFixed(2)}×, bare against itself ${row.selfRatio.median.toFixed(2)}×`);
         }
         await page.close();
     }
