@@ -2,8 +2,9 @@
 // buffer's scale follows the measured frame time toward a budget (33 ms, 30 frames a second);
 // when the motion stops the scale is 1 again, so a still picture is always drawn at full resolution.
 // The scale drawn is one of a few steps, not the learnt value itself: a new size reallocates the
-// drawing buffer, and on llvmpipe the main thread waits for the GPU there (some 18 ms a frame when
-// the size followed every measurement), so the size holds while the learnt scale wanders inside a step.
+// drawing buffer, and on llvmpipe the main thread waits for the GPU there (16.6 ms of every frame of
+// the playing hero when the size followed every measurement), so the size holds while the learnt scale
+// wanders inside a step.
 // Pure logic; widgets/parts/frame-governor.ts measures the frames and asks for the still one.
 
 export const GOVERNOR = {
