@@ -1,18 +1,18 @@
 // widgets/look-at-camera.ts — Level 4: a camera that orbits a target and looks at it through the
 // look-at basis, with its focal length to choose; beside the picture, the scene from outside with
 // the camera, its frustum and a sparse grid of its rays marching to where they land. While it is
-// dragged the frame-time governor draws fewer pixels; at rest it draws them all.
-import { GLWidget, type ProgramSpec, type Target } from './base/gl-widget.ts';
-import { type Program, setUniforms } from '../lib/gl/program.ts';
+// dragged the frame-time governor draws fewer pixels and the outside view leaves out the grid rays'
+// spheres; at rest both are drawn in full. The outside view is painted on the CPU once the
+// picture's pass is on its way to the GPU, so the two overlap.
+import { FullscreenWidget, type Uniforms } from './base/fullscreen-widget.ts';
 import { LOOK, LOOK_AT_SCHEMA, type Orbit, fieldOfView, lookColor, orbitEye, ringWeight } from '../lib/scenes/look-at-camera.ts';
 import { screenUv } from '../lib/scenes/first-light.ts';
-import { mixRgb } from '../lib/color.ts';
+import { type Rgb, mixRgb } from '../lib/color.ts';
 import { formatFixed } from '../lib/format.ts';
 import { marchDefines } from '../lib/march-knobs.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import { clientSize } from './parts/input.ts';
 import scene from '../shaders/scenes/look-at-camera.frag';
-import { paintPixels } from './base/still.ts';
 import { addReadout } from './parts/knobs.ts';
 import { addOrbitDrag } from './parts/orbit-drag.ts';
 import { OutsideView } from './parts/outside-view.ts';
@@ -22,13 +22,14 @@ import { showText } from './parts/figure.ts';
 const fixed2 = formatFixed(2);
 const wrapDegrees = (a: number) => ((((a + 180) % 360) + 360) % 360) - 180;
 
-export default class LookAtCamera extends GLWidget<typeof LOOK_AT_SCHEMA> {
+export default class LookAtCamera extends FullscreenWidget<typeof LOOK_AT_SCHEMA> {
     private readonly readout: HTMLOutputElement;
     private readonly outside: OutsideView;
-    protected override readonly governor = new FrameGovernor(() => this.invalidate());
+    // At rest the outside view draws its grid rays' spheres again, whatever the picture's scale.
+    protected override readonly governor = new FrameGovernor(() => this.invalidate(), () => this.invalidate());
 
     constructor(figure: HTMLElement) {
-        super(figure, LOOK_AT_SCHEMA);
+        super(figure, scene, LOOK_AT_SCHEMA);
         this.outside = new OutsideView(this.parts.stage, (step) => this.set({ pickX: this.state.pickX + step[0], pickY: this.state.pickY + step[1] }));
         // Dragging the slider is motion too (the slider's own listener has set the state by now).
         this.bindSlider('focal').input.addEventListener('input', () => this.governor.moved());
@@ -66,30 +67,21 @@ export default class LookAtCamera extends GLWidget<typeof LOOK_AT_SCHEMA> {
             `The camera stands at (${eye}), azimuth ${this.state.azimuth.toFixed(0)}°, elevation ${this.state.elevation.toFixed(0)}°, looking at the target.`);
     }
 
-    protected programSpec(): ProgramSpec {
-        return { scene, defines: marchDefines(LOOK.march) };
+    protected override defines() {
+        return marchDefines(LOOK.march);
     }
 
-    protected draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
-        setUniforms(gl, program, {
-            u_resolution: [target.width, target.height],
-            u_eye: orbitEye(this.orbit), u_target: LOOK.target, u_focal: this.state.focal, u_picked: this.picked,
-        });
-        gl.drawArrays(gl.TRIANGLES, 0, 3);
+    protected uniforms(): Uniforms {
+        return { u_eye: orbitEye(this.orbit), u_target: LOOK.target, u_focal: this.state.focal, u_picked: this.picked };
+    }
+
+    protected override stillColor(fragCoord: Vec2, resolution: Vec2): Rgb {
+        const uv = screenUv(fragCoord, resolution);
+        return mixRgb(lookColor(this.orbit, uv), LOOK.marker, ringWeight(uv, this.picked, Math.min(...resolution)));
+    }
+
+    protected override drawOverlay(): void {
         const [width, height] = clientSize(this.parts.canvas);
-        this.outside.draw(this.orbit, width / Math.max(1, height), this.picked);
-    }
-
-    protected override hasFallback(): boolean {
-        return true;
-    }
-
-    protected override drawFallback(context: CanvasRenderingContext2D, width: number, height: number): void {
-        const shorter = Math.min(width, height);
-        paintPixels(context, width, height, (fragCoord) => {
-            const uv = screenUv(fragCoord, [width, height]);
-            return mixRgb(lookColor(this.orbit, uv), LOOK.marker, ringWeight(uv, this.picked, shorter));
-        });
-        this.outside.draw(this.orbit, width / height, this.picked);
+        this.outside.draw(this.orbit, width / Math.max(1, height), this.picked, this.governor.moving);
     }
 }

@@ -9,7 +9,9 @@ import type { BenchWindow } from './in-page.ts';
  * frame at full size. The knob moves in `frames` animation frames in a row, as a hand drags it, so the
  * governor times them and settles; then the scale it learnt is held for every frame from now on and
  * its rest held off (a rest frame at full size would land among the timed ones), so the widget's frames
- * and the bare canvas, sized after them, draw the same buffer. Returns the scale, or null without a governor.
+ * and the bare canvas, sized after them, draw the same buffer. The widget stays moving, as in a drag:
+ * what it leaves for the rest (the renderer's count, the outside view's faint spheres) is not timed,
+ * as a dragging hand does not wait for it. Returns the scale, or null without a governor.
  */
 export async function pinGovernor(frames: number): Promise<number | null> {
     const w = window as BenchWindow;
@@ -24,5 +26,6 @@ export async function pinGovernor(frames: number): Promise<number | null> {
     governor.frameScale = () => scale;
     governor.moved = () => {};
     await new Promise((resolve) => setTimeout(resolve, 500)); // the last move's rest and its frame pass
+    Object.defineProperty(governor, 'moving', { get: () => true });
     return scale;
 }

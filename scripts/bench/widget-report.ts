@@ -73,7 +73,8 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
 - A **governed** widget (one with a frame governor, \`lib/frame-governor.ts\`) draws moving frames smaller, at a scale
   it learns from their GPU time, and at rest one frame at full size. Before it is timed, its knob moves in ${SETTLE_FRAMES} animation
   frames in a row, as a hand drags it, and the scale its governor settles at is then held for every frame, its rest held off
-  (\`scripts/bench/pin-governor.ts\`): the **size** column gives the buffer every frame of the row was drawn at, and that scale.
+  and the widget kept moving, as in a drag (\`scripts/bench/pin-governor.ts\`): what it does only at rest (the renderer's cost
+  count, the outside view's faint spheres) is left out of its frames. The **size** column gives the buffer every frame of the row was drawn at, and that scale.
   Each timed widget frame checks its buffer against the bare canvas's; a frame of another size would mark the row a broken baseline.
 - An input that moves a knob two figures share (the stepper's and first light's march knobs, their shared ray) redraws
   both in the same frame, and the input frame waits for both: the knob column then names the other figure. A few input

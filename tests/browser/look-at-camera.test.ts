@@ -22,6 +22,19 @@ const PAGE = 'levels/4-light.html';
 const DEFAULTS = { azimuth: 35, elevation: 20, focal: 1.8, pickX: 0, pickY: -0.2 };
 const canvas = (page: Page) => page.locator(`[data-widget="${WIDGET}"] canvas.stage-canvas`);
 
+/** The outside view's pixels as a 32-bit FNV-1a digest, so that a page sends a number, not half a million. */
+function outsideDigest(view: HTMLCanvasElement): number {
+    let hash = 0x811c9dc5;
+    for (const byte of view.getContext('2d')!.getImageData(0, 0, view.width, view.height).data) hash = Math.imul(hash ^ byte, 0x01000193);
+    return hash >>> 0;
+}
+
+/** The outside view's digest after the next two frames. */
+async function outsidePixels(page: Page): Promise<number> {
+    await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+    return page.locator(`[data-widget="${WIDGET}"] canvas.outside-view`).evaluate(outsideDigest);
+}
+
 async function touchDrag(page: Page, from: Vec2, to: Vec2): Promise<void> {
     const session = await page.context().newCDPSession(page);
     await session.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 1 });
@@ -151,17 +164,39 @@ forEachBackend('look-at camera', PAGE, (session) => {
         }, undefined, { timeout: 10_000 });
     });
 
+    test('while the camera moves the outside view leaves out the grid rays’ spheres; at rest it draws them, as a link to that camera does', async () => {
+        await setWidgetState(session.page, WIDGET, DEFAULTS);
+        await canvas(session.page).scrollIntoViewIfNeeded();
+        await outsidePixels(session.page);
+        // In the page: the key's frame is the first animation frame after it, and the view is read in the same frame.
+        const moving = await session.page.evaluate(async (widget) => {
+            const figure = document.querySelector<HTMLElement>(`figure[data-widget="${widget}"]`)!;
+            figure.querySelector('canvas.stage-canvas')!.dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowLeft', bubbles: true }));
+            await new Promise((resolve) => requestAnimationFrame(resolve));
+            const governor = (window.signedDistance.widgets.get(figure) as unknown as { governor: { moving: boolean } }).governor;
+            const view = figure.querySelector<HTMLCanvasElement>('canvas.outside-view')!;
+            let hash = 0x811c9dc5; // outsideDigest, here in the page, so that the view is read before the camera rests
+            for (const byte of view.getContext('2d')!.getImageData(0, 0, view.width, view.height).data) hash = Math.imul(hash ^ byte, 0x01000193);
+            return { moving: governor.moving, digest: hash >>> 0 };
+        }, WIDGET);
+        assert.ok(moving.moving, 'the frame after the key was drawn while the camera moved');
+        const turned = await widgetState(session.page, WIDGET);
+        assert.equal(turned.azimuth, DEFAULTS.azimuth + 5);
+        await session.page.waitForFunction((widget) => {
+            const figure = document.querySelector<HTMLElement>(`figure[data-widget="${widget}"]`)!;
+            return !(window.signedDistance.widgets.get(figure) as unknown as { governor: { moving: boolean } }).governor.moving;
+        }, WIDGET);
+        const rested = await outsidePixels(session.page);
+        assert.notEqual(moving.digest, rested, 'the view at rest adds the spheres');
+        const { page: linked } = await openPage(session.browser, `${session.site.url}${PAGE}#${WIDGET}?azimuth=${turned.azimuth}&elevation=${turned.elevation}&focal=${turned.focal}&pickX=${turned.pickX}&pickY=${turned.pickY}`);
+        await waitForWidget(linked, WIDGET);
+        const opened = await outsidePixels(linked);
+        await linked.close();
+        assert.equal(rested, opened, 'the view at rest against the one a link to the same camera opens with');
+    });
+
     test('a permalink restores the orbit, the focal length and the highlighted pixel, and its outside view is, pixel for pixel, the one a reader reached them by; nothing went to the console', async () => {
         const linkedState = { azimuth: -90, elevation: 40, focal: 2.5, pickX: 0.25, pickY: 0.1 };
-        // The outside view's pixels as a 32-bit FNV-1a digest, so that a page sends a number, not half a million.
-        const outsidePixels = async (page: Page) => {
-            await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
-            return page.locator(`[data-widget="${WIDGET}"] canvas.outside-view`).evaluate((view: HTMLCanvasElement) => {
-                let hash = 0x811c9dc5;
-                for (const byte of view.getContext('2d')!.getImageData(0, 0, view.width, view.height).data) hash = Math.imul(hash ^ byte, 0x01000193);
-                return hash >>> 0;
-            });
-        };
         // Here the camera moves first and the picked pixel after it, as a reader's orbit and hover come.
         await setWidgetState(session.page, WIDGET, DEFAULTS);
         await outsidePixels(session.page);

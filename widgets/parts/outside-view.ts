@@ -50,11 +50,11 @@ class Inker {
         this.ink(style, filled ? null : 1);
     }
 
-    /** A ray's line, its samples' spheres and dots, and where it lands. */
-    rays(paths: RayPath[], picked: boolean): void {
+    /** A ray's line, its samples' spheres (unless left out) and dots, and where it lands. */
+    rays(paths: RayPath[], picked: boolean, spheres = true): void {
         for (const path of paths) this.line(path.eye, rayEnd(path), picked ? INK.picked : INK.ray, picked ? 2 : 1);
         const samples = paths.flatMap((path) => path.samples.map(({ t, d }) => ({ centre: along(path.eye, path.rd, t), d })));
-        this.circles(samples.map(({ centre, d }) => ({ centre, r: d })), picked ? INK.spheres : INK.faintSpheres);
+        if (spheres) this.circles(samples.map(({ centre, d }) => ({ centre, r: d })), picked ? INK.spheres : INK.faintSpheres);
         this.circles(samples.map(({ centre }) => ({ centre, r: 0.015 })), picked ? INK.picked : INK.ray, true);
         const hits = paths.filter((path) => path.march.status === 'hit');
         this.circles(hits.map((path) => ({ centre: rayEnd(path), r: picked ? 0.06 : 0.035 })), picked ? INK.picked : INK.ray, true);
@@ -107,13 +107,17 @@ export class OutsideView {
         this.context = cpuContext(this.canvas);
     }
 
-    /** Repaints for this camera, if anything it shows changed; aspect is the picture's width / height, picked the highlighted pixel's screen point. */
-    draw(orbit: Orbit, aspect: number, picked: Vec2): void {
+    /**
+     * Repaints for this camera, if anything it shows changed; aspect is the picture's width / height,
+     * picked the highlighted pixel's screen point. A moving camera's view leaves out the grid rays'
+     * spheres, two thirds of its cost (rastering their outlines); the view at rest has them.
+     */
+    draw(orbit: Orbit, aspect: number, picked: Vec2, moving = false): void {
         const [c, layer] = [this.context, this.cameraContext];
         if (!c || !layer) return;
         const ratio = window.devicePixelRatio || 1;
         const [width, height] = drawingBufferSize(this.canvas);
-        const camera = [orbit.azimuth, orbit.elevation, orbit.focal, aspect, width, height, ratio];
+        const camera = [orbit.azimuth, orbit.elevation, orbit.focal, aspect, width, height, ratio, Number(moving)];
         const shows = [...camera, ...picked];
         if (sameNumbers(shows, this.shown)) return;
         this.shown = shows;
@@ -122,7 +126,7 @@ export class OutsideView {
         }
         if (!sameNumbers(camera, this.cameraShown)) {
             this.cameraShown = camera;
-            this.paintCamera(new Inker(layer, width, height, ratio), orbit, aspect);
+            this.paintCamera(new Inker(layer, width, height, ratio), orbit, aspect, !moving);
         }
         c.drawImage(this.cameraLayer, 0, 0);
         const ink = new Inker(c, width, height, ratio);
@@ -133,8 +137,8 @@ export class OutsideView {
         c.fillText('outside view: the camera, its frustum and its rays', 8 * ratio, 18 * ratio);
     }
 
-    /** The opaque background, the scene, the camera's frustum and its sparse grid of rays. */
-    private paintCamera(ink: Inker, orbit: Orbit, aspect: number): void {
+    /** The opaque background, the scene, the camera's frustum and its sparse grid of rays, with or without their spheres. */
+    private paintCamera(ink: Inker, orbit: Orbit, aspect: number, spheres: boolean): void {
         ink.c.fillStyle = '#07090c';
         ink.c.fillRect(0, 0, ink.c.canvas.width, ink.c.canvas.height);
         const lines = sceneLines();
@@ -146,7 +150,7 @@ export class OutsideView {
         const view = frustum(orbit, aspect);
         for (const corner of view.corners) ink.line(view.eye, corner, INK.camera);
         view.corners.forEach((corner, i) => ink.line(corner, view.corners[(i + 1) % 4], INK.camera, 1.5));
-        ink.rays(sparseGrid(aspect).map((uv) => rayPath(orbit, uv)), false);
+        ink.rays(sparseGrid(aspect).map((uv) => rayPath(orbit, uv)), false, spheres);
     }
 
     private keyDown(event: KeyboardEvent): void {
