@@ -1,7 +1,7 @@
 // The base of a widget whose picture is one fullscreen pass of its scene: the widget gives the
 // scene, its uniforms for a target, its defines for the state and the twin's colour for the
 // no-WebGL2 still; the base sets u_resolution, draws, and paints the still. Extra layers over
-// the picture (the stepper's overlay) draw in drawOverlay(), once the pass is sent to the GPU.
+// the picture (the stepper's overlay) draw in drawOverlay(), after the pass and after the still.
 import type { Rgb } from '../../lib/color.ts';
 import type { Defines } from '../../lib/glsl/compose.ts';
 import type { LinkedShader } from '../../lib/glsl/link.ts';
@@ -35,13 +35,6 @@ export abstract class FullscreenWidget<S extends Schema> extends GLWidget<S> {
         return Infinity;
     }
 
-    /**
-     * Draws whatever lies over the picture (a 2D layer, handles) or is measured from the scene for a
-     * readout, after the pass and after the still alike: the pass is flushed first, so this work
-     * runs while the GPU draws and shows in the same frame.
-     */
-    protected drawOverlay(): void {}
-
     /** Points the reader drags over a flat figure of this half height; the picture redraws to ring the selected one. */
     protected addDragPoints(halfHeight: number, points: DragPoint[]): DragPoints {
         return new DragPoints(this.parts.canvas, { halfHeight, points, onSelectionChange: () => this.invalidate() });
@@ -54,8 +47,6 @@ export abstract class FullscreenWidget<S extends Schema> extends GLWidget<S> {
     protected draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
         setUniforms(gl, program, { u_resolution: [target.width, target.height], ...this.uniforms(target) });
         gl.drawArrays(gl.TRIANGLES, 0, 3);
-        gl.flush();
-        this.drawOverlay();
     }
 
     protected override hasFallback(): boolean {

@@ -120,6 +120,12 @@ export abstract class GLWidget<S extends Schema> {
     /** Called after every set() and once after construction, once the bound knobs are set to the state, before the frame: what the frame needs from it (derived values, linked figures). */
     protected stateChanged(): void {}
 
+    /**
+     * Draws what lies over or beside the picture (a 2D layer, handles) in every frame, after the frame's
+     * draw calls are flushed and timed, so this work runs while the GPU draws; it repaints only what changed.
+     */
+    protected drawOverlay(): void {}
+
     /** Writes the readouts for the state, after the sliders' labels: in the frame once its picture is sent, so this DOM work overlaps the GPU's. */
     protected showReadouts(): void {}
 
@@ -165,7 +171,8 @@ export abstract class GLWidget<S extends Schema> {
             const program = this.useProgram(gl, this.programSpec(), true);
             gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
             const drawFrame = () => this.draw(gl, program, { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, live: !force });
-            if (this.governor) this.governor.timed(gl, drawFrame); else drawFrame();
+            if (this.governor) this.governor.timed(gl, drawFrame); else (drawFrame(), gl.flush());
+            this.drawOverlay();
             if (this.figure.dataset.state !== 'ready') {
                 this.parts.showError(null);
                 this.setStatus('ready');
