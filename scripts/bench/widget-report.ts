@@ -89,10 +89,10 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   on the main thread (style, layout, paint, and the raster of a 2D canvas drawn in the frame), seen by a message posted at the
   readback: the main-thread cost of the readouts and overlays an input changed, which the readback comes before. The GPU's
   raster of the page's changed tiles and the composite still come after it; they show in **after input**.
-- The kinds take turns (the order turning each round) in ${RUNS} runs of ${ROUNDS_PER_RUN} rounds. The **ratio** is the median input
-  frame over the median bare (or linked bare) frame, **no input** the median forced frame over the median bare frame, each
-  median over every frame of the runs; in brackets the lowest and highest of the same ratio taken run by run. The table's ms
-  are medians over every frame. A ratio below ${BROKEN_BASELINE_RATIO}× cannot be a result (a widget
+- The kinds take turns (the order turning each round) in ${RUNS} runs of ${ROUNDS_PER_RUN} rounds. Each ratio is taken round by round,
+  between two frames timed moments apart, so that what drifts between rounds cancels; the **ratio** is the median over every
+  round of the input frame over the bare (or linked bare) frame, **no input** that of the forced frame over the bare frame; in
+  brackets the lowest and highest of the same median taken run by run. The table's ms are medians over every frame. A ratio below ${BROKEN_BASELINE_RATIO}× cannot be a result (a widget
   cannot draw its own shader faster than the shader alone): it is reported as a **broken baseline**.
 - **Bare against itself** is the bare frame timed a second time in every round, as a kind of its own, over the first: the same
   draw, so any distance from 1.00× is the timing's noise on this machine, the yardstick for how far the other ratios can be read.

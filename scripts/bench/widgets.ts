@@ -15,7 +15,7 @@ import { pinGovernor } from './pin-governor.ts';
 import { type OverlayMode, setOverlayMode, timeSuspects } from './suspects.ts';
 import { allocatedBytes } from './allocations.ts';
 
-export const RUNS = 10;
+export const RUNS = 20;
 /** Rounds per run; each round times one frame of every kind, the order turning round by round. */
 export const ROUNDS_PER_RUN = 6;
 /** Knob moves over which each suspect and the allocations are timed. */
@@ -116,6 +116,12 @@ const frame = (page: Page, which: FrameKind): Promise<FrameSample> => page.evalu
 const medianMs = (samples: FrameSample[]) => median(samples.map((s) => s.frameMs));
 const medianPaintedMs = (samples: FrameSample[]) => median(samples.map((s) => s.paintedMs));
 const drawnInHalf = (samples: FrameSample[]) => [...new Set(samples.flatMap((s) => s.othersDrawn))].filter((name) => 2 * samples.filter((s) => s.othersDrawn.includes(name)).length >= samples.length);
+/**
+ * Two kinds' frames timed in the same round, moments apart, as a ratio taken round by round and its median: what drifts
+ * between rounds (the load, the other processes) cancels in each ratio, which two medians of their own do not do.
+ */
+const pairedRatio = (a: FrameSample[], b: FrameSample[], ms: (s: FrameSample) => number = (s) => s.frameMs) => median(a.map((s, i) => ms(s) / ms(b[i])));
+const painted = (s: FrameSample) => s.paintedMs;
 const spread = (ratio: number, runs: number[]): Spread => ({ median: ratio, low: Math.min(...runs), high: Math.max(...runs) });
 
 /**
@@ -153,10 +159,10 @@ async function interleavedRuns(page: Page, linked: boolean): Promise<{ all: Samp
         }
         samples.input = withQueuedWork(samples.input, samples.forced);
         const bare = linked ? samples['bare-linked'] : samples.bare;
-        ratios.push(medianMs(samples.input) / medianMs(bare));
-        paintedRatios.push(medianPaintedMs(samples.input) / medianPaintedMs(bare));
-        forcedRatios.push(medianMs(samples.forced) / medianMs(samples.bare));
-        selfRatios.push(medianMs(samples['bare-again']) / medianMs(samples.bare));
+        ratios.push(pairedRatio(samples.input, bare));
+        paintedRatios.push(pairedRatio(samples.input, bare, painted));
+        forcedRatios.push(pairedRatio(samples.forced, samples.bare));
+        selfRatios.push(pairedRatio(samples['bare-again'], samples.bare));
         for (const kind of kinds) all[kind].push(...samples[kind]);
     }
     return { all, ratios, paintedRatios, forcedRatios, selfRatios };
@@ -215,10 +221,10 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
                 inputMs: medianMs(all.input), forcedMs: medianMs(all.forced), bareMs: medianMs(all.bare),
                 linkedBareMs: linked.length > 0 ? medianMs(all['bare-linked']) : null, afterInputMs: medianMs(all['after-input']), afterForcedMs: medianMs(all['after-forced']),
                 inputPaintedMs: medianPaintedMs(all.input), barePaintedMs: medianPaintedMs(bare),
-                ratio: spread(medianMs(all.input) / medianMs(bare), ratios),
-                paintedRatio: spread(medianPaintedMs(all.input) / medianPaintedMs(bare), paintedRatios),
-                forcedRatio: spread(medianMs(all.forced) / medianMs(all.bare), forcedRatios),
-                selfRatio: spread(medianMs(all['bare-again']) / medianMs(all.bare), selfRatios),
+                ratio: spread(pairedRatio(all.input, bare), ratios),
+                paintedRatio: spread(pairedRatio(all.input, bare, painted), paintedRatios),
+                forcedRatio: spread(pairedRatio(all.forced, all.bare), forcedRatios),
+                selfRatio: spread(pairedRatio(all['bare-again'], all.bare), selfRatios),
                 handlerMs: median(all.input.map((s) => s.handlerMs)), beforeDrawMs: median(all.input.map((s) => s.beforeDrawMs)),
                 queuedMs: median(all.input.map((s) => s.queuedMs ?? 0)), queuedUnseen: all.input.filter((s) => s.queuedMs === null).length,
                 readoutLayoutMs: median(suspects.readoutLayoutMs), cleanReadMs: median(suspects.cleanReadMs), lookupMs: median(suspects.lookupMs),
