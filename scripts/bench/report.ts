@@ -10,8 +10,8 @@ import { type GovernorRow, governorTarget } from './governor.ts';
 
 export type BenchResults = {
     date: string; renderer: string; width: number; height: number; frames: number; seconds: number;
-    /** The machine's one-minute load average when the run started and when it ended, and its cores. */
-    load: { start: number; end: number; cores: number };
+    /** The machine's one-minute load average when the run started and when it ended, its cores, and the share of their time the host took for others (null where unknown). */
+    load: { start: number; end: number; cores: number; steal: number | null };
     rows: Row[]; far: FarRow[]; inside: InsideRow[]; widgets: WidgetRow[]; governor: GovernorRow; hitDepth: HitDepthRow[]; companions: CompanionRun[]; headlineSteps: number;
 };
 
@@ -110,7 +110,8 @@ export function writeReport(results: BenchResults): string {
 
 Written by \`npm run bench\` (\`scripts/bench.mjs\`); do not edit by hand. Run ${results.date}, ${Math.round(results.seconds)} s in all,
 on headless Chromium with **${results.renderer}**, under a one-minute load average of ${results.load.start.toFixed(1)} at the start and
-${results.load.end.toFixed(1)} at the end on ${results.load.cores} cores (a load above the cores stretches and spreads every time below).
+${results.load.end.toFixed(1)} at the end on ${results.load.cores} cores (a load above the cores stretches and spreads every time below)${results.load.steal === null ? '' : `;
+the host took ${(100 * results.load.steal).toFixed(1)} % of this machine's CPU time for other machines during the run (steal, \`scripts/bench/cpu-steal.ts\`), which stretches and spreads them too`}.
 
 How it measures:
 - Each reference scene is marched on the GPU for every ray of a ${results.width} × ${results.height} camera

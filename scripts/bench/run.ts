@@ -14,6 +14,7 @@ import { measureWidgets } from './widgets.ts';
 import { measureHitDepth } from './hit-depth.ts';
 import { runCompanions } from './companions.ts';
 import { measureGovernor } from './governor.ts';
+import { cpuTimes, stealShare } from './cpu-steal.ts';
 
 type Served = { url: string; close(): Promise<void> };
 const HEADLINE_STEPS = 512;
@@ -21,6 +22,7 @@ const HEADLINE_STEPS = 512;
 export async function runBench(root: string, site: Served, pages: Served): Promise<void> {
     const started = Date.now();
     const loadAtStart = loadavg()[0];
+    const timesAtStart = cpuTimes();
     const log = (line: string) => console.log(`${((Date.now() - started) / 1000).toFixed(0).padStart(4)} s ${line}`);
     const browser = await launch('llvmpipe');
     try {
@@ -43,7 +45,7 @@ export async function runBench(root: string, site: Served, pages: Served): Promi
         const companions = await runCompanions(root, browser, pages.url, log);
         const results = {
             date: new Date().toISOString().slice(0, 16).replace('T', ' ') + ' UTC', renderer, width: WIDTH, height: HEIGHT, frames: FRAMES,
-            seconds: (Date.now() - started) / 1000, load: { start: loadAtStart, end: loadavg()[0], cores: cpus().length }, rows, far, inside, widgets, governor, hitDepth, companions, headlineSteps: HEADLINE_STEPS,
+            seconds: (Date.now() - started) / 1000, load: { start: loadAtStart, end: loadavg()[0], cores: cpus().length, steal: stealShare(timesAtStart, cpuTimes()) }, rows, far, inside, widgets, governor, hitDepth, companions, headlineSteps: HEADLINE_STEPS,
         };
         writeFileSync(join(root, 'bench/REPORT.md'), writeReport(results));
         writeFileSync(join(root, 'bench/error-vs-time.svg'), errorVersusTimePlot(rows, HEADLINE_STEPS));
