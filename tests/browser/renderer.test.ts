@@ -206,9 +206,15 @@ forEachBackend('the renderer', PAGE, (session) => {
                 return readback;
             };
         });
-        const slider = page.getByRole('slider', { name: /hardness/ });
-        await slider.focus();
-        for (let i = 0; i < 4; i++) await slider.press('ArrowRight'); // each within the governor's rest of the last
+        // Four moves of the slider a frame apart, as a hand drags it: each comes well within the governor's rest of the last,
+        // however slow the page's round trips to the test are.
+        await page.getByRole('slider', { name: /hardness/ }).evaluate(async (slider: HTMLInputElement) => {
+            for (let i = 0; i < 4; i++) {
+                slider.stepUp();
+                slider.dispatchEvent(new Event('input', { bubbles: true }));
+                await new Promise((resolve) => requestAnimationFrame(resolve));
+            }
+        });
         await page.waitForFunction(() => (window.signedDistance.widgets.get(document.querySelector<HTMLElement>('figure[data-widget="renderer"]')!) as unknown as { events: string[] }).events.includes('count'));
         await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => setTimeout(done, 50))));
         const { events, lastTotal, key } = await page.evaluate(() => {
