@@ -35,6 +35,14 @@ async function outsidePixels(page: Page): Promise<number> {
     return page.locator(`[data-widget="${WIDGET}"] canvas.outside-view`).evaluate(outsideDigest);
 }
 
+/** Whether the camera's frame governor counts it as moving (from a move until the rest that follows). */
+function governorMoving(page: Page): Promise<boolean> {
+    return page.evaluate((widget) => {
+        const figure = document.querySelector<HTMLElement>(`figure[data-widget="${widget}"]`)!;
+        return (window.signedDistance.widgets.get(figure) as unknown as { governor: { moving: boolean } }).governor.moving;
+    }, WIDGET);
+}
+
 async function touchDrag(page: Page, from: Vec2, to: Vec2): Promise<void> {
     const session = await page.context().newCDPSession(page);
     await session.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 1 });
@@ -168,18 +176,15 @@ forEachBackend('look-at camera', PAGE, (session) => {
         await setWidgetState(session.page, WIDGET, DEFAULTS);
         await canvas(session.page).scrollIntoViewIfNeeded();
         await outsidePixels(session.page);
-        // In the page: the key's frame is the first animation frame after it, and the view is read in the same frame.
-        const moving = await session.page.evaluate(async (widget) => {
+        // The key's frame is the first animation frame after it. The view is read before moving is asked: the camera
+        // rests only once, so a view read while it still moves after the read was drawn moving.
+        await session.page.evaluate(async (widget) => {
             const figure = document.querySelector<HTMLElement>(`figure[data-widget="${widget}"]`)!;
             figure.querySelector('canvas.stage-canvas')!.dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowLeft', bubbles: true }));
             await new Promise((resolve) => requestAnimationFrame(resolve));
-            const governor = (window.signedDistance.widgets.get(figure) as unknown as { governor: { moving: boolean } }).governor;
-            const view = figure.querySelector<HTMLCanvasElement>('canvas.outside-view')!;
-            let hash = 0x811c9dc5; // outsideDigest, here in the page, so that the view is read before the camera rests
-            for (const byte of view.getContext('2d')!.getImageData(0, 0, view.width, view.height).data) hash = Math.imul(hash ^ byte, 0x01000193);
-            return { moving: governor.moving, digest: hash >>> 0 };
         }, WIDGET);
-        assert.ok(moving.moving, 'the frame after the key was drawn while the camera moved');
+        const movingDigest = await session.page.locator(`[data-widget="${WIDGET}"] canvas.outside-view`).evaluate(outsideDigest);
+        assert.ok(await governorMoving(session.page), 'the view after the key was drawn while the camera moved');
         const turned = await widgetState(session.page, WIDGET);
         assert.equal(turned.azimuth, DEFAULTS.azimuth + 5);
         await session.page.waitForFunction((widget) => {
@@ -187,7 +192,7 @@ forEachBackend('look-at camera', PAGE, (session) => {
             return !(window.signedDistance.widgets.get(figure) as unknown as { governor: { moving: boolean } }).governor.moving;
         }, WIDGET);
         const rested = await outsidePixels(session.page);
-        assert.notEqual(moving.digest, rested, 'the view at rest adds the spheres');
+        assert.notEqual(movingDigest, rested, 'the view at rest adds the spheres');
         const { page: linked } = await openPage(session.browser, `${session.site.url}${PAGE}#${WIDGET}?azimuth=${turned.azimuth}&elevation=${turned.elevation}&focal=${turned.focal}&pickX=${turned.pickX}&pickY=${turned.pickY}`);
         await waitForWidget(linked, WIDGET);
         const opened = await outsidePixels(linked);

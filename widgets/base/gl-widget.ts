@@ -171,7 +171,12 @@ export abstract class GLWidget<S extends Schema> {
             const program = this.useProgram(gl, this.programSpec(), true);
             gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
             const drawFrame = () => this.draw(gl, program, { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, live: !force });
-            if (this.governor) this.governor.timed(gl, drawFrame); else (drawFrame(), gl.flush());
+            if (this.governor) {
+                this.governor.timed(gl, drawFrame); // flushes after its fence
+            } else {
+                drawFrame();
+                gl.flush();
+            }
             this.drawOverlay();
             if (this.figure.dataset.state !== 'ready') {
                 this.parts.showError(null);
