@@ -2,8 +2,8 @@
 // look-at basis, with its focal length to choose; beside the picture, the scene from outside with
 // the camera, its frustum and a sparse grid of its rays marching to where they land. While it is
 // dragged the frame-time governor draws fewer pixels and the outside view leaves out the grid rays'
-// spheres; at rest both are drawn in full. The outside view is painted on the CPU once the
-// picture's pass is on its way to the GPU, so the two overlap.
+// spheres; at rest both are drawn in full. The outside view is a second program in a context of its
+// own (widgets/parts/gl-shapes.ts), drawn once the picture's pass is on its way to the GPU.
 import { FullscreenWidget, type Uniforms } from './base/fullscreen-widget.ts';
 import { LOOK, LOOK_AT_SCHEMA, type Orbit, fieldOfView, lookColor, orbitEye, ringWeight } from '../lib/scenes/look-at-camera.ts';
 import { screenUv } from '../lib/scenes/first-light.ts';
@@ -16,6 +16,7 @@ import scene from '../shaders/scenes/look-at-camera.frag';
 import { addReadout } from './parts/knobs.ts';
 import { addOrbitDrag } from './parts/orbit-drag.ts';
 import { OutsideView } from './parts/outside-view.ts';
+import { SHAPE_SHADERS } from './parts/gl-shapes.ts';
 import { FrameGovernor } from './parts/frame-governor.ts';
 import { showText } from './parts/figure.ts';
 
@@ -30,7 +31,8 @@ export default class LookAtCamera extends FullscreenWidget<typeof LOOK_AT_SCHEMA
 
     constructor(figure: HTMLElement) {
         super(figure, scene, LOOK_AT_SCHEMA);
-        this.outside = new OutsideView(this.parts.stage, (step) => this.set({ pickX: this.state.pickX + step[0], pickY: this.state.pickY + step[1] }));
+        this.outside = new OutsideView(figure, this.parts.stage, (step) => this.set({ pickX: this.state.pickX + step[0], pickY: this.state.pickY + step[1] }), () => this.invalidate());
+        this.showProgramInPanel('outside view', SHAPE_SHADERS);
         // Dragging the slider is motion too (the slider's own listener has set the state by now).
         this.bindSlider('focal').input.addEventListener('input', () => this.governor.moved());
         this.readout = addReadout(this.parts.knobs, 'the camera');

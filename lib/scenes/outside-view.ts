@@ -1,6 +1,6 @@
 // The outside view of widgets/look-at-camera.ts, as geometry: a fixed observer's perspective
 // projection, and the lines and circles that show the scene, the camera, its frustum and its rays.
-// Pure numbers; widgets/parts/outside-view.ts inks them on a 2D canvas.
+// Pure numbers; widgets/parts/outside-view.ts makes them the shapes it draws.
 import { type Basis, lookAt } from '../camera.ts';
 import { type Vec2, type Vec3, add, along, dot, scale, sub } from '../vec.ts';
 import { LOOK, type Orbit, type RayPath, orbitBasis, orbitEye } from './look-at-camera.ts';

@@ -34,6 +34,8 @@ export type BenchWindow = Window & {
     benchKnob?: { figure: HTMLElement; redraw: () => void; input: HTMLInputElement | null; flip: boolean; framing: boolean; drawAt: number; othersDrawn: Set<string> };
     benchPress?: () => void;
     benchTextures?: WeakMap<WebGLTexture, TextureUpload>;
+    /** The widget's second pictures with programs of their own (the look-at camera's outside view): their contexts, and how they paint their last shapes again. */
+    benchCompanions?: { gl: WebGL2RenderingContext; repaint: () => void; pixel: Uint8Array }[];
 };
 
 /** Runs before the page's own scripts: every 2D texture upload is noted on its texture, so a bare canvas can replay the textures a widget samples. */
@@ -121,6 +123,30 @@ export function installBare(request: BareRequest): number {
     gl.viewport(0, 0, request.width, request.height);
     w.benchBare!.push({ gl, pixel: new Uint8Array(4) });
     return compileMs;
+}
+
+/**
+ * Finds the widget's companion pictures: a part with a canvas of its own, beside the picture, drawn by a
+ * WebGL2 program of its own and able to repaint what it last painted (the look-at camera's outside view,
+ * widgets/parts/outside-view.ts). Their programs are the widget's too: every bare frame repaints them with
+ * their last shapes (the draw calls, not the JavaScript that made the shapes), and every frame, the widget's
+ * and the bare, reads each back. Returns their canvases' class names.
+ */
+export function installCompanions(figure: HTMLElement): string[] {
+    const w = window as BenchWindow;
+    const picture = figure.querySelector('canvas');
+    const widget = window.signedDistance.widgets.get(figure) as unknown as Record<string, unknown>;
+    const parts = Object.values(widget).filter((part): part is { canvas: HTMLCanvasElement; repaint: () => void } => {
+        const candidate = part as { canvas?: unknown; repaint?: unknown } | null;
+        return typeof candidate === 'object' && candidate !== null && candidate.canvas instanceof HTMLCanvasElement && candidate.canvas !== picture && typeof candidate.repaint === 'function';
+    });
+    // A canvas that already has a WebGL2 context answers with it; one with a 2D context answers null.
+    const drawn = parts.flatMap((part) => {
+        const gl = part.canvas.getContext('webgl2');
+        return gl ? [{ gl, repaint: () => part.repaint(), pixel: new Uint8Array(4), name: part.canvas.className }] : [];
+    });
+    w.benchCompanions = drawn;
+    return drawn.map(({ name }) => name);
 }
 
 /**
@@ -234,14 +260,17 @@ export async function timedFrame(which: FrameKind): Promise<FrameSample> {
     return new Promise((resolve) => requestAnimationFrame(() => {
         let drawAt = knob.drawAt;
         let sameSize = true;
+        const companions = w.benchCompanions ?? [];
         if (!widgetDraws) {
             drawAt = performance.now();
             const drawn = which === 'bare-linked' ? bares : [bare];
             for (const { gl } of drawn) gl.drawArrays(gl.TRIANGLES, 0, 3);
-            for (const { gl, pixel } of drawn) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+            for (const { repaint } of companions) repaint();
+            for (const { gl, pixel } of [...drawn, ...companions]) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
         } else {
             const gl = knob.figure.querySelector('canvas')!.getContext('webgl2')!;
             gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, bare.pixel);
+            for (const companion of companions) companion.gl.readPixels(0, 0, 1, 1, companion.gl.RGBA, companion.gl.UNSIGNED_BYTE, companion.pixel);
             sameSize = gl.drawingBufferWidth === bare.gl.drawingBufferWidth && gl.drawingBufferHeight === bare.gl.drawingBufferHeight;
         }
         const end = performance.now();

@@ -51,10 +51,9 @@ export function setOverlayMode(mode: OverlayMode): boolean {
     const figure = w.benchKnob!.figure;
     const canvas = figure.querySelector('canvas');
     // The overlay is the widget's part with a canvas of its own and a draw method, `shown` what it
-    // last drew and `cameraShown` the camera its layer holds (the look-at camera's outside view;
-    // private fields in TypeScript).
+    // last drew (a private field in TypeScript). The look-at camera's outside view paints in full whenever it is drawn.
     const widget = window.signedDistance.widgets.get(figure) as unknown as Record<string, unknown>;
-    const overlay = Object.values(widget).find((part): part is { canvas: HTMLCanvasElement; draw: (...args: unknown[]) => void; shown?: unknown; cameraShown?: unknown } => {
+    const overlay = Object.values(widget).find((part): part is { canvas: HTMLCanvasElement; draw: (...args: unknown[]) => void; shown?: unknown } => {
         const candidate = part as { canvas?: unknown; draw?: unknown } | null;
         return typeof candidate === 'object' && candidate !== null && candidate.canvas instanceof HTMLCanvasElement && candidate.canvas !== canvas && typeof candidate.draw === 'function';
     });
@@ -63,7 +62,6 @@ export function setOverlayMode(mode: OverlayMode): boolean {
     const draw = w.benchOverlayDraw;
     overlay.draw = mode === 'as-drawn' ? draw : mode === 'left-out' ? () => undefined : (...args: unknown[]) => {
         if ('shown' in overlay) overlay.shown = [];
-        if ('cameraShown' in overlay) overlay.cameraShown = [];
         draw.apply(overlay, args);
     };
     return true;

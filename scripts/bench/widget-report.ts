@@ -21,7 +21,7 @@ function selfRange(widgets: WidgetRow[]): string {
     return `${fixed(Math.min(...medians))}–${fixed(Math.max(...medians))}× (single runs ${fixed(Math.min(...runs))}–${fixed(Math.max(...runs))}×)`;
 }
 
-/** The target row: every widget's frame after an input within 1.10× of its shader alone; a broken baseline is no result. */
+/** The target row: every widget's frame after an input within 1.10× of its shaders alone; a broken baseline is no result. */
 export function widgetTarget(widgets: WidgetRow[]): string[] {
     const slow = over(widgets);
     const bad = broken(widgets);
@@ -30,7 +30,7 @@ export function widgetTarget(widgets: WidgetRow[]): string[] {
             + `${bad.length > 0 ? `; broken baseline (below ${BROKEN_BASELINE_RATIO}×, or frames at another size than the bare canvas): ${bad.map((w) => w.widget).join(', ')}` : ''} (${widgets.length} widgets)`
             + `; the noise alone: the bare frame against itself read ${selfRange(widgets)}`;
     const verdict = widgets.length === 0 || bad.length > 0 ? '**not measured** (broken baseline)' : slow.length === 0 ? 'met' : '**missed**';
-    return ['every widget\'s frame after an input within 1.10× of its shader alone', measured, verdict];
+    return ['every widget\'s frame after an input within 1.10× of its shaders alone', measured, verdict];
 }
 
 function overlayLines(widgets: WidgetRow[]): string {
@@ -40,8 +40,8 @@ function overlayLines(widgets: WidgetRow[]): string {
         return [`- **${w.widget}**: input frame ${fixed(drawn.inputMs)} ms as drawn, ${fixed(out.inputMs)} ms left out, ${fixed(every.inputMs)} ms redrawn every frame; `
             + `the bare frame after it ${fixed(drawn.afterMs)}, ${fixed(out.afterMs)} and ${fixed(every.afterMs)} ms.`];
     });
-    return lines.length === 0 ? '' : `\n\nA widget with a 2D overlay (its own canvas over or beside the picture) timed three ways, interleaved, ${RUNS * ROUNDS_PER_RUN} frames of each: `
-        + `as the widget draws it (the stepper's only when what it shows changed), left out, and redrawn in every frame as a drag redraws it. A 2D canvas `
+    return lines.length === 0 ? '' : `\n\nA widget with an overlay or a second picture (a canvas of its own over or beside the picture) timed three ways, interleaved, ${RUNS * ROUNDS_PER_RUN} frames of each: `
+        + `as the widget draws it (the stepper's only when what it shows changed; the outside view in full in every frame), left out, and redrawn in every frame as a drag redraws it. A 2D canvas `
         + `drawn in a frame is rastered and composited after it, so its cost shows in the frame after:\n\n${lines.join('\n')}`;
 }
 
@@ -49,7 +49,8 @@ export function widgetSection(widgets: WidgetRow[]): string {
     if (widgets.length === 0) return 'No widgets were found.';
     const notes = (w: WidgetRow) => [w.undrawn > 0 ? `**${w.undrawn} frames drew nothing**` : '',
         w.queuedUnseen > 0 ? `**${w.queuedUnseen} input frames began before the work their handler queued could be timed**` : '', w.resized > 0 ? `**${w.resized} frames at another size than the bare canvas**` : '',
-        w.alsoDrawn.length > 0 ? `its input frames also draw ${w.alsoDrawn.join(', ')}, linked to it` : ''].filter(Boolean);
+        w.alsoDrawn.length > 0 ? `its input frames also draw ${w.alsoDrawn.join(', ')}, linked to it` : '',
+        w.companions.length > 0 ? `its bare frames also repaint its ${w.companions.join(', ')}, a program of its own` : ''].filter(Boolean);
     const rows = widgets.map((w) => [w.page, w.widget, `${w.width} × ${w.height}${w.governedScale === null ? '' : ` (governed, scale ${fixed(w.governedScale)})`}`,
         notes(w).length > 0 ? `${w.knob} (${notes(w).join(', ')})` : w.knob,
         fixed(w.inputMs), fixed(w.forcedMs), fixed(w.bareMs), w.linkedBareMs === null ? '—' : fixed(w.linkedBareMs), fixed(w.afterInputMs), fixed(w.afterForcedMs), ratioCell(w.ratio), `${fixed(w.inputPaintedMs)} / ${fixed(w.barePaintedMs)}: ${ratioCell(w.paintedRatio)}`, ratioCell(w.forcedRatio), spreadCell(w.selfRatio),
@@ -81,6 +82,11 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   frames first find such linked figures; each gets a bare canvas of its own, over its canvas, replaying its program, and
   the **linked bare** frame draws every bare canvas and reads each back. Such a row's ratio is its input frame over the
   linked bare frame: the work the input asks for, drawn bare. **bare ms** stays its own shader alone.
+- A widget that draws a second picture with a WebGL2 program of its own (the look-at camera's outside view,
+  \`widgets/parts/gl-shapes.ts\`) has that program in its baseline too: every bare frame also repaints that picture with
+  the shapes it last drew (its draw calls, without the JavaScript that makes the shapes: that is the widget's own cost), and
+  every frame, the widget's and the bare, reads both pictures back. Its **bare ms** counts both programs; the lines under the
+  table give that picture's share of the input frame (left out, its input frame is the picture's program alone).
 - A **forced** frame is the widget's frame with no input (\`invalidate()\`): no handler, no readout changes, the same draw.
 - A **bare** frame is a draw of the replayed program and the same readback. **after input** is a bare frame timed in the
   frame after an input frame: what the readouts' and overlays' paint and raster, done after the input frame, and the

@@ -2,7 +2,8 @@
 // reader gets it (after a real input on a knob, overlays and readouts included), the same widget's
 // frame forced with no input, and a bare canvas in the same page replaying its program, uniforms
 // and buffer size (scripts/bench/in-page.ts), with one more for each linked figure the input also
-// redraws, interleaved over repeated runs; a governed widget held
+// redraws and a repaint of any second picture the widget draws with a program of its own,
+// interleaved over repeated runs; a governed widget held
 // at the scale its governor settles at while the knob moves (scripts/bench/pin-governor.ts); what an input's paint
 // leaves to the next frame; the suspects of a slow frame and a 2D overlay's share, timed alone; its
 // compile-and-link time, composed source lines and, where its RAW_OUTPUT writes (t, steps, status), exhausted rays.
@@ -10,7 +11,7 @@ import type { Browser, Locator, Page } from 'playwright-core';
 import { openPage } from '../../tests/helpers/browser.ts';
 import fullscreenVertex from '../../shaders/common/fullscreen.vert';
 import { composeShader } from '../../lib/glsl/compose.ts';
-import { type BareRequest, type FrameKind, type FrameSample, type UniformSnapshot, installBare, installKnob, noteTextureUploads, timedFrame } from './in-page.ts';
+import { type BareRequest, type FrameKind, type FrameSample, type UniformSnapshot, installBare, installCompanions, installKnob, noteTextureUploads, timedFrame } from './in-page.ts';
 import { pinGovernor } from './pin-governor.ts';
 import { type OverlayMode, setOverlayMode, timeSuspects } from './suspects.ts';
 import { allocatedBytes } from './allocations.ts';
@@ -56,6 +57,8 @@ export type WidgetRow = {
     undrawn: number; resized: number;
     /** Other figures that drew in at least half the input frames: linked to this one, they redraw with its knob, and their programs are replayed in the linked bare frame. */
     alsoDrawn: string[];
+    /** The widget's second pictures with programs of their own (their canvases' classes), repainted in every bare frame and read back in every frame. */
+    companions: string[];
     overlay: OverlayShare | null;
     compileMs: number; sourceLines: number;
     /** Share of out-of-steps rays in the RAW_OUTPUT readback, or null when the widget has none. */
@@ -205,6 +208,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
             const figure = figures.nth(i);
             if (!(await bringOnScreen(page, figure))) continue;
             const knob = await figure.evaluate(installKnob as (node: Element) => string);
+            const companions = await figure.evaluate(installCompanions as (node: Element) => string[]);
             const governedScale = await page.evaluate(pinGovernor, SETTLE_FRAMES);
             const widget = await prepareWidget(figure);
             const bareOf = (prepared: Prepared, linked: boolean): BareRequest => ({ vertex, fragment: prepared.fragment, uniforms: prepared.uniforms, width: prepared.width, height: prepared.height, rect: prepared.rect, linked, figure: prepared.index });
@@ -229,11 +233,11 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
                 queuedMs: median(all.input.map((s) => s.queuedMs ?? 0)), queuedUnseen: all.input.filter((s) => s.queuedMs === null).length,
                 readoutLayoutMs: median(suspects.readoutLayoutMs), cleanReadMs: median(suspects.cleanReadMs), lookupMs: median(suspects.lookupMs),
                 bytesPerFrame, undrawn: [...all.input, ...all.forced].filter((s) => !s.drew).length,
-                resized: [...all.input, ...all.forced].filter((s) => !s.sameSize).length, alsoDrawn: drawnInHalf(all.input), overlay,
+                resized: [...all.input, ...all.forced].filter((s) => !s.sameSize).length, alsoDrawn: drawnInHalf(all.input), companions, overlay,
                 compileMs, sourceLines: widget.fragment.split('\n').length - 1, exhaustedShare: widget.exhaustedShare,
             };
             rows.push(row);
-            log(`  ${path} ${row.widget}: input ${row.inputMs.toFixed(2)} ms, forced ${row.forcedMs.toFixed(2)} ms, bare ${row.bareMs.toFixed(2)} ms${row.linkedBareMs === null ? '' : `, with ${linked.join(', ')} ${row.linkedBareMs.toFixed(2)} ms`}: ${row.ratio.median.toFixed(2)}× (${row.ratio.low.toFixed(2)}–${row.ratio.high.toFixed(2)}), through paint ${row.paintedRatio.median.toFixed(2)}×, forced ${row.forcedRatio.median.toFixed(2)}×, bare against itself ${row.selfRatio.median.toFixed(2)}×`);
+            log(`  ${path} ${row.widget}: input ${row.inputMs.toFixed(2)} ms, forced ${row.forcedMs.toFixed(2)} ms, bare ${row.bareMs.toFixed(2)} ms${companions.length > 0 ? ` (with ${companions.join(', ')})` : ''}${row.linkedBareMs === null ? '' : `, with ${linked.join(', ')} ${row.linkedBareMs.toFixed(2)} ms`}: ${row.ratio.median.toFixed(2)}× (${row.ratio.low.toFixed(2)}–${row.ratio.high.toFixed(2)}), through paint ${row.paintedRatio.median.toFixed(2)}×, forced ${row.forcedRatio.median.toFixed(2)}×, bare against itself ${row.selfRatio.median.toFixed(2)}×`);
         }
         await page.close();
     }

@@ -110,16 +110,25 @@ describeWithSite('reader input on llvmpipe', 'llvmpipe', (session) => {
             for (const [index, name] of widgetsOn(path).entries()) {
                 const figure = page.locator('figure[data-widget]').nth(index);
                 await figure.scrollIntoViewIfNeeded();
-                const picture = figure.locator('canvas.stage-canvas');
                 await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
-                const seen = PNG.sync.read(await picture.screenshot({ animations: 'disabled' }));
+                // The picture and any canvas beside it (the look-at camera's outside view), in CSS pixels of the viewport.
+                const frame = await figure.locator('.stage canvas').evaluateAll((canvases: HTMLCanvasElement[]) => {
+                    const boxes = canvases.filter((c) => c.clientWidth > 0 && c.checkVisibility()).map((c) => c.getBoundingClientRect());
+                    const [x, y] = [Math.min(...boxes.map((b) => b.left)), Math.min(...boxes.map((b) => b.top))];
+                    return { x, y, width: Math.max(...boxes.map((b) => b.right)) - x, height: Math.max(...boxes.map((b) => b.bottom)) - y };
+                });
+                const seen = PNG.sync.read(await page.screenshot({ clip: frame, animations: 'disabled' }));
                 const [download] = await Promise.all([page.waitForEvent('download'), figure.getByRole('button', { name: 'Save PNG' }).click()]);
                 assert.equal(download.suggestedFilename(), `${name}.png`);
                 const png = PNG.sync.read(readFileSync((await download.path())!));
-                // A saved picture is a still at full resolution: the canvas's CSS size × devicePixelRatio.
-                const full = await picture.evaluate((c: HTMLCanvasElement) => [Math.max(1, Math.round(c.clientWidth * devicePixelRatio)), Math.max(1, Math.round(c.clientHeight * devicePixelRatio))]);
+                // A saved picture is a still at full resolution, the canvas's CSS size × devicePixelRatio, spanning the frame.
+                const full = await figure.locator('canvas.stage-canvas').evaluate((c: HTMLCanvasElement, { width, height }) => {
+                    const box = c.getBoundingClientRect();
+                    const [x, y] = [Math.round(c.clientWidth * devicePixelRatio) / box.width, Math.round(c.clientHeight * devicePixelRatio) / box.height];
+                    return [Math.max(1, Math.round(width * x)), Math.max(1, Math.round(height * y))];
+                }, frame);
                 assert.deepEqual([png.width, png.height], full);
-                // It shows what the screen shows over the canvas: the picture and every layer on it.
+                // It shows what the screen shows there: the picture and every layer on it or beside it.
                 const differing = differingShare(png, seen);
                 assert.ok(differing < MOST_DIFFERING, `${name}: ${(100 * differing).toFixed(1)}% of the saved picture differs from the screen`);
             }

@@ -22,17 +22,22 @@ const PAGE = 'levels/4-light.html';
 const DEFAULTS = { azimuth: 35, elevation: 20, focal: 1.8, pickX: 0, pickY: -0.2 };
 const canvas = (page: Page) => page.locator(`[data-widget="${WIDGET}"] canvas.stage-canvas`);
 
+/** What the widget answers for its outside view's pixels as last painted (RGBA, rows top-down). */
+type OutsideView = { outside: { pixels(): { width: number; height: number; data: Uint8ClampedArray } } };
+
 /** The outside view's pixels as a 32-bit FNV-1a digest, so that a page sends a number, not half a million. */
-function outsideDigest(view: HTMLCanvasElement): number {
+function outsideDigest(figure: HTMLElement): number {
     let hash = 0x811c9dc5;
-    for (const byte of view.getContext('2d')!.getImageData(0, 0, view.width, view.height).data) hash = Math.imul(hash ^ byte, 0x01000193);
+    for (const byte of (window.signedDistance.widgets.get(figure) as unknown as OutsideView).outside.pixels().data) hash = Math.imul(hash ^ byte, 0x01000193);
     return hash >>> 0;
 }
+
+const outsideFigure = (page: Page) => page.locator(`figure[data-widget="${WIDGET}"]`);
 
 /** The outside view's digest after the next two frames. */
 async function outsidePixels(page: Page): Promise<number> {
     await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
-    return page.locator(`[data-widget="${WIDGET}"] canvas.outside-view`).evaluate(outsideDigest);
+    return outsideFigure(page).evaluate(outsideDigest);
 }
 
 /** Whether the camera's frame governor counts it as moving (from a move until the rest that follows). */
@@ -136,10 +141,11 @@ forEachBackend('look-at camera', PAGE, (session) => {
         assert.equal(path.march.status, 'hit');
         await session.page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
         const landing = project(rayEnd(path))!.at;
-        const colour = await session.page.locator(`[data-widget="${WIDGET}"] canvas.outside-view`).evaluate((view: HTMLCanvasElement, at) => {
-            const unit = Math.min(view.width, view.height) / 2;
-            const [x, y] = [Math.round(view.width / 2 + at[0] * unit), Math.round(view.height / 2 - at[1] * unit)];
-            return Array.from(view.getContext('2d')!.getImageData(x, y, 1, 1).data);
+        const colour = await outsideFigure(session.page).evaluate((figure: HTMLElement, at) => {
+            const { width, height, data } = (window.signedDistance.widgets.get(figure) as unknown as OutsideView).outside.pixels();
+            const unit = Math.min(width, height) / 2;
+            const [x, y] = [Math.round(width / 2 + at[0] * unit), Math.round(height / 2 - at[1] * unit)];
+            return Array.from(data.subarray((y * width + x) * 4, (y * width + x) * 4 + 4));
         }, landing);
         assert.ok(colour[1] > 200 && colour[0] < 180, `the highlighted ray's landing point is ${colour}`);
         // The pointer leaves the picture, so that scrolling to the outside view does not hover a new pixel.
@@ -183,7 +189,7 @@ forEachBackend('look-at camera', PAGE, (session) => {
             figure.querySelector('canvas.stage-canvas')!.dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowLeft', bubbles: true }));
             await new Promise((resolve) => requestAnimationFrame(resolve));
         }, WIDGET);
-        const movingDigest = await session.page.locator(`[data-widget="${WIDGET}"] canvas.outside-view`).evaluate(outsideDigest);
+        const movingDigest = await outsideFigure(session.page).evaluate(outsideDigest);
         assert.ok(await governorMoving(session.page), 'the view after the key was drawn while the camera moved');
         const turned = await widgetState(session.page, WIDGET);
         assert.equal(turned.azimuth, DEFAULTS.azimuth + 5);
@@ -198,6 +204,32 @@ forEachBackend('look-at camera', PAGE, (session) => {
         const opened = await outsidePixels(linked);
         await linked.close();
         assert.equal(rested, opened, 'the view at rest against the one a link to the same camera opens with');
+    });
+
+    test('the outside view is drawn by a program of its own, listed in the code panel, and repaints the same after its context is lost', async () => {
+        await setWidgetState(session.page, WIDGET, DEFAULTS);
+        await canvas(session.page).scrollIntoViewIfNeeded();
+        const before = await outsidePixels(session.page);
+        const view = session.page.locator(`[data-widget="${WIDGET}"] canvas.outside-view`);
+        await view.evaluate(async (node: HTMLCanvasElement) => {
+            const lose = node.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+            const lost = new Promise((resolve) => node.addEventListener('webglcontextlost', resolve, { once: true }));
+            lose.loseContext();
+            await lost;
+            await new Promise((resolve) => setTimeout(resolve, 0)); // the loss may be undone once its dispatch returned
+            const restored = new Promise((resolve) => node.addEventListener('webglcontextrestored', resolve, { once: true }));
+            lose.restoreContext();
+            await restored;
+        });
+        assert.equal(await outsidePixels(session.page), before, 'the view after its context came back');
+        const panel = session.page.locator(`[data-widget="${WIDGET}"] details.code-panel`);
+        await panel.locator('summary').click();
+        // A file its includes split comes in more than one block.
+        for (const file of ['draw/shapes.vert', 'draw/shapes.frag', 'sdf/sdCircle.glsl', 'sdf/sdSegment.glsl']) {
+            await panel.locator('.code-file-name', { hasText: `outside view: shaders/${file}` }).first().waitFor({ timeout: 5000 });
+        }
+        assert.match(await panel.locator('summary').textContent() ?? '', /outside view: 4 files/);
+        await panel.locator('summary').click();
     });
 
     test('a permalink restores the orbit, the focal length and the highlighted pixel, and its outside view is, pixel for pixel, the one a reader reached them by; nothing went to the console', async () => {

@@ -16,7 +16,7 @@ const read = (path: string) => (existsSync(join(SHADERS, path)) ? readFileSync(j
 const entries = [
     ...readdirSync(join(SHADERS, 'scenes')).map((f) => `scenes/${f}`),
     ...readdirSync(join(SHADERS, 'tests')).map((f) => `tests/${f}`),
-    ...readdirSync(join(SHADERS, 'common')).filter((f) => /\.(frag|vert)$/.test(f)).map((f) => `common/${f}`),
+    ...['common', 'draw'].flatMap((dir) => readdirSync(join(SHADERS, dir)).filter((f) => /\.(frag|vert)$/.test(f)).map((f) => `${dir}/${f}`)),
 ];
 const knobs = marchDefines({ maxSteps: 64, epsilon: 1e-3, far: 20 });
 

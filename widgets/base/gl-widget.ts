@@ -111,6 +111,11 @@ export abstract class GLWidget<S extends Schema> {
     /** Draws the frame; the viewport is already set to the target. */
     protected abstract draw(gl: WebGL2RenderingContext, program: Program, target: Target): void;
 
+    /** Lists a second program the widget runs (its vertex and fragment stages) in its code panel, after its picture's. */
+    protected showProgramInPanel(name: string, stages: readonly LinkedShader[]): void {
+        this.codePanel.addProgram(name, stages);
+    }
+
     /** The drawing buffer's size relative to CSS size × devicePixelRatio; a costly scene draws fewer pixels and CSS scales them up. */
     protected resolutionScale(): number { return this.governor?.frameScale() ?? 1; }
 

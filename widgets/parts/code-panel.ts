@@ -1,6 +1,7 @@
 // The code panel: one click shows the composed fragment shader a widget runs, file by file with
 // headers and each file's own line numbers, the knob defines as currently set, and a copy button
-// that copies the exact source string handed to the driver.
+// that copies the exact source string handed to the driver. A widget that draws with a second
+// program (the look-at camera's outside view) lists its stages after, file by file as well.
 import type { Defines } from '../../lib/glsl/compose.ts';
 import { defineLines } from '../../lib/glsl/compose.ts';
 import { type LinkedShader, shaderPath } from '../../lib/glsl/link.ts';
@@ -12,6 +13,7 @@ export class CodePanel {
     private readonly copyButton = element('button', 'code-copy', 'Copy source');
     private readonly summaryNote = element('span', 'code-summary-note');
     private shown: { scene: LinkedShader; defines: Defines; source: string } | null = null;
+    private readonly others: { name: string; stages: readonly LinkedShader[] }[] = [];
 
     constructor(private readonly details: HTMLDetailsElement) {
         const summary = element('summary', '', 'Shader source');
@@ -30,8 +32,15 @@ export class CodePanel {
     show(scene: LinkedShader, defines: Defines, source: string): void {
         this.shown = { scene, defines, source };
         const lines = source.split('\n').length - 1;
-        this.summaryNote.textContent = ` — ${scene.files.length} files, ${lines} lines as compiled`;
+        const others = this.others.map(({ name, stages }) => `; ${name}: ${stages.map((stage) => stage.files.length).reduce((a, b) => a + b)} files`).join('');
+        this.summaryNote.textContent = ` — ${scene.files.length} files, ${lines} lines as compiled${others}`;
         this.render();
+    }
+
+    /** Lists a second program the widget runs, its stages (vertex, fragment) in order, after the main one. */
+    addProgram(name: string, stages: readonly LinkedShader[]): void {
+        this.others.push({ name, stages });
+        if (this.shown) this.show(this.shown.scene, this.shown.defines, this.shown.source);
     }
 
     private render(): void {
@@ -42,6 +51,16 @@ export class CodePanel {
         ];
         for (const segment of scene.segments) {
             blocks.push(this.block(shaderPath(segment.path), segment.lines, segment.firstLine));
+        }
+        for (const { name, stages } of this.others) {
+            for (const stage of stages) {
+                // The entry's first line is its #version, which the linker keeps apart from its segments.
+                stage.segments.forEach((segment, i) => {
+                    const withVersion = i === 0 && segment.path === stage.entry && segment.firstLine === 2;
+                    const lines = withVersion ? [stage.version, ...segment.lines] : segment.lines;
+                    blocks.push(this.block(`${name}: ${shaderPath(segment.path)}`, lines, withVersion ? 1 : segment.firstLine));
+                });
+            }
         }
         this.body.replaceChildren(...blocks);
     }

@@ -1,29 +1,45 @@
 // What Save PNG writes and print shows: the stage as the reader sees it, flattened onto one canvas
-// at the picture's own resolution. Over the picture go the other visible canvases (a ray overlay,
-// an outside view), the SVG marks (the renderer's probe ring) and the text labels (p and q, a
-// glyph's texture names), each where and as the page's styles put it.
+// at the picture's own resolution. It spans the picture and any canvas beside it (the look-at
+// camera's outside view); over them go the other visible canvases (a ray overlay), the SVG marks
+// (the renderer's probe ring) and the text labels (p and q, a glyph's texture names), each where
+// and as the page's styles put it.
 
-/** One canvas of `picture`'s drawing-buffer size with every visible layer of `stage` over it. */
+/** One canvas, at `picture`'s drawing-buffer resolution, of every visible layer of `stage`. */
 export function stagePicture(stage: HTMLElement, picture: HTMLCanvasElement): HTMLCanvasElement {
     const out = document.createElement('canvas');
-    out.width = picture.width;
-    out.height = picture.height;
     out.setAttribute('aria-label', picture.getAttribute('aria-label') ?? '');
     const context = out.getContext('2d');
-    if (!context) return picture;
-    const frame = picture.getBoundingClientRect();
-    context.drawImage(picture, 0, 0);
-    if (frame.width === 0 || frame.height === 0) return out;
+    const box = picture.getBoundingClientRect();
+    const layers = visibleLayers(stage, picture);
+    if (!context || box.width === 0 || box.height === 0) {
+        [out.width, out.height] = [picture.width, picture.height];
+        context?.drawImage(picture, 0, 0);
+        return context ? out : picture;
+    }
+    const frame = unionBox([box, ...layers.filter((layer) => layer instanceof HTMLCanvasElement).map((layer) => layer.getBoundingClientRect())]);
     // From the page's CSS pixels to the out canvas's pixels.
-    const sx = picture.width / frame.width;
-    const sy = picture.height / frame.height;
+    const sx = picture.width / box.width;
+    const sy = picture.height / box.height;
+    out.width = Math.round(frame.width * sx);
+    out.height = Math.round(frame.height * sy);
+    // Between canvases side by side, the stage's own background shows.
+    context.fillStyle = getComputedStyle(stage).backgroundColor;
+    context.fillRect(0, 0, out.width, out.height);
+    context.drawImage(picture, Math.round((box.left - frame.left) * sx), Math.round((box.top - frame.top) * sy));
     context.setTransform(sx, 0, 0, sy, -frame.left * sx, -frame.top * sy);
-    for (const layer of visibleLayers(stage, picture)) {
+    for (const layer of layers) {
         if (layer instanceof HTMLCanvasElement) drawCanvas(context, layer);
         else if (layer instanceof SVGCircleElement) drawCircle(context, layer);
         else if (layer instanceof HTMLElement) drawLabel(context, layer);
     }
     return out;
+}
+
+/** The smallest box that holds all of `boxes`. */
+function unionBox(boxes: DOMRect[]): DOMRect {
+    const [left, top] = [Math.min(...boxes.map((b) => b.left)), Math.min(...boxes.map((b) => b.top))];
+    const [right, bottom] = [Math.max(...boxes.map((b) => b.right)), Math.max(...boxes.map((b) => b.bottom))];
+    return new DOMRect(left, top, right - left, bottom - top);
 }
 
 function visibleLayers(stage: HTMLElement, picture: HTMLCanvasElement): Element[] {

@@ -1,0 +1,152 @@
+// A list of 2D shapes (widgets/parts/shapes.ts) drawn by the GPU into a canvas of its own, through
+// its own WebGL2 context in the page's budget: a quad per shape, its coverage from the shape's signed
+// distance (shaders/draw/shapes.frag). The quads are six vertices each, not instances: llvmpipe
+// draws instances one small batch at a time, and the outside view's 320 moving shapes took it 4.0 ms
+// instanced against 2.7 ms so (at 424 × 318, before the backdrop was kept in a texture).
+import { composeShader } from '../../lib/glsl/compose.ts';
+import type { LinkedShader } from '../../lib/glsl/link.ts';
+import { type Program, createProgram, setUniforms } from '../../lib/gl/program.ts';
+import { ContextLife } from '../base/context-life.ts';
+import type { Ink, Shape } from './shapes.ts';
+import shapesVertex from '../../shaders/draw/shapes.vert';
+import shapesFragment from '../../shaders/draw/shapes.frag';
+
+/** The program's two stages, for a code panel. */
+export const SHAPE_SHADERS: readonly LinkedShader[] = [shapesVertex, shapesFragment];
+
+const KIND = { disc: 0, circle: 1, line: 2 } as const;
+const FLOATS_PER_VERTEX = 10; // geometry 4, kind and width 2, ink 4
+const VERTICES_PER_SHAPE = 6;
+const FLOATS_PER_SHAPE = FLOATS_PER_VERTEX * VERTICES_PER_SHAPE;
+
+type Resources = { program: Program; vertexArray: WebGLVertexArrayObject; buffer: WebGLBuffer; backdrop: WebGLFramebuffer; backdropTexture: WebGLTexture };
+
+/** Shapes that stay while the others move (a scene's fixed lines), known by a key that changes when they do; made only then. */
+export type Backdrop = { key: string; shapes: () => readonly Shape[] };
+
+export class GLShapes {
+    private readonly life: ContextLife;
+    private resources: Resources | null = null;
+    private data = new Float32Array(0);
+    private backdropKey: string | null = null;
+    private filled: readonly Shape[] | null = null; // the list `data` holds
+
+    /** `redraw` is asked for whenever the context is new, restored or resized; `missing` when there is no WebGL2. */
+    constructor(figure: HTMLElement, canvas: HTMLCanvasElement, events: { redraw(): void; missing(): void }) {
+        this.life = new ContextLife(figure, () => canvas, {
+            setup: () => this.forget(), // built at the next paint, where a failed compile is shown
+            lost: () => this.forget(),
+            redraw: events.redraw,
+            shown: () => {}, // a context given back and taken again is restored, and asks for its redraw then
+            missing: events.missing,
+        });
+    }
+
+    /**
+     * Draws the backdrop over the background, then the shapes over it, at the canvas's drawing-buffer
+     * size; false while there is no context to draw with. The backdrop is drawn into a texture of its
+     * own when its key or the size changes, and copied from there: its long lines cost llvmpipe more
+     * than the copy.
+     */
+    paint(backdrop: Backdrop, shapes: readonly Shape[], background: Ink): boolean {
+        this.life.ensure(); // a still for print may be asked of a figure never scrolled near
+        const gl = this.life.live;
+        if (!gl) return false;
+        const resources = (this.resources ??= this.create(gl));
+        const [width, height] = [gl.drawingBufferWidth, gl.drawingBufferHeight];
+        const key = `${backdrop.key} ${width} × ${height}`;
+        if (key !== this.backdropKey) {
+            this.backdropKey = key;
+            gl.bindTexture(gl.TEXTURE_2D, resources.backdropTexture);
+            gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, width, height, 0, gl.RGBA, gl.UNSIGNED_BYTE, null);
+            gl.bindFramebuffer(gl.FRAMEBUFFER, resources.backdrop);
+            this.draw(gl, resources, backdrop.shapes(), background);
+            gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+        }
+        gl.bindFramebuffer(gl.READ_FRAMEBUFFER, resources.backdrop);
+        gl.blitFramebuffer(0, 0, width, height, 0, 0, width, height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+        gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+        this.draw(gl, resources, shapes, null);
+        return true;
+    }
+
+    /** The drawing buffer's pixels, RGBA rows top-down; read in the task that painted them, before the page shows and clears them. */
+    pixels(): Uint8ClampedArray | null {
+        const gl = this.life.live;
+        if (!gl) return null;
+        const [width, height] = [gl.drawingBufferWidth, gl.drawingBufferHeight];
+        const bottomUp = new Uint8Array(width * height * 4);
+        gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, bottomUp);
+        const rows = new Uint8ClampedArray(bottomUp.length);
+        for (let y = 0; y < height; y++) rows.set(bottomUp.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);
+        return rows;
+    }
+
+    /** Draws the shapes into the bound framebuffer, cleared to `background` first unless it is null. */
+    private draw(gl: WebGL2RenderingContext, { program, vertexArray, buffer }: Resources, shapes: readonly Shape[], background: Ink | null): void {
+        gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+        if (background) {
+            gl.clearColor(background[0] / 255, background[1] / 255, background[2] / 255, 1);
+            gl.clear(gl.COLOR_BUFFER_BIT);
+        }
+        if (shapes !== this.filled) this.fill(shapes);
+        gl.useProgram(program.id);
+        setUniforms(gl, program, { u_resolution: [gl.drawingBufferWidth, gl.drawingBufferHeight] });
+        gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+        gl.bufferData(gl.ARRAY_BUFFER, this.data.subarray(0, shapes.length * FLOATS_PER_SHAPE), gl.STREAM_DRAW);
+        gl.bindVertexArray(vertexArray);
+        gl.drawArrays(gl.TRIANGLES, 0, shapes.length * VERTICES_PER_SHAPE);
+        gl.bindVertexArray(null);
+    }
+
+    private forget(): void {
+        this.resources = null;
+        this.backdropKey = null;
+    }
+
+    private create(gl: WebGL2RenderingContext): Resources {
+        const program = createProgram(gl, composeShader(shapesVertex), composeShader(shapesFragment));
+        const vertexArray = gl.createVertexArray();
+        const buffer = gl.createBuffer();
+        gl.bindVertexArray(vertexArray);
+        gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+        for (const [location, size, offset] of [[0, 4, 0], [1, 2, 4], [2, 4, 6]]) {
+            gl.enableVertexAttribArray(location);
+            gl.vertexAttribPointer(location, size, gl.FLOAT, false, FLOATS_PER_VERTEX * 4, offset * 4);
+        }
+        gl.bindVertexArray(null);
+        gl.enable(gl.BLEND);
+        // Non-premultiplied colour over an opaque background, which stays opaque.
+        gl.blendFuncSeparate(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA, gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+        const backdropTexture = gl.createTexture();
+        gl.bindTexture(gl.TEXTURE_2D, backdropTexture);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+        gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, 1, 1, 0, gl.RGBA, gl.UNSIGNED_BYTE, null);
+        const backdrop = gl.createFramebuffer();
+        gl.bindFramebuffer(gl.FRAMEBUFFER, backdrop);
+        gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, backdropTexture, 0);
+        gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+        return { program, vertexArray, buffer, backdrop, backdropTexture };
+    }
+
+    /** Writes each shape into its six vertices, in an array grown as needed and kept from frame to frame. */
+    private fill(shapes: readonly Shape[]): void {
+        this.filled = shapes;
+        if (this.data.length < shapes.length * FLOATS_PER_SHAPE) this.data = new Float32Array(shapes.length * FLOATS_PER_SHAPE * 2);
+        const d = this.data;
+        let o = 0;
+        for (const shape of shapes) {
+            const line = shape.kind === 'line';
+            const [x0, y0] = line ? shape.a : shape.centre;
+            const [x1, y1] = line ? shape.b : [shape.r, 0];
+            const kind = KIND[shape.kind];
+            const [r, g, b, a] = shape.ink;
+            for (let v = 0; v < VERTICES_PER_SHAPE; v++, o += FLOATS_PER_VERTEX) {
+                d[o] = x0; d[o + 1] = y0; d[o + 2] = x1; d[o + 3] = y1;
+                d[o + 4] = kind; d[o + 5] = shape.width;
+                d[o + 6] = r / 255; d[o + 7] = g / 255; d[o + 8] = b / 255; d[o + 9] = a;
+            }
+        }
+    }
+}
