@@ -54,11 +54,14 @@ export class CodePanel {
         }
         for (const { name, stages } of this.others) {
             for (const stage of stages) {
-                // The entry's first line is its #version, which the linker keeps apart from its segments.
+                // The entry's first line is its #version, which the linker keeps apart from its segments:
+                // it heads the entry's first block when that block starts on line 2, else a block of its own.
+                const [first] = stage.segments;
+                const joined = first.path === stage.entry && first.firstLine === 2;
+                if (!joined) blocks.push(this.block(`${name}: ${shaderPath(stage.entry)}`, [stage.version], 1));
                 stage.segments.forEach((segment, i) => {
-                    const withVersion = i === 0 && segment.path === stage.entry && segment.firstLine === 2;
-                    const lines = withVersion ? [stage.version, ...segment.lines] : segment.lines;
-                    blocks.push(this.block(`${name}: ${shaderPath(segment.path)}`, lines, withVersion ? 1 : segment.firstLine));
+                    const lines = joined && i === 0 ? [stage.version, ...segment.lines] : segment.lines;
+                    blocks.push(this.block(`${name}: ${shaderPath(segment.path)}`, lines, joined && i === 0 ? 1 : segment.firstLine));
                 });
             }
         }

@@ -9,13 +9,14 @@ export function stagePicture(stage: HTMLElement, picture: HTMLCanvasElement): HT
     const out = document.createElement('canvas');
     out.setAttribute('aria-label', picture.getAttribute('aria-label') ?? '');
     const context = out.getContext('2d');
+    if (!context) return picture;
     const box = picture.getBoundingClientRect();
-    const layers = visibleLayers(stage, picture);
-    if (!context || box.width === 0 || box.height === 0) {
+    if (box.width === 0 || box.height === 0) {
         [out.width, out.height] = [picture.width, picture.height];
-        context?.drawImage(picture, 0, 0);
-        return context ? out : picture;
+        context.drawImage(picture, 0, 0);
+        return out;
     }
+    const layers = visibleLayers(stage, picture);
     const frame = unionBox([box, ...layers.filter((layer) => layer instanceof HTMLCanvasElement).map((layer) => layer.getBoundingClientRect())]);
     // From the page's CSS pixels to the out canvas's pixels.
     const sx = picture.width / box.width;
