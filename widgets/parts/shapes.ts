@@ -10,7 +10,7 @@ export type Shape =
     | { kind: 'disc' | 'circle'; centre: Vec2; r: number; width: number; ink: Ink }
     | { kind: 'line'; a: Vec2; b: Vec2; width: number; ink: Ink };
 
-export const cssColor = ([r, g, b, a]: Ink): string => `rgba(${r}, ${g}, ${b}, ${a})`;
+const cssColor = ([r, g, b, a]: Ink): string => `rgba(${r}, ${g}, ${b}, ${a})`;
 
 /** Paints the shapes on a 2D canvas; a run of shapes of one kind, width and ink is one path, inked once. */
 export function paintShapes(c: CanvasRenderingContext2D, shapes: readonly Shape[], background: Ink): void {
