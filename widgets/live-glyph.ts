@@ -67,7 +67,7 @@ export default class LiveGlyph extends FullscreenWidget<typeof LIVE_GLYPH_SCHEMA
     }
 
     protected override stateChanged(): void {
-        const { zoom, effect, size, letter } = this.state;
+        const { size, letter } = this.state;
         if (letter !== this.glyphLetter) {
             this.glyphLetter = letter;
             this.glyph = glyphSource(rasterizeLetter(letter, LIVE_GLYPH.maskResolution));
@@ -76,6 +76,11 @@ export default class LiveGlyph extends FullscreenWidget<typeof LIVE_GLYPH_SCHEMA
             this.texture = buildGlyphTexture(this.glyph, Number(size));
             this.textureGlyph = this.glyph;
         }
+    }
+
+    /** The panels' labels and the readout: after the frame's draw call, while the GPU draws. */
+    protected override showReadouts(): void {
+        const { zoom, effect, size } = this.state;
         showText(this.labels[0], `bitmap ${size} × ${size}`);
         showText(this.labels[1], `distance ${size} × ${size}`);
         const texel = texelPixels(clientSize(this.parts.canvas)[1] || this.parts.canvas.height, zoom, Number(size));

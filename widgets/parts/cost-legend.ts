@@ -9,6 +9,7 @@ export class CostLegend {
     private readonly ticks = element('div', 'cost-legend-ticks');
     private readonly costKey = element('div', 'cost-legend-scale');
     private readonly plainKey = element('p', 'cost-legend-key');
+    private shown = ''; // the view and MAX_STEPS the key shows: new tick nodes every frame cost some 65 µs
 
     /** `counted`: what the colour counts (a march's steps, or a whole renderer's evaluations of map()). */
     constructor(container: HTMLElement, counted = 'steps per pixel') {
@@ -33,6 +34,9 @@ export class CostLegend {
     }
 
     show(stepCost: boolean, maxSteps: number): void {
+        const shown = `${stepCost} ${maxSteps}`;
+        if (shown === this.shown) return;
+        this.shown = shown;
         this.costKey.hidden = !stepCost;
         this.plainKey.hidden = stepCost;
         // Quarters, or under four steps every count: evenly spaced ticks, none repeated.

@@ -70,7 +70,18 @@ export function element<K extends keyof HTMLElementTagNameMap>(tag: K, className
     return node;
 }
 
-/** Writes a readout's text only when it changed: the same text written again still costs the page a style and layout pass. */
-export function showText(node: HTMLElement, text: string): void {
-    if (node.textContent !== text) node.textContent = text;
+/**
+ * Writes a readout's text only when it changed (the same text written again still costs the page a style
+ * and layout pass), into its one text node where it has one: about half the cost of a new node. True when it wrote.
+ */
+export function showText(node: HTMLElement, text: string): boolean {
+    const only = node.firstChild;
+    if (only instanceof Text && only === node.lastChild) {
+        if (only.data === text) return false;
+        only.data = text;
+    } else {
+        if (node.textContent === text) return false;
+        node.textContent = text;
+    }
+    return true;
 }

@@ -2,7 +2,7 @@
 // (`ε = 1.0e-3`) in monospace digits. Every value is clamped to the knob's range, so a knob can
 // never hand a widget something unsafe.
 import { clamp } from '../../lib/state.ts';
-import { element } from './figure.ts';
+import { element, showText } from './figure.ts';
 
 export type SliderSpec = {
     /** What the label shows before the value: a symbol or name, e.g. `ε` or `MAX_STEPS`. */
@@ -44,20 +44,24 @@ export function addSlider(container: HTMLElement, spec: SliderSpec): Slider {
     // that did not move leaves the page's layout alone.
     const showValue = (value: number) => {
         const shown = `${spec.label} = ${spec.format(clamp(value, spec.min, spec.max))}`;
-        if (text.textContent === shown) return;
-        text.textContent = shown;
-        input.setAttribute('aria-valuetext', shown);
+        if (showText(text, shown)) input.setAttribute('aria-valuetext', shown);
     };
+    // The thumb's value as last written or moved by the reader (every move fires an input event): writing
+    // even the same value costs about 50 µs and reading it 10, for each knob after every change.
+    let placed = '';
     const moveTo = (value: number) => {
         const shown = String(toInput(clamp(value, spec.min, spec.max)));
-        if (input.value !== shown) input.value = shown; // writing even the same value costs about 50 µs, reading it 10
+        if (placed === shown) return;
+        input.value = shown;
+        placed = input.value; // as the range's step rounded it
     };
     const set = (value: number) => {
         moveTo(value);
         showValue(value);
     };
     input.addEventListener('input', () => {
-        const value = fromInput(Number(input.value));
+        placed = input.value;
+        const value = fromInput(Number(placed));
         if (!spec.labelledByOwner) showValue(value);
         spec.onInput(value);
     });

@@ -34,10 +34,12 @@ export class ProbeSlice {
         const ratio = window.devicePixelRatio || 1;
         const [width, height] = clientSize(this.canvas);
         const size: Vec2 = [Math.max(1, width), Math.max(1, height)];
-        this.canvas.width = Math.round(size[0] * ratio);
-        this.canvas.height = Math.round(size[1] * ratio);
+        const [pixelsWide, pixelsHigh] = [Math.round(size[0] * ratio), Math.round(size[1] * ratio)];
+        // A canvas given its size again is cleared and its context reset: only a new size is set (the opaque backdrop covers the last picture).
+        if (this.canvas.width !== pixelsWide || this.canvas.height !== pixelsHigh) [this.canvas.width, this.canvas.height] = [pixelsWide, pixelsHigh];
         const context = cpuContext(this.canvas);
         if (!context) return;
+        context.setTransform(1, 0, 0, 1, 0, 0);
         const plane = probePlane(probe);
         const shadow = probe.hit?.shadow ?? null;
         const hitQ = planeCoordinates(plane, along(probe.ro, probe.rd, probe.march.t));
