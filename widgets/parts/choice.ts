@@ -12,19 +12,29 @@ export function addChoice<T extends string>(container: HTMLElement, legend: stri
     const fieldset = element('fieldset', 'knob-choice');
     fieldset.append(element('legend', 'knob-label', legend));
     const name = `choice-${++groups}`;
+    // The option checked as last set or picked by the reader: a widget sets every knob after any change, and each radio's write costs.
+    let checked: T | null = null;
     const inputs = options.map((option) => {
         const label = element('label', 'knob-choice-option');
         const input = element('input');
         input.type = 'radio';
         input.name = name;
         input.value = option.value;
-        input.addEventListener('change', () => input.checked && onChange(option.value));
+        input.addEventListener('change', () => {
+            if (!input.checked) return;
+            checked = option.value;
+            onChange(option.value);
+        });
         label.append(input, element('span', '', option.label));
         fieldset.append(label);
         return input;
     });
     container.append(fieldset);
-    const set = (next: T) => inputs.forEach((input) => (input.checked = input.value === next));
+    const set = (next: T) => {
+        if (next === checked) return;
+        checked = next;
+        for (const input of inputs) input.checked = input.value === next;
+    };
     set(value);
     return { set };
 }
