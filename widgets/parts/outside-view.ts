@@ -96,8 +96,8 @@ export class OutsideView {
     readonly canvas = element('canvas', 'outside-view');
     private readonly gpu: GLShapes;
     private fallback: CanvasRenderingContext2D | null = null;
-    // What the view painted last, so that it can be painted again as it was.
-    private painted: { scene: () => Shape[]; shapes: Shape[]; ratio: number } | null = null;
+    // What the view painted last and for which view and canvas, so that it can be painted again as it was.
+    private painted: { scene: () => Shape[]; shapes: Shape[]; ratio: number; key: string } | null = null;
 
     /** `redraw` asks the widget for a frame: the view's context is new, restored or resized. */
     constructor(figure: HTMLElement, stage: HTMLElement, private readonly movePicked: (step: Vec2) => void, redraw: () => void) {
@@ -117,7 +117,11 @@ export class OutsideView {
         const [width, height] = drawingBufferSize(this.canvas);
         if (this.canvas.width !== width || this.canvas.height !== height) [this.canvas.width, this.canvas.height] = [width, height];
         const ratio = window.devicePixelRatio || 1;
-        this.painted = { scene: () => sceneShapes(new ShapeList(width, height, ratio)), shapes: this.shapes({ orbit, aspect, picked, moving }, new ShapeList(width, height, ratio)), ratio };
+        // A frame that changed nothing here (another knob, a rest at the same view) paints the same shapes: made once, they are kept.
+        const key = JSON.stringify([orbit, aspect, picked, moving, width, height, ratio]);
+        if (this.painted?.key !== key) {
+            this.painted = { scene: () => sceneShapes(new ShapeList(width, height, ratio)), shapes: this.shapes({ orbit, aspect, picked, moving }, new ShapeList(width, height, ratio)), ratio, key };
+        }
         this.repaint();
     }
 
