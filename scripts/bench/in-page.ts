@@ -1,26 +1,22 @@
 // The benchmark's code that runs inside a site page (passed to page.evaluate, so each function is
-// self-contained): a bare canvas beside the widget that replays the widget's program, uniforms and
-// buffer size (and one more for each linked figure an input also redraws), and the timed frames, each
-// after two settling animation frames (so the last frame's paint and raster are done), timed from a
-// marker callback to a one-texel readback: the widget's after a real input on a knob, the widget's
-// forced with no input, the bare canvas's, every bare canvas's, and the bare canvas's in the frame
-// after an input or after a forced frame (what their paint leaves to the next frame).
+// self-contained): the bare program, the widget's own composed program compiled again in the widget's
+// own context, with its uniforms, textures and buffer size (and one more for each linked figure an input
+// also redraws, in that figure's context), and the timed frames, each after two settling animation frames
+// (so the last frame's paint and raster are done), timed from a marker callback to a one-texel readback:
+// the widget's after a real input on a knob, the widget's forced with no input, the bare program's, every
+// bare program's, and the bare program's in the frame after an input or after a forced frame (what their
+// paint leaves to the next frame).
 export type UniformSnapshot = { name: string; type: number; value: number[] };
+/** figure: the widget's index among the page's figures, in whose context the bare program runs; linked: one more, for a linked figure. */
+export type BareRequest = { vertex: string; fragment: string; uniforms: UniformSnapshot[]; width: number; height: number; linked: boolean; figure: number };
 /**
- * rect: where the widget's canvas sits in the viewport, so the bare canvas is composited like it; linked: a canvas added
- * for a linked figure, beside the widget's own; figure: its index among the page's figures, whose context's textures are replayed.
- */
-export type BareRequest = { vertex: string; fragment: string; uniforms: UniformSnapshot[]; width: number; height: number; rect: { left: number; top: number; width: number; height: number }; linked: boolean; figure: number };
-/** A 2D texture's last upload (texImage2D's arguments) and the parameters set on it since. */
-type TextureUpload = { image: unknown[]; parameters: [number, number][] };
-/**
- * 'bare-linked' draws the widget's bare canvas and every linked figure's, as an input that redraws them all; 'bare-again'
+ * 'bare-linked' draws the widget's bare program and every linked figure's, as an input that redraws them all; 'bare-again'
  * is a bare frame timed as a kind of its own, so the bare frame against itself shows what the timing's noise alone reads.
  */
 export type FrameKind = 'input' | 'forced' | 'bare' | 'bare-again' | 'bare-linked' | 'after-input' | 'after-forced';
 /** One timed frame: the input handler's ms (0 without input), the frame's ms (the handler's plus those
  * from its first animation-frame callback to the readback's return), the ms up to the first draw call,
- * whether the widget's drawing buffer had the bare canvas's size, and the other figures that drew in the frame
+ * whether the widget's drawing buffer had the bare program's size, and the other figures that drew in the frame
  * (a linked figure redraws with the one whose knob moved), and paintedMs: the handler's plus those from the marker to the end of
  * the frame's rendering update on the main thread (style, layout, paint, a 2D canvas's raster), seen by a message posted at the readback.
  * queuedMs: from the handler's return (or where it would have run) to a timer queued there, which runs after the tasks and promises
@@ -29,51 +25,27 @@ export type FrameKind = 'input' | 'forced' | 'bare' | 'bare-again' | 'bare-linke
 export type FrameSample = { handlerMs: number; frameMs: number; paintedMs: number; beforeDrawMs: number; drew: boolean; sameSize: boolean; othersDrawn: string[]; queuedMs: number | null };
 
 export type BenchWindow = Window & {
-    /** The widget's own bare canvas first, then the linked figures'. */
-    benchBare?: { gl: WebGL2RenderingContext; pixel: Uint8Array }[];
+    /** The widget's own bare program first, then the linked figures': each in its figure's context, with the textures it samples and its buffer size. */
+    benchBare?: { gl: WebGL2RenderingContext; program: WebGLProgram; textures: [number, WebGLTexture | null][]; activeTexture: number; width: number; height: number; pixel: Uint8Array }[];
     benchKnob?: { figure: HTMLElement; redraw: () => void; input: HTMLInputElement | null; flip: boolean; framing: boolean; drawAt: number; othersDrawn: Set<string> };
     benchPress?: () => void;
-    benchTextures?: WeakMap<WebGLTexture, TextureUpload>;
     /** The widget's second pictures with programs of their own (the look-at camera's outside view): their contexts, and how they paint their last shapes again. */
     benchCompanions?: { gl: WebGL2RenderingContext; repaint: () => void; pixel: Uint8Array }[];
 };
 
-/** Runs before the page's own scripts: every 2D texture upload is noted on its texture, so a bare canvas can replay the textures a widget samples. */
-export function noteTextureUploads(): void {
-    const uploads = new WeakMap<WebGLTexture, TextureUpload>();
-    (window as BenchWindow).benchTextures = uploads;
-    const proto = WebGL2RenderingContext.prototype as unknown as Record<string, (this: WebGL2RenderingContext, ...args: unknown[]) => unknown>;
-    const bound = (gl: WebGL2RenderingContext) => gl.getParameter(gl.TEXTURE_BINDING_2D) as WebGLTexture | null;
-    const texImage2D = proto.texImage2D;
-    proto.texImage2D = function (...args) {
-        const texture = bound(this);
-        const copy = (a: unknown) => (ArrayBuffer.isView(a) ? new (a.constructor as new (from: ArrayBufferView) => ArrayBufferView)(a) : a);
-        if (texture && args[0] === this.TEXTURE_2D) uploads.set(texture, { image: args.map(copy), parameters: [] });
-        return texImage2D.apply(this, args);
-    };
-    const texParameteri = proto.texParameteri;
-    proto.texParameteri = function (...args) {
-        const texture = bound(this);
-        if (texture && args[0] === this.TEXTURE_2D) uploads.get(texture)?.parameters.push([args[1] as number, args[2] as number]);
-        return texParameteri.apply(this, args);
-    };
-}
-
-/** Compiles a figure's source on a new canvas in the same page, sets its uniforms and uploads the textures its samplers read; returns compile-and-link ms. */
+/**
+ * Compiles a figure's composed source again in the figure's own context (the same canvas, buffer and
+ * compositing as the widget's frames, so only the widget's own work tells them apart), sets its uniforms
+ * and notes the textures bound on the units its samplers read; returns compile-and-link ms.
+ */
 export function installBare(request: BareRequest): number {
     const w = window as BenchWindow;
     if (!request.linked) {
-        for (const old of document.querySelectorAll('canvas[data-bench-bare]')) old.remove();
+        for (const old of w.benchBare ?? []) old.gl.deleteProgram(old.program);
         w.benchBare = [];
     }
-    const canvas = document.createElement('canvas');
-    canvas.dataset.benchBare = '';
-    canvas.width = request.width;
-    canvas.height = request.height;
-    // On screen over the widget's canvas (and transparent to the pointer): the compositor draws both alike.
-    Object.assign(canvas.style, { position: 'fixed', left: `${request.rect.left}px`, top: `${request.rect.top}px`, width: `${request.rect.width}px`, height: `${request.rect.height}px`, pointerEvents: 'none', zIndex: '10' });
-    document.body.append(canvas);
-    const gl = canvas.getContext('webgl2', { antialias: false, premultipliedAlpha: false, preserveDrawingBuffer: false })!;
+    const canvas = document.querySelectorAll('figure[data-widget]')[request.figure].querySelector('canvas')!;
+    const gl = canvas.getContext('webgl2')!; // the widget's context: a canvas answers with the one it has
     const compile = (fragment: string) => {
         const program = gl.createProgram();
         for (const [type, source] of [[gl.VERTEX_SHADER, request.vertex], [gl.FRAGMENT_SHADER, fragment]] as const) {
@@ -81,6 +53,7 @@ export function installBare(request: BareRequest): number {
             gl.shaderSource(shader, source);
             gl.compileShader(shader);
             gl.attachShader(program, shader);
+            gl.deleteShader(shader);
         }
         gl.linkProgram(program);
         if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new Error(`link failed: ${gl.getProgramInfoLog(program)}`);
@@ -88,9 +61,10 @@ export function installBare(request: BareRequest): number {
     };
     // A comment unique to this run keeps any program cache from answering for the driver.
     const start = performance.now();
-    compile(`${request.fragment}// compile ${Math.random()}\n`);
+    gl.deleteProgram(compile(`${request.fragment}// compile ${Math.random()}\n`));
     const compileMs = performance.now() - start;
     const program = compile(request.fragment);
+    const widgetProgram = gl.getParameter(gl.CURRENT_PROGRAM) as WebGLProgram | null;
     gl.useProgram(program);
     for (const { name, type, value: v } of request.uniforms) {
         const at = gl.getUniformLocation(program, name);
@@ -106,22 +80,16 @@ export function installBare(request: BareRequest): number {
         else if (type === gl.INT_VEC4) gl.uniform4iv(at, v);
         else gl.uniform1iv(at, v); // int, bool and sampler units
     }
-    const widgetGl = document.querySelectorAll('figure[data-widget]')[request.figure].querySelector('canvas')!.getContext('webgl2')!;
-    const activeBefore = widgetGl.getParameter(widgetGl.ACTIVE_TEXTURE) as number;
+    gl.useProgram(widgetProgram);
+    // The textures the widget's frame left on the samplers' units: every bare frame binds them again, as the widget may bind others between.
+    const activeBefore = gl.getParameter(gl.ACTIVE_TEXTURE) as number;
     const samplers: number[] = [gl.SAMPLER_2D, gl.INT_SAMPLER_2D, gl.UNSIGNED_INT_SAMPLER_2D];
-    for (const { type, value: [unit] } of request.uniforms.filter((u) => samplers.includes(u.type))) {
-        widgetGl.activeTexture(widgetGl.TEXTURE0 + unit);
-        const upload = w.benchTextures?.get(widgetGl.getParameter(widgetGl.TEXTURE_BINDING_2D) as WebGLTexture);
-        if (!upload) throw new Error(`figure ${request.figure}: the texture on unit ${unit} (sampler type ${type}) was uploaded before it could be noted`);
+    const textures = request.uniforms.filter((u) => samplers.includes(u.type)).map(({ value: [unit] }): [number, WebGLTexture | null] => {
         gl.activeTexture(gl.TEXTURE0 + unit);
-        gl.bindTexture(gl.TEXTURE_2D, gl.createTexture());
-        gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1); // the widgets upload tightly packed rows
-        (gl.texImage2D as (...args: unknown[]) => void)(...upload.image);
-        for (const [name, value] of upload.parameters) gl.texParameteri(gl.TEXTURE_2D, name, value);
-    }
-    widgetGl.activeTexture(activeBefore);
-    gl.viewport(0, 0, request.width, request.height);
-    w.benchBare!.push({ gl, pixel: new Uint8Array(4) });
+        return [unit, gl.getParameter(gl.TEXTURE_BINDING_2D) as WebGLTexture | null];
+    });
+    gl.activeTexture(activeBefore);
+    w.benchBare!.push({ gl, program, textures, activeTexture: activeBefore, width: request.width, height: request.height, pixel: new Uint8Array(4) });
     return compileMs;
 }
 
@@ -151,7 +119,7 @@ export function installCompanions(figure: HTMLElement): string[] {
 
 /**
  * Picks the knob the timed frames move: the figure's first slider whose change leaves the composed
- * source alone (a uniform, so every frame runs the program the bare canvas replays), else its first
+ * source alone (a uniform, so every frame runs the program the bare frame replays), else its first
  * slider, else its first radio group, else none (the frames then press an arrow key on the canvas).
  * Also notes when the widget's first draw call of a frame comes.
  */
@@ -220,7 +188,7 @@ export function installKnob(figure: HTMLElement): string {
  * there (its handler timed), after a marker animation-frame callback was registered, so in the next
  * frame the marker starts the clock, the widget draws, and a callback registered after the
  * handler reads one texel back. 'forced' asks the widget for a frame with no
- * input; 'bare' draws the bare canvas instead, 'bare-linked' every bare canvas; 'after-input' and 'after-forced' move the knob (or
+ * input; 'bare' draws the bare program instead, 'bare-linked' every bare program; 'after-input' and 'after-forced' move the knob (or
  * not), let the widget draw, and time a bare frame in the frame after.
  */
 export async function timedFrame(which: FrameKind): Promise<FrameSample> {
@@ -264,14 +232,26 @@ export async function timedFrame(which: FrameKind): Promise<FrameSample> {
         if (!widgetDraws) {
             drawAt = performance.now();
             const drawn = which === 'bare-linked' ? bares : [bare];
-            for (const { gl } of drawn) gl.drawArrays(gl.TRIANGLES, 0, 3);
+            for (const { gl, program, textures, activeTexture, width, height } of drawn) {
+                // What the widget's own frame sets too: the canvas's buffer, the viewport, the program and its textures,
+                // and the unit the widget left active (it may bind on it later).
+                gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+                gl.viewport(0, 0, width, height);
+                gl.useProgram(program);
+                for (const [unit, texture] of textures) {
+                    gl.activeTexture(gl.TEXTURE0 + unit);
+                    gl.bindTexture(gl.TEXTURE_2D, texture);
+                }
+                gl.activeTexture(activeTexture);
+                gl.drawArrays(gl.TRIANGLES, 0, 3);
+            }
             for (const { repaint } of companions) repaint();
             for (const { gl, pixel } of [...drawn, ...companions]) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
         } else {
             const gl = knob.figure.querySelector('canvas')!.getContext('webgl2')!;
             gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, bare.pixel);
             for (const companion of companions) companion.gl.readPixels(0, 0, 1, 1, companion.gl.RGBA, companion.gl.UNSIGNED_BYTE, companion.pixel);
-            sameSize = gl.drawingBufferWidth === bare.gl.drawingBufferWidth && gl.drawingBufferHeight === bare.gl.drawingBufferHeight;
+            sameSize = gl.drawingBufferWidth === bare.width && gl.drawingBufferHeight === bare.height;
         }
         const end = performance.now();
         const othersDrawn = [...knob.othersDrawn];

@@ -1,6 +1,6 @@
 // The benchmark's code for a governed widget, run inside its page (passed to page.evaluate, so it is
 // self-contained): the widget is held at the scale its governor settles at, so its timed frames and
-// the bare canvas that replays them (scripts/bench/in-page.ts) draw a buffer of one size.
+// the bare program that replays them (scripts/bench/in-page.ts) draw a buffer of one size.
 import type { FrameGovernor } from '../../widgets/parts/frame-governor.ts';
 import type { BenchWindow } from './in-page.ts';
 
@@ -9,7 +9,7 @@ import type { BenchWindow } from './in-page.ts';
  * frame at full size. The knob moves in `frames` animation frames in a row, as a hand drags it, so the
  * governor times them and settles; then the scale it learnt is held for every frame from now on and
  * its rest held off (a rest frame at full size would land among the timed ones), so the widget's frames
- * and the bare canvas, sized after them, draw the same buffer. The widget stays moving, as in a drag:
+ * and the bare frames, sized after them, draw the same buffer. The widget stays moving, as in a drag:
  * what it leaves for the rest (the renderer's count, the outside view's faint spheres) is not timed,
  * as a dragging hand does not wait for it. Returns the scale, or null without a governor.
  */

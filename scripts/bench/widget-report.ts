@@ -27,7 +27,7 @@ export function widgetTarget(widgets: WidgetRow[]): string[] {
     const bad = broken(widgets);
     const measured = widgets.length === 0 ? 'no widgets found'
         : `${slow.length === 0 ? 'none over 1.10×' : slow.map((w) => `${w.widget} ${ratioCell(w.ratio)}, with no input ${fixed(w.forcedRatio.median)}×`).join(', ')}`
-            + `${bad.length > 0 ? `; broken baseline (below ${BROKEN_BASELINE_RATIO}×, or frames at another size than the bare canvas): ${bad.map((w) => w.widget).join(', ')}` : ''} (${widgets.length} widgets)`
+            + `${bad.length > 0 ? `; broken baseline (below ${BROKEN_BASELINE_RATIO}×, or frames at another size than the bare frame's): ${bad.map((w) => w.widget).join(', ')}` : ''} (${widgets.length} widgets)`
             + `; the noise alone: the bare frame against itself read ${selfRange(widgets)}`;
     const verdict = widgets.length === 0 || bad.length > 0 ? '**not measured** (broken baseline)' : slow.length === 0 ? 'met' : '**missed**';
     return ['every widget\'s frame after an input within 1.10× of its shaders alone', measured, verdict];
@@ -48,7 +48,7 @@ function overlayLines(widgets: WidgetRow[]): string {
 export function widgetSection(widgets: WidgetRow[]): string {
     if (widgets.length === 0) return 'No widgets were found.';
     const notes = (w: WidgetRow) => [w.undrawn > 0 ? `**${w.undrawn} frames drew nothing**` : '',
-        w.queuedUnseen > 0 ? `**${w.queuedUnseen} input frames began before the work their handler queued could be timed**` : '', w.resized > 0 ? `**${w.resized} frames at another size than the bare canvas**` : '',
+        w.queuedUnseen > 0 ? `**${w.queuedUnseen} input frames began before the work their handler queued could be timed**` : '', w.resized > 0 ? `**${w.resized} frames at another size than the bare frame's**` : '',
         w.alsoDrawn.length > 0 ? `its input frames also draw ${w.alsoDrawn.join(', ')}, linked to it` : '',
         w.companions.length > 0 ? `its bare frames also repaint its ${w.companions.join(', ')}, a program of its own` : ''].filter(Boolean);
     const rows = widgets.map((w) => [w.page, w.widget, `${w.width} × ${w.height}${w.governedScale === null ? '' : ` (governed, scale ${fixed(w.governedScale)})`}`,
@@ -56,10 +56,12 @@ export function widgetSection(widgets: WidgetRow[]): string {
         fixed(w.inputMs), fixed(w.forcedMs), fixed(w.bareMs), w.linkedBareMs === null ? '—' : fixed(w.linkedBareMs), fixed(w.afterInputMs), fixed(w.afterForcedMs), ratioCell(w.ratio), `${fixed(w.inputPaintedMs)} / ${fixed(w.barePaintedMs)}: ${ratioCell(w.paintedRatio)}`, ratioCell(w.forcedRatio), spreadCell(w.selfRatio),
         fixed(w.handlerMs), fixed(w.queuedMs), fixed(w.beforeDrawMs), fixed(w.readoutLayoutMs, 3), fixed(w.cleanReadMs, 3), fixed(w.lookupMs, 3),
         `${(w.bytesPerFrame / 1024).toFixed(1)} KiB`, fixed(w.compileMs, 1), w.sourceLines, w.exhaustedShare === null ? '—' : pct(w.exhaustedShare)]);
-    return `Every \`figure[data-widget]\` of the built pages, at its canvas size in a 1100 × 900 window. The baseline is a bare
-canvas added to the **same page**, on screen over the widget's canvas (so both run in the front tab and are composited
-alike), that replays the widget's composed program with the widget's uniform values at its drawing-buffer size
-(\`scripts/bench/in-page.ts\`), both read after one of the widget's own frames. Every timed frame starts after two idle animation frames (the last frame's paint and
+    return `Every \`figure[data-widget]\` of the built pages, at its canvas size in a 1100 × 900 window. The baseline is a **bare
+frame** in the widget's own context: its composed program compiled there a second time, with the widget's uniform values
+and textures, drawn on the widget's own canvas at its drawing-buffer size (\`scripts/bench/in-page.ts\`), both read after one
+of the widget's own frames. The same canvas, buffer, driver context and compositing serve both, so only the widget's own work
+tells them apart (with a bare canvas of its own, on screen over the widget's, two runs put the landing hero at 0.88× and 1.13× and
+reflections at 0.91× and 1.01×, while each bare frame against itself read 0.99–1.00×). Every timed frame starts after two idle animation frames (the last frame's paint and
 raster done) and runs from a marker animation-frame callback to a one-texel \`readPixels\` that waits for the GPU. The pages
 are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 µs (100 µs otherwise).
 
@@ -76,11 +78,11 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   frames in a row, as a hand drags it, and the scale its governor settles at is then held for every frame, its rest held off
   and the widget kept moving, as in a drag (\`scripts/bench/pin-governor.ts\`): what it does only at rest (the renderer's cost
   count, the outside view's faint spheres) is left out of its frames. The **size** column gives the buffer every frame of the row was drawn at, and that scale.
-  Each timed widget frame checks its buffer against the bare canvas's; a frame of another size would mark the row a broken baseline.
+  Each timed widget frame checks its buffer against the bare frame's; a frame of another size would mark the row a broken baseline.
 - An input that moves a knob two figures share (the stepper's and first light's march knobs, their shared ray) redraws
   both in the same frame, and the input frame waits for both: the knob column then names the other figure. A few input
-  frames first find such linked figures; each gets a bare canvas of its own, over its canvas, replaying its program, and
-  the **linked bare** frame draws every bare canvas and reads each back. Such a row's ratio is its input frame over the
+  frames first find such linked figures; each gets a bare program of its own, in its own context, and
+  the **linked bare** frame draws every bare program and reads each canvas back. Such a row's ratio is its input frame over the
   linked bare frame: the work the input asks for, drawn bare. **bare ms** stays its own shader alone.
 - A widget that draws a second picture with a WebGL2 program of its own (the look-at camera's outside view,
   \`widgets/parts/gl-shapes.ts\`) has that program in its baseline too: every bare frame also repaints that picture with

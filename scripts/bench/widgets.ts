@@ -1,6 +1,6 @@
 // The benchmark's widget rows: every figure[data-widget] of the built pages, its whole frame as the
 // reader gets it (after a real input on a knob, overlays and readouts included), the same widget's
-// frame forced with no input, and a bare canvas in the same page replaying its program, uniforms
+// frame forced with no input, and a bare frame in the widget's own context replaying its program, uniforms
 // and buffer size (scripts/bench/in-page.ts), with one more for each linked figure the input also
 // redraws and a repaint of any second picture the widget draws with a program of its own,
 // interleaved over repeated runs; a governed widget held
@@ -11,7 +11,7 @@ import type { Browser, Locator, Page } from 'playwright-core';
 import { openPage } from '../../tests/helpers/browser.ts';
 import fullscreenVertex from '../../shaders/common/fullscreen.vert';
 import { composeShader } from '../../lib/glsl/compose.ts';
-import { type BareRequest, type FrameKind, type FrameSample, type UniformSnapshot, installBare, installCompanions, installKnob, noteTextureUploads, timedFrame } from './in-page.ts';
+import { type BareRequest, type FrameKind, type FrameSample, type UniformSnapshot, installBare, installCompanions, installKnob, timedFrame } from './in-page.ts';
 import { pinGovernor } from './pin-governor.ts';
 import { type OverlayMode, setOverlayMode, timeSuspects } from './suspects.ts';
 import { allocatedBytes } from './allocations.ts';
@@ -26,7 +26,7 @@ export const BROKEN_BASELINE_RATIO = 0.9;
 /** Knob moves in a row, one an animation frame, over which a governed widget's scale settles before it is held. */
 export const SETTLE_FRAMES = 30;
 const KINDS: FrameKind[] = ['input', 'forced', 'bare', 'bare-again', 'after-input', 'after-forced'];
-/** Input frames timed to find the linked figures an input also redraws, before the bare canvases are made. */
+/** Input frames timed to find the linked figures an input also redraws, before the bare programs are made. */
 const LINK_PROBES = 4;
 
 /** A ratio of medians over every frame of the runs, and the runs' own lowest and highest. */
@@ -39,7 +39,7 @@ const OVERLAY_MODES: OverlayMode[] = ['as-drawn', 'left-out', 'every-frame'];
 export type WidgetRow = {
     /** The drawing buffer every frame was timed at, and for a governed widget the scale its governor settled at and was held at. */
     page: string; widget: string; width: number; height: number; governedScale: number | null; knob: string;
-    /** Median frames of each kind, ms; linkedBareMs every bare canvas drawn in one frame (null without linked figures). */
+    /** Median frames of each kind, ms; linkedBareMs every bare program drawn in one frame (null without linked figures). */
     inputMs: number; forcedMs: number; bareMs: number; linkedBareMs: number | null; afterInputMs: number; afterForcedMs: number;
     /** Median input and bare (or linked bare) frames through their paint, ms: to the end of the frame's rendering update on the main thread. */
     inputPaintedMs: number; barePaintedMs: number;
@@ -53,7 +53,7 @@ export type WidgetRow = {
     queuedMs: number; queuedUnseen: number;
     /** JS heap bytes allocated per input frame beyond a bare frame's, from the sampling heap profiler. */
     bytesPerFrame: number;
-    /** Timed input or forced frames in which the widget made no draw call, or drew a buffer of another size than the bare canvas's. */
+    /** Timed input or forced frames in which the widget made no draw call, or drew a buffer of another size than the bare frame's. */
     undrawn: number; resized: number;
     /** Other figures that drew in at least half the input frames: linked to this one, they redraw with its knob, and their programs are replayed in the linked bare frame. */
     alsoDrawn: string[];
@@ -67,7 +67,7 @@ export type WidgetRow = {
 
 export const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
 
-type Prepared = { name: string; index: number; width: number; height: number; rect: BareRequest['rect']; fragment: string; uniforms: UniformSnapshot[]; exhaustedShare: number | null };
+type Prepared = { name: string; index: number; width: number; height: number; fragment: string; uniforms: UniformSnapshot[]; exhaustedShare: number | null };
 
 /** Brings the widget on screen and waits until it is ready; false for a figure that is no widget. */
 async function bringOnScreen(page: Page, figure: Locator): Promise<boolean> {
@@ -77,7 +77,7 @@ async function bringOnScreen(page: Page, figure: Locator): Promise<boolean> {
     return figure.evaluate((node) => window.signedDistance.widgets.has(node as HTMLElement) && node.querySelector('canvas') !== null);
 }
 
-/** Reads what a bare canvas needs after one of the widget's own frames: its buffer size, source and uniform values. */
+/** Reads what a bare frame needs after one of the widget's own frames: its buffer size, source and uniform values. */
 function prepareWidget(figure: Locator): Promise<Prepared> {
     return figure.evaluate(async (node) => {
         const widget = window.signedDistance.widgets.get(node as HTMLElement)!;
@@ -110,8 +110,7 @@ function prepareWidget(figure: Locator): Promise<Prepared> {
         } catch {
             exhaustedShare = null; // the widget has no RAW_OUTPUT variant
         }
-        const { left, top, width: cssWidth, height: cssHeight } = canvas.getBoundingClientRect();
-        return { name: (node as HTMLElement).dataset.widget ?? '', index: [...document.querySelectorAll('figure[data-widget]')].indexOf(node), width, height, rect: { left, top, width: cssWidth, height: cssHeight }, fragment: widget.source?.source ?? '', uniforms, exhaustedShare };
+        return { name: (node as HTMLElement).dataset.widget ?? '', index: [...document.querySelectorAll('figure[data-widget]')].indexOf(node), width, height, fragment: widget.source?.source ?? '', uniforms, exhaustedShare };
     });
 }
 
@@ -198,9 +197,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
     const rows: WidgetRow[] = [];
     const vertex = composeShader(fullscreenVertex).source;
     for (const path of pages) {
-        const { page } = await openPage(browser, 'about:blank');
-        await page.addInitScript(noteTextureUploads);
-        await page.goto(siteUrl + path);
+        const { page } = await openPage(browser, siteUrl + path);
         // An animating widget (the landing hero) would draw its own frames between the timed ones; hold it still.
         await page.emulateMedia({ reducedMotion: 'reduce' });
         const figures = page.locator('figure[data-widget]');
@@ -211,7 +208,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
             const companions = await figure.evaluate(installCompanions as (node: Element) => string[]);
             const governedScale = await page.evaluate(pinGovernor, SETTLE_FRAMES);
             const widget = await prepareWidget(figure);
-            const bareOf = (prepared: Prepared, linked: boolean): BareRequest => ({ vertex, fragment: prepared.fragment, uniforms: prepared.uniforms, width: prepared.width, height: prepared.height, rect: prepared.rect, linked, figure: prepared.index });
+            const bareOf = (prepared: Prepared, linked: boolean): BareRequest => ({ vertex, fragment: prepared.fragment, uniforms: prepared.uniforms, width: prepared.width, height: prepared.height, linked, figure: prepared.index });
             const compileMs = await page.evaluate(installBare, bareOf(widget, false));
             const linked = await linkedFigures(page);
             for (const name of linked) await page.evaluate(installBare, bareOf(await prepareWidget(page.locator(`figure[data-widget="${name}"]`)), true));
