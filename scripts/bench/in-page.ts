@@ -1,7 +1,7 @@
 // The benchmark's code that runs inside a site page (passed to page.evaluate, so each function is
-// self-contained): the bare program, the widget's own composed program compiled again in the widget's
-// own context, with its uniforms, textures and buffer size (and one more for each linked figure an input
-// also redraws, in that figure's context), and the timed frames, each after two settling animation frames
+// self-contained): the bare program (the widget's composed program compiled again in the widget's own
+// context, with its uniforms, textures and buffer size; one more for each linked figure an input also
+// redraws, in that figure's context), and the timed frames, each after two settling animation frames
 // (so the last frame's paint and raster are done), timed from a marker callback to a one-texel readback:
 // the widget's after a real input on a knob, the widget's forced with no input, the bare program's, every
 // bare program's, and the bare program's in the frame after an input or after a forced frame (what their
