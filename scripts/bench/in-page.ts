@@ -1,7 +1,7 @@
 // The benchmark's code that runs inside a site page (passed to page.evaluate, so each function is
-// self-contained): the bare program (the widget's composed program compiled again in the widget's own
-// context, with its uniforms, textures and buffer size; one more for each linked figure an input also
-// redraws, in that figure's context), and the timed frames, each after two settling animation frames
+// self-contained): the bare program (the program object the widget's last frame drew with, in its own
+// context, with that frame's uniforms, textures and buffer size; one more for each linked figure an input
+// also redraws, in that figure's context), and the timed frames, each after two settling animation frames
 // (so the last frame's paint and raster are done), timed from a marker callback to a one-texel readback:
 // the widget's after a real input on a knob, the widget's forced with no input, the bare program's, every
 // bare program's, and the bare program's in the frame after an input or after a forced frame (what their
@@ -31,56 +31,42 @@ export type BenchWindow = Window & {
     benchPress?: () => void;
     /** The widget's second pictures with programs of their own (the look-at camera's outside view): their contexts, and how they paint their last shapes again. */
     benchCompanions?: { gl: WebGL2RenderingContext; repaint: () => void; pixel: Uint8Array }[];
+    /** The program each figure (by index among the page's figures) last drew its frame with, noted when it is prepared. */
+    benchPrograms?: Map<number, WebGLProgram>;
 };
 
 /**
- * Compiles a figure's composed source again in the figure's own context (the same canvas, buffer and
- * compositing as the widget's frames, so only the widget's own work tells them apart), sets its uniforms
- * and notes the textures bound on the units its samplers read; returns compile-and-link ms.
+ * The bare frame of a figure: the program object its own frame last drew with, in its own context, on
+ * its own canvas, with the uniform values that frame set and the textures it left on the samplers' units,
+ * so that only the widget's own work tells its frames from the bare ones (a program compiled again from the
+ * same source, in a canvas of its own or in the widget's context, read up to 15 % apart from its widget, in
+ * either direction, from run to run). The composed source is also compiled once more, to time compile and
+ * link; returns those ms.
  */
 export function installBare(request: BareRequest): number {
     const w = window as BenchWindow;
-    if (!request.linked) {
-        for (const old of w.benchBare ?? []) old.gl.deleteProgram(old.program);
-        w.benchBare = [];
-    }
+    if (!request.linked) w.benchBare = [];
     const canvas = document.querySelectorAll('figure[data-widget]')[request.figure].querySelector('canvas')!;
     const gl = canvas.getContext('webgl2')!; // the widget's context: a canvas answers with the one it has
+    const program = w.benchPrograms?.get(request.figure);
+    if (!program) throw new Error(`figure ${request.figure}: no program was noted after its frame`);
     const compile = (fragment: string) => {
-        const program = gl.createProgram();
+        const compiled = gl.createProgram();
         for (const [type, source] of [[gl.VERTEX_SHADER, request.vertex], [gl.FRAGMENT_SHADER, fragment]] as const) {
             const shader = gl.createShader(type)!;
             gl.shaderSource(shader, source);
             gl.compileShader(shader);
-            gl.attachShader(program, shader);
+            gl.attachShader(compiled, shader);
             gl.deleteShader(shader);
         }
-        gl.linkProgram(program);
-        if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new Error(`link failed: ${gl.getProgramInfoLog(program)}`);
-        return program;
+        gl.linkProgram(compiled);
+        if (!gl.getProgramParameter(compiled, gl.LINK_STATUS)) throw new Error(`link failed: ${gl.getProgramInfoLog(compiled)}`);
+        return compiled;
     };
     // A comment unique to this run keeps any program cache from answering for the driver.
     const start = performance.now();
     gl.deleteProgram(compile(`${request.fragment}// compile ${Math.random()}\n`));
     const compileMs = performance.now() - start;
-    const program = compile(request.fragment);
-    const widgetProgram = gl.getParameter(gl.CURRENT_PROGRAM) as WebGLProgram | null;
-    gl.useProgram(program);
-    for (const { name, type, value: v } of request.uniforms) {
-        const at = gl.getUniformLocation(program, name);
-        if (!at) continue;
-        if (type === gl.FLOAT) gl.uniform1fv(at, v);
-        else if (type === gl.FLOAT_VEC2) gl.uniform2fv(at, v);
-        else if (type === gl.FLOAT_VEC3) gl.uniform3fv(at, v);
-        else if (type === gl.FLOAT_VEC4) gl.uniform4fv(at, v);
-        else if (type === gl.FLOAT_MAT3) gl.uniformMatrix3fv(at, false, v);
-        else if (type === gl.FLOAT_MAT4) gl.uniformMatrix4fv(at, false, v);
-        else if (type === gl.INT_VEC2) gl.uniform2iv(at, v);
-        else if (type === gl.INT_VEC3) gl.uniform3iv(at, v);
-        else if (type === gl.INT_VEC4) gl.uniform4iv(at, v);
-        else gl.uniform1iv(at, v); // int, bool and sampler units
-    }
-    gl.useProgram(widgetProgram);
     // The textures the widget's frame left on the samplers' units: every bare frame binds them again, as the widget may bind others between.
     const activeBefore = gl.getParameter(gl.ACTIVE_TEXTURE) as number;
     const samplers: number[] = [gl.SAMPLER_2D, gl.INT_SAMPLER_2D, gl.UNSIGNED_INT_SAMPLER_2D];
@@ -248,7 +234,7 @@ export async function timedFrame(which: FrameKind): Promise<FrameSample> {
             for (const { repaint } of companions) repaint();
             for (const { gl, pixel } of [...drawn, ...companions]) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
         } else {
-            const gl = knob.figure.querySelector('canvas')!.getContext('webgl2')!;
+            const { gl } = bare; // the widget's own context
             gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, bare.pixel);
             for (const companion of companions) companion.gl.readPixels(0, 0, 1, 1, companion.gl.RGBA, companion.gl.UNSIGNED_BYTE, companion.pixel);
             sameSize = gl.drawingBufferWidth === bare.width && gl.drawingBufferHeight === bare.height;

@@ -57,11 +57,12 @@ export function widgetSection(widgets: WidgetRow[]): string {
         fixed(w.handlerMs), fixed(w.queuedMs), fixed(w.beforeDrawMs), fixed(w.readoutLayoutMs, 3), fixed(w.cleanReadMs, 3), fixed(w.lookupMs, 3),
         `${(w.bytesPerFrame / 1024).toFixed(1)} KiB`, fixed(w.compileMs, 1), w.sourceLines, w.exhaustedShare === null ? '—' : pct(w.exhaustedShare)]);
     return `Every \`figure[data-widget]\` of the built pages, at its canvas size in a 1100 × 900 window. The baseline is a **bare
-frame** in the widget's own context: its composed program compiled there a second time, with the widget's uniform values
-and textures, drawn on the widget's own canvas at its drawing-buffer size (\`scripts/bench/in-page.ts\`), both read after one
-of the widget's own frames. The same canvas, buffer, driver context and compositing serve both, so only the widget's own work
-tells them apart (with a bare canvas of its own, on screen over the widget's, two runs put the landing hero at 0.88× and 1.13× and
-reflections at 0.91× and 1.01×, while each bare frame against itself read 0.99–1.00×). Every timed frame starts after two idle animation frames (the last frame's paint and
+frame**: one draw call of the very program object the widget's last frame drew with, in the widget's own context and on its
+own canvas, with the uniform values that frame set and the textures it left bound, at its drawing-buffer size
+(\`scripts/bench/in-page.ts\`), read back as the widget's frames are. Only the widget's own work tells the two apart. A program
+compiled again from the same source is not the same: in a canvas of its own, over the widget's, two runs put the landing hero
+at 0.88× and 1.13× and reflections at 0.91× and 1.01×, and compiled again in the widget's own context the hero read 1.01× in
+one run and 0.85× in the next, while each bare frame against itself read 0.99–1.00×. Every timed frame starts after two idle animation frames (the last frame's paint and
 raster done) and runs from a marker animation-frame callback to a one-texel \`readPixels\` that waits for the GPU. The pages
 are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 µs (100 µs otherwise).
 
@@ -81,8 +82,8 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   Each timed widget frame checks its buffer against the bare frame's; a frame of another size would mark the row a broken baseline.
 - An input that moves a knob two figures share (the stepper's and first light's march knobs, their shared ray) redraws
   both in the same frame, and the input frame waits for both: the knob column then names the other figure. A few input
-  frames first find such linked figures; each gets a bare program of its own, in its own context, and
-  the **linked bare** frame draws every bare program and reads each canvas back. Such a row's ratio is its input frame over the
+  frames first find such linked figures; each gets a bare frame of its own, its last program drawn in its own context, and
+  the **linked bare** frame draws every one and reads each canvas back. Such a row's ratio is its input frame over the
   linked bare frame: the work the input asks for, drawn bare. **bare ms** stays its own shader alone.
 - A widget that draws a second picture with a WebGL2 program of its own (the look-at camera's outside view,
   \`widgets/parts/gl-shapes.ts\`) has that program in its baseline too: every bare frame also repaints that picture with

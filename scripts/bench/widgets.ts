@@ -1,6 +1,6 @@
 // The benchmark's widget rows: every figure[data-widget] of the built pages, its whole frame as the
 // reader gets it (after a real input on a knob, overlays and readouts included), the same widget's
-// frame forced with no input, and a bare frame in the widget's own context replaying its program, uniforms
+// frame forced with no input, and a bare frame drawing the widget's own program object with its uniforms
 // and buffer size (scripts/bench/in-page.ts), with one more for each linked figure the input also
 // redraws and a repaint of any second picture the widget draws with a program of its own,
 // interleaved over repeated runs; a governed widget held
@@ -86,6 +86,9 @@ function prepareWidget(figure: Locator): Promise<Prepared> {
         widget.invalidate(); // a frame as any other, at the scale the timed frames are drawn at
         for (let i = 0; i < 2; i++) await new Promise((resolve) => requestAnimationFrame(resolve));
         const program = gl.getParameter(gl.CURRENT_PROGRAM) as WebGLProgram;
+        const index = [...document.querySelectorAll('figure[data-widget]')].indexOf(node);
+        const noted = window as unknown as { benchPrograms?: Map<number, WebGLProgram> };
+        (noted.benchPrograms ??= new Map()).set(index, program); // the bare frame draws with this very program
         const uniforms: UniformSnapshot[] = [];
         const count = gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS) as number;
         for (let i = 0; i < count; i++) {
@@ -110,7 +113,7 @@ function prepareWidget(figure: Locator): Promise<Prepared> {
         } catch {
             exhaustedShare = null; // the widget has no RAW_OUTPUT variant
         }
-        return { name: (node as HTMLElement).dataset.widget ?? '', index: [...document.querySelectorAll('figure[data-widget]')].indexOf(node), width, height, fragment: widget.source?.source ?? '', uniforms, exhaustedShare };
+        return { name: (node as HTMLElement).dataset.widget ?? '', index, width, height, fragment: widget.source?.source ?? '', uniforms, exhaustedShare };
     });
 }
 
