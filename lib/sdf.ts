@@ -67,7 +67,7 @@ export function sdTorus(p: Vec3, R: number, r: number): number {
 /** shaders/sdf/sdBox.glsl */
 export function sdBox(p: Vec3, b: Vec3): number {
     const q = [Math.abs(p[0]) - b[0], Math.abs(p[1]) - b[1], Math.abs(p[2]) - b[2]];
-    return length(q.map((x) => Math.max(x, 0))) + Math.min(Math.max(q[0], Math.max(q[1], q[2])), 0);
+    return length([Math.max(q[0], 0), Math.max(q[1], 0), Math.max(q[2], 0)]) + Math.min(Math.max(q[0], Math.max(q[1], q[2])), 0);
 }
 
 /** shaders/sdf/sdEllipsoid.glsl — a bound, not the exact distance. */

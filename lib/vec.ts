@@ -4,20 +4,31 @@ export type Vec = readonly number[];
 export type Vec2 = readonly [number, number];
 export type Vec3 = readonly [number, number, number];
 
+// Each operation is written out for two and three components, as GLSL's are: the twins run these in
+// their inner loops, where a.map with a callback took several times longer and made more garbage.
+
 export function add<V extends Vec>(a: V, b: V): V {
+    if (a.length === 3) return [a[0] + b[0], a[1] + b[1], a[2] + b[2]] as unknown as V;
+    if (a.length === 2) return [a[0] + b[0], a[1] + b[1]] as unknown as V;
     return a.map((x, i) => x + b[i]) as unknown as V;
 }
 
 export function sub<V extends Vec>(a: V, b: V): V {
+    if (a.length === 3) return [a[0] - b[0], a[1] - b[1], a[2] - b[2]] as unknown as V;
+    if (a.length === 2) return [a[0] - b[0], a[1] - b[1]] as unknown as V;
     return a.map((x, i) => x - b[i]) as unknown as V;
 }
 
 export function scale<V extends Vec>(a: V, s: number): V {
+    if (a.length === 3) return [a[0] * s, a[1] * s, a[2] * s] as unknown as V;
+    if (a.length === 2) return [a[0] * s, a[1] * s] as unknown as V;
     return a.map((x) => x * s) as unknown as V;
 }
 
 /** a + t·d: the point at parameter t along a ray. */
 export function along<V extends Vec>(origin: V, direction: V, t: number): V {
+    if (origin.length === 3) return [origin[0] + t * direction[0], origin[1] + t * direction[1], origin[2] + t * direction[2]] as unknown as V;
+    if (origin.length === 2) return [origin[0] + t * direction[0], origin[1] + t * direction[1]] as unknown as V;
     return origin.map((x, i) => x + t * direction[i]) as unknown as V;
 }
 
