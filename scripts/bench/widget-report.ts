@@ -1,6 +1,6 @@
 // The widget and hit-depth sections of bench/REPORT.md, and the widget target's verdict.
 import type { HitDepthRow } from './hit-depth.ts';
-import { BROKEN_BASELINE_RATIO, ROUNDS_PER_RUN, RUNS, SETTLE_FRAMES, SUSPECT_MOVES, type Spread, type WidgetRow } from './widgets.ts';
+import { BROKEN_BASELINE_RATIO, FAST_QUANTILE, ROUNDS_PER_RUN, RUNS, SETTLE_FRAMES, SUSPECT_MOVES, type Spread, type WidgetRow } from './widgets.ts';
 
 const fixed = (x: number, digits = 2) => x.toFixed(digits);
 const pct = (x: number) => `${(100 * x).toFixed(1)} %`;
@@ -21,6 +21,15 @@ function selfRange(widgets: WidgetRow[]): string {
     return `${fixed(Math.min(...medians))}–${fixed(Math.max(...medians))}× (single runs ${fixed(Math.min(...runs))}–${fixed(Math.max(...runs))}×)`;
 }
 
+const quantileName = `${Math.round(100 * FAST_QUANTILE)}th percentile`;
+
+/** The widgets whose fast input frames are over 1.10× of the fast bare frames, and the bare frames' own range there. */
+function fastOver(widgets: WidgetRow[]): string {
+    const slow = widgets.filter((w) => w.fastRatio > 1.1);
+    const self = widgets.map((w) => w.fastSelfRatio);
+    return `${slow.length === 0 ? 'none over 1.10×' : slow.map((w) => `${w.widget} ${fixed(w.fastRatio)}×`).join(', ')}, the bare frame against itself ${fixed(Math.min(...self))}–${fixed(Math.max(...self))}×`;
+}
+
 /** The target row: every widget's frame after an input within 1.10× of its shaders alone; a broken baseline is no result. */
 export function widgetTarget(widgets: WidgetRow[]): string[] {
     const slow = over(widgets);
@@ -28,7 +37,8 @@ export function widgetTarget(widgets: WidgetRow[]): string[] {
     const measured = widgets.length === 0 ? 'no widgets found'
         : `${slow.length === 0 ? 'none over 1.10×' : slow.map((w) => `${w.widget} ${ratioCell(w.ratio)}, with no input ${fixed(w.forcedRatio.median)}×`).join(', ')}`
             + `${bad.length > 0 ? `; broken baseline (below ${BROKEN_BASELINE_RATIO}×, or frames at another size than the bare frame's): ${bad.map((w) => w.widget).join(', ')}` : ''} (${widgets.length} widgets)`
-            + `; the noise alone: the bare frame against itself read ${selfRange(widgets)}`;
+            + `; the noise alone: the bare frame against itself read ${selfRange(widgets)}`
+            + `; fast frames (the ${quantileName} of each kind): ${fastOver(widgets)}`;
     const verdict = widgets.length === 0 || bad.length > 0 ? '**not measured** (broken baseline)' : slow.length === 0 ? 'met' : '**missed**';
     return ['every widget\'s frame after an input within 1.10× of its shaders alone', measured, verdict];
 }
@@ -53,7 +63,7 @@ export function widgetSection(widgets: WidgetRow[]): string {
         w.companions.length > 0 ? `its bare frames also repaint its ${w.companions.join(', ')}, a program of its own` : ''].filter(Boolean);
     const rows = widgets.map((w) => [w.page, w.widget, `${w.width} × ${w.height}${w.governedScale === null ? '' : ` (governed, scale ${fixed(w.governedScale)})`}`,
         notes(w).length > 0 ? `${w.knob} (${notes(w).join(', ')})` : w.knob,
-        fixed(w.inputMs), fixed(w.forcedMs), fixed(w.bareMs), w.linkedBareMs === null ? '—' : fixed(w.linkedBareMs), fixed(w.afterInputMs), fixed(w.afterForcedMs), ratioCell(w.ratio), `${fixed(w.inputPaintedMs)} / ${fixed(w.barePaintedMs)}: ${ratioCell(w.paintedRatio)}`, ratioCell(w.forcedRatio), spreadCell(w.selfRatio),
+        fixed(w.inputMs), fixed(w.forcedMs), fixed(w.bareMs), w.linkedBareMs === null ? '—' : fixed(w.linkedBareMs), fixed(w.afterInputMs), fixed(w.afterForcedMs), ratioCell(w.ratio), `${fixed(w.inputPaintedMs)} / ${fixed(w.barePaintedMs)}: ${ratioCell(w.paintedRatio)}`, ratioCell(w.forcedRatio), spreadCell(w.selfRatio), `${fixed(w.fastRatio)}× (${fixed(w.fastSelfRatio)}×)`,
         fixed(w.handlerMs), fixed(w.queuedMs), fixed(w.beforeDrawMs), fixed(w.readoutLayoutMs, 3), fixed(w.cleanReadMs, 3), fixed(w.lookupMs, 3),
         `${(w.bytesPerFrame / 1024).toFixed(1)} KiB`, fixed(w.compileMs, 1), w.sourceLines, w.exhaustedShare === null ? '—' : pct(w.exhaustedShare)]);
     return `Every \`figure[data-widget]\` of the built pages, at its canvas size in a 1100 × 900 window. The baseline is a **bare
@@ -105,6 +115,13 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   cannot draw its own shader faster than the shader alone): it is reported as a **broken baseline**.
 - **Bare against itself** is the bare frame timed a second time in every round, as a kind of its own, over the first: the same
   draw, so any distance from 1.00× is the timing's noise on this machine, the yardstick for how far the other ratios can be read.
+- **Fast frames**: this machine draws the same frame at one of two speeds, whatever the page does. The Lipschitz promise's
+  bare frame, timed 150 times in each of five ways, took about 2.8 ms or about 4.4 ms, a third to two fifths of them fast
+  in every way: the main thread asleep in the readback at once, flushing first, or busy for 0.1 or 0.3 ms after the draw or
+  0.3 ms before it. A median then compares mixtures of the two speeds and moves by up to 0.05× from run to run. The
+  ${quantileName} of each kind lies among its fast frames: **fast frames** is that of the input frames over that of the
+  bare (or linked bare) frames, in brackets the bare frames against themselves. It shows the widget's own work in the frames
+  the machine drew at its faster speed; in three runs of field views it read 1.08–1.13×, its bare frames against themselves 0.98–1.00×.
 - **handler ms** is the knob's input handler, **queued ms** the work it queued that the frame waited for; **before draw** is the two plus the frame's JS up to its first draw call.
 - The suspects, each timed alone over ${SUSPECT_MOVES} knob moves: **readout layout** is reading the canvas's \`clientWidth\` right after
   the handler changed the readouts, which forces the style and layout pass their new text needs, against **clean read**, the
@@ -115,7 +132,7 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   a bare frame's (V8's sampling heap profiler, 256-byte interval, collected objects included, over ${SUSPECT_MOVES} frames each).
 - Compile + link is one compile of the composed source with a unique comment appended, so no program cache answers.
 
-${table(['page', 'widget', 'size', 'knob', 'input ms', 'forced ms', 'bare ms', 'linked bare ms', 'after input ms', 'after forced ms', 'ratio (runs)', 'through paint: input / bare ms, ratio (runs)', 'no input (runs)', 'bare against itself (runs)', 'handler ms', 'queued ms', 'before draw ms', 'readout layout ms', 'clean read ms', 'lookup ms', 'alloc / frame', 'compile + link ms', 'composed lines', 'exhausted rays (RAW_OUTPUT)'], rows)}${overlayLines(widgets)}`;
+${table(['page', 'widget', 'size', 'knob', 'input ms', 'forced ms', 'bare ms', 'linked bare ms', 'after input ms', 'after forced ms', 'ratio (runs)', 'through paint: input / bare ms, ratio (runs)', 'no input (runs)', 'bare against itself (runs)', 'fast frames (bare against itself)', 'handler ms', 'queued ms', 'before draw ms', 'readout layout ms', 'clean read ms', 'lookup ms', 'alloc / frame', 'compile + link ms', 'composed lines', 'exhausted rays (RAW_OUTPUT)'], rows)}${overlayLines(widgets)}`;
 }
 
 export function hitDepthSection(rows: HitDepthRow[]): string {

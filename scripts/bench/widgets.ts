@@ -21,6 +21,11 @@ export const RUNS = 20;
 export const ROUNDS_PER_RUN = 6;
 /** Knob moves over which each suspect and the allocations are timed. */
 export const SUSPECT_MOVES = 8;
+/**
+ * The quantile of each kind's frames compared as **fast frames**: this machine draws the same frame at one of two speeds,
+ * whatever the page does, a fifth to three fifths of them at the faster (seen on the Level 1 widgets), so this one lies among those.
+ */
+export const FAST_QUANTILE = 0.1;
 /** A widget frame this much cheaper than its own shader alone means the baseline is broken, not the widget fast. */
 export const BROKEN_BASELINE_RATIO = 0.9;
 /** Knob moves in a row, one an animation frame, over which a governed widget's scale settles before it is held. */
@@ -48,6 +53,8 @@ export type WidgetRow = {
      * the forced frame over its own shader, and the bare frame over itself (timed as a kind of its own: the noise alone).
      */
     ratio: Spread; paintedRatio: Spread; forcedRatio: Spread; selfRatio: Spread;
+    /** FAST_QUANTILE of the input frames over that of the bare (or linked bare) frames, and of the bare frames against themselves. */
+    fastRatio: number; fastSelfRatio: number;
     handlerMs: number; beforeDrawMs: number; readoutLayoutMs: number; cleanReadMs: number; lookupMs: number;
     /** Median ms of the work an input's handler left to later tasks that its frame waited for (in inputMs too), and the input frames that began before it could be seen. */
     queuedMs: number; queuedUnseen: number;
@@ -66,6 +73,8 @@ export type WidgetRow = {
 };
 
 export const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
+const quantile = (values: number[], q: number) => [...values].sort((a, b) => a - b)[Math.floor(q * (values.length - 1))];
+const fastRatio = (a: FrameSample[], b: FrameSample[]) => quantile(a.map((s) => s.frameMs), FAST_QUANTILE) / quantile(b.map((s) => s.frameMs), FAST_QUANTILE);
 
 type Prepared = { name: string; index: number; width: number; height: number; fragment: string; uniforms: UniformSnapshot[]; exhaustedShare: number | null };
 
@@ -229,6 +238,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
                 paintedRatio: spread(pairedRatio(all.input, bare, painted), paintedRatios),
                 forcedRatio: spread(pairedRatio(all.forced, all.bare), forcedRatios),
                 selfRatio: spread(pairedRatio(all['bare-again'], all.bare), selfRatios),
+                fastRatio: fastRatio(all.input, bare), fastSelfRatio: fastRatio(all['bare-again'], all.bare),
                 handlerMs: median(all.input.map((s) => s.handlerMs)), beforeDrawMs: median(all.input.map((s) => s.beforeDrawMs)),
                 queuedMs: median(all.input.map((s) => s.queuedMs ?? 0)), queuedUnseen: all.input.filter((s) => s.queuedMs === null).length,
                 readoutLayoutMs: median(suspects.readoutLayoutMs), cleanReadMs: median(suspects.cleanReadMs), lookupMs: median(suspects.lookupMs),
@@ -237,7 +247,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
                 compileMs, sourceLines: widget.fragment.split('\n').length - 1, exhaustedShare: widget.exhaustedShare,
             };
             rows.push(row);
-            log(`  ${path} ${row.widget}: input ${row.inputMs.toFixed(2)} ms, forced ${row.forcedMs.toFixed(2)} ms, bare ${row.bareMs.toFixed(2)} ms${companions.length > 0 ? ` (with ${companions.join(', ')})` : ''}${row.linkedBareMs === null ? '' : `, with ${linked.join(', ')} ${row.linkedBareMs.toFixed(2)} ms`}: ${row.ratio.median.toFixed(2)}× (${row.ratio.low.toFixed(2)}–${row.ratio.high.toFixed(2)}), through paint ${row.paintedRatio.median.toFixed(2)}×, forced ${row.forcedRatio.median.toFixed(2)}×, bare against itself ${row.selfRatio.median.toFixed(2)}×`);
+            log(`  ${path} ${row.widget}: input ${row.inputMs.toFixed(2)} ms, forced ${row.forcedMs.toFixed(2)} ms, bare ${row.bareMs.toFixed(2)} ms${companions.length > 0 ? ` (with ${companions.join(', ')})` : ''}${row.linkedBareMs === null ? '' : `, with ${linked.join(', ')} ${row.linkedBareMs.toFixed(2)} ms`}: ${row.ratio.median.toFixed(2)}× (${row.ratio.low.toFixed(2)}–${row.ratio.high.toFixed(2)}), through paint ${row.paintedRatio.median.toFixed(2)}×, forced ${row.forcedRatio.median.toFixed(2)}×, bare against itself ${row.selfRatio.median.toFixed(2)}×, fast frames ${row.fastRatio.toFixed(2)}× (bare ${row.fastSelfRatio.toFixed(2)}×)`);
         }
         await page.close();
     }
