@@ -12,7 +12,9 @@ function table(header: string[], body: (string | number)[][]): string {
 }
 
 const broken = (widgets: WidgetRow[]) => widgets.filter((w) => w.ratio.median < BROKEN_BASELINE_RATIO || w.forcedRatio.median < BROKEN_BASELINE_RATIO || w.resized > 0);
-const over = (widgets: WidgetRow[]) => widgets.filter((w) => w.ratio.median > 1.1);
+/** The target: a widget's frame after an input at most this many times its shaders alone. */
+const TARGET_RATIO = 1.1;
+const over = (widgets: WidgetRow[]) => widgets.filter((w) => w.ratio.median > TARGET_RATIO);
 
 /** The bare frame against itself over the widgets: the medians' lowest and highest, and the runs'. */
 function selfRange(widgets: WidgetRow[]): string {
@@ -25,7 +27,7 @@ const quantileName = `${Math.round(100 * FAST_QUANTILE)}th percentile`;
 
 /** The widgets whose fast input frames are over 1.10× of the fast bare frames, and the bare frames' own range there. */
 function fastOver(widgets: WidgetRow[]): string {
-    const slow = widgets.filter((w) => w.fastRatio > 1.1);
+    const slow = widgets.filter((w) => w.fastRatio > TARGET_RATIO);
     const self = widgets.map((w) => w.fastSelfRatio);
     return `${slow.length === 0 ? 'none over 1.10×' : slow.map((w) => `${w.widget} ${fixed(w.fastRatio)}×`).join(', ')}, the bare frame against itself ${fixed(Math.min(...self))}–${fixed(Math.max(...self))}×`;
 }

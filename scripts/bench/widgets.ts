@@ -11,7 +11,7 @@ import type { Browser, Locator, Page } from 'playwright-core';
 import { openPage } from '../../tests/helpers/browser.ts';
 import fullscreenVertex from '../../shaders/common/fullscreen.vert';
 import { composeShader } from '../../lib/glsl/compose.ts';
-import { type BareRequest, type FrameKind, type FrameSample, type UniformSnapshot, installBare, installCompanions, installKnob, timedFrame } from './in-page.ts';
+import { type BareRequest, type BenchWindow, type FrameKind, type FrameSample, type UniformSnapshot, installBare, installCompanions, installKnob, timedFrame } from './in-page.ts';
 import { pinGovernor } from './pin-governor.ts';
 import { type OverlayMode, setOverlayMode, timeSuspects } from './suspects.ts';
 import { allocatedBytes } from './allocations.ts';
@@ -96,8 +96,7 @@ function prepareWidget(figure: Locator): Promise<Prepared> {
         for (let i = 0; i < 2; i++) await new Promise((resolve) => requestAnimationFrame(resolve));
         const program = gl.getParameter(gl.CURRENT_PROGRAM) as WebGLProgram;
         const index = [...document.querySelectorAll('figure[data-widget]')].indexOf(node);
-        const noted = window as unknown as { benchPrograms?: Map<number, WebGLProgram> };
-        (noted.benchPrograms ??= new Map()).set(index, program); // the bare frame draws with this very program
+        ((window as BenchWindow).benchPrograms ??= new Map()).set(index, program); // the bare frame draws with this very program
         const uniforms: UniformSnapshot[] = [];
         const count = gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS) as number;
         for (let i = 0; i < count; i++) {
