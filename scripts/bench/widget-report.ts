@@ -110,7 +110,10 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   on the main thread (style, layout, paint, and the raster of a 2D canvas drawn in the frame), seen by a message posted at the
   readback: the main-thread cost of the readouts and overlays an input changed, which the readback comes before. The GPU's
   raster of the page's changed tiles and the composite still come after it; they show in **after input**.
-- The kinds take turns (the order turning each round) in ${RUNS} runs of ${ROUNDS_PER_RUN} rounds. Each ratio is taken round by round,
+- The kinds take turns in ${RUNS} runs of ${ROUNDS_PER_RUN} rounds, each round in an order shuffled anew (seeded, the same in every bench
+  run): a frame leaves after-effects on the next ones, past the idle frames between them, and in an order that only turned round by
+  round, where a kind mostly came after the same other kind, two identical input frames of smooth union read 0.095 ms apart on its
+  2.3 ms frame (0.025 ms shuffled). Each ratio is taken round by round,
   between two frames timed moments apart, so that what drifts between rounds cancels; the **ratio** is the median over every
   round of the input frame over the bare (or linked bare) frame, **no input** that of the forced frame over the bare frame; in
   brackets the lowest and highest of the same median taken run by run. The table's ms are medians over every frame. A ratio below ${BROKEN_BASELINE_RATIO}× cannot be a result (a widget

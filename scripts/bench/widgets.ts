@@ -15,9 +15,10 @@ import { type BareRequest, type BenchWindow, type FrameKind, type FrameSample, t
 import { pinGovernor } from './pin-governor.ts';
 import { type OverlayMode, setOverlayMode, timeSuspects } from './suspects.ts';
 import { allocatedBytes } from './allocations.ts';
+import { seededRandom } from '../../tests/helpers/random.ts';
 
 export const RUNS = 20;
-/** Rounds per run; each round times one frame of every kind, the order turning round by round. */
+/** Rounds per run; each round times one frame of every kind, in an order of its own (inOrderOfRound). */
 export const ROUNDS_PER_RUN = 6;
 /** Knob moves over which each suspect and the allocations are timed. */
 export const SUSPECT_MOVES = 8;
@@ -31,6 +32,21 @@ export const BROKEN_BASELINE_RATIO = 0.9;
 /** Knob moves in a row, one an animation frame, over which a governed widget's scale settles before it is held. */
 export const SETTLE_FRAMES = 30;
 const KINDS: FrameKind[] = ['input', 'forced', 'bare', 'bare-again', 'after-input', 'after-forced'];
+/**
+ * The kinds in a new order for each round, shuffled (seeded: the same orders in every bench run). A frame leaves
+ * after-effects on the next ones, past the idle frames between them: in an order that only turned round by round,
+ * each kind mostly came after the same other kind, and two identical input frames of smooth union (2.3 ms) read
+ * 0.095 ms apart, two identical forced frames 0.085 ms; shuffled, 0.025 and 0.035 ms (10th percentiles, 150 rounds).
+ */
+function inOrderOfRound<T>(items: readonly T[], random: () => number): T[] {
+    const order = [...items];
+    for (let i = order.length - 1; i > 0; i--) {
+        const j = Math.floor(random() * (i + 1));
+        [order[i], order[j]] = [order[j], order[i]];
+    }
+    return order;
+}
+const ORDER_SEED = 13;
 /** Input frames timed to find the linked figures an input also redraws, before the bare programs are made. */
 const LINK_PROBES = 4;
 
@@ -153,7 +169,7 @@ function withQueuedWork(input: FrameSample[], forced: FrameSample[]): FrameSampl
 type Samples = Record<FrameKind, FrameSample[]>;
 const noSamples = (): Samples => ({ input: [], forced: [], bare: [], 'bare-again': [], 'bare-linked': [], 'after-input': [], 'after-forced': [] });
 
-/** RUNS runs of ROUNDS_PER_RUN rounds of every frame kind, the order turning each round; with linked figures, their bare frame too. */
+/** RUNS runs of ROUNDS_PER_RUN rounds of every frame kind, each round in an order of its own; with linked figures, their bare frame too. */
 async function interleavedRuns(page: Page, linked: boolean): Promise<{ all: Samples; ratios: number[]; paintedRatios: number[]; forcedRatios: number[]; selfRatios: number[] }> {
     const kinds: FrameKind[] = linked ? [...KINDS, 'bare-linked'] : KINDS;
     const all = noSamples();
@@ -162,13 +178,11 @@ async function interleavedRuns(page: Page, linked: boolean): Promise<{ all: Samp
     const paintedRatios: number[] = [];
     const forcedRatios: number[] = [];
     const selfRatios: number[] = [];
+    const random = seededRandom(ORDER_SEED);
     for (let run = 0; run < RUNS; run++) {
         const samples = noSamples();
         for (let round = 0; round < ROUNDS_PER_RUN; round++) {
-            for (let k = 0; k < kinds.length; k++) {
-                const kind = kinds[(k + round) % kinds.length];
-                samples[kind].push(await frame(page, kind));
-            }
+            for (const kind of inOrderOfRound(kinds, random)) samples[kind].push(await frame(page, kind));
         }
         samples.input = withQueuedWork(samples.input, samples.forced);
         const bare = linked ? samples['bare-linked'] : samples.bare;
@@ -192,9 +206,9 @@ async function linkedFigures(page: Page): Promise<string[]> {
 async function overlayShare(page: Page): Promise<OverlayShare | null> {
     if (!(await page.evaluate(setOverlayMode, 'as-drawn' as OverlayMode))) return null;
     const samples = Object.fromEntries(OVERLAY_MODES.map((mode) => [mode, { input: [] as FrameSample[], after: [] as FrameSample[] }]));
+    const random = seededRandom(ORDER_SEED);
     for (let i = 0; i < RUNS * ROUNDS_PER_RUN; i++) {
-        for (let m = 0; m < OVERLAY_MODES.length; m++) {
-            const mode = OVERLAY_MODES[(m + i) % OVERLAY_MODES.length];
+        for (const mode of inOrderOfRound(OVERLAY_MODES, random)) {
             await page.evaluate(setOverlayMode, mode);
             samples[mode].input.push(await frame(page, 'input'));
             samples[mode].after.push(await frame(page, 'after-input'));
