@@ -4,16 +4,18 @@
 // also redraws, in that figure's context), and the timed frames, each after two settling animation frames
 // (so the last frame's paint and raster are done), timed from a marker callback to a one-texel readback:
 // the widget's after a real input on a knob, the widget's forced with no input, the bare program's, every
-// bare program's, and the bare program's in the frame after an input or after a forced frame (what their
-// paint leaves to the next frame).
+// bare program's, the bare program's in the frame after an input or after a forced frame (what their
+// paint leaves to the next frame), and the bare program's after the knob moved with the widget deaf to it
+// (what the browser's own handling of the moved knob costs).
 export type UniformSnapshot = { name: string; type: number; value: number[] };
 /** figure: the widget's index among the page's figures, in whose context the bare program runs; linked: one more, for a linked figure. */
 export type BareRequest = { vertex: string; fragment: string; uniforms: UniformSnapshot[]; width: number; height: number; linked: boolean; figure: number };
 /**
  * 'bare-linked' draws the widget's bare program and every linked figure's, as an input that redraws them all; 'bare-again'
- * is a bare frame timed as a kind of its own, so the bare frame against itself shows what the timing's noise alone reads.
+ * is a bare frame timed as a kind of its own, so the bare frame against itself shows what the timing's noise alone reads;
+ * 'knob-alone' moves the knob as 'input' does with the event kept from the widget, then draws what 'bare-linked' draws.
  */
-export type FrameKind = 'input' | 'forced' | 'bare' | 'bare-again' | 'bare-linked' | 'after-input' | 'after-forced';
+export type FrameKind = 'input' | 'forced' | 'bare' | 'bare-again' | 'bare-linked' | 'after-input' | 'after-forced' | 'knob-alone';
 /** One timed frame: the input handler's ms (0 without input), the frame's ms (the handler's plus those
  * from its first animation-frame callback to the readback's return), the ms up to the first draw call,
  * whether the widget's drawing buffer had the bare program's size, and the other figures that drew in the frame
@@ -29,6 +31,8 @@ export type BenchWindow = Window & {
     benchBare?: { gl: WebGL2RenderingContext; program: WebGLProgram; textures: [number, WebGLTexture | null][]; activeTexture: number; width: number; height: number; pixel: Uint8Array }[];
     benchKnob?: { figure: HTMLElement; redraw: () => void; input: HTMLInputElement | null; flip: boolean; framing: boolean; drawAt: number; othersDrawn: Set<string> };
     benchPress?: () => void;
+    /** The same press with its event stopped at the figure before any of the widget's listeners; returns what moves the knob back, unheard. */
+    benchPressAlone?: () => () => void;
     /** The widget's second pictures with programs of their own (the look-at camera's outside view): their contexts, and how they paint their last shapes again. */
     benchCompanions?: { gl: WebGL2RenderingContext; repaint: () => void; pixel: Uint8Array }[];
     /** The program each figure (by index among the page's figures) last drew its frame with, noted when it is prepared. */
@@ -165,6 +169,26 @@ export function installKnob(figure: HTMLElement): string {
             figure.querySelector('canvas')!.dispatchEvent(new KeyboardEvent('keydown', { key, bubbles: true }));
         }
     };
+    // The event is stopped on its way down, at the figure: no listener of the widget hears it, and the
+    // knob is put back unheard after the frame (the press alternates, so the next one starts from there).
+    w.benchPressAlone = () => {
+        const stop = (event: Event) => event.stopPropagation();
+        const types = ['input', 'change', 'keydown'];
+        for (const type of types) figure.addEventListener(type, stop, { capture: true });
+        const checked = group.find((radio) => radio.checked) ?? null;
+        try {
+            w.benchPress!();
+        } finally {
+            for (const type of types) figure.removeEventListener(type, stop, { capture: true });
+        }
+        const steppedDown = knob.flip;
+        return () => {
+            knob.flip = !knob.flip;
+            if (knob.input) {
+                if (steppedDown) knob.input.stepUp(); else knob.input.stepDown();
+            } else if (checked) checked.checked = true;
+        };
+    };
     if (chosen) return chosen.getAttribute('aria-label') ?? (chosen.name || 'a slider');
     return group.length > 1 ? `the radio buttons ${group[0].value} and ${group[1].value}` : 'arrow keys on the canvas';
 }
@@ -199,9 +223,10 @@ export async function timedFrame(which: FrameKind): Promise<FrameSample> {
     knob.drawAt = 0;
     knob.othersDrawn.clear();
     let handlerMs = 0;
-    if (which === 'input') {
+    let putBack = () => {};
+    if (which === 'input' || which === 'knob-alone') {
         const before = performance.now();
-        w.benchPress!();
+        if (which === 'input') w.benchPress!(); else putBack = w.benchPressAlone!();
         handlerMs = performance.now() - before;
     } else if (which === 'forced') knob.redraw();
     // A handler may leave work to a later task (a timer, a promise): run before the frame, the frame waits for it.
@@ -217,7 +242,7 @@ export async function timedFrame(which: FrameKind): Promise<FrameSample> {
         const companions = w.benchCompanions ?? [];
         if (!widgetDraws) {
             drawAt = performance.now();
-            const drawn = which === 'bare-linked' ? bares : [bare];
+            const drawn = which === 'bare-linked' || which === 'knob-alone' ? bares : [bare]; // bares holds linked figures' only when there are some
             for (const { gl, program, textures, activeTexture, width, height } of drawn) {
                 // What the widget's own frame sets too: the canvas's buffer, the viewport, the program and its textures,
                 // and the unit the widget left active (it may bind on it later).
@@ -245,6 +270,7 @@ export async function timedFrame(which: FrameKind): Promise<FrameSample> {
         const painted = new MessageChannel();
         painted.port1.onmessage = () => {
             painted.port1.close();
+            putBack();
             // A knob that did not make the widget draw would time an empty frame: the sample says so.
             resolve({ handlerMs, frameMs: handlerMs + end - start, paintedMs: handlerMs + performance.now() - start, beforeDrawMs: handlerMs + (drawAt || end) - start, drew: drawAt > 0, sameSize, othersDrawn, queuedMs });
         };

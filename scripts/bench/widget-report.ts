@@ -23,6 +23,8 @@ function selfRange(widgets: WidgetRow[]): string {
     return `${fixed(Math.min(...medians))}–${fixed(Math.max(...medians))}× (single runs ${fixed(Math.min(...runs))}–${fixed(Math.max(...runs))}×)`;
 }
 
+const range = (values: number[]) => `${fixed(Math.min(...values))}–${fixed(Math.max(...values))}`;
+
 const quantileName = `${Math.round(100 * FAST_QUANTILE)}th percentile`;
 
 /** The widgets whose fast input frames are over 1.10× of the fast bare frames, and the bare frames' own range there. */
@@ -40,7 +42,9 @@ export function widgetTarget(widgets: WidgetRow[]): string[] {
         : `${slow.length === 0 ? 'none over 1.10×' : slow.map((w) => `${w.widget} ${ratioCell(w.ratio)}, with no input ${fixed(w.forcedRatio.median)}×`).join(', ')}`
             + `${bad.length > 0 ? `; broken baseline (below ${BROKEN_BASELINE_RATIO}×, or frames at another size than the bare frame's): ${bad.map((w) => w.widget).join(', ')}` : ''} (${widgets.length} widgets)`
             + `; the noise alone: the bare frame against itself read ${selfRange(widgets)}`
-            + `; fast frames (the ${quantileName} of each kind): ${fastOver(widgets)}`;
+            + `; fast frames (the ${quantileName} of each kind): ${fastOver(widgets)}`
+            + `; the knob alone (the browser's handling of the moved knob, with the bare frame) ${range(widgets.map((w) => w.knobRatio.median))}×, `
+            + `the widget's own work (input over knob alone) ${range(widgets.map((w) => w.ownRatio.median))}×, fast frames ${range(widgets.map((w) => w.fastOwnRatio))}×`;
     const verdict = widgets.length === 0 || bad.length > 0 ? '**not measured** (broken baseline)' : slow.length === 0 ? 'met' : '**missed**';
     return ['every widget\'s frame after an input within 1.10× of its shaders alone', measured, verdict];
 }
@@ -66,7 +70,7 @@ export function widgetSection(widgets: WidgetRow[]): string {
     const rows = widgets.map((w) => [w.page, w.widget, `${w.width} × ${w.height}${w.governedScale === null ? '' : ` (governed, scale ${fixed(w.governedScale)})`}`,
         notes(w).length > 0 ? `${w.knob} (${notes(w).join(', ')})` : w.knob,
         fixed(w.inputMs), fixed(w.forcedMs), fixed(w.bareMs), w.linkedBareMs === null ? '—' : fixed(w.linkedBareMs), fixed(w.afterInputMs), fixed(w.afterForcedMs), ratioCell(w.ratio), `${fixed(w.inputPaintedMs)} / ${fixed(w.barePaintedMs)}: ${ratioCell(w.paintedRatio)}`, ratioCell(w.forcedRatio), spreadCell(w.selfRatio), `${fixed(w.fastRatio)}× (${fixed(w.fastSelfRatio)}×)`,
-        fixed(w.handlerMs), fixed(w.queuedMs), fixed(w.beforeDrawMs), fixed(w.readoutLayoutMs, 3), fixed(w.cleanReadMs, 3), fixed(w.lookupMs, 3),
+        spreadCell(w.knobRatio), `${spreadCell(w.ownRatio)}, ${fixed(w.fastOwnRatio)}×`, fixed(w.handlerMs), fixed(w.queuedMs), fixed(w.beforeDrawMs), fixed(w.readoutLayoutMs, 3), fixed(w.cleanReadMs, 3), fixed(w.lookupMs, 3),
         `${(w.bytesPerFrame / 1024).toFixed(1)} KiB`, fixed(w.compileMs, 1), w.sourceLines, w.exhaustedShare === null ? '—' : pct(w.exhaustedShare)]);
     return `Every \`figure[data-widget]\` of the built pages, at its canvas size in a 1100 × 900 window. The baseline is a **bare
 frame**: one draw call of the very program object the widget's last frame drew with, in the widget's own context and on its
@@ -127,6 +131,12 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   ${quantileName} of each kind lies among its fast frames: **fast frames** is that of the input frames over that of the
   bare (or linked bare) frames, in brackets the bare frames against themselves. It shows the widget's own work in the frames
   the machine drew at its faster speed; in three runs of field views it read 1.08–1.13×, its bare frames against themselves 0.98–1.00×.
+- **Knob alone**: the knob moved exactly as for an input frame, with its event stopped at the figure before any of the widget's
+  listeners (and put back unheard after the frame), then the bare (or linked bare) frame, over that frame alone: what the browser's
+  own handling of the moved knob adds to the frame (the control's new value and the event's way to the figure; its style, layout
+  and paint come after the readback, as an input frame's do), which no widget can leave out.
+  **Own** is the input frame over the knob alone, round by round: the widget's own work, its handler, frame and readouts; in
+  brackets the runs' spread, then the same at the ${quantileName}.
 - **handler ms** is the knob's input handler, **queued ms** the work it queued that the frame waited for; **before draw** is the two plus the frame's JS up to its first draw call.
 - The suspects, each timed alone over ${SUSPECT_MOVES} knob moves: **readout layout** is reading the canvas's \`clientWidth\` right after
   the handler changed the readouts, which forces the style and layout pass their new text needs, against **clean read**, the
@@ -137,7 +147,7 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   a bare frame's (V8's sampling heap profiler, 256-byte interval, collected objects included, over ${SUSPECT_MOVES} frames each).
 - Compile + link is one compile of the composed source with a unique comment appended, so no program cache answers.
 
-${table(['page', 'widget', 'size', 'knob', 'input ms', 'forced ms', 'bare ms', 'linked bare ms', 'after input ms', 'after forced ms', 'ratio (runs)', 'through paint: input / bare ms, ratio (runs)', 'no input (runs)', 'bare against itself (runs)', 'fast frames (bare against itself)', 'handler ms', 'queued ms', 'before draw ms', 'readout layout ms', 'clean read ms', 'lookup ms', 'alloc / frame', 'compile + link ms', 'composed lines', 'exhausted rays (RAW_OUTPUT)'], rows)}${overlayLines(widgets)}`;
+${table(['page', 'widget', 'size', 'knob', 'input ms', 'forced ms', 'bare ms', 'linked bare ms', 'after input ms', 'after forced ms', 'ratio (runs)', 'through paint: input / bare ms, ratio (runs)', 'no input (runs)', 'bare against itself (runs)', 'fast frames (bare against itself)', 'knob alone (runs)', 'own: input over knob alone (runs), fast frames', 'handler ms', 'queued ms', 'before draw ms', 'readout layout ms', 'clean read ms', 'lookup ms', 'alloc / frame', 'compile + link ms', 'composed lines', 'exhausted rays (RAW_OUTPUT)'], rows)}${overlayLines(widgets)}`;
 }
 
 export function hitDepthSection(rows: HitDepthRow[]): string {

@@ -31,7 +31,7 @@ export const FAST_QUANTILE = 0.1;
 export const BROKEN_BASELINE_RATIO = 0.9;
 /** Knob moves in a row, one an animation frame, over which a governed widget's scale settles before it is held. */
 export const SETTLE_FRAMES = 30;
-const KINDS: FrameKind[] = ['input', 'forced', 'bare', 'bare-again', 'after-input', 'after-forced'];
+const KINDS: FrameKind[] = ['input', 'forced', 'bare', 'bare-again', 'after-input', 'after-forced', 'knob-alone'];
 /**
  * The kinds in a new order for each round, shuffled (seeded: the same orders in every bench run). A frame leaves
  * after-effects on the next ones, past the idle frames between them: in an order that only turned round by round,
@@ -71,6 +71,11 @@ export type WidgetRow = {
     ratio: Spread; paintedRatio: Spread; forcedRatio: Spread; selfRatio: Spread;
     /** FAST_QUANTILE of the input frames over that of the bare (or linked bare) frames, and of the bare frames against themselves. */
     fastRatio: number; fastSelfRatio: number;
+    /**
+     * Per run: the knob moved with the widget deaf to it, then the bare (or linked bare) frame, over that frame alone (what the browser's
+     * own handling of the moved knob costs), and the input frame over it (the widget's own work); the latter at FAST_QUANTILE too.
+     */
+    knobRatio: Spread; ownRatio: Spread; fastOwnRatio: number;
     handlerMs: number; beforeDrawMs: number; readoutLayoutMs: number; cleanReadMs: number; lookupMs: number;
     /** Median ms of the work an input's handler left to later tasks that its frame waited for (in inputMs too), and the input frames that began before it could be seen. */
     queuedMs: number; queuedUnseen: number;
@@ -167,10 +172,10 @@ function withQueuedWork(input: FrameSample[], forced: FrameSample[]): FrameSampl
 }
 
 type Samples = Record<FrameKind, FrameSample[]>;
-const noSamples = (): Samples => ({ input: [], forced: [], bare: [], 'bare-again': [], 'bare-linked': [], 'after-input': [], 'after-forced': [] });
+const noSamples = (): Samples => ({ input: [], forced: [], bare: [], 'bare-again': [], 'bare-linked': [], 'after-input': [], 'after-forced': [], 'knob-alone': [] });
 
 /** RUNS runs of ROUNDS_PER_RUN rounds of every frame kind, each round in an order of its own; with linked figures, their bare frame too. */
-async function interleavedRuns(page: Page, linked: boolean): Promise<{ all: Samples; ratios: number[]; paintedRatios: number[]; forcedRatios: number[]; selfRatios: number[] }> {
+async function interleavedRuns(page: Page, linked: boolean): Promise<{ all: Samples; ratios: number[]; paintedRatios: number[]; forcedRatios: number[]; selfRatios: number[]; knobRatios: number[]; ownRatios: number[] }> {
     const kinds: FrameKind[] = linked ? [...KINDS, 'bare-linked'] : KINDS;
     const all = noSamples();
     for (const kind of [...kinds, ...kinds]) await frame(page, kind); // warm-up
@@ -178,6 +183,8 @@ async function interleavedRuns(page: Page, linked: boolean): Promise<{ all: Samp
     const paintedRatios: number[] = [];
     const forcedRatios: number[] = [];
     const selfRatios: number[] = [];
+    const knobRatios: number[] = [];
+    const ownRatios: number[] = [];
     const random = seededRandom(ORDER_SEED);
     for (let run = 0; run < RUNS; run++) {
         const samples = noSamples();
@@ -190,9 +197,11 @@ async function interleavedRuns(page: Page, linked: boolean): Promise<{ all: Samp
         paintedRatios.push(pairedRatio(samples.input, bare, painted));
         forcedRatios.push(pairedRatio(samples.forced, samples.bare));
         selfRatios.push(pairedRatio(samples['bare-again'], samples.bare));
+        knobRatios.push(pairedRatio(samples['knob-alone'], bare));
+        ownRatios.push(pairedRatio(samples.input, samples['knob-alone']));
         for (const kind of kinds) all[kind].push(...samples[kind]);
     }
-    return { all, ratios, paintedRatios, forcedRatios, selfRatios };
+    return { all, ratios, paintedRatios, forcedRatios, selfRatios, knobRatios, ownRatios };
 }
 
 /** The figures an input on this widget also redraws (its linked figures), from a few input frames. */
@@ -237,7 +246,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
             const compileMs = await page.evaluate(installBare, bareOf(widget, false));
             const linked = await linkedFigures(page);
             for (const name of linked) await page.evaluate(installBare, bareOf(await prepareWidget(page.locator(`figure[data-widget="${name}"]`)), true));
-            const { all, ratios, paintedRatios, forcedRatios, selfRatios } = await interleavedRuns(page, linked.length > 0);
+            const { all, ratios, paintedRatios, forcedRatios, selfRatios, knobRatios, ownRatios } = await interleavedRuns(page, linked.length > 0);
             const bare = linked.length > 0 ? all['bare-linked'] : all.bare;
             const suspects = await page.evaluate(timeSuspects, SUSPECT_MOVES);
             const overlay = await overlayShare(page);
@@ -252,6 +261,8 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
                 forcedRatio: spread(pairedRatio(all.forced, all.bare), forcedRatios),
                 selfRatio: spread(pairedRatio(all['bare-again'], all.bare), selfRatios),
                 fastRatio: fastRatio(all.input, bare), fastSelfRatio: fastRatio(all['bare-again'], all.bare),
+                knobRatio: spread(pairedRatio(all['knob-alone'], bare), knobRatios), ownRatio: spread(pairedRatio(all.input, all['knob-alone']), ownRatios),
+                fastOwnRatio: fastRatio(all.input, all['knob-alone']),
                 handlerMs: median(all.input.map((s) => s.handlerMs)), beforeDrawMs: median(all.input.map((s) => s.beforeDrawMs)),
                 queuedMs: median(all.input.map((s) => s.queuedMs ?? 0)), queuedUnseen: all.input.filter((s) => s.queuedMs === null).length,
                 readoutLayoutMs: median(suspects.readoutLayoutMs), cleanReadMs: median(suspects.cleanReadMs), lookupMs: median(suspects.lookupMs),
@@ -260,7 +271,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
                 compileMs, sourceLines: widget.fragment.split('\n').length - 1, exhaustedShare: widget.exhaustedShare,
             };
             rows.push(row);
-            log(`  ${path} ${row.widget}: input ${row.inputMs.toFixed(2)} ms, forced ${row.forcedMs.toFixed(2)} ms, bare ${row.bareMs.toFixed(2)} ms${companions.length > 0 ? ` (with ${companions.join(', ')})` : ''}${row.linkedBareMs === null ? '' : `, with ${linked.join(', ')} ${row.linkedBareMs.toFixed(2)} ms`}: ${row.ratio.median.toFixed(2)}× (${row.ratio.low.toFixed(2)}–${row.ratio.high.toFixed(2)}), through paint ${row.paintedRatio.median.toFixed(2)}×, forced ${row.forcedRatio.median.toFixed(2)}×, bare against itself ${row.selfRatio.median.toFixed(2)}×, fast frames ${row.fastRatio.toFixed(2)}× (bare ${row.fastSelfRatio.toFixed(2)}×)`);
+            log(`  ${path} ${row.widget}: input ${row.inputMs.toFixed(2)} ms, forced ${row.forcedMs.toFixed(2)} ms, bare ${row.bareMs.toFixed(2)} ms${companions.length > 0 ? ` (with ${companions.join(', ')})` : ''}${row.linkedBareMs === null ? '' : `, with ${linked.join(', ')} ${row.linkedBareMs.toFixed(2)} ms`}: ${row.ratio.median.toFixed(2)}× (${row.ratio.low.toFixed(2)}–${row.ratio.high.toFixed(2)}), through paint ${row.paintedRatio.median.toFixed(2)}×, forced ${row.forcedRatio.median.toFixed(2)}×, bare against itself ${row.selfRatio.median.toFixed(2)}×, fast frames ${row.fastRatio.toFixed(2)}× (bare ${row.fastSelfRatio.toFixed(2)}×), the knob alone ${row.knobRatio.median.toFixed(2)}×, the widget's own ${row.ownRatio.median.toFixed(2)}× (fast ${row.fastOwnRatio.toFixed(2)}×)`);
         }
         await page.close();
     }
