@@ -21,6 +21,8 @@ export const GOVERNOR = {
     stepRatio: 0.85,
     /** How far the learnt scale must pass a step's edge, as a share, before the drawn step changes. */
     hysteresis: 0.08,
+    /** How many of the latest moving frames the cost is judged from: the cheapest of them, per pixel. */
+    window: 5,
 };
 
 /** The scales a moving frame is drawn at, largest first: maxScale, then stepRatio apart, down to minScale. */
@@ -33,12 +35,13 @@ export const SCALE_STEPS: readonly number[] = (() => {
 /**
  * The step to draw at for a learnt scale, from the one drawn now: it is kept while the learnt scale
  * stays within `hysteresis` of the band from it up to the next step; past that, the largest step
- * at or below the learnt scale, so a frame does not cost more than the learnt scale allows.
+ * at or below the learnt scale, so a frame does not cost more than the learnt scale allows. The
+ * learnt scale never passes maxScale, so reaching it is enough to leave the step below it.
  */
 export function scaleStep(learnt: number, drawn: number): number {
     const index = SCALE_STEPS.indexOf(drawn);
-    const above = index > 0 ? SCALE_STEPS[index - 1] : Infinity;
-    if (index >= 0 && learnt >= drawn * (1 - GOVERNOR.hysteresis) && learnt < above * (1 + GOVERNOR.hysteresis)) return drawn;
+    const above = index > 0 ? Math.min(SCALE_STEPS[index - 1] * (1 + GOVERNOR.hysteresis), GOVERNOR.maxScale) : Infinity;
+    if (index >= 0 && learnt >= drawn * (1 - GOVERNOR.hysteresis) && learnt < above) return drawn;
     return SCALE_STEPS.find((step) => step <= learnt) ?? GOVERNOR.minScale;
 }
 
@@ -46,6 +49,7 @@ export class FrameBudget {
     private learnt = GOVERNOR.maxScale;
     private drawn = GOVERNOR.maxScale;
     private moving = false;
+    private perPixel: number[] = []; // the latest moving frames' ms over the square of their scale
 
     /** The scale to draw the next frame at: the learnt one's step while the picture moves, 1 once it is still. */
     get scale(): number {
@@ -57,23 +61,32 @@ export class FrameBudget {
         this.moving = true;
     }
 
-    /** The picture has come to rest: the next frame is drawn at full resolution. The learnt scale is kept for the next motion. */
+    /**
+     * The picture has come to rest: the next frame is drawn at full resolution. The learnt scale is kept
+     * for the next motion; the frames' costs are not, as the scene may change before it.
+     */
     rest(): void {
         this.moving = false;
+        this.perPixel = [];
     }
 
     /**
      * Takes the time a moving frame took and the scale it was drawn at (a frame is timed a frame or
      * more later, when the scale may have moved on). Its cost goes with the number of pixels, the
-     * square of the scale, so the scale that would have met the budget is drawnAt·√(budget/time);
-     * the learnt scale moves part of the way there (damped, since one slow frame may be noise) and
-     * stays in [minScale, maxScale]. Still frames teach nothing.
+     * square of the scale. A time is only ever too long (a fence is seen signalled late, after the
+     * GPU's other work), so the frame's cost per pixel is the least of the latest `window` frames';
+     * the scale that meets the budget at that cost is √(budget / cost); the learnt scale moves part of
+     * the way there (damped, since the cost may really have changed) and stays in [minScale, maxScale].
+     * Still frames teach nothing.
      */
     measured(frameMs: number, drawnAt = this.drawn): void {
         if (!this.moving || !(frameMs > 0) || !Number.isFinite(frameMs)) return;
-        const ratio = GOVERNOR.budgetMs / frameMs;
+        this.perPixel.push(frameMs / (drawnAt * drawnAt));
+        if (this.perPixel.length > GOVERNOR.window) this.perPixel.shift();
+        const cost = Math.min(...this.perPixel);
+        const ratio = GOVERNOR.budgetMs / (cost * drawnAt * drawnAt);
         if (Math.abs(ratio - 1) <= GOVERNOR.deadband) return;
-        const target = drawnAt * Math.sqrt(ratio);
+        const target = Math.sqrt(GOVERNOR.budgetMs / cost);
         const next = this.learnt * Math.pow(target / this.learnt, GOVERNOR.gain);
         this.learnt = Math.min(GOVERNOR.maxScale, Math.max(GOVERNOR.minScale, next));
         this.drawn = scaleStep(this.learnt, this.drawn);

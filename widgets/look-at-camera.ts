@@ -1,7 +1,7 @@
 // widgets/look-at-camera.ts — Level 4: a camera that orbits a target and looks at it through the
 // look-at basis, with its focal length to choose; beside the picture, the scene from outside with
 // the camera, its frustum and a sparse grid of its rays marching to where they land. While it is
-// dragged the frame-time governor draws fewer pixels and the outside view leaves out the grid rays'
+// dragged the frame-time governor may draw fewer pixels and the outside view leaves out the grid rays'
 // spheres; at rest both are drawn in full. The outside view is a second program in a context of its
 // own (widgets/parts/gl-shapes.ts), drawn once the picture's pass is on its way to the GPU.
 import { FullscreenWidget, type Uniforms } from './base/fullscreen-widget.ts';

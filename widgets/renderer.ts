@@ -1,7 +1,7 @@
 // widgets/renderer.ts — Level 4's showpiece: the landing hero held still and assembled stage by
 // stage. Only the stages switched on are compiled in (lib/render/stages.ts); a cost bar shows the
 // map() evaluations per pixel the GPU counted by stage; a probe picks a pixel and draws its marches.
-// While the probe or a knob moves the frame-time governor draws fewer pixels; at rest it draws them all.
+// While the probe or a knob moves the frame-time governor may draw fewer pixels; at rest it draws them all.
 import { FullscreenWidget } from './base/fullscreen-widget.ts';
 import type { ProgramSpec } from './base/gl-widget.ts';
 import { HERO, heroStillColor } from '../lib/scenes/hero.ts';

@@ -1,7 +1,7 @@
 // The frame-time governor's control loop (lib/frame-governor.ts) against a model of a GPU whose
 // frame time is a fixed cost plus a cost per pixel: it converges to the largest drawn step that fits
-// the budget, holds that size through noisy frame times, stays inside its bounds whatever the frames
-// cost, and draws the still frame at full resolution.
+// the budget, holds that size through noisy and late-seen frame times, follows a cost that changes,
+// stays inside its bounds whatever the frames cost, and draws the still frame at full resolution.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { FrameBudget, GOVERNOR, SCALE_STEPS, scaleStep } from '../../lib/frame-governor.ts';
@@ -89,6 +89,34 @@ describe('frame-time governor', () => {
         assert.equal(budget.scale, GOVERNOR.minScale);
         for (let i = 0; i < 40; i++) budget.measured(0.1);
         assert.equal(budget.scale, GOVERNOR.maxScale);
+    });
+
+    test('a 6 ms picture whose frames are mostly seen 20–100 ms late, as a fence behind the page\'s other GPU work is, keeps full resolution', () => {
+        const budget = new FrameBudget();
+        budget.move();
+        let seed = 3;
+        const random = () => (seed = (seed * 48271) % 2147483647) / 2147483647;
+        for (let i = 0; i < 60; i++) {
+            const lateBy = i % GOVERNOR.window === 0 ? 2 * random() : 20 + 80 * random();
+            budget.measured(frameTime(budget.scale, 6) + lateBy);
+            assert.equal(budget.scale, 1, `frame ${i}`);
+        }
+    });
+
+    test('a picture that turns costlier while it moves (a stage switched on in a drag) is followed down to the step that fits', () => {
+        const budget = new FrameBudget();
+        settle(budget, 20);
+        assert.equal(budget.scale, 1);
+        settle(budget, 150);
+        assertLargestFitting(budget.scale, 150);
+    });
+
+    test('a picture drawn a step smaller goes back to full resolution once its frames are cheap again', () => {
+        const budget = new FrameBudget();
+        settle(budget, 40);
+        assert.equal(budget.scale, SCALE_STEPS[1]);
+        settle(budget, 10);
+        assert.equal(budget.scale, 1);
     });
 
     test('a cheap scene is never scaled down', () => {
