@@ -16,22 +16,20 @@ const broken = (widgets: WidgetRow[]) => widgets.filter((w) => w.ratio.median < 
 const TARGET_RATIO = 1.1;
 const over = (widgets: WidgetRow[]) => widgets.filter((w) => w.ratio.median > TARGET_RATIO);
 
+/** The lowest and highest of some ratios, e.g. `0.98–1.04`. */
+const range = (values: number[]) => `${fixed(Math.min(...values))}–${fixed(Math.max(...values))}`;
+
 /** The bare frame against itself over the widgets: the medians' lowest and highest, and the runs'. */
 function selfRange(widgets: WidgetRow[]): string {
-    const medians = widgets.map((w) => w.selfRatio.median);
-    const runs = widgets.flatMap((w) => [w.selfRatio.low, w.selfRatio.high]);
-    return `${fixed(Math.min(...medians))}–${fixed(Math.max(...medians))}× (single runs ${fixed(Math.min(...runs))}–${fixed(Math.max(...runs))}×)`;
+    return `${range(widgets.map((w) => w.selfRatio.median))}× (single runs ${range(widgets.flatMap((w) => [w.selfRatio.low, w.selfRatio.high]))}×)`;
 }
-
-const range = (values: number[]) => `${fixed(Math.min(...values))}–${fixed(Math.max(...values))}`;
 
 const quantileName = `${Math.round(100 * FAST_QUANTILE)}th percentile`;
 
 /** The widgets whose fast input frames are over 1.10× of the fast bare frames, and the bare frames' own range there. */
 function fastOver(widgets: WidgetRow[]): string {
     const slow = widgets.filter((w) => w.fastRatio > TARGET_RATIO);
-    const self = widgets.map((w) => w.fastSelfRatio);
-    return `${slow.length === 0 ? 'none over 1.10×' : slow.map((w) => `${w.widget} ${fixed(w.fastRatio)}×`).join(', ')}, the bare frame against itself ${fixed(Math.min(...self))}–${fixed(Math.max(...self))}×`;
+    return `${slow.length === 0 ? 'none over 1.10×' : slow.map((w) => `${w.widget} ${fixed(w.fastRatio)}×`).join(', ')}, the bare frame against itself ${range(widgets.map((w) => w.fastSelfRatio))}×`;
 }
 
 /** The target row: every widget's frame after an input within 1.10× of its shaders alone; a broken baseline is no result. */
