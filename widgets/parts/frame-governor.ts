@@ -17,6 +17,7 @@ const POLL_MS = 2;
 export class FrameGovernor {
     private readonly budget = new FrameBudget();
     private restTimer: ReturnType<typeof setTimeout> | null = null;
+    private lastMove = 0;
     private pollTimer: ReturnType<typeof setTimeout> | null = null;
     private drawnScale = 1;
     private gl: WebGL2RenderingContext | null = null;
@@ -44,8 +45,8 @@ export class FrameGovernor {
     /** The picture moved (a drag, a key): frames are drawn at the learnt scale until it rests. */
     moved(): void {
         this.budget.move();
-        if (this.restTimer !== null) clearTimeout(this.restTimer);
-        this.restTimer = setTimeout(() => this.rest(), REST_MS);
+        this.lastMove = performance.now();
+        this.restTimer ??= setTimeout(() => this.restOrWait(), REST_MS);
     }
 
     /** Runs a frame's draw calls on the canvas and times them (the base calls it; offscreen renders go untimed). */
@@ -77,6 +78,13 @@ export class FrameGovernor {
         if (!gl) return;
         const signalled = (fence: WebGLSync) => gl.getSyncParameter(fence, gl.SYNC_STATUS) === gl.SIGNALED;
         for (const frame of this.clock.seen(signalled, performance.now())) this.budget.measured(frame.ms, frame.scale);
+    }
+
+    // One timer for a whole drag, not one set and cleared at every move: it waits again for what is left.
+    private restOrWait(): void {
+        const left = this.lastMove + REST_MS - performance.now();
+        if (left > 0) this.restTimer = setTimeout(() => this.restOrWait(), left);
+        else this.rest();
     }
 
     private rest(): void {

@@ -2,7 +2,9 @@
 // its own WebGL2 context in the page's budget: a quad per shape, its coverage from the shape's signed
 // distance (shaders/draw/shapes.frag). The quads are six vertices each, not instances: llvmpipe
 // draws instances one small batch at a time, and the outside view's 320 moving shapes took it 4.0 ms
-// instanced against 2.7 ms so (at 424 × 318, before the backdrop was kept in a texture).
+// instanced against 2.7 ms so (at 424 × 318, before the backdrop was kept in a texture). The vertices
+// carry nothing: each reads its shape from a float texture, three texels a shape, so a new list is
+// written and uploaded once per shape rather than once per vertex.
 import { composeShader } from '../../lib/glsl/compose.ts';
 import type { LinkedShader } from '../../lib/glsl/link.ts';
 import { type Program, createProgram, setUniforms } from '../../lib/gl/program.ts';
@@ -15,11 +17,15 @@ import shapesFragment from '../../shaders/draw/shapes.frag';
 export const SHAPE_SHADERS: readonly LinkedShader[] = [shapesVertex, shapesFragment];
 
 const KIND = { disc: 0, circle: 1, line: 2 } as const;
-const FLOATS_PER_VERTEX = 10; // geometry 4, kind and width 2, ink 4
 const VERTICES_PER_SHAPE = 6;
-const FLOATS_PER_SHAPE = FLOATS_PER_VERTEX * VERTICES_PER_SHAPE;
+/** RGBA texels a shape takes in the shapes' texture: its geometry, its kind and width, its ink (as shapes.vert reads them). */
+const TEXELS_PER_SHAPE = 3;
+const FLOATS_PER_SHAPE = 4 * TEXELS_PER_SHAPE;
+/** Shapes in a row of the texture (as shapes.vert's SHAPES_PER_ROW): 1536 texels, within every WebGL2's least largest texture, 2048. */
+const SHAPES_PER_ROW = 512;
+const FLOATS_PER_ROW = FLOATS_PER_SHAPE * SHAPES_PER_ROW;
 
-type Resources = { program: Program; vertexArray: WebGLVertexArrayObject; buffer: WebGLBuffer; backdrop: WebGLFramebuffer; backdropTexture: WebGLTexture };
+type Resources = { program: Program; vertexArray: WebGLVertexArrayObject; shapes: WebGLTexture; backdrop: WebGLFramebuffer; backdropTexture: WebGLTexture };
 
 /** Shapes that stay while the others move (a scene's fixed lines), known by a key that changes when they do; made only then. */
 export type Backdrop = { key: string; shapes: () => readonly Shape[] };
@@ -28,8 +34,9 @@ export class GLShapes {
     private readonly life: ContextLife;
     private resources: Resources | null = null;
     private data = new Float32Array(0);
+    private rows = 0; // the shapes' texture's height, grown with `data`
     private backdropKey: string | null = null;
-    private filled: readonly Shape[] | null = null; // the list `data` holds
+    private filled: readonly Shape[] | null = null; // the list the shapes' texture holds
 
     /** `redraw` is asked for whenever the context is new, restored or resized; `missing` when there is no WebGL2. */
     constructor(figure: HTMLElement, canvas: HTMLCanvasElement, events: { redraw(): void; missing(): void }) {
@@ -83,17 +90,18 @@ export class GLShapes {
     }
 
     /** Draws the shapes into the bound framebuffer, cleared to `background` first unless it is null. */
-    private draw(gl: WebGL2RenderingContext, { program, vertexArray, buffer }: Resources, shapes: readonly Shape[], background: Ink | null): void {
+    private draw(gl: WebGL2RenderingContext, resources: Resources, shapes: readonly Shape[], background: Ink | null): void {
+        const { program, vertexArray } = resources;
         gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
         if (background) {
             gl.clearColor(background[0] / 255, background[1] / 255, background[2] / 255, 1);
             gl.clear(gl.COLOR_BUFFER_BIT);
         }
-        if (shapes !== this.filled) this.fill(shapes);
+        if (shapes.length === 0) return;
+        gl.bindTexture(gl.TEXTURE_2D, resources.shapes);
+        if (shapes !== this.filled) this.upload(gl, shapes);
         gl.useProgram(program.id);
         setUniforms(gl, program, { u_resolution: [gl.drawingBufferWidth, gl.drawingBufferHeight] });
-        gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
-        gl.bufferData(gl.ARRAY_BUFFER, this.data.subarray(0, shapes.length * FLOATS_PER_SHAPE), gl.STREAM_DRAW);
         gl.bindVertexArray(vertexArray);
         gl.drawArrays(gl.TRIANGLES, 0, shapes.length * VERTICES_PER_SHAPE);
         gl.bindVertexArray(null);
@@ -102,19 +110,17 @@ export class GLShapes {
     private forget(): void {
         this.resources = null;
         this.backdropKey = null;
+        this.filled = null;
+        this.rows = 0;
     }
 
     private create(gl: WebGL2RenderingContext): Resources {
         const program = createProgram(gl, composeShader(shapesVertex), composeShader(shapesFragment));
-        const vertexArray = gl.createVertexArray();
-        const buffer = gl.createBuffer();
-        gl.bindVertexArray(vertexArray);
-        gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
-        for (const [location, size, offset] of [[0, 4, 0], [1, 2, 4], [2, 4, 6]]) {
-            gl.enableVertexAttribArray(location);
-            gl.vertexAttribPointer(location, size, gl.FLOAT, false, FLOATS_PER_VERTEX * 4, offset * 4);
-        }
-        gl.bindVertexArray(null);
+        const vertexArray = gl.createVertexArray(); // with no attributes: the vertices are numbers only
+        const shapes = gl.createTexture();
+        gl.bindTexture(gl.TEXTURE_2D, shapes);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
         gl.enable(gl.BLEND);
         // Non-premultiplied colour over an opaque background, which stays opaque.
         gl.blendFuncSeparate(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA, gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
@@ -127,26 +133,34 @@ export class GLShapes {
         gl.bindFramebuffer(gl.FRAMEBUFFER, backdrop);
         gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, backdropTexture, 0);
         gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-        return { program, vertexArray, buffer, backdrop, backdropTexture };
+        return { program, vertexArray, shapes, backdrop, backdropTexture };
     }
 
-    /** Writes each shape into its six vertices, in an array grown as needed and kept from frame to frame. */
-    private fill(shapes: readonly Shape[]): void {
+    /**
+     * Writes each shape into its three texels and uploads the rows that hold them to the bound shapes'
+     * texture; the array and the texture grow (to twice the rows needed) and are kept from paint to paint.
+     */
+    private upload(gl: WebGL2RenderingContext, shapes: readonly Shape[]): void {
         this.filled = shapes;
-        if (this.data.length < shapes.length * FLOATS_PER_SHAPE) this.data = new Float32Array(shapes.length * FLOATS_PER_SHAPE * 2);
+        const rows = Math.ceil(shapes.length / SHAPES_PER_ROW);
+        if (rows > this.rows) {
+            this.rows = 2 * rows;
+            this.data = new Float32Array(this.rows * FLOATS_PER_ROW);
+            gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, TEXELS_PER_SHAPE * SHAPES_PER_ROW, this.rows, 0, gl.RGBA, gl.FLOAT, null);
+        }
         const d = this.data;
         let o = 0;
         for (const shape of shapes) {
-            const line = shape.kind === 'line';
-            const [x0, y0] = line ? shape.a : shape.centre;
-            const [x1, y1] = line ? shape.b : [shape.r, 0];
-            const kind = KIND[shape.kind];
             const [r, g, b, a] = shape.ink;
-            for (let v = 0; v < VERTICES_PER_SHAPE; v++, o += FLOATS_PER_VERTEX) {
-                d[o] = x0; d[o + 1] = y0; d[o + 2] = x1; d[o + 3] = y1;
-                d[o + 4] = kind; d[o + 5] = shape.width;
-                d[o + 6] = r / 255; d[o + 7] = g / 255; d[o + 8] = b / 255; d[o + 9] = a;
+            if (shape.kind === 'line') {
+                d[o] = shape.a[0]; d[o + 1] = shape.a[1]; d[o + 2] = shape.b[0]; d[o + 3] = shape.b[1];
+            } else {
+                d[o] = shape.centre[0]; d[o + 1] = shape.centre[1]; d[o + 2] = shape.r; d[o + 3] = 0;
             }
+            d[o + 4] = KIND[shape.kind]; d[o + 5] = shape.width;
+            d[o + 8] = r / 255; d[o + 9] = g / 255; d[o + 10] = b / 255; d[o + 11] = a;
+            o += FLOATS_PER_SHAPE;
         }
+        gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, TEXELS_PER_SHAPE * SHAPES_PER_ROW, rows, gl.RGBA, gl.FLOAT, d, 0);
     }
 }
