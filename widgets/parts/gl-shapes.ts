@@ -21,7 +21,7 @@ const VERTICES_PER_SHAPE = 6;
 /** RGBA texels a shape takes in the shapes' texture: its geometry, its kind and width, its ink (as shapes.vert reads them). */
 const TEXELS_PER_SHAPE = 3;
 const FLOATS_PER_SHAPE = 4 * TEXELS_PER_SHAPE;
-/** Shapes in a row of the texture (as shapes.vert's SHAPES_PER_ROW): 1536 texels, within every WebGL2's least largest texture, 2048. */
+/** Shapes in a row of the texture (as shapes.vert's SHAPES_PER_ROW): 1536 texels, within the 2048 that every WebGL2 allows. */
 const SHAPES_PER_ROW = 512;
 const FLOATS_PER_ROW = FLOATS_PER_SHAPE * SHAPES_PER_ROW;
 
@@ -151,14 +151,14 @@ export class GLShapes {
         const d = this.data;
         let o = 0;
         for (const shape of shapes) {
-            const [r, g, b, a] = shape.ink;
+            const ink = shape.ink;
             if (shape.kind === 'line') {
                 d[o] = shape.a[0]; d[o + 1] = shape.a[1]; d[o + 2] = shape.b[0]; d[o + 3] = shape.b[1];
             } else {
                 d[o] = shape.centre[0]; d[o + 1] = shape.centre[1]; d[o + 2] = shape.r; d[o + 3] = 0;
             }
             d[o + 4] = KIND[shape.kind]; d[o + 5] = shape.width;
-            d[o + 8] = r / 255; d[o + 9] = g / 255; d[o + 10] = b / 255; d[o + 11] = a;
+            d[o + 8] = ink[0] / 255; d[o + 9] = ink[1] / 255; d[o + 10] = ink[2] / 255; d[o + 11] = ink[3];
             o += FLOATS_PER_SHAPE;
         }
         gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, TEXELS_PER_SHAPE * SHAPES_PER_ROW, rows, gl.RGBA, gl.FLOAT, d, 0);
