@@ -104,7 +104,10 @@ describeWithSite('live glyph input on llvmpipe', 'llvmpipe', (session) => {
         await page.locator(`${figure} label`, { hasText: 'outline' }).click();
         await page.locator(`${figure} label`, { hasText: '16²' }).click();
         const height = (await canvasBox(page)).height;
-        assert.equal(await readout.textContent(), `one texel spans ${((height * 1.25) / 16).toFixed(1)} screen pixels · each texture 256 bytes · ink where d < 0, blue where 0 < d < 0.02`);
+        const expected = `one texel spans ${((height * 1.25) / 16).toFixed(1)} screen pixels · each texture 256 bytes · ink where d < 0, blue where 0 < d < 0.02`;
+        // The readout is written in the frame that shows the new texture, which may come after the click returns.
+        await page.waitForFunction(([selector, text]) => document.querySelector(selector)?.textContent === text, [`${figure} output`, expected] as const, { timeout: 5000 }).catch(() => {});
+        assert.equal(await readout.textContent(), expected);
         assert.deepEqual(await page.locator(`${figure} .glyph-label`).allTextContents(), ['bitmap 16 × 16', 'distance 16 × 16']);
     });
 
