@@ -15,6 +15,8 @@ const broken = (widgets: WidgetRow[]) => widgets.filter((w) => w.ratio.median < 
 /** The target: a widget's frame after an input at most this many times its shaders alone. */
 const TARGET_RATIO = 1.1;
 const over = (widgets: WidgetRow[]) => widgets.filter((w) => w.ratio.median > TARGET_RATIO);
+/** A ratio judged against the target, with the digit that shows why: 1.104× is over 1.10×, which two digits would hide. */
+const judged = (x: number) => `${fixed(x, 3)}×`;
 
 /** The lowest and highest of some ratios, e.g. `0.98–1.04`. */
 const range = (values: number[]) => `${fixed(Math.min(...values))}–${fixed(Math.max(...values))}`;
@@ -29,7 +31,7 @@ const quantileName = `${Math.round(100 * FAST_QUANTILE)}th percentile`;
 /** The widgets whose fast input frames are over 1.10× of the fast bare frames, and the bare frames' own range there. */
 function fastOver(widgets: WidgetRow[]): string {
     const slow = widgets.filter((w) => w.fastRatio > TARGET_RATIO);
-    return `${slow.length === 0 ? 'none over 1.10×' : slow.map((w) => `${w.widget} ${fixed(w.fastRatio)}×`).join(', ')}, the bare frame against itself ${range(widgets.map((w) => w.fastSelfRatio))}×`;
+    return `${slow.length === 0 ? 'none over 1.10×' : slow.map((w) => `${w.widget} ${judged(w.fastRatio)}`).join(', ')}, the bare frame against itself ${range(widgets.map((w) => w.fastSelfRatio))}×`;
 }
 
 /** The target row: every widget's frame after an input within 1.10× of its shaders alone; a broken baseline is no result. */
@@ -37,7 +39,7 @@ export function widgetTarget(widgets: WidgetRow[]): string[] {
     const slow = over(widgets);
     const bad = broken(widgets);
     const measured = widgets.length === 0 ? 'no widgets found'
-        : `${slow.length === 0 ? 'none over 1.10×' : slow.map((w) => `${w.widget} ${ratioCell(w.ratio)}, with no input ${fixed(w.forcedRatio.median)}×`).join(', ')}`
+        : `${slow.length === 0 ? 'none over 1.10×' : slow.map((w) => `${w.widget} ${judged(w.ratio.median)} (${fixed(w.ratio.low)}–${fixed(w.ratio.high)}), with no input ${fixed(w.forcedRatio.median)}×`).join(', ')}`
             + `${bad.length > 0 ? `; broken baseline (below ${BROKEN_BASELINE_RATIO}×, or frames at another size than the bare frame's): ${bad.map((w) => w.widget).join(', ')}` : ''} (${widgets.length} widgets)`
             + `; the noise alone: the bare frame against itself read ${selfRange(widgets)}`
             + `; fast frames (the ${quantileName} of each kind): ${fastOver(widgets)}`
