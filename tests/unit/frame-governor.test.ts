@@ -5,6 +5,7 @@
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { FrameBudget, GOVERNOR, SCALE_STEPS, scaleStep } from '../../lib/frame-governor.ts';
+import { seededRandom } from '../helpers/random.ts';
 
 /** A frame that costs `fixedMs` plus `fullMs` at scale 1, the pixel part growing with scale². */
 const frameTime = (scale: number, fullMs: number, fixedMs = 2) => fixedMs + fullMs * scale * scale;
@@ -57,8 +58,8 @@ describe('frame-time governor', () => {
     test('frame times that wobble by ±25 % around the budget leave the size alone: the learnt scale moves inside its step', () => {
         const budget = new FrameBudget();
         settle(budget, 100, 30);
-        let seed = 1;
-        const wobble = () => ((seed = (seed * 48271) % 2147483647) / 2147483647) * 2 - 1;
+        const random = seededRandom(1);
+        const wobble = () => random() * 2 - 1;
         let changes = 0;
         for (let i = 0; i < 300; i++) {
             const before = budget.scale;
@@ -94,8 +95,7 @@ describe('frame-time governor', () => {
     test('a 6 ms picture whose frames are mostly seen 20–100 ms late, as a fence behind the page\'s other GPU work is, keeps full resolution', () => {
         const budget = new FrameBudget();
         budget.move();
-        let seed = 3;
-        const random = () => (seed = (seed * 48271) % 2147483647) / 2147483647;
+        const random = seededRandom(3);
         for (let i = 0; i < 60; i++) {
             const lateBy = i % GOVERNOR.window === 0 ? 2 * random() : 20 + 80 * random();
             budget.measured(frameTime(budget.scale, 6) + lateBy);
