@@ -2,19 +2,36 @@
 // projection, and the lines and circles that show the scene, the camera, its frustum and its rays.
 // Pure numbers; widgets/parts/outside-view.ts makes them the shapes it draws.
 import { type Basis, lookAt } from '../camera.ts';
-import { type Vec2, type Vec3, add, along, dot, scale, sub } from '../vec.ts';
+import { type Vec2, type Vec3, add, along, scale } from '../vec.ts';
 import { LOOK, type Orbit, type RayPath, orbitBasis, orbitEye } from './look-at-camera.ts';
 
 // High above and to one side, so that the orbiting camera circles the scene rather than hiding it.
 const OBSERVER = { eye: [-5.4, 10.6, 3.4] as Vec3, target: [0.6, 0.6, 0.5] as Vec3, focal: 3 };
 const OBSERVER_BASIS: Basis = lookAt(OBSERVER.eye, OBSERVER.target, [0, 1, 0]);
 
-/** A point projected to the outside view's screen (shorter side spanning [−1, 1]) and its depth; null behind the observer. */
+/** A point on the outside view's screen (shorter side spanning [−1, 1]) and its depth. */
+export type Projected = { x: number; y: number; depth: number };
+
+/**
+ * The point (x, y, z) projected to the outside view's screen, written into `out`; false behind the
+ * observer. Numbers in, numbers out: the view projects a few hundred points in every frame of a drag.
+ */
+export function projectInto(x: number, y: number, z: number, out: Projected): boolean {
+    const { eye, focal } = OBSERVER;
+    const { right, up, forward } = OBSERVER_BASIS;
+    const qx = x - eye[0], qy = y - eye[1], qz = z - eye[2];
+    const depth = qx * forward[0] + qy * forward[1] + qz * forward[2];
+    if (depth < 0.05) return false;
+    out.x = (focal * (qx * right[0] + qy * right[1] + qz * right[2])) / depth;
+    out.y = (focal * (qx * up[0] + qy * up[1] + qz * up[2])) / depth;
+    out.depth = depth;
+    return true;
+}
+
+/** A point projected to the outside view's screen and its depth; null behind the observer. */
 export function project(p: Vec3): { at: Vec2; depth: number } | null {
-    const q = sub(p, OBSERVER.eye);
-    const depth = dot(q, OBSERVER_BASIS.forward);
-    if (depth < 0.05) return null;
-    return { at: [(OBSERVER.focal * dot(q, OBSERVER_BASIS.right)) / depth, (OBSERVER.focal * dot(q, OBSERVER_BASIS.up)) / depth], depth };
+    const out = { x: 0, y: 0, depth: 0 };
+    return projectInto(p[0], p[1], p[2], out) ? { at: [out.x, out.y], depth: out.depth } : null;
 }
 
 /** The apparent radius on screen of a sphere of radius r at depth. */

@@ -2,9 +2,22 @@
 // each widget says so briefly and shows a still picture computed by the float64 twin.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import type { Locator } from 'playwright-core';
 import { openPage } from '../helpers/browser.ts';
 import { describeWithSite } from '../helpers/suite.ts';
 import { PAGES, widgetsOn } from '../helpers/pages.ts';
+
+/** Colours among every seventh pixel of a 2D canvas: a blank or one-colour picture has one or two. */
+function distinctColours(canvas: Locator): Promise<number> {
+    return canvas.evaluate((node: HTMLCanvasElement) => {
+        const context = node.getContext('2d');
+        if (!context) return 0;
+        const data = context.getImageData(0, 0, node.width, node.height).data;
+        const colours = new Set<number>();
+        for (let i = 0; i < data.length; i += 4 * 7) colours.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]);
+        return colours.size;
+    });
+}
 
 describeWithSite('without WebGL2', 'no-webgl', (session) => {
     for (const path of PAGES) {
@@ -17,15 +30,9 @@ describeWithSite('without WebGL2', 'no-webgl', (session) => {
                 await page.waitForFunction((i) => document.querySelectorAll<HTMLElement>('figure[data-widget]')[i].dataset.state !== 'loading', index);
                 assert.equal(await figure.getAttribute('data-state'), 'no-webgl2', name);
                 assert.match(await figure.locator('.stage-note').textContent() ?? '', /WebGL2/, `${name}: no note`);
-                const distinct = await figure.locator('canvas').first().evaluate((canvas: HTMLCanvasElement) => {
-                    const context = canvas.getContext('2d');
-                    if (!context) return 0;
-                    const data = context.getImageData(0, 0, canvas.width, canvas.height).data;
-                    const colours = new Set<number>();
-                    for (let i = 0; i < data.length; i += 4 * 7) colours.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]);
-                    return colours.size;
-                });
-                assert.ok(distinct > 16, `${name}: the still picture is blank (${distinct} colours)`);
+                assert.ok((await distinctColours(figure.locator('canvas').first())) > 16, `${name}: the still picture is blank`);
+                // A second picture beside the first (the look-at camera's outside view) is painted on a 2D canvas too.
+                for (const beside of await figure.locator('canvas.outside-view').all()) assert.ok((await distinctColours(beside)) > 16, `${name}: the picture beside it is blank`);
             }
             assert.deepEqual(problems.console, []);
             await page.close();

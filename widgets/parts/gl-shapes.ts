@@ -9,34 +9,26 @@ import { composeShader } from '../../lib/glsl/compose.ts';
 import type { LinkedShader } from '../../lib/glsl/link.ts';
 import { type Program, createProgram, setUniforms } from '../../lib/gl/program.ts';
 import { ContextLife } from '../base/context-life.ts';
-import type { Ink, Shape } from './shapes.ts';
+import { type Ink, SHAPES_PER_ROW, type ShapeList, TEXELS_PER_SHAPE } from './shapes.ts';
 import shapesVertex from '../../shaders/draw/shapes.vert';
 import shapesFragment from '../../shaders/draw/shapes.frag';
 
 /** The program's two stages, for a code panel. */
 export const SHAPE_SHADERS: readonly LinkedShader[] = [shapesVertex, shapesFragment];
 
-const KIND = { disc: 0, circle: 1, line: 2 } as const;
 const VERTICES_PER_SHAPE = 6;
-/** RGBA texels a shape takes in the shapes' texture: its geometry, its kind and width, its ink (as shapes.vert reads them). */
-const TEXELS_PER_SHAPE = 3;
-const FLOATS_PER_SHAPE = 4 * TEXELS_PER_SHAPE;
-/** Shapes in a row of the texture (as shapes.vert's SHAPES_PER_ROW): 1536 texels, within the 2048 that every WebGL2 allows. */
-const SHAPES_PER_ROW = 512;
-const FLOATS_PER_ROW = FLOATS_PER_SHAPE * SHAPES_PER_ROW;
 
 type Resources = { program: Program; vertexArray: WebGLVertexArrayObject; shapes: WebGLTexture; backdrop: WebGLFramebuffer; backdropTexture: WebGLTexture };
 
 /** Shapes that stay while the others move (a scene's fixed lines), known by a key that changes when they do; made only then. */
-export type Backdrop = { key: string; shapes: () => readonly Shape[] };
+export type Backdrop = { key: string; shapes: () => ShapeList };
 
 export class GLShapes {
     private readonly life: ContextLife;
     private resources: Resources | null = null;
-    private data = new Float32Array(0);
-    private rows = 0; // the shapes' texture's height, grown with `data`
+    private rows = 0; // the shapes' texture's height
     private backdropKey: string | null = null;
-    private filled: readonly Shape[] | null = null; // the list the shapes' texture holds
+    private filled: { list: ShapeList; revision: number } | null = null; // what the shapes' texture holds
 
     /** `redraw` is asked for whenever the context is new, restored or resized; `missing` when there is no WebGL2. */
     constructor(figure: HTMLElement, canvas: HTMLCanvasElement, events: { redraw(): void; missing(): void }) {
@@ -55,7 +47,7 @@ export class GLShapes {
      * own when its key or the size changes, and copied from there: its long lines cost llvmpipe more
      * than the copy.
      */
-    paint(backdrop: Backdrop, shapes: readonly Shape[], background: Ink): boolean {
+    paint(backdrop: Backdrop, shapes: ShapeList, background: Ink): boolean {
         this.life.ensure(); // a still for print may be asked of a figure never scrolled near
         const gl = this.life.live;
         if (!gl) return false;
@@ -90,20 +82,20 @@ export class GLShapes {
     }
 
     /** Draws the shapes into the bound framebuffer, cleared to `background` first unless it is null. */
-    private draw(gl: WebGL2RenderingContext, resources: Resources, shapes: readonly Shape[], background: Ink | null): void {
+    private draw(gl: WebGL2RenderingContext, resources: Resources, shapes: ShapeList, background: Ink | null): void {
         const { program, vertexArray } = resources;
         gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
         if (background) {
             gl.clearColor(background[0] / 255, background[1] / 255, background[2] / 255, 1);
             gl.clear(gl.COLOR_BUFFER_BIT);
         }
-        if (shapes.length === 0) return;
+        if (shapes.count === 0) return;
         gl.bindTexture(gl.TEXTURE_2D, resources.shapes);
-        if (shapes !== this.filled) this.upload(gl, shapes);
+        if (this.filled?.list !== shapes || this.filled.revision !== shapes.revision) this.upload(gl, shapes);
         gl.useProgram(program.id);
         setUniforms(gl, program, { u_resolution: [gl.drawingBufferWidth, gl.drawingBufferHeight] });
         gl.bindVertexArray(vertexArray);
-        gl.drawArrays(gl.TRIANGLES, 0, shapes.length * VERTICES_PER_SHAPE);
+        gl.drawArrays(gl.TRIANGLES, 0, shapes.count * VERTICES_PER_SHAPE);
         gl.bindVertexArray(null);
     }
 
@@ -136,31 +128,14 @@ export class GLShapes {
         return { program, vertexArray, shapes, backdrop, backdropTexture };
     }
 
-    /**
-     * Writes each shape into its three texels and uploads the rows that hold them to the bound shapes'
-     * texture; the array and the texture grow (to twice the rows needed) and are kept from paint to paint.
-     */
-    private upload(gl: WebGL2RenderingContext, shapes: readonly Shape[]): void {
-        this.filled = shapes;
-        const rows = Math.ceil(shapes.length / SHAPES_PER_ROW);
+    /** Uploads the rows that hold the list to the bound shapes' texture, which grows (to twice the rows needed) and is kept from paint to paint. */
+    private upload(gl: WebGL2RenderingContext, shapes: ShapeList): void {
+        this.filled = { list: shapes, revision: shapes.revision };
+        const rows = shapes.rows;
         if (rows > this.rows) {
             this.rows = 2 * rows;
-            this.data = new Float32Array(this.rows * FLOATS_PER_ROW);
             gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, TEXELS_PER_SHAPE * SHAPES_PER_ROW, this.rows, 0, gl.RGBA, gl.FLOAT, null);
         }
-        const d = this.data;
-        let o = 0;
-        for (const shape of shapes) {
-            const ink = shape.ink;
-            if (shape.kind === 'line') {
-                d[o] = shape.a[0]; d[o + 1] = shape.a[1]; d[o + 2] = shape.b[0]; d[o + 3] = shape.b[1];
-            } else {
-                d[o] = shape.centre[0]; d[o + 1] = shape.centre[1]; d[o + 2] = shape.r; d[o + 3] = 0;
-            }
-            d[o + 4] = KIND[shape.kind]; d[o + 5] = shape.width;
-            d[o + 8] = ink[0] / 255; d[o + 9] = ink[1] / 255; d[o + 10] = ink[2] / 255; d[o + 11] = ink[3];
-            o += FLOATS_PER_SHAPE;
-        }
-        gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, TEXELS_PER_SHAPE * SHAPES_PER_ROW, rows, gl.RGBA, gl.FLOAT, d, 0);
+        gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, TEXELS_PER_SHAPE * SHAPES_PER_ROW, rows, gl.RGBA, gl.FLOAT, shapes.data, 0);
     }
 }

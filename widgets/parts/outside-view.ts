@@ -3,14 +3,13 @@
 // pixel's ray drawn bright. The GPU draws it as a list of shapes (widgets/parts/gl-shapes.ts), a 2D
 // canvas without WebGL2. Arrow keys on it move the highlighted pixel.
 import { LOOK, type Orbit, type RayPath, orbitEye, rayPath } from '../../lib/scenes/look-at-camera.ts';
-import { frustum, project, projectedRadius, rayEnd, sceneLines, sparseGrid } from '../../lib/scenes/outside-view.ts';
+import { type Projected, frustum, projectInto, projectedRadius, rayEnd, sceneLines, sparseGrid } from '../../lib/scenes/outside-view.ts';
 import type { Vec2, Vec3 } from '../../lib/vec.ts';
-import { along } from '../../lib/vec.ts';
 import { cpuContext } from './cpu-canvas.ts';
 import { element } from './figure.ts';
 import { drawingBufferSize } from './input.ts';
 import { GLShapes } from './gl-shapes.ts';
-import { type Ink, type Shape, paintShapes } from './shapes.ts';
+import { type Ink, ShapeList, paintShapes } from './shapes.ts';
 
 const INK = {
     background: [7, 9, 12, 1], scene: [200, 210, 225, 0.35], sphere: [242, 150, 90, 0.9], sphereFill: [242, 150, 90, 0.3], box: [110, 165, 240, 0.9],
@@ -20,84 +19,99 @@ const INK = {
 /** What the view shows: the camera, the picture's width / height, the highlighted pixel's screen point, and whether the camera moves. */
 type View = { orbit: Orbit; aspect: number; picked: Vec2; moving: boolean };
 
-/** The scene's lines and spheres as shapes in the pixels of a canvas of this size. */
-class ShapeList {
-    readonly shapes: Shape[] = [];
+/** The scene's lines and spheres as shapes in the pixels of a canvas of this size, written into a list. */
+class ViewShapes {
     private readonly unit: number;
+    private readonly at: Projected = { x: 0, y: 0, depth: 0 }; // each projection's, overwritten by the next
+    private readonly end: Projected = { x: 0, y: 0, depth: 0 };
 
-    constructor(private readonly width: number, private readonly height: number, private readonly ratio: number) {
+    constructor(readonly list: ShapeList, private readonly width: number, private readonly height: number, private readonly ratio: number) {
         this.unit = Math.min(width, height) / 2;
+        list.clear();
     }
 
     line(a: Vec3, b: Vec3, ink: Ink, widthPx = 1): void {
-        const [pa, pb] = [project(a), project(b)];
-        if (pa && pb) this.shapes.push({ kind: 'line', a: this.toCanvas(pa.at), b: this.toCanvas(pb.at), width: widthPx * this.ratio, ink });
+        const pa = this.at, pb = this.end;
+        if (projectInto(a[0], a[1], a[2], pa) && projectInto(b[0], b[1], b[2], pb)) {
+            this.list.line(this.canvasX(pa), this.canvasY(pa), this.canvasX(pb), this.canvasY(pb), widthPx * this.ratio, ink);
+        }
     }
 
     /** Spheres of radius r at their centres, as the filled discs or the outlines they project to. */
     spheres(spheres: { centre: Vec3; r: number }[], ink: Ink, filled = false): void {
         for (const { centre, r } of spheres) {
-            const q = project(centre);
-            if (q) this.circle(this.toCanvas(q.at), projectedRadius(r, q.depth), ink, filled);
+            if (projectInto(centre[0], centre[1], centre[2], this.at)) this.circle(this.at, projectedRadius(r, this.at.depth), ink, filled);
         }
     }
 
-    /** A ray's line, its samples' spheres (unless left out) and dots, and where it lands; each sample projected once. */
+    /** The rays' lines, their samples' spheres (unless left out), their samples' dots, and where they land. */
     rays(paths: RayPath[], picked: boolean, withSpheres = true): void {
         for (const path of paths) this.line(path.eye, rayEnd(path), picked ? INK.picked : INK.ray, picked ? 2 : 1);
-        const samples: { at: Vec2; depth: number; d: number }[] = [];
-        for (const path of paths) {
-            for (const { t, d } of path.samples) {
-                const q = project(along(path.eye, path.rd, t));
-                if (q) samples.push({ at: this.toCanvas(q.at), depth: q.depth, d });
-            }
-        }
-        if (withSpheres) for (const { at, depth, d } of samples) this.circle(at, projectedRadius(d, depth), picked ? INK.spheres : INK.faintSpheres, false);
-        for (const { at, depth } of samples) this.circle(at, projectedRadius(0.015, depth), picked ? INK.picked : INK.ray, true);
+        if (withSpheres) this.samples(paths, (d) => d, picked ? INK.spheres : INK.faintSpheres, false);
+        this.samples(paths, () => 0.015, picked ? INK.picked : INK.ray, true);
         const hits = paths.filter((path) => path.march.status === 'hit');
         this.spheres(hits.map((path) => ({ centre: rayEnd(path), r: picked ? 0.06 : 0.035 })), picked ? INK.picked : INK.ray, true);
     }
 
-    /** A disc or an outline at a canvas point, its radius given on the view's screen (shorter side spanning [−1, 1]). */
-    private circle(at: Vec2, screenRadius: number, ink: Ink, filled: boolean): void {
-        const r = Math.max(screenRadius * this.unit, 0.5);
-        if (this.touchesCanvas(at, r, filled)) this.shapes.push({ kind: filled ? 'disc' : 'circle', centre: at, r, width: filled ? 0 : this.ratio, ink });
+    /** A circle at every sample of the rays, of a radius given by the sample's distance. */
+    private samples(paths: RayPath[], radius: (d: number) => number, ink: Ink, filled: boolean): void {
+        const at = this.at;
+        for (const { eye, rd, samples } of paths) {
+            for (const { t, d } of samples) {
+                if (projectInto(eye[0] + t * rd[0], eye[1] + t * rd[1], eye[2] + t * rd[2], at)) this.circle(at, projectedRadius(radius(d), at.depth), ink, filled);
+            }
+        }
+    }
+
+    /** A disc or an outline at a projected point, its radius given on the view's screen (shorter side spanning [−1, 1]). */
+    private circle(at: Projected, screenRadius: number, ink: Ink, filled: boolean): void {
+        const x = this.canvasX(at), y = this.canvasY(at), r = Math.max(screenRadius * this.unit, 0.5);
+        if (!this.touchesCanvas(x, y, r, filled)) return;
+        if (filled) this.list.disc(x, y, r, ink);
+        else this.list.circle(x, y, r, this.ratio, ink);
     }
 
     // A circle that misses the canvas, or (outlined) holds all of it, shows nothing: at the default
     // camera 57 of the grid rays' 295 spheres, some of whose quads would cover the whole view.
-    private touchesCanvas([x, y]: Vec2, radius: number, filled: boolean): boolean {
+    private touchesCanvas(x: number, y: number, radius: number, filled: boolean): boolean {
         const margin = 1; // px: the antialiased edge
-        const [halfWidth, halfHeight] = [this.width / 2, this.height / 2];
-        const [dx, dy] = [Math.abs(x - halfWidth), Math.abs(y - halfHeight)]; // from the canvas's centre
+        const halfWidth = this.width / 2, halfHeight = this.height / 2;
+        const dx = Math.abs(x - halfWidth), dy = Math.abs(y - halfHeight); // from the canvas's centre
         const nearest = Math.hypot(Math.max(0, dx - halfWidth), Math.max(0, dy - halfHeight));
         if (nearest > radius + margin) return false;
         const farthest = Math.hypot(dx + halfWidth, dy + halfHeight);
         return filled || farthest > radius - margin;
     }
 
-    private toCanvas(at: Vec2): Vec2 {
-        return [this.width / 2 + at[0] * this.unit, this.height / 2 - at[1] * this.unit];
+    private canvasX(at: Projected): number {
+        return this.width / 2 + at.x * this.unit;
+    }
+
+    private canvasY(at: Projected): number {
+        return this.height / 2 - at.y * this.unit;
     }
 }
 
 /** The scene as the observer sees it, whatever the camera: the ground's grid, the box and the sphere. */
-function sceneShapes(list: ShapeList): Shape[] {
+function sceneShapes(view: ViewShapes): ShapeList {
     const lines = sceneLines();
-    lines.slice(0, 14).forEach(([a, b]) => list.line(a, b, INK.scene));
-    lines.slice(14).forEach(([a, b]) => list.line(a, b, INK.box, 1.5));
+    lines.slice(0, 14).forEach(([a, b]) => view.line(a, b, INK.scene));
+    lines.slice(14).forEach(([a, b]) => view.line(a, b, INK.box, 1.5));
     const sphere = [{ centre: LOOK.sphere.centre, r: LOOK.sphere.radius }];
-    list.spheres(sphere, INK.sphereFill, true);
-    list.spheres(sphere, INK.sphere);
-    return list.shapes;
+    view.spheres(sphere, INK.sphereFill, true);
+    view.spheres(sphere, INK.sphere);
+    return view.list;
 }
 
 export class OutsideView {
     readonly canvas = element('canvas', 'outside-view');
     private readonly gpu: GLShapes;
     private fallback: CanvasRenderingContext2D | null = null;
+    // The lists the view paints, each made again only when what it shows changed.
+    private readonly sceneList = new ShapeList();
+    private readonly viewList = new ShapeList();
     // What the view painted last and for which view and canvas, so that it can be painted again as it was.
-    private painted: { scene: () => Shape[]; shapes: Shape[]; ratio: number; key: string } | null = null;
+    private painted: { scene: () => ShapeList; ratio: number; key: string } | null = null;
 
     /** `redraw` asks the widget for a frame: the view's context is new, restored or resized. */
     constructor(figure: HTMLElement, stage: HTMLElement, private readonly movePicked: (step: Vec2) => void, redraw: () => void) {
@@ -120,7 +134,8 @@ export class OutsideView {
         // A frame that changed nothing here (another knob, a rest at the same view) paints the same shapes: made once, they are kept.
         const key = JSON.stringify([orbit, aspect, picked, moving, width, height, ratio]);
         if (this.painted?.key !== key) {
-            this.painted = { scene: () => sceneShapes(new ShapeList(width, height, ratio)), shapes: this.shapes({ orbit, aspect, picked, moving }, new ShapeList(width, height, ratio)), ratio, key };
+            this.shapes({ orbit, aspect, picked, moving }, new ViewShapes(this.viewList, width, height, ratio));
+            this.painted = { scene: () => sceneShapes(new ViewShapes(this.sceneList, width, height, ratio)), ratio, key };
         }
         this.repaint();
     }
@@ -128,9 +143,9 @@ export class OutsideView {
     /** Paints again what the view last painted, without making its shapes again. */
     repaint(): void {
         if (!this.painted) return;
-        const { scene, shapes, ratio } = this.painted;
-        if (this.fallback) paintShapes(this.fallback, [...scene(), ...shapes], INK.background);
-        else this.gpu.paint({ key: String(ratio), shapes: scene }, shapes, INK.background);
+        const { scene, ratio } = this.painted;
+        if (this.fallback) paintShapes(this.fallback, [scene(), this.viewList], INK.background);
+        else this.gpu.paint({ key: String(ratio), shapes: scene }, this.viewList, INK.background);
     }
 
     /** The view's pixels as last painted, RGBA rows top-down (painted again, so that they are there to read). */
@@ -147,14 +162,13 @@ export class OutsideView {
     }
 
     /** Over the scene: the camera's frustum, its sparse grid of rays (with their spheres at rest), the highlighted ray and the camera. */
-    private shapes({ orbit, aspect, picked, moving }: View, list: ShapeList): Shape[] {
-        const view = frustum(orbit, aspect);
-        for (const corner of view.corners) list.line(view.eye, corner, INK.camera);
-        view.corners.forEach((corner, i) => list.line(corner, view.corners[(i + 1) % 4], INK.camera, 1.5));
-        list.rays(sparseGrid(aspect).map((uv) => rayPath(orbit, uv)), false, !moving);
-        list.rays([rayPath(orbit, picked)], true);
-        list.spheres([{ centre: orbitEye(orbit), r: 0.06 }], INK.camera, true);
-        return list.shapes;
+    private shapes({ orbit, aspect, picked, moving }: View, view: ViewShapes): void {
+        const { eye, corners } = frustum(orbit, aspect);
+        for (const corner of corners) view.line(eye, corner, INK.camera);
+        corners.forEach((corner, i) => view.line(corner, corners[(i + 1) % 4], INK.camera, 1.5));
+        view.rays(sparseGrid(aspect).map((uv) => rayPath(orbit, uv)), false, !moving);
+        view.rays([rayPath(orbit, picked)], true);
+        view.spheres([{ centre: orbitEye(orbit), r: 0.06 }], INK.camera, true);
     }
 
     private keyDown(event: KeyboardEvent): void {
