@@ -28,12 +28,6 @@ export function projectInto(x: number, y: number, z: number, out: Projected): bo
     return true;
 }
 
-/** A point projected to the outside view's screen and its depth; null behind the observer. */
-export function project(p: Vec3): { at: Vec2; depth: number } | null {
-    const out = { x: 0, y: 0, depth: 0 };
-    return projectInto(p[0], p[1], p[2], out) ? { at: [out.x, out.y], depth: out.depth } : null;
-}
-
 /** The apparent radius on screen of a sphere of radius r at depth. */
 export function projectedRadius(r: number, depth: number): number {
     return (OBSERVER.focal * r) / depth;

@@ -11,7 +11,7 @@ import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
 import { widgetState } from '../helpers/plane.ts';
 import { LOOK, type Orbit, lambertOf, rayPath } from '../../lib/scenes/look-at-camera.ts';
-import { project, rayEnd } from '../../lib/scenes/outside-view.ts';
+import { projectInto, rayEnd } from '../../lib/scenes/outside-view.ts';
 import { screenUv } from '../../lib/scenes/first-light.ts';
 import { MARCH_STATUS_BY_CODE } from '../../lib/march.ts';
 import type { Vec2 } from '../../lib/vec.ts';
@@ -140,11 +140,13 @@ forEachBackend('look-at camera', PAGE, (session) => {
         const path = rayPath(DEFAULTS, [state.pickX as number, state.pickY as number]);
         assert.equal(path.march.status, 'hit');
         await session.page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
-        const landing = project(rayEnd(path))!.at;
+        const end = rayEnd(path);
+        const landing = { x: 0, y: 0, depth: 0 };
+        assert.ok(projectInto(end[0], end[1], end[2], landing), 'the landing point is in front of the observer');
         const colour = await outsideFigure(session.page).evaluate((figure: HTMLElement, at) => {
             const { width, height, data } = (window.signedDistance.widgets.get(figure) as unknown as OutsideView).outside.pixels();
             const unit = Math.min(width, height) / 2;
-            const [x, y] = [Math.round(width / 2 + at[0] * unit), Math.round(height / 2 - at[1] * unit)];
+            const [x, y] = [Math.round(width / 2 + at.x * unit), Math.round(height / 2 - at.y * unit)];
             return Array.from(data.subarray((y * width + x) * 4, (y * width + x) * 4 + 4));
         }, landing);
         assert.ok(colour[1] > 200 && colour[0] < 180, `the highlighted ray's landing point is ${colour}`);
