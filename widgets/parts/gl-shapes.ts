@@ -9,7 +9,7 @@ import { composeShader } from '../../lib/glsl/compose.ts';
 import type { LinkedShader } from '../../lib/glsl/link.ts';
 import { type Program, createProgram, setUniforms } from '../../lib/gl/program.ts';
 import { ContextLife } from '../base/context-life.ts';
-import { type Ink, SHAPES_PER_ROW, type ShapeList, TEXELS_PER_SHAPE } from './shapes.ts';
+import { FLOATS_PER_ROW, type Ink, SHAPES_PER_ROW, type ShapeList, TEXELS_PER_SHAPE } from './shapes.ts';
 import shapesVertex from '../../shaders/draw/shapes.vert';
 import shapesFragment from '../../shaders/draw/shapes.frag';
 
@@ -128,14 +128,18 @@ export class GLShapes {
         return { program, vertexArray, shapes, backdrop, backdropTexture };
     }
 
-    /** Uploads the rows that hold the list to the bound shapes' texture, which grows (to twice the rows needed) and is kept from paint to paint. */
+    /**
+     * Uploads the list's texels to the bound shapes' texture: its full rows, then the part of the last row it
+     * fills (a moving outside view fills about half a row). The texture grows to twice the rows needed and is kept.
+     */
     private upload(gl: WebGL2RenderingContext, shapes: ShapeList): void {
         this.filled = { list: shapes, revision: shapes.revision };
-        const rows = shapes.rows;
-        if (rows > this.rows) {
-            this.rows = 2 * rows;
+        if (shapes.rows > this.rows) {
+            this.rows = 2 * shapes.rows;
             gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, TEXELS_PER_SHAPE * SHAPES_PER_ROW, this.rows, 0, gl.RGBA, gl.FLOAT, null);
         }
-        gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, TEXELS_PER_SHAPE * SHAPES_PER_ROW, rows, gl.RGBA, gl.FLOAT, shapes.data, 0);
+        const fullRows = Math.floor(shapes.count / SHAPES_PER_ROW), inLastRow = shapes.count % SHAPES_PER_ROW;
+        if (fullRows > 0) gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, TEXELS_PER_SHAPE * SHAPES_PER_ROW, fullRows, gl.RGBA, gl.FLOAT, shapes.data, 0);
+        if (inLastRow > 0) gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, fullRows, TEXELS_PER_SHAPE * inLastRow, 1, gl.RGBA, gl.FLOAT, shapes.data, fullRows * FLOATS_PER_ROW);
     }
 }
