@@ -8,10 +8,10 @@
 /** Red, green and blue from 0 to 255, and the opacity from 0 to 1. */
 export type Ink = readonly [number, number, number, number];
 
-export const SHAPE_KIND = { disc: 0, circle: 1, line: 2 } as const;
+const SHAPE_KIND = { disc: 0, circle: 1, line: 2 } as const;
 /** RGBA texels a shape takes (as shaders/draw/shapes.vert reads them): its geometry, its kind and width, its ink. */
 export const TEXELS_PER_SHAPE = 3;
-export const FLOATS_PER_SHAPE = 4 * TEXELS_PER_SHAPE;
+const FLOATS_PER_SHAPE = 4 * TEXELS_PER_SHAPE;
 /** Shapes in a row of the shapes' texture (as shapes.vert's SHAPES_PER_ROW): 1536 texels, within the 2048 that every WebGL2 allows. */
 export const SHAPES_PER_ROW = 512;
 export const FLOATS_PER_ROW = FLOATS_PER_SHAPE * SHAPES_PER_ROW;
