@@ -5,6 +5,7 @@ import type { FarRow, InsideRow } from './targets.ts';
 import type { HitDepthRow } from './hit-depth.ts';
 import { hitDepthSection, widgetSection, widgetTarget } from './widget-report.ts';
 import type { WidgetRow } from './widgets.ts';
+import type { ThreadSpeeds } from './raster-threads.ts';
 import { type CompanionRun, companionSection } from './companions.ts';
 import { type GovernorRow, governorTarget } from './governor.ts';
 
@@ -12,7 +13,7 @@ export type BenchResults = {
     date: string; renderer: string; width: number; height: number; frames: number; seconds: number;
     /** The machine's one-minute load average when the run started and when it ended, its cores, and the share of their time the host took for others (null where unknown). */
     load: { start: number; end: number; cores: number; steal: number | null };
-    rows: Row[]; far: FarRow[]; inside: InsideRow[]; widgets: WidgetRow[]; governor: GovernorRow; hitDepth: HitDepthRow[]; companions: CompanionRun[]; headlineSteps: number;
+    rows: Row[]; far: FarRow[]; inside: InsideRow[]; widgets: WidgetRow[]; threads: ThreadSpeeds; governor: GovernorRow; hitDepth: HitDepthRow[]; companions: CompanionRun[]; headlineSteps: number;
 };
 
 const PLAIN = 'sphere tracing (ω = 1)';
@@ -168,7 +169,7 @@ ${table(['case', 'marcher', 'most evaluations on any ray', 'every ray a hit at t
 
 ## Widgets
 
-${widgetSection(widgets)}
+${widgetSection(widgets, results.threads)}
 
 ## Where a hit puts the surface
 

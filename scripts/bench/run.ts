@@ -14,6 +14,7 @@ import { measureWidgets } from './widgets.ts';
 import { measureHitDepth } from './hit-depth.ts';
 import { runCompanions } from './companions.ts';
 import { measureGovernor } from './governor.ts';
+import { measureRasterThreads } from './raster-threads.ts';
 import { cpuTimes, stealShare } from './cpu-steal.ts';
 
 type Served = { url: string; close(): Promise<void> };
@@ -40,12 +41,14 @@ export async function runBench(root: string, site: Served, pages: Served): Promi
         const hitDepth = measureHitDepth();
         log('widgets');
         const widgets = await measureWidgets(browser, site.url, PAGES, log);
+        log('the bare frame by rasterizer threads');
+        const threads = await measureRasterThreads(site.url);
         log('the frame governor in the hero');
         const governor = await measureGovernor(browser, site.url);
         const companions = await runCompanions(root, browser, pages.url, log);
         const results = {
             date: new Date().toISOString().slice(0, 16).replace('T', ' ') + ' UTC', renderer, width: WIDTH, height: HEIGHT, frames: FRAMES,
-            seconds: (Date.now() - started) / 1000, load: { start: loadAtStart, end: loadavg()[0], cores: cpus().length, steal: stealShare(timesAtStart, cpuTimes()) }, rows, far, inside, widgets, governor, hitDepth, companions, headlineSteps: HEADLINE_STEPS,
+            seconds: (Date.now() - started) / 1000, load: { start: loadAtStart, end: loadavg()[0], cores: cpus().length, steal: stealShare(timesAtStart, cpuTimes()) }, rows, far, inside, widgets, threads, governor, hitDepth, companions, headlineSteps: HEADLINE_STEPS,
         };
         writeFileSync(join(root, 'bench/REPORT.md'), writeReport(results));
         writeFileSync(join(root, 'bench/error-vs-time.svg'), errorVersusTimePlot(rows, HEADLINE_STEPS));

@@ -1,5 +1,6 @@
 // The widget and hit-depth sections of bench/REPORT.md, and the widget target's verdict.
 import type { HitDepthRow } from './hit-depth.ts';
+import type { ThreadSpeedRow, ThreadSpeeds } from './raster-threads.ts';
 import { BROKEN_BASELINE_RATIO, FAST_QUANTILE, ROUNDS_PER_RUN, RUNS, SETTLE_FRAMES, SUSPECT_MOVES, type Spread, type WidgetRow } from './widgets.ts';
 
 const fixed = (x: number, digits = 2) => x.toFixed(digits);
@@ -61,7 +62,13 @@ function overlayLines(widgets: WidgetRow[]): string {
         + `drawn in a frame is rastered and composited after it, so its cost shows in the frame after:\n\n${lines.join('\n')}`;
 }
 
-export function widgetSection(widgets: WidgetRow[]): string {
+/** Each thread count's bare-frame times, in words. */
+function threadSpeeds(threads: ThreadSpeeds): string {
+    const name = (row: ThreadSpeedRow) => (row.threads === null ? 'with the default' : `with ${row.threads} thread${row.threads === 1 ? '' : 's'}`);
+    return threads.rows.map((row) => `${name(row)} ${fixed(row.p10)}, ${fixed(row.p50)} and ${fixed(row.p90)} ms (${pct(row.fastShare)} fast)`).join('; ');
+}
+
+export function widgetSection(widgets: WidgetRow[], threads: ThreadSpeeds): string {
     if (widgets.length === 0) return 'No widgets were found.';
     const notes = (w: WidgetRow) => [w.undrawn > 0 ? `**${w.undrawn} frames drew nothing**` : '',
         w.queuedUnseen > 0 ? `**${w.queuedUnseen} input frames began before the work their handler queued could be timed**` : '', w.resized > 0 ? `**${w.resized} frames at another size than the bare frame's**` : '',
@@ -124,13 +131,16 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   cannot draw its own shader faster than the shader alone): it is reported as a **broken baseline**.
 - **Bare against itself** is the bare frame timed a second time in every round, as a kind of its own, over the first: the same
   draw, so any distance from 1.00× is the timing's noise on this machine, the yardstick for how far the other ratios can be read.
-- **Fast frames**: this machine draws the same frame at one of two speeds, whatever the page does. The Lipschitz promise's
-  bare frame, timed 150 times in each of five ways, took about 2.8 ms or about 4.4 ms, a third to two fifths of them fast
-  in every way: the main thread asleep in the readback at once, flushing first, or busy for 0.1 or 0.3 ms after the draw or
-  0.3 ms before it. A median then compares mixtures of the two speeds and moves by up to 0.05× from run to run. The
+- **Fast frames**: this machine draws the same frame at one of two speeds, and the page cannot choose which. They are llvmpipe's
+  rasterizer threads, one per core by default (${threads.cores} here), sharing out the frame's tiles or one of them drawing nearly all:
+  ${threads.figure}'s bare frame, drawn again and read back after two idle frames ${threads.frames} times in a browser started with
+  each thread count (\`LP_NUM_THREADS\`, \`scripts/bench/raster-threads.ts\`), took at its 10th percentile, median and 90th percentile
+  ${threadSpeeds(threads)}; fast is under
+  ${fixed(threads.cutMs)} ms, midway between the one-thread median and the most-threads 10th percentile. A median over the default's
+  frames compares mixtures of the two speeds, in proportions that change from run to run. The
   ${quantileName} of each kind lies among its fast frames: **fast frames** is that of the input frames over that of the
   bare (or linked bare) frames, in brackets the bare frames against themselves. It shows the widget's own work in the frames
-  the machine drew at its faster speed; in three runs of field views it read 1.08–1.13×, its bare frames against themselves 0.98–1.00×.
+  the machine drew at its faster speed, where the same work is a larger share of a shorter frame.
 - **Knob alone**: the knob moved exactly as for an input frame, with its event stopped at the figure before any of the widget's
   listeners (and put back unheard after the frame), then the bare (or linked bare) frame, over that frame alone: what the browser's
   own handling of the moved knob adds to the frame (the control's new value and the event's way to the figure; its style, layout

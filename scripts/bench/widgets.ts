@@ -24,7 +24,8 @@ export const ROUNDS_PER_RUN = 6;
 export const SUSPECT_MOVES = 8;
 /**
  * The quantile of each kind's frames compared as **fast frames**: this machine draws the same frame at one of two speeds,
- * whatever the page does, a fifth to three fifths of them at the faster (seen on the Level 1 widgets), so this one lies among those.
+ * whatever the page does (llvmpipe's threads sharing the frame or one drawing nearly all of it, ./raster-threads.ts), a fifth
+ * to three fifths of them at the faster, so this one lies among those.
  */
 export const FAST_QUANTILE = 0.1;
 /** A widget frame this much cheaper than its own shader alone means the baseline is broken, not the widget fast. */
@@ -94,7 +95,7 @@ export type WidgetRow = {
 };
 
 export const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
-const quantile = (values: number[], q: number) => [...values].sort((a, b) => a - b)[Math.floor(q * (values.length - 1))];
+export const quantile = (values: number[], q: number) => [...values].sort((a, b) => a - b)[Math.floor(q * (values.length - 1))];
 const fastRatio = (a: FrameSample[], b: FrameSample[]) => quantile(a.map((s) => s.frameMs), FAST_QUANTILE) / quantile(b.map((s) => s.frameMs), FAST_QUANTILE);
 
 type Prepared = { name: string; index: number; width: number; height: number; fragment: string; uniforms: UniformSnapshot[]; exhaustedShare: number | null };
