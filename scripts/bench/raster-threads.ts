@@ -5,7 +5,8 @@
 // thread draws nearly all of them; one more thread than the cores makes most frames fast.
 import { cpus } from 'node:os';
 import { launch, openPage } from '../../tests/helpers/browser.ts';
-import { median, quantile } from './widgets.ts';
+import { installBare, installKnob } from './in-page.ts';
+import { bareRequest, bringOnScreen, frame, median, prepareWidget, quantile } from './widgets.ts';
 
 /** The figure whose bare frame is timed: a cheap one (about 2.3 ms), where the two speeds stand far apart. */
 const PAGE = 'levels/2-algebra.html';
@@ -16,37 +17,17 @@ export const THREAD_FRAMES = 150;
 export type ThreadSpeedRow = { threads: number | null; p10: number; p50: number; p90: number; fastShare: number };
 export type ThreadSpeeds = { page: string; figure: string; cores: number; frames: number; cutMs: number; rows: ThreadSpeedRow[] };
 
-/** In the page (self-contained): the figure's last program drawn once more and read back, timed from a marker callback, after two idle frames; `count` times. */
-async function bareFrames([figureName, count]: readonly [string, number]): Promise<number[]> {
-    const canvas = document.querySelector<HTMLCanvasElement>(`figure[data-widget="${figureName}"] canvas`)!;
-    const gl = canvas.getContext('webgl2')!;
-    const program = gl.getParameter(gl.CURRENT_PROGRAM) as WebGLProgram;
-    const pixel = new Uint8Array(4);
-    const nextFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
-    const times: number[] = [];
-    for (let i = 0; i < count; i++) {
-        await nextFrame();
-        await nextFrame();
-        let start = 0;
-        requestAnimationFrame(() => { start = performance.now(); });
-        times.push(await new Promise<number>((resolve) => requestAnimationFrame(() => {
-            gl.useProgram(program);
-            gl.drawArrays(gl.TRIANGLES, 0, 3);
-            gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
-            resolve(performance.now() - start);
-        })));
-    }
-    return times;
-}
-
 async function timeWithThreads(siteUrl: string, threads: number | null): Promise<number[]> {
     const browser = await launch('llvmpipe', [], threads === null ? {} : { LP_NUM_THREADS: String(threads) });
     try {
         const { page, problems } = await openPage(browser, siteUrl + PAGE);
         const figure = page.locator(`figure[data-widget="${FIGURE}"]`);
-        await figure.scrollIntoViewIfNeeded();
-        await page.waitForFunction((node) => node?.getAttribute('data-state') === 'ready', await figure.elementHandle());
-        const times = await page.evaluate(bareFrames, [FIGURE, THREAD_FRAMES] as const);
+        if (!(await bringOnScreen(page, figure))) throw new Error(`${PAGE}: ${FIGURE} did not come on screen`);
+        // The widget rows' own bare frame (./in-page.ts), so both speak of the same frame.
+        await figure.evaluate(installKnob as (node: Element) => string);
+        await page.evaluate(installBare, bareRequest(await prepareWidget(figure), false));
+        const times: number[] = [];
+        for (let i = 0; i < THREAD_FRAMES; i++) times.push((await frame(page, 'bare')).frameMs);
         if (problems.console.length > 0) throw new Error(`${PAGE} logged: ${problems.console.join('; ')}`);
         return times;
     } finally {

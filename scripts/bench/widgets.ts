@@ -101,7 +101,7 @@ const fastRatio = (a: FrameSample[], b: FrameSample[]) => quantile(a.map((s) => 
 type Prepared = { name: string; index: number; width: number; height: number; fragment: string; uniforms: UniformSnapshot[]; exhaustedShare: number | null };
 
 /** Brings the widget on screen and waits until it is ready; false for a figure that is no widget. */
-async function bringOnScreen(page: Page, figure: Locator): Promise<boolean> {
+export async function bringOnScreen(page: Page, figure: Locator): Promise<boolean> {
     // Off-screen widgets may have handed their context back to the page's budget: bring this one on screen.
     await figure.scrollIntoViewIfNeeded();
     await page.waitForFunction((node) => node?.getAttribute('data-state') === 'ready', await figure.elementHandle(), { timeout: 20_000 });
@@ -109,7 +109,7 @@ async function bringOnScreen(page: Page, figure: Locator): Promise<boolean> {
 }
 
 /** Reads what a bare frame needs after one of the widget's own frames: its buffer size, source and uniform values. */
-function prepareWidget(figure: Locator): Promise<Prepared> {
+export function prepareWidget(figure: Locator): Promise<Prepared> {
     return figure.evaluate(async (node) => {
         const widget = window.signedDistance.widgets.get(node as HTMLElement)!;
         const canvas = node.querySelector('canvas')!;
@@ -147,7 +147,12 @@ function prepareWidget(figure: Locator): Promise<Prepared> {
     });
 }
 
-const frame = (page: Page, which: FrameKind): Promise<FrameSample> => page.evaluate(timedFrame, which);
+export const frame = (page: Page, which: FrameKind): Promise<FrameSample> => page.evaluate(timedFrame, which);
+
+/** What installBare needs to replay a prepared widget's last frame (linked: one more, for a linked figure). */
+export function bareRequest(prepared: Prepared, linked: boolean): BareRequest {
+    return { vertex: composeShader(fullscreenVertex).source, fragment: prepared.fragment, uniforms: prepared.uniforms, width: prepared.width, height: prepared.height, linked, figure: prepared.index };
+}
 const medianMs = (samples: FrameSample[]) => median(samples.map((s) => s.frameMs));
 const medianPaintedMs = (samples: FrameSample[]) => median(samples.map((s) => s.paintedMs));
 const drawnInHalf = (samples: FrameSample[]) => [...new Set(samples.flatMap((s) => s.othersDrawn))].filter((name) => 2 * samples.filter((s) => s.othersDrawn.includes(name)).length >= samples.length);
@@ -230,7 +235,6 @@ async function overlayShare(page: Page): Promise<OverlayShare | null> {
 
 export async function measureWidgets(browser: Browser, siteUrl: string, pages: string[], log: (line: string) => void): Promise<WidgetRow[]> {
     const rows: WidgetRow[] = [];
-    const vertex = composeShader(fullscreenVertex).source;
     for (const path of pages) {
         const { page } = await openPage(browser, siteUrl + path);
         // An animating widget (the landing hero) would draw its own frames between the timed ones; hold it still.
@@ -243,10 +247,9 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
             const companions = await figure.evaluate(installCompanions as (node: Element) => string[]);
             const governedScale = await page.evaluate(pinGovernor, SETTLE_FRAMES);
             const widget = await prepareWidget(figure);
-            const bareOf = (prepared: Prepared, linked: boolean): BareRequest => ({ vertex, fragment: prepared.fragment, uniforms: prepared.uniforms, width: prepared.width, height: prepared.height, linked, figure: prepared.index });
-            const compileMs = await page.evaluate(installBare, bareOf(widget, false));
+            const compileMs = await page.evaluate(installBare, bareRequest(widget, false));
             const linked = await linkedFigures(page);
-            for (const name of linked) await page.evaluate(installBare, bareOf(await prepareWidget(page.locator(`figure[data-widget="${name}"]`)), true));
+            for (const name of linked) await page.evaluate(installBare, bareRequest(await prepareWidget(page.locator(`figure[data-widget="${name}"]`)), true));
             const { all, ratios, paintedRatios, forcedRatios, selfRatios, knobRatios, ownRatios } = await interleavedRuns(page, linked.length > 0);
             const bare = linked.length > 0 ? all['bare-linked'] : all.bare;
             const suspects = await page.evaluate(timeSuspects, SUSPECT_MOVES);
