@@ -1,6 +1,7 @@
 // A widget's compiled programs, one per scene and set of defines (a knob that changes a define
 // compiles a new one), the fullscreen vertex shader beside each; the oldest goes past eight.
-// Keyed by the scene and its define lines, so a frame composes the whole source only on a miss.
+// Keyed by the scene and its define lines, so a frame composes the whole source only on a miss; a
+// frame that asks for what the last one did (any knob that sets only uniforms) builds no key at all.
 // A scene is known by identity: a widget that derives its scene (the renderer's stages pruned,
 // lib/render/stages.ts) must hand back the same object for the same switches, or every frame compiles.
 import { type ComposedShader, type Defines, composeShader, defineLines } from '../../lib/glsl/compose.ts';
@@ -24,9 +25,12 @@ function sceneId(scene: LinkedShader): number {
 
 export class ProgramCache {
     private readonly entries = new Map<string, ProgramEntry>();
+    private last: { scene: LinkedShader; defines: Defines; entry: ProgramEntry } | null = null;
 
     /** The scene composed for these defines, composed only the first time they are asked for. */
     entry(gl: WebGL2RenderingContext, scene: LinkedShader, defines: Defines): ProgramEntry {
+        const last = this.last;
+        if (last?.scene === scene && sameDefines(last.defines, defines)) return last.entry;
         const key = `${sceneId(scene)}\n${defineLines(defines).join('\n')}`;
         let entry = this.entries.get(key);
         if (!entry) {
@@ -34,6 +38,7 @@ export class ProgramCache {
             this.entries.set(key, entry);
             if (this.entries.size > PROGRAM_CACHE_SIZE) this.evictOldest(gl);
         }
+        this.last = { scene, defines, entry };
         return entry;
     }
 
@@ -47,6 +52,7 @@ export class ProgramCache {
     /** Forgets every program: a lost context took them with it. */
     clear(): void {
         this.entries.clear();
+        this.last = null;
     }
 
     private evictOldest(gl: WebGL2RenderingContext): void {
@@ -54,4 +60,11 @@ export class ProgramCache {
         if (entry.program) gl.deleteProgram(entry.program.id);
         this.entries.delete(key);
     }
+}
+
+function sameDefines(a: Defines, b: Defines): boolean {
+    const names = Object.keys(a);
+    if (names.length !== Object.keys(b).length) return false;
+    for (const name of names) if (a[name] !== b[name]) return false;
+    return true;
 }
