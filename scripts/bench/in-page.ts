@@ -18,13 +18,13 @@ export type BareRequest = { vertex: string; fragment: string; uniforms: UniformS
 export type FrameKind = 'input' | 'forced' | 'bare' | 'bare-again' | 'bare-linked' | 'after-input' | 'after-forced' | 'knob-alone';
 /** One timed frame: the input handler's ms (0 without input), the frame's ms (the handler's plus those
  * from its first animation-frame callback to the readback's return), the ms up to the first draw call,
- * whether the widget's drawing buffer had the bare program's size, and the other figures that drew in the frame
+ * whether the widget's drawing buffer had the bare program's size and its context was lost by the frame's end, and the other figures that drew in the frame
  * (a linked figure redraws with the one whose knob moved), and paintedMs: the handler's plus those from the marker to the end of
  * the frame's rendering update on the main thread (style, layout, paint, a 2D canvas's raster), seen by a message posted at the readback.
  * queuedMs: from the handler's return (or where it would have run) to a timer queued there, which runs after the tasks and promises
  * the handler queued, when they all ran before the frame began: the work the frame waited for beyond the handler, with the timer's own
  * latency (widgets.ts takes the forced frames' as that); null when the frame began first. */
-export type FrameSample = { handlerMs: number; frameMs: number; paintedMs: number; beforeDrawMs: number; drew: boolean; sameSize: boolean; othersDrawn: string[]; queuedMs: number | null };
+export type FrameSample = { handlerMs: number; frameMs: number; paintedMs: number; beforeDrawMs: number; drew: boolean; sameSize: boolean; lost: boolean; othersDrawn: string[]; queuedMs: number | null };
 
 export type BenchWindow = Window & {
     /** The widget's own bare program first, then the linked figures': each in its figure's context, with the textures it samples and its buffer size. */
@@ -265,6 +265,7 @@ export async function timedFrame(which: FrameKind): Promise<FrameSample> {
             sameSize = gl.drawingBufferWidth === bare.width && gl.drawingBufferHeight === bare.height;
         }
         const end = performance.now();
+        const lost = bare.gl.isContextLost(); // a lost context draws nothing, and its drawing buffer reads 0 × 0
         const othersDrawn = [...knob.othersDrawn];
         // A message posted now runs once this frame's rendering update (its paint included) is done.
         const painted = new MessageChannel();
@@ -272,7 +273,7 @@ export async function timedFrame(which: FrameKind): Promise<FrameSample> {
             painted.port1.close();
             putBack();
             // A knob that did not make the widget draw would time an empty frame: the sample says so.
-            resolve({ handlerMs, frameMs: handlerMs + end - start, paintedMs: handlerMs + performance.now() - start, beforeDrawMs: handlerMs + (drawAt || end) - start, drew: drawAt > 0, sameSize, othersDrawn, queuedMs });
+            resolve({ handlerMs, frameMs: handlerMs + end - start, paintedMs: handlerMs + performance.now() - start, beforeDrawMs: handlerMs + (drawAt || end) - start, drew: drawAt > 0, sameSize, lost, othersDrawn, queuedMs });
         };
         painted.port2.postMessage(null);
     }));

@@ -4,7 +4,8 @@
 type SuspectWindow = Window & {
     benchKnob?: { figure: HTMLElement };
     benchPress?: () => void;
-    benchOverlayDraw?: (...args: unknown[]) => void;
+    /** Each overlay's own draw method, kept the first time its mode is set: a page holds several widgets with overlays. */
+    benchOverlayDraws?: WeakMap<object, (...args: unknown[]) => void>;
 };
 
 /**
@@ -58,8 +59,9 @@ export function setOverlayMode(mode: OverlayMode): boolean {
         return typeof candidate === 'object' && candidate !== null && candidate.canvas instanceof HTMLCanvasElement && candidate.canvas !== canvas && typeof candidate.draw === 'function';
     });
     if (!overlay) return false;
-    w.benchOverlayDraw ??= overlay.draw;
-    const draw = w.benchOverlayDraw;
+    const originals = (w.benchOverlayDraws ??= new WeakMap());
+    if (!originals.has(overlay)) originals.set(overlay, overlay.draw);
+    const draw = originals.get(overlay)!;
     overlay.draw = mode === 'as-drawn' ? draw : mode === 'left-out' ? () => undefined : (...args: unknown[]) => {
         if ('shown' in overlay) overlay.shown = [];
         draw.apply(overlay, args);

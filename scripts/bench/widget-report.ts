@@ -12,7 +12,7 @@ function table(header: string[], body: (string | number)[][]): string {
     return [`| ${header.join(' | ')} |`, `| ${header.map(() => '---').join(' | ')} |`, ...body.map((r) => `| ${r.join(' | ')} |`)].join('\n');
 }
 
-const broken = (widgets: WidgetRow[]) => widgets.filter((w) => w.ratio.median < BROKEN_BASELINE_RATIO || w.forcedRatio.median < BROKEN_BASELINE_RATIO || w.resized > 0);
+const broken = (widgets: WidgetRow[]) => widgets.filter((w) => w.ratio.median < BROKEN_BASELINE_RATIO || w.forcedRatio.median < BROKEN_BASELINE_RATIO || w.resized > 0 || w.lost > 0);
 /** The target: a widget's frame after an input at most this many times its shaders alone. */
 const TARGET_RATIO = 1.1;
 const over = (widgets: WidgetRow[]) => widgets.filter((w) => w.ratio.median > TARGET_RATIO);
@@ -41,7 +41,7 @@ export function widgetTarget(widgets: WidgetRow[]): string[] {
     const bad = broken(widgets);
     const measured = widgets.length === 0 ? 'no widgets found'
         : `${slow.length === 0 ? 'none over 1.10×' : slow.map((w) => `${w.widget} ${judged(w.ratio.median)} (${fixed(w.ratio.low)}–${fixed(w.ratio.high)}), with no input ${fixed(w.forcedRatio.median)}×`).join(', ')}`
-            + `${bad.length > 0 ? `; broken baseline (below ${BROKEN_BASELINE_RATIO}×, or frames at another size than the bare frame's): ${bad.map((w) => w.widget).join(', ')}` : ''} (${widgets.length} widgets)`
+            + `${bad.length > 0 ? `; broken baseline (below ${BROKEN_BASELINE_RATIO}×, or frames at another size than the bare frame's or in a lost context): ${bad.map((w) => w.widget).join(', ')}` : ''} (${widgets.length} widgets)`
             + `; the noise alone: the bare frame against itself read ${selfRange(widgets)}`
             + `; fast frames (the ${quantileName} of each kind): ${fastOver(widgets)}`
             + `; the knob alone (the browser's handling of the moved knob, with the bare frame) ${range(widgets.map((w) => w.knobRatio.median))}×, `
@@ -70,10 +70,11 @@ function threadSpeeds(threads: ThreadSpeeds): string {
 
 export function widgetSection(widgets: WidgetRow[], threads: ThreadSpeeds): string {
     if (widgets.length === 0) return 'No widgets were found.';
-    const notes = (w: WidgetRow) => [w.undrawn > 0 ? `**${w.undrawn} frames drew nothing**` : '',
+    const notes = (w: WidgetRow) => [w.lost > 0 ? `**${w.lost} frames in a lost context**` : '', w.undrawn > 0 ? `**${w.undrawn} frames drew nothing**` : '',
         w.queuedUnseen > 0 ? `**${w.queuedUnseen} input frames began before the work their handler queued could be timed**` : '', w.resized > 0 ? `**${w.resized} frames at another size than the bare frame's**` : '',
         w.alsoDrawn.length > 0 ? `its input frames also draw ${w.alsoDrawn.join(', ')}, linked to it` : '',
-        w.companions.length > 0 ? `its bare frames also repaint its ${w.companions.join(', ')}, a program of its own` : ''].filter(Boolean);
+        w.companions.length > 0 ? `its bare frames also repaint its ${w.companions.join(', ')}, a program of its own` : '',
+        w.logged.length > 0 ? `**the page logged ${w.logged.length} errors or warnings meanwhile**, first \`${w.logged[0].slice(0, 160)}\`` : ''].filter(Boolean);
     const rows = widgets.map((w) => [w.page, w.widget, `${w.width} × ${w.height}${w.governedScale === null ? '' : ` (governed, scale ${fixed(w.governedScale)})`}`,
         notes(w).length > 0 ? `${w.knob} (${notes(w).join(', ')})` : w.knob,
         fixed(w.inputMs), fixed(w.forcedMs), fixed(w.bareMs), w.linkedBareMs === null ? '—' : fixed(w.linkedBareMs), fixed(w.afterInputMs), fixed(w.afterForcedMs), ratioCell(w.ratio), `${fixed(w.inputPaintedMs)} / ${fixed(w.barePaintedMs)}: ${ratioCell(w.paintedRatio)}`, ratioCell(w.forcedRatio), spreadCell(w.selfRatio), `${fixed(w.fastRatio)}× (${fixed(w.fastSelfRatio)}×)`,
@@ -102,7 +103,7 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   frames in a row, as a hand drags it, and the scale its governor settles at is then held for every frame, its rest held off
   and the widget kept moving, as in a drag (\`scripts/bench/pin-governor.ts\`): what it does only at rest (the renderer's cost
   count, the outside view's faint spheres) is left out of its frames. The **size** column gives the buffer every frame of the row was drawn at, and that scale.
-  Each timed widget frame checks its buffer against the bare frame's; a frame of another size would mark the row a broken baseline.
+  Each timed widget frame checks its buffer against the bare frame's, and its context: a frame of another size, or one whose context was lost (it draws nothing), marks the row a broken baseline, and the row names what the page logged meanwhile.
 - An input that moves a knob two figures share (the stepper's and first light's march knobs, their shared ray) redraws
   both in the same frame, and the input frame waits for both: the knob column then names the other figure. A few input
   frames first find such linked figures; each gets a bare frame of its own, its last program drawn in its own context, and

@@ -82,8 +82,10 @@ export type WidgetRow = {
     queuedMs: number; queuedUnseen: number;
     /** JS heap bytes allocated per input frame beyond a bare frame's, from the sampling heap profiler. */
     bytesPerFrame: number;
-    /** Timed input or forced frames in which the widget made no draw call, or drew a buffer of another size than the bare frame's. */
-    undrawn: number; resized: number;
+    /** Timed input or forced frames in which the widget's context was lost by the frame's end; of the others, those in which it made no draw call, or drew a buffer of another size than the bare frame's. */
+    lost: number; undrawn: number; resized: number;
+    /** The errors and warnings the page logged while this widget was measured. */
+    logged: string[];
     /** Other figures that drew in at least half the input frames: linked to this one, they redraw with its knob, and their programs are replayed in the linked bare frame. */
     alsoDrawn: string[];
     /** The widget's second pictures with programs of their own (their canvases' classes), repainted in every bare frame and read back in every frame. */
@@ -236,13 +238,14 @@ async function overlayShare(page: Page): Promise<OverlayShare | null> {
 export async function measureWidgets(browser: Browser, siteUrl: string, pages: string[], log: (line: string) => void): Promise<WidgetRow[]> {
     const rows: WidgetRow[] = [];
     for (const path of pages) {
-        const { page } = await openPage(browser, siteUrl + path);
+        const { page, problems } = await openPage(browser, siteUrl + path);
         // An animating widget (the landing hero) would draw its own frames between the timed ones; hold it still.
         await page.emulateMedia({ reducedMotion: 'reduce' });
         const figures = page.locator('figure[data-widget]');
         for (let i = 0; i < (await figures.count()); i++) {
             const figure = figures.nth(i);
             if (!(await bringOnScreen(page, figure))) continue;
+            const loggedBefore = problems.console.length;
             const knob = await figure.evaluate(installKnob as (node: Element) => string);
             const companions = await figure.evaluate(installCompanions as (node: Element) => string[]);
             const governedScale = await page.evaluate(pinGovernor, SETTLE_FRAMES);
@@ -254,6 +257,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
             const bare = linked.length > 0 ? all['bare-linked'] : all.bare;
             const suspects = await page.evaluate(timeSuspects, SUSPECT_MOVES);
             const overlay = await overlayShare(page);
+            const widgetFrames = [...all.input, ...all.forced];
             const bytesPerFrame = Math.max(0, (await allocatedBytes(page, () => frame(page, 'input'), SUSPECT_MOVES)) - (await allocatedBytes(page, () => frame(page, 'bare'), SUSPECT_MOVES)));
             const row: WidgetRow = {
                 page: path, widget: widget.name, width: widget.width, height: widget.height, governedScale, knob,
@@ -270,12 +274,14 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
                 handlerMs: median(all.input.map((s) => s.handlerMs)), beforeDrawMs: median(all.input.map((s) => s.beforeDrawMs)),
                 queuedMs: median(all.input.map((s) => s.queuedMs ?? 0)), queuedUnseen: all.input.filter((s) => s.queuedMs === null).length,
                 readoutLayoutMs: median(suspects.readoutLayoutMs), cleanReadMs: median(suspects.cleanReadMs), lookupMs: median(suspects.lookupMs),
-                bytesPerFrame, undrawn: [...all.input, ...all.forced].filter((s) => !s.drew).length,
-                resized: [...all.input, ...all.forced].filter((s) => !s.sameSize).length, alsoDrawn: drawnInHalf(all.input), companions, overlay,
+                bytesPerFrame, lost: widgetFrames.filter((s) => s.lost).length,
+                undrawn: widgetFrames.filter((s) => !s.lost && !s.drew).length, resized: widgetFrames.filter((s) => !s.lost && !s.sameSize).length,
+                logged: problems.console.slice(loggedBefore), alsoDrawn: drawnInHalf(all.input), companions, overlay,
                 compileMs, sourceLines: widget.fragment.split('\n').length - 1, exhaustedShare: widget.exhaustedShare,
             };
             rows.push(row);
-            log(`  ${path} ${row.widget}: input ${row.inputMs.toFixed(2)} ms, forced ${row.forcedMs.toFixed(2)} ms, bare ${row.bareMs.toFixed(2)} ms${companions.length > 0 ? ` (with ${companions.join(', ')})` : ''}${row.linkedBareMs === null ? '' : `, with ${linked.join(', ')} ${row.linkedBareMs.toFixed(2)} ms`}: ${row.ratio.median.toFixed(2)}× (${row.ratio.low.toFixed(2)}–${row.ratio.high.toFixed(2)}), through paint ${row.paintedRatio.median.toFixed(2)}×, forced ${row.forcedRatio.median.toFixed(2)}×, bare against itself ${row.selfRatio.median.toFixed(2)}×, fast frames ${row.fastRatio.toFixed(2)}× (bare ${row.fastSelfRatio.toFixed(2)}×), the knob alone ${row.knobRatio.median.toFixed(2)}×, the widget's own ${row.ownRatio.median.toFixed(2)}× (fast ${row.fastOwnRatio.toFixed(2)}×)`);
+            log(`  ${path} ${row.widget}: input ${row.inputMs.toFixed(2)} ms, forced ${row.forcedMs.toFixed(2)} ms, bare ${row.bareMs.toFixed(2)} ms${companions.length > 0 ? ` (with ${companions.join(', ')})` : ''}${row.linkedBareMs === null ? '' : `, with ${linked.join(', ')} ${row.linkedBareMs.toFixed(2)} ms`}: ${row.ratio.median.toFixed(2)}× (${row.ratio.low.toFixed(2)}–${row.ratio.high.toFixed(2)}), through paint ${row.paintedRatio.median.toFixed(2)}×, forced ${row.forcedRatio.median.toFixed(2)}×, bare against itself ${row.selfRatio.median.toFixed(2)}×, fast frames ${row.fastRatio.toFixed(2)}× (bare ${row.fastSelfRatio.toFixed(2)}×), the knob alone ${row.knobRatio.median.toFixed(2)}×, the widget's own ${row.ownRatio.median.toFixed(2)}× (fast ${row.fastOwnRatio.toFixed(2)}×)`
+                + `${row.lost + row.undrawn + row.resized > 0 ? `; frames in a lost context ${row.lost}, undrawn ${row.undrawn}, at another size ${row.resized}` : ''}${row.logged.length > 0 ? `; the page logged: ${row.logged.join(' | ')}` : ''}`);
         }
         await page.close();
     }
