@@ -69,6 +69,16 @@ describe('the program cache', () => {
         assert.equal(cache.entry(gl, scene, { MAX_STEPS: '64', STEP_COST_VIEW: true }), first, 'kept while under the cache size');
     });
 
+    test('defines the caller changes in place after asking find the entry for what they say now', () => {
+        const cache = new ProgramCache();
+        const defines: Record<string, string | boolean> = { MAX_STEPS: '64' };
+        const first = cache.entry(gl, scene, defines);
+        defines.MAX_STEPS = '65';
+        const changed = cache.entry(gl, scene, defines);
+        assert.notEqual(changed, first);
+        assert.match(changed.composed.source, /#define MAX_STEPS 65\n/);
+    });
+
     test('after a lost context the same request composes a new entry', () => {
         const cache = new ProgramCache();
         const first = cache.entry(gl, scene, {});

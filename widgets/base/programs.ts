@@ -38,7 +38,7 @@ export class ProgramCache {
             this.entries.set(key, entry);
             if (this.entries.size > PROGRAM_CACHE_SIZE) this.evictOldest(gl);
         }
-        this.last = { scene, defines, entry };
+        this.last = { scene, defines: { ...defines }, entry }; // a copy: the caller may change its object later
         return entry;
     }
 
