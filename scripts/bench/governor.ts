@@ -6,7 +6,7 @@
 import type { Browser } from 'playwright-core';
 import { openPage } from '../../tests/helpers/browser.ts';
 import { GOVERNOR } from '../../lib/frame-governor.ts';
-import { median } from './widgets.ts';
+import { median } from './stats.ts';
 
 export const GOVERNOR_FRAMES = 120;
 export type GovernorRow = { scale: number; lowestScale: number; intervalMs: number; frames: number; sizeChanges: number; stillMs: number };

@@ -6,7 +6,8 @@
 import { cpus } from 'node:os';
 import { launch, openPage } from '../../tests/helpers/browser.ts';
 import { installBare, installKnob } from './in-page.ts';
-import { bareRequest, bringOnScreen, frame, median, prepareWidget, quantile } from './widgets.ts';
+import { bareRequest, bringOnScreen, frame, prepareWidget } from './widgets.ts';
+import { median, quantile } from './stats.ts';
 
 /** The figure whose bare frame is timed: a cheap one (about 2.3 ms), where the two speeds stand far apart. */
 const PAGE = 'levels/2-algebra.html';

@@ -1,21 +1,25 @@
 // The widget and hit-depth sections of bench/REPORT.md, and the widget target's verdict.
 import type { HitDepthRow } from './hit-depth.ts';
 import type { ThreadSpeedRow, ThreadSpeeds } from './raster-threads.ts';
-import { BROKEN_BASELINE_RATIO, FAST_QUANTILE, ROUNDS_PER_RUN, RUNS, SETTLE_FRAMES, SUSPECT_MOVES, type Spread, type WidgetRow } from './widgets.ts';
+import { BROKEN_BASELINE_RATIO, FAST_QUANTILE, MORE_RUNS, ROUNDS_PER_RUN, RUNS, SETTLE_FRAMES, SUSPECT_MOVES, type Spread, TARGET_RATIO, type WidgetRow } from './widgets.ts';
+import { INTERVAL_LEVEL, RESAMPLES } from './stats.ts';
 
 const fixed = (x: number, digits = 2) => x.toFixed(digits);
 const pct = (x: number) => `${(100 * x).toFixed(1)} %`;
 const spreadCell = (r: Spread) => `${fixed(r.median)}× (${fixed(r.low)}–${fixed(r.high)})`;
 const ratioCell = (r: Spread) => `${spreadCell(r)}${r.median < BROKEN_BASELINE_RATIO ? ' **broken baseline**' : ''}`;
+/** A ratio with its interval before the runs' spread, to three digits where it is judged against the target. */
+const intervalCell = (r: Spread, runs: number) => `${judged(r.median)} [${fixed(r.interval.low, 3)}–${fixed(r.interval.high, 3)}] (${fixed(r.low)}–${fixed(r.high)}${runs > RUNS ? `, ${runs} runs` : ''})`;
+const levelName = `${Math.round(100 * INTERVAL_LEVEL)} %`;
 
 function table(header: string[], body: (string | number)[][]): string {
     return [`| ${header.join(' | ')} |`, `| ${header.map(() => '---').join(' | ')} |`, ...body.map((r) => `| ${r.join(' | ')} |`)].join('\n');
 }
 
 const broken = (widgets: WidgetRow[]) => widgets.filter((w) => w.ratio.median < BROKEN_BASELINE_RATIO || w.forcedRatio.median < BROKEN_BASELINE_RATIO || w.resized > 0 || w.lost > 0);
-/** The target: a widget's frame after an input at most this many times its shaders alone. */
-const TARGET_RATIO = 1.1;
 const over = (widgets: WidgetRow[]) => widgets.filter((w) => w.ratio.median > TARGET_RATIO);
+/** Over the target with all of its interval: more runs would not bring it within. */
+const clearlyOver = (widgets: WidgetRow[]) => widgets.filter((w) => w.ratio.interval.low > TARGET_RATIO);
 /** A ratio judged against the target, with the digit that shows why: 1.104× is over 1.10×, which two digits would hide. */
 const judged = (x: number) => `${fixed(x, 3)}×`;
 
@@ -40,13 +44,15 @@ export function widgetTarget(widgets: WidgetRow[]): string[] {
     const slow = over(widgets);
     const bad = broken(widgets);
     const measured = widgets.length === 0 ? 'no widgets found'
-        : `${slow.length === 0 ? 'none over 1.10×' : slow.map((w) => `${w.widget} ${judged(w.ratio.median)} (${fixed(w.ratio.low)}–${fixed(w.ratio.high)}), with no input ${fixed(w.forcedRatio.median)}×`).join(', ')}`
+        : `${slow.length === 0 ? 'none over 1.10×' : slow.map((w) => `${w.widget} ${intervalCell(w.ratio, w.runs)}, with no input ${fixed(w.forcedRatio.median)}×`).join(', ')}`
             + `${bad.length > 0 ? `; broken baseline (below ${BROKEN_BASELINE_RATIO}×, or frames at another size than the bare frame's or in a lost context): ${bad.map((w) => w.widget).join(', ')}` : ''} (${widgets.length} widgets)`
             + `; the noise alone: the bare frame against itself read ${selfRange(widgets)}`
             + `; fast frames (the ${quantileName} of each kind): ${fastOver(widgets)}`
             + `; the knob alone (the browser's handling of the moved knob, with the bare frame) ${range(widgets.map((w) => w.knobRatio.median))}×, `
             + `the widget's own work (input over knob alone) ${range(widgets.map((w) => w.ownRatio.median))}×, fast frames ${range(widgets.map((w) => w.fastOwnRatio))}×`;
-    const verdict = widgets.length === 0 || bad.length > 0 ? '**not measured** (broken baseline)' : slow.length === 0 ? 'met' : '**missed**';
+    const verdict = widgets.length === 0 || bad.length > 0 ? '**not measured** (broken baseline)' : slow.length === 0 ? 'met'
+        : clearlyOver(widgets).length > 0 ? `**missed** (${clearlyOver(widgets).map((w) => w.widget).join(', ')} over with all of the ${levelName} interval)`
+            : `**not settled**: over by the median, but every such interval reaches below 1.10×`;
     return ['every widget\'s frame after an input within 1.10× of its shaders alone', measured, verdict];
 }
 
@@ -77,8 +83,8 @@ export function widgetSection(widgets: WidgetRow[], threads: ThreadSpeeds): stri
         w.logged.length > 0 ? `**the page logged ${w.logged.length} errors or warnings meanwhile**, first \`${w.logged[0].slice(0, 160)}\`` : ''].filter(Boolean);
     const rows = widgets.map((w) => [w.page, w.widget, `${w.width} × ${w.height}${w.governedScale === null ? '' : ` (governed, scale ${fixed(w.governedScale)})`}`,
         notes(w).length > 0 ? `${w.knob} (${notes(w).join(', ')})` : w.knob,
-        fixed(w.inputMs), fixed(w.forcedMs), fixed(w.bareMs), w.linkedBareMs === null ? '—' : fixed(w.linkedBareMs), fixed(w.afterInputMs), fixed(w.afterForcedMs), ratioCell(w.ratio), `${fixed(w.inputPaintedMs)} / ${fixed(w.barePaintedMs)}: ${ratioCell(w.paintedRatio)}`, ratioCell(w.forcedRatio), spreadCell(w.selfRatio), `${fixed(w.fastRatio)}× (${fixed(w.fastSelfRatio)}×)`,
-        spreadCell(w.knobRatio), `${spreadCell(w.ownRatio)}, ${fixed(w.fastOwnRatio)}×`, fixed(w.handlerMs), fixed(w.queuedMs), fixed(w.beforeDrawMs), fixed(w.readoutLayoutMs, 3), fixed(w.cleanReadMs, 3), fixed(w.lookupMs, 3),
+        fixed(w.inputMs), fixed(w.forcedMs), fixed(w.bareMs), w.linkedBareMs === null ? '—' : fixed(w.linkedBareMs), fixed(w.afterInputMs), fixed(w.afterForcedMs), `${intervalCell(w.ratio, w.runs)}${w.ratio.median < BROKEN_BASELINE_RATIO ? ' **broken baseline**' : ''}`, `${fixed(w.inputPaintedMs)} / ${fixed(w.barePaintedMs)}: ${ratioCell(w.paintedRatio)}`, ratioCell(w.forcedRatio), spreadCell(w.selfRatio), `${fixed(w.fastRatio)}× (${fixed(w.fastSelfRatio)}×)`,
+        spreadCell(w.knobRatio), `${intervalCell(w.ownRatio, w.runs)}, ${fixed(w.fastOwnRatio)}×`, fixed(w.handlerMs), fixed(w.queuedMs), fixed(w.beforeDrawMs), fixed(w.readoutLayoutMs, 3), fixed(w.cleanReadMs, 3), fixed(w.lookupMs, 3),
         `${(w.bytesPerFrame / 1024).toFixed(1)} KiB`, fixed(w.compileMs, 1), w.sourceLines, w.exhaustedShare === null ? '—' : pct(w.exhaustedShare)]);
     return `Every \`figure[data-widget]\` of the built pages, at its canvas size in a 1100 × 900 window. The baseline is a **bare
 frame**: one draw call of the very program object the widget's last frame drew with, in the widget's own context and on its
@@ -128,7 +134,12 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   2.3 ms frame (0.025 ms shuffled). Each ratio is taken round by round,
   between two frames timed moments apart, so that what drifts between rounds cancels; the **ratio** is the median over every
   round of the input frame over the bare (or linked bare) frame, **no input** that of the forced frame over the bare frame; in
-  brackets the lowest and highest of the same median taken run by run. The table's ms are medians over every frame. A ratio below ${BROKEN_BASELINE_RATIO}× cannot be a result (a widget
+  brackets the lowest and highest of the same median taken run by run. The table's ms are medians over every frame.
+  In square brackets after a ratio judged against the target (and after **own**) is the ${levelName} interval of its median: the
+  middle ${levelName} of the medians of ${RESAMPLES} resamplings of the runs, whole runs drawn with replacement, since a run's rounds
+  share what the machine did while they were timed (\`scripts/bench/stats.ts\`). A widget whose interval holds 1.10× after ${RUNS} runs
+  is timed for ${MORE_RUNS} runs more, and its row rests on all of them (it then names its run count). The target counts as
+  **missed** where an interval lies wholly above 1.10×, and **not settled** where a median is above it but its interval reaches below. A ratio below ${BROKEN_BASELINE_RATIO}× cannot be a result (a widget
   cannot draw its own shader faster than the shader alone): it is reported as a **broken baseline**.
 - **Bare against itself** is the bare frame timed a second time in every round, as a kind of its own, over the first: the same
   draw, so any distance from 1.00× is the timing's noise on this machine, the yardstick for how far the other ratios can be read.
@@ -158,7 +169,7 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   a bare frame's (V8's sampling heap profiler, 256-byte interval, collected objects included, over ${SUSPECT_MOVES} frames each).
 - Compile + link is one compile of the composed source with a unique comment appended, so no program cache answers.
 
-${table(['page', 'widget', 'size', 'knob', 'input ms', 'forced ms', 'bare ms', 'linked bare ms', 'after input ms', 'after forced ms', 'ratio (runs)', 'through paint: input / bare ms, ratio (runs)', 'no input (runs)', 'bare against itself (runs)', 'fast frames (bare against itself)', 'knob alone (runs)', 'own: input over knob alone (runs), fast frames', 'handler ms', 'queued ms', 'before draw ms', 'readout layout ms', 'clean read ms', 'lookup ms', 'alloc / frame', 'compile + link ms', 'composed lines', 'exhausted rays (RAW_OUTPUT)'], rows)}${overlayLines(widgets)}`;
+${table(['page', 'widget', 'size', 'knob', 'input ms', 'forced ms', 'bare ms', 'linked bare ms', 'after input ms', 'after forced ms', `ratio [${levelName} interval] (runs)`, 'through paint: input / bare ms, ratio (runs)', 'no input (runs)', 'bare against itself (runs)', 'fast frames (bare against itself)', 'knob alone (runs)', `own: input over knob alone [${levelName} interval] (runs), fast frames`, 'handler ms', 'queued ms', 'before draw ms', 'readout layout ms', 'clean read ms', 'lookup ms', 'alloc / frame', 'compile + link ms', 'composed lines', 'exhausted rays (RAW_OUTPUT)'], rows)}${overlayLines(widgets)}`;
 }
 
 export function hitDepthSection(rows: HitDepthRow[]): string {

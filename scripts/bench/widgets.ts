@@ -16,8 +16,13 @@ import { pinGovernor } from './pin-governor.ts';
 import { type OverlayMode, setOverlayMode, timeSuspects } from './suspects.ts';
 import { allocatedBytes } from './allocations.ts';
 import { seededRandom } from '../../tests/helpers/random.ts';
+import { type Interval, median, medianInterval, quantile } from './stats.ts';
 
 export const RUNS = 20;
+/** Runs more for a widget whose ratio's interval holds the target after RUNS: the verdict then rests on all of them. */
+export const MORE_RUNS = 20;
+/** The target: a widget's frame after an input at most this many times its shaders alone. */
+export const TARGET_RATIO = 1.1;
 /** Rounds per run; each round times one frame of every kind, in an order of its own (inOrderOfRound). */
 export const ROUNDS_PER_RUN = 6;
 /** Knob moves over which each suspect and the allocations are timed. */
@@ -51,8 +56,8 @@ const ORDER_SEED = 13;
 /** Input frames timed to find the linked figures an input also redraws, before the bare programs are made. */
 const LINK_PROBES = 4;
 
-/** A ratio of medians over every frame of the runs, and the runs' own lowest and highest. */
-export type Spread = { median: number; low: number; high: number };
+/** A median of round-by-round ratios over every run, the runs' own lowest and highest, and how well the median is known (stats.ts). */
+export type Spread = { median: number; low: number; high: number; interval: Interval };
 
 /** A 2D overlay's share: median input frames and the bare frames after them, per way of drawing the overlay. */
 export type OverlayShare = Record<OverlayMode, { inputMs: number; afterMs: number }>;
@@ -65,6 +70,8 @@ export type WidgetRow = {
     inputMs: number; forcedMs: number; bareMs: number; linkedBareMs: number | null; afterInputMs: number; afterForcedMs: number;
     /** Median input and bare (or linked bare) frames through their paint, ms: to the end of the frame's rendering update on the main thread. */
     inputPaintedMs: number; barePaintedMs: number;
+    /** The runs timed: RUNS, or RUNS + MORE_RUNS where the ratio's interval held the target after RUNS. */
+    runs: number;
     /**
      * Per run: the reader's frame over what it draws bare (its own shader, and the linked figures' with it), the same through paint,
      * the forced frame over its own shader, and the bare frame over itself (timed as a kind of its own: the noise alone).
@@ -96,8 +103,6 @@ export type WidgetRow = {
     exhaustedShare: number | null;
 };
 
-export const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
-export const quantile = (values: number[], q: number) => [...values].sort((a, b) => a - b)[Math.floor(q * (values.length - 1))];
 const fastRatio = (a: FrameSample[], b: FrameSample[]) => quantile(a.map((s) => s.frameMs), FAST_QUANTILE) / quantile(b.map((s) => s.frameMs), FAST_QUANTILE);
 
 type Prepared = { name: string; index: number; width: number; height: number; fragment: string; uniforms: UniformSnapshot[]; exhaustedShare: number | null };
@@ -155,16 +160,11 @@ export const frame = (page: Page, which: FrameKind): Promise<FrameSample> => pag
 export function bareRequest(prepared: Prepared, linked: boolean): BareRequest {
     return { vertex: composeShader(fullscreenVertex).source, fragment: prepared.fragment, uniforms: prepared.uniforms, width: prepared.width, height: prepared.height, linked, figure: prepared.index };
 }
-const medianMs = (samples: FrameSample[]) => median(samples.map((s) => s.frameMs));
-const medianPaintedMs = (samples: FrameSample[]) => median(samples.map((s) => s.paintedMs));
-const drawnInHalf = (samples: FrameSample[]) => [...new Set(samples.flatMap((s) => s.othersDrawn))].filter((name) => 2 * samples.filter((s) => s.othersDrawn.includes(name)).length >= samples.length);
-/**
- * Two kinds' frames timed in the same round, moments apart, as a ratio taken round by round and its median: what drifts
- * between rounds (the load, the other processes) cancels in each ratio, which two medians of their own do not do.
- */
-const pairedRatio = (a: FrameSample[], b: FrameSample[], ms: (s: FrameSample) => number = (s) => s.frameMs) => median(a.map((s, i) => ms(s) / ms(b[i])));
+const frameMs = (s: FrameSample) => s.frameMs;
 const painted = (s: FrameSample) => s.paintedMs;
-const spread = (ratio: number, runs: number[]): Spread => ({ median: ratio, low: Math.min(...runs), high: Math.max(...runs) });
+const medianMs = (samples: FrameSample[]) => median(samples.map(frameMs));
+const medianPaintedMs = (samples: FrameSample[]) => median(samples.map(painted));
+const drawnInHalf = (samples: FrameSample[]) => [...new Set(samples.flatMap((s) => s.othersDrawn))].filter((name) => 2 * samples.filter((s) => s.othersDrawn.includes(name)).length >= samples.length);
 
 /**
  * The input frames with the work their handler left to later tasks counted in, when it ran before the frame: the time
@@ -181,35 +181,41 @@ function withQueuedWork(input: FrameSample[], forced: FrameSample[]): FrameSampl
 
 type Samples = Record<FrameKind, FrameSample[]>;
 const noSamples = (): Samples => ({ input: [], forced: [], bare: [], 'bare-again': [], 'bare-linked': [], 'after-input': [], 'after-forced': [], 'knob-alone': [] });
-
-/** RUNS runs of ROUNDS_PER_RUN rounds of every frame kind, each round in an order of its own; with linked figures, their bare frame too. */
-async function interleavedRuns(page: Page, linked: boolean): Promise<{ all: Samples; ratios: number[]; paintedRatios: number[]; forcedRatios: number[]; selfRatios: number[]; knobRatios: number[]; ownRatios: number[] }> {
-    const kinds: FrameKind[] = linked ? [...KINDS, 'bare-linked'] : KINDS;
+/** Every run's frames of each kind together. */
+function merged(runs: Samples[]): Samples {
     const all = noSamples();
+    for (const run of runs) for (const kind of Object.keys(all) as FrameKind[]) all[kind].push(...run[kind]);
+    return all;
+}
+
+/**
+ * Two kinds' frames timed in the same round, moments apart, as a ratio taken round by round: what drifts between
+ * rounds (the load, the other processes) cancels in each ratio, which two medians of their own do not do. Its median
+ * over every round of every run, the lowest and highest of the runs' own medians, and the median's interval.
+ */
+function pairedSpread(runs: Samples[], a: FrameKind, b: FrameKind, ms = frameMs): Spread {
+    const perRun = runs.map((run) => run[a].map((s, i) => ms(s) / ms(run[b][i])));
+    const runMedians = perRun.map(median);
+    return { median: median(perRun.flat()), low: Math.min(...runMedians), high: Math.max(...runMedians), interval: medianInterval(perRun) };
+}
+
+/** Whether a ratio's interval holds the target: the runs so far cannot tell whether the widget is within it. */
+const undecided = (ratio: Spread) => ratio.interval.low <= TARGET_RATIO && ratio.interval.high > TARGET_RATIO;
+
+/** `count` runs of ROUNDS_PER_RUN rounds of every frame kind, each round in an order of its own drawn from `random`; with linked figures, their bare frame too. */
+async function interleavedRuns(page: Page, linked: boolean, count: number, random: () => number): Promise<Samples[]> {
+    const kinds: FrameKind[] = linked ? [...KINDS, 'bare-linked'] : KINDS;
     for (const kind of [...kinds, ...kinds]) await frame(page, kind); // warm-up
-    const ratios: number[] = [];
-    const paintedRatios: number[] = [];
-    const forcedRatios: number[] = [];
-    const selfRatios: number[] = [];
-    const knobRatios: number[] = [];
-    const ownRatios: number[] = [];
-    const random = seededRandom(ORDER_SEED);
-    for (let run = 0; run < RUNS; run++) {
+    const runs: Samples[] = [];
+    for (let run = 0; run < count; run++) {
         const samples = noSamples();
         for (let round = 0; round < ROUNDS_PER_RUN; round++) {
             for (const kind of inOrderOfRound(kinds, random)) samples[kind].push(await frame(page, kind));
         }
         samples.input = withQueuedWork(samples.input, samples.forced);
-        const bare = linked ? samples['bare-linked'] : samples.bare;
-        ratios.push(pairedRatio(samples.input, bare));
-        paintedRatios.push(pairedRatio(samples.input, bare, painted));
-        forcedRatios.push(pairedRatio(samples.forced, samples.bare));
-        selfRatios.push(pairedRatio(samples['bare-again'], samples.bare));
-        knobRatios.push(pairedRatio(samples['knob-alone'], bare));
-        ownRatios.push(pairedRatio(samples.input, samples['knob-alone']));
-        for (const kind of kinds) all[kind].push(...samples[kind]);
+        runs.push(samples);
     }
-    return { all, ratios, paintedRatios, forcedRatios, selfRatios, knobRatios, ownRatios };
+    return runs;
 }
 
 /** The figures an input on this widget also redraws (its linked figures), from a few input frames. */
@@ -253,8 +259,12 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
             const compileMs = await page.evaluate(installBare, bareRequest(widget, false));
             const linked = await linkedFigures(page);
             for (const name of linked) await page.evaluate(installBare, bareRequest(await prepareWidget(page.locator(`figure[data-widget="${name}"]`)), true));
-            const { all, ratios, paintedRatios, forcedRatios, selfRatios, knobRatios, ownRatios } = await interleavedRuns(page, linked.length > 0);
-            const bare = linked.length > 0 ? all['bare-linked'] : all.bare;
+            const bareKind: FrameKind = linked.length > 0 ? 'bare-linked' : 'bare';
+            const random = seededRandom(ORDER_SEED);
+            const runs = await interleavedRuns(page, linked.length > 0, RUNS, random);
+            if (undecided(pairedSpread(runs, 'input', bareKind))) runs.push(...(await interleavedRuns(page, linked.length > 0, MORE_RUNS, random)));
+            const all = merged(runs);
+            const bare = all[bareKind];
             const suspects = await page.evaluate(timeSuspects, SUSPECT_MOVES);
             const overlay = await overlayShare(page);
             const widgetFrames = [...all.input, ...all.forced];
@@ -264,12 +274,10 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
                 inputMs: medianMs(all.input), forcedMs: medianMs(all.forced), bareMs: medianMs(all.bare),
                 linkedBareMs: linked.length > 0 ? medianMs(all['bare-linked']) : null, afterInputMs: medianMs(all['after-input']), afterForcedMs: medianMs(all['after-forced']),
                 inputPaintedMs: medianPaintedMs(all.input), barePaintedMs: medianPaintedMs(bare),
-                ratio: spread(pairedRatio(all.input, bare), ratios),
-                paintedRatio: spread(pairedRatio(all.input, bare, painted), paintedRatios),
-                forcedRatio: spread(pairedRatio(all.forced, all.bare), forcedRatios),
-                selfRatio: spread(pairedRatio(all['bare-again'], all.bare), selfRatios),
+                runs: runs.length, ratio: pairedSpread(runs, 'input', bareKind), paintedRatio: pairedSpread(runs, 'input', bareKind, painted),
+                forcedRatio: pairedSpread(runs, 'forced', 'bare'), selfRatio: pairedSpread(runs, 'bare-again', 'bare'),
                 fastRatio: fastRatio(all.input, bare), fastSelfRatio: fastRatio(all['bare-again'], all.bare),
-                knobRatio: spread(pairedRatio(all['knob-alone'], bare), knobRatios), ownRatio: spread(pairedRatio(all.input, all['knob-alone']), ownRatios),
+                knobRatio: pairedSpread(runs, 'knob-alone', bareKind), ownRatio: pairedSpread(runs, 'input', 'knob-alone'),
                 fastOwnRatio: fastRatio(all.input, all['knob-alone']),
                 handlerMs: median(all.input.map((s) => s.handlerMs)), beforeDrawMs: median(all.input.map((s) => s.beforeDrawMs)),
                 queuedMs: median(all.input.map((s) => s.queuedMs ?? 0)), queuedUnseen: all.input.filter((s) => s.queuedMs === null).length,
@@ -280,7 +288,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
                 compileMs, sourceLines: widget.fragment.split('\n').length - 1, exhaustedShare: widget.exhaustedShare,
             };
             rows.push(row);
-            log(`  ${path} ${row.widget}: input ${row.inputMs.toFixed(2)} ms, forced ${row.forcedMs.toFixed(2)} ms, bare ${row.bareMs.toFixed(2)} ms${companions.length > 0 ? ` (with ${companions.join(', ')})` : ''}${row.linkedBareMs === null ? '' : `, with ${linked.join(', ')} ${row.linkedBareMs.toFixed(2)} ms`}: ${row.ratio.median.toFixed(2)}× (${row.ratio.low.toFixed(2)}–${row.ratio.high.toFixed(2)}), through paint ${row.paintedRatio.median.toFixed(2)}×, forced ${row.forcedRatio.median.toFixed(2)}×, bare against itself ${row.selfRatio.median.toFixed(2)}×, fast frames ${row.fastRatio.toFixed(2)}× (bare ${row.fastSelfRatio.toFixed(2)}×), the knob alone ${row.knobRatio.median.toFixed(2)}×, the widget's own ${row.ownRatio.median.toFixed(2)}× (fast ${row.fastOwnRatio.toFixed(2)}×)`
+            log(`  ${path} ${row.widget}: input ${row.inputMs.toFixed(2)} ms, forced ${row.forcedMs.toFixed(2)} ms, bare ${row.bareMs.toFixed(2)} ms${companions.length > 0 ? ` (with ${companions.join(', ')})` : ''}${row.linkedBareMs === null ? '' : `, with ${linked.join(', ')} ${row.linkedBareMs.toFixed(2)} ms`}: ${row.ratio.median.toFixed(3)}× [${row.ratio.interval.low.toFixed(3)}–${row.ratio.interval.high.toFixed(3)}] (${row.ratio.low.toFixed(2)}–${row.ratio.high.toFixed(2)}, ${row.runs} runs), through paint ${row.paintedRatio.median.toFixed(2)}×, forced ${row.forcedRatio.median.toFixed(2)}×, bare against itself ${row.selfRatio.median.toFixed(2)}×, fast frames ${row.fastRatio.toFixed(2)}× (bare ${row.fastSelfRatio.toFixed(2)}×), the knob alone ${row.knobRatio.median.toFixed(2)}×, the widget's own ${row.ownRatio.median.toFixed(2)}× (fast ${row.fastOwnRatio.toFixed(2)}×)`
                 + `${row.lost + row.undrawn + row.resized > 0 ? `; frames in a lost context ${row.lost}, undrawn ${row.undrawn}, at another size ${row.resized}` : ''}${row.logged.length > 0 ? `; the page logged: ${row.logged.join(' | ')}` : ''}`);
         }
         await page.close();
