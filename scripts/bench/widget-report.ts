@@ -7,7 +7,8 @@ import { INTERVAL_LEVEL, RESAMPLES } from './stats.ts';
 const fixed = (x: number, digits = 2) => x.toFixed(digits);
 const pct = (x: number) => `${(100 * x).toFixed(1)} %`;
 const spreadCell = (r: Spread) => `${fixed(r.median)}× (${fixed(r.low)}–${fixed(r.high)})`;
-const ratioCell = (r: Spread) => `${spreadCell(r)}${r.median < BROKEN_BASELINE_RATIO ? ' **broken baseline**' : ''}`;
+const brokenMark = (r: Spread) => (r.median < BROKEN_BASELINE_RATIO ? ' **broken baseline**' : '');
+const ratioCell = (r: Spread) => `${spreadCell(r)}${brokenMark(r)}`;
 /** A ratio with its interval before the runs' spread, to three digits where it is judged against the target. */
 const intervalCell = (r: Spread, runs: number) => `${judged(r.median)} [${fixed(r.interval.low, 3)}–${fixed(r.interval.high, 3)}] (${fixed(r.low)}–${fixed(r.high)}${runs > RUNS ? `, ${runs} runs` : ''})`;
 const levelName = `${Math.round(100 * INTERVAL_LEVEL)} %`;
@@ -83,7 +84,7 @@ export function widgetSection(widgets: WidgetRow[], threads: ThreadSpeeds): stri
         w.logged.length > 0 ? `**the page logged ${w.logged.length} errors or warnings meanwhile**, first \`${w.logged[0].slice(0, 160)}\`` : ''].filter(Boolean);
     const rows = widgets.map((w) => [w.page, w.widget, `${w.width} × ${w.height}${w.governedScale === null ? '' : ` (governed, scale ${fixed(w.governedScale)})`}`,
         notes(w).length > 0 ? `${w.knob} (${notes(w).join(', ')})` : w.knob,
-        fixed(w.inputMs), fixed(w.forcedMs), fixed(w.bareMs), w.linkedBareMs === null ? '—' : fixed(w.linkedBareMs), fixed(w.afterInputMs), fixed(w.afterForcedMs), `${intervalCell(w.ratio, w.runs)}${w.ratio.median < BROKEN_BASELINE_RATIO ? ' **broken baseline**' : ''}`, `${fixed(w.inputPaintedMs)} / ${fixed(w.barePaintedMs)}: ${ratioCell(w.paintedRatio)}`, ratioCell(w.forcedRatio), spreadCell(w.selfRatio), `${fixed(w.fastRatio)}× (${fixed(w.fastSelfRatio)}×)`,
+        fixed(w.inputMs), fixed(w.forcedMs), fixed(w.bareMs), w.linkedBareMs === null ? '—' : fixed(w.linkedBareMs), fixed(w.afterInputMs), fixed(w.afterForcedMs), `${intervalCell(w.ratio, w.runs)}${brokenMark(w.ratio)}`, `${fixed(w.inputPaintedMs)} / ${fixed(w.barePaintedMs)}: ${ratioCell(w.paintedRatio)}`, ratioCell(w.forcedRatio), spreadCell(w.selfRatio), `${fixed(w.fastRatio)}× (${fixed(w.fastSelfRatio)}×)`,
         spreadCell(w.knobRatio), `${intervalCell(w.ownRatio, w.runs)}, ${fixed(w.fastOwnRatio)}×`, fixed(w.handlerMs), fixed(w.queuedMs), fixed(w.beforeDrawMs), fixed(w.readoutLayoutMs, 3), fixed(w.cleanReadMs, 3), fixed(w.lookupMs, 3),
         `${(w.bytesPerFrame / 1024).toFixed(1)} KiB`, fixed(w.compileMs, 1), w.sourceLines, w.exhaustedShare === null ? '—' : pct(w.exhaustedShare)]);
     return `Every \`figure[data-widget]\` of the built pages, at its canvas size in a 1100 × 900 window. The baseline is a **bare
@@ -137,7 +138,8 @@ are served cross-origin isolated, so \`performance.now()\` counts in steps of 5 
   brackets the lowest and highest of the same median taken run by run. The table's ms are medians over every frame.
   In square brackets after a ratio judged against the target (and after **own**) is the ${levelName} interval of its median: the
   middle ${levelName} of the medians of ${RESAMPLES} resamplings of the runs, whole runs drawn with replacement, since a run's rounds
-  share what the machine did while they were timed (\`scripts/bench/stats.ts\`). A widget whose interval holds 1.10× after ${RUNS} runs
+  share what the machine did while they were timed (\`scripts/bench/stats.ts\`). It tells how closely this run knows its median, not how a run
+  on another day would read: two bench runs of the same code have read a cheap widget's ratio up to 0.11 apart. A widget whose interval holds 1.10× after ${RUNS} runs
   is timed for ${MORE_RUNS} runs more, and its row rests on all of them (it then names its run count). The target counts as
   **missed** where an interval lies wholly above 1.10×, and **not settled** where a median is above it but its interval reaches below. A ratio below ${BROKEN_BASELINE_RATIO}× cannot be a result (a widget
   cannot draw its own shader faster than the shader alone): it is reported as a **broken baseline**.
