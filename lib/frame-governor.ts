@@ -23,6 +23,13 @@ export const GOVERNOR = {
     hysteresis: 0.08,
     /** How many of the latest moving frames the cost is judged from: the cheapest of them, per pixel. */
     window: 5,
+    /**
+     * A moving picture at full size whose latest frame cost at most this share of the budget is timed only one
+     * frame in `sparseEvery`: each timing puts a fence in the GPU's queue, which costs a frame of the look-at
+     * camera (7 ms) about 0.1 ms, and such a picture has nothing to govern until its cost grows.
+     */
+    sparseShare: 0.5,
+    sparseEvery: 4,
 };
 
 /** The scales a moving frame is drawn at, largest first: maxScale, then stepRatio apart, down to minScale. */
@@ -50,10 +57,25 @@ export class FrameBudget {
     private drawn = GOVERNOR.maxScale;
     private moving = false;
     private perPixel: number[] = []; // the latest moving frames' ms over the square of their scale
+    private sinceTimed = 0; // moving frames drawn untimed since the last timed one
 
     /** The scale to draw the next frame at: the learnt one's step while the picture moves, 1 once it is still. */
     get scale(): number {
         return this.moving ? this.drawn : GOVERNOR.maxScale;
+    }
+
+    /**
+     * Whether the frame about to be drawn is to be timed. Still frames teach nothing and are not. Moving frames all
+     * are, until `window` of them have been and the latest, drawn at full size, cost at most sparseShare of the
+     * budget; from then on one in sparseEvery is, and every one again from the frame after a timed one that cost more.
+     * The GPU is idle between such cheap frames, so a timed one is not charged the untimed ones' work before it.
+     */
+    timesFrame(): boolean {
+        if (!this.moving) return false;
+        const latest = this.perPixel[this.perPixel.length - 1];
+        const cheap = this.drawn === GOVERNOR.maxScale && this.perPixel.length >= GOVERNOR.window && latest <= GOVERNOR.sparseShare * GOVERNOR.budgetMs;
+        this.sinceTimed = cheap ? (this.sinceTimed + 1) % GOVERNOR.sparseEvery : 0;
+        return this.sinceTimed === 0;
     }
 
     /** The picture starts (or goes on) moving: frames from now on are drawn at the learnt scale's step. */

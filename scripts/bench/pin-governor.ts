@@ -8,10 +8,11 @@ import type { BenchWindow } from './in-page.ts';
  * A widget that declares a frame governor draws moving frames at a scale it learns, and at rest one
  * frame at full size. The knob moves in `frames` animation frames in a row, as a hand drags it, so the
  * governor times them and settles; then the scale it learnt is held for every frame from now on and
- * its rest held off (a rest frame at full size would land among the timed ones), so the widget's frames
- * and the bare frames, sized after them, draw the same buffer. The widget stays moving, as in a drag:
- * what it leaves for the rest (the renderer's count, the outside view's faint spheres) is not timed,
- * as a dragging hand does not wait for it. Returns the scale, or null without a governor.
+ * its rest never comes (a rest frame at full size would land among the timed ones), so the widget's frames
+ * and the bare frames, sized after them, draw the same buffer. The widget and its governor stay moving,
+ * as in a drag: the governor goes on timing the frames its budget asks for, and what the widget leaves
+ * for the rest (the renderer's count, the outside view's faint spheres) is not timed, as a dragging hand
+ * does not wait for it. Returns the scale, or null without a governor.
  */
 export async function pinGovernor(frames: number): Promise<number | null> {
     const w = window as BenchWindow;
@@ -25,7 +26,8 @@ export async function pinGovernor(frames: number): Promise<number | null> {
     const scale = governor.frameScale(); // still moving: the learnt scale
     governor.frameScale = () => scale;
     governor.moved = () => {};
-    await new Promise((resolve) => setTimeout(resolve, 500)); // the last move's rest and its frame pass
-    Object.defineProperty(governor, 'moving', { get: () => true });
+    // Its rest timer, once it fires, leaves the governor moving: its `moving` stays true and its budget learning.
+    (governor as unknown as { rest(): void }).rest = () => {};
+    await new Promise((resolve) => setTimeout(resolve, 500)); // the last move's timer fires
     return scale;
 }

@@ -136,3 +136,43 @@ describe('frame-time governor', () => {
         assert.equal(budget.scale, learnt);
     });
 });
+
+describe('which frames the governor times', () => {
+    /** Drives a moving budget for `frames` frames, timing those it asks for at `fullMs(frame)`; which were timed, and the scale after each. */
+    function drive(budget: FrameBudget, frames: number, fullMs: (frame: number) => number) {
+        const timed: boolean[] = [];
+        const scales: number[] = [];
+        budget.move();
+        for (let i = 0; i < frames; i++) {
+            const times = budget.timesFrame();
+            timed.push(times);
+            if (times) budget.measured(frameTime(budget.scale, fullMs(i)));
+            scales.push(budget.scale);
+        }
+        return { timed, scales };
+    }
+
+    test(`a picture far within the budget is timed in its first ${GOVERNOR.window} moving frames, then one frame in ${GOVERNOR.sparseEvery}`, () => {
+        const { timed } = drive(new FrameBudget(), 40, () => 6);
+        timed.forEach((times, i) => assert.equal(times, i < GOVERNOR.window || (i - GOVERNOR.window + 1) % GOVERNOR.sparseEvery === 0, `frame ${i}`));
+    });
+
+    test('once a timed frame costs more than the share of the budget, every frame is timed again, and the scale follows the cost down', () => {
+        const costlier = 24; // a stage switched on in a drag
+        const { timed, scales } = drive(new FrameBudget(), 60, (i) => (i < costlier ? 6 : 150));
+        const seen = timed.indexOf(true, costlier);
+        assert.ok(seen - costlier < GOVERNOR.sparseEvery, `the new cost was first timed at frame ${seen}`);
+        assert.ok(timed.slice(seen).every(Boolean), JSON.stringify(timed.slice(seen)));
+        assertLargestFitting(scales[scales.length - 1], 150);
+    });
+
+    test('a picture drawn smaller than full size is timed in every frame, and still frames in none', () => {
+        const budget = new FrameBudget();
+        assert.equal(budget.timesFrame(), false, 'a still frame before any motion');
+        const { timed, scales } = drive(budget, 40, () => 100);
+        assert.ok(scales[scales.length - 1] < 1);
+        assert.ok(timed.every(Boolean));
+        budget.rest();
+        assert.equal(budget.timesFrame(), false, 'the still frame after the motion');
+    });
+});

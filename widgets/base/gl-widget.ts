@@ -177,7 +177,7 @@ export abstract class GLWidget<S extends Schema> {
             gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
             const drawFrame = () => this.draw(gl, program, { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, live: !force });
             if (this.governor) {
-                this.governor.timed(gl, drawFrame); // flushes after its fence
+                this.governor.timed(gl, drawFrame); // flushes, after a fence if it times the frame
             } else {
                 drawFrame();
                 gl.flush();

@@ -1,5 +1,6 @@
-// Measures a moving widget's frames and tells lib/frame-governor.ts about them. Each frame drawn on
-// the canvas is followed by a GPU fence, and a frame's cost is its own GPU work, from the later of
+// Measures a moving widget's frames and tells lib/frame-governor.ts about them. Each moving frame
+// drawn on the canvas that the budget asks to time (every one, or one in a few of a picture far
+// within its budget) is followed by a GPU fence, and its cost is its own GPU work, from the later of
 // its draw and the previous fence's signal to its own (lib/frame-governor.ts FenceClock). The
 // browser paces animation frames without waiting for the GPU, so the interval between frames does
 // not show a software rasterizer's cost, and llvmpipe's timer query reports a fraction of it (about
@@ -49,14 +50,14 @@ export class FrameGovernor {
         this.restTimer ??= setTimeout(() => this.restOrWait(), REST_MS);
     }
 
-    /** Runs a frame's draw calls on the canvas and times them (the base calls it; offscreen renders go untimed). */
+    /** Runs a frame's draw calls on the canvas and times them if the budget asks (the base calls it; offscreen renders go untimed). */
     timed(gl: WebGL2RenderingContext, draw: () => void): void {
         this.gl = gl;
         this.collect();
         const drawnAt = performance.now();
         draw();
-        const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
-        if (!fence) return;
+        const fence = this.budget.timesFrame() ? gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0) : null;
+        if (!fence) return gl.flush();
         this.clock.drawn(fence, drawnAt, this.drawnScale);
         gl.flush(); // a fence is only reached once the commands before it are on their way
         this.poll();
