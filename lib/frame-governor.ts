@@ -68,7 +68,8 @@ export class FrameBudget {
      * Whether the frame about to be drawn is to be timed. Still frames teach nothing and are not. Moving frames all
      * are, until `window` of them have been and the latest, drawn at full size, cost at most sparseShare of the
      * budget; from then on one in sparseEvery is, and every one again from the frame after a timed one that cost more.
-     * The GPU is idle between such cheap frames, so a timed one is not charged the untimed ones' work before it.
+     * Such cheap frames leave the GPU idle between them; where it lags, a timed frame is charged some of the untimed
+     * ones' work before it, which only reads the picture costlier and times every frame again.
      */
     timesFrame(): boolean {
         if (!this.moving) return false;
