@@ -262,7 +262,11 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
             const bareKind: FrameKind = linked.length > 0 ? 'bare-linked' : 'bare';
             const random = seededRandom(ORDER_SEED);
             const runs = await interleavedRuns(page, linked.length > 0, RUNS, random);
-            if (undecided(pairedSpread(runs, 'input', bareKind))) runs.push(...(await interleavedRuns(page, linked.length > 0, MORE_RUNS, random)));
+            let ratio = pairedSpread(runs, 'input', bareKind);
+            if (undecided(ratio)) {
+                runs.push(...(await interleavedRuns(page, linked.length > 0, MORE_RUNS, random)));
+                ratio = pairedSpread(runs, 'input', bareKind);
+            }
             const all = merged(runs);
             const bare = all[bareKind];
             const suspects = await page.evaluate(timeSuspects, SUSPECT_MOVES);
@@ -274,7 +278,7 @@ export async function measureWidgets(browser: Browser, siteUrl: string, pages: s
                 inputMs: medianMs(all.input), forcedMs: medianMs(all.forced), bareMs: medianMs(all.bare),
                 linkedBareMs: linked.length > 0 ? medianMs(all['bare-linked']) : null, afterInputMs: medianMs(all['after-input']), afterForcedMs: medianMs(all['after-forced']),
                 inputPaintedMs: medianPaintedMs(all.input), barePaintedMs: medianPaintedMs(bare),
-                runs: runs.length, ratio: pairedSpread(runs, 'input', bareKind), paintedRatio: pairedSpread(runs, 'input', bareKind, painted),
+                runs: runs.length, ratio, paintedRatio: pairedSpread(runs, 'input', bareKind, painted),
                 forcedRatio: pairedSpread(runs, 'forced', 'bare'), selfRatio: pairedSpread(runs, 'bare-again', 'bare'),
                 fastRatio: fastRatio(all.input, bare), fastSelfRatio: fastRatio(all['bare-again'], all.bare),
                 knobRatio: pairedSpread(runs, 'knob-alone', bareKind), ownRatio: pairedSpread(runs, 'input', 'knob-alone'),
