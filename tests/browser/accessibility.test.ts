@@ -1,5 +1,6 @@
 // Every page for every reader: labelled controls, a visible keyboard focus, text contrast at WCAG AA
-// in the light and the dark theme, and layouts without sideways scrolling from phone to wide desktop.
+// in the light and the dark theme, and layouts without sideways scrolling or cut-off formulas from
+// phone to wide desktop.
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
@@ -32,6 +33,28 @@ function lowContrast(page: Page): Promise<string[]> {
             if (ratio < 4.5) failures.push(`${node.tagName.toLowerCase()}.${(node as HTMLElement).className}: ${ratio.toFixed(2)} "${node.textContent.trim().slice(0, 30)}"`);
         }
         return failures;
+    });
+}
+
+/**
+ * Formulas, with every aside open, that do not wholly show: a display formula wider or taller than its
+ * box (it would scroll), an inline one reaching past its paragraph (the column clips it). Those in a
+ * table are left out: the table scrolls as a whole.
+ */
+function cutFormulas(page: Page): Promise<string[]> {
+    return page.evaluate(() => {
+        for (const details of document.querySelectorAll('details')) details.open = true;
+        return [...document.querySelectorAll('main math')].flatMap((math) => {
+            const name = `"${math.textContent?.slice(0, 30)}"`;
+            if (math.classList.contains('tml-display')) {
+                const scrolls = math.scrollWidth > math.clientWidth || math.scrollHeight > math.clientHeight;
+                return scrolls ? [`display ${name}: ${math.scrollWidth} × ${math.scrollHeight} in ${math.clientWidth} × ${math.clientHeight}`] : [];
+            }
+            const block = math.closest('p, li, summary, figcaption');
+            if (!block || math.closest('.table-wrap')) return [];
+            const past = math.getBoundingClientRect().right - block.getBoundingClientRect().right;
+            return past > 1 ? [`inline ${name}: ${past.toFixed(0)} px past its paragraph`] : [];
+        });
     });
 }
 
@@ -68,7 +91,7 @@ describeWithSite('accessibility on llvmpipe', 'llvmpipe', (session) => {
                 });
             }
 
-            test(`${path}: no sideways scrolling from a 360 px phone to a 1600 px desktop`, async () => {
+            test(`${path}: no sideways scrolling and no formula cut off from a 360 px phone to a 1600 px desktop`, async () => {
                 await page.emulateMedia({ colorScheme: 'light' });
                 for (const width of [360, 768, 1600]) {
                     await page.setViewportSize({ width, height: 800 });
@@ -76,6 +99,7 @@ describeWithSite('accessibility on llvmpipe', 'llvmpipe', (session) => {
                     await waitForWidgets(page);
                     const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
                     assert.ok(overflow <= 0, `${width} px: ${overflow} px too wide`);
+                    assert.deepEqual(await cutFormulas(page), [], `${width} px`);
                 }
             });
         });
