@@ -1,6 +1,6 @@
 // Every page for every reader: labelled controls, a visible keyboard focus, text contrast at WCAG AA
-// in the light and the dark theme, and layouts without sideways scrolling or cut-off formulas from
-// phone to wide desktop.
+// in the light and the dark theme, and layouts from phone to wide desktop that neither scroll sideways
+// nor cut anything off at the side.
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
@@ -33,6 +33,25 @@ function lowContrast(page: Page): Promise<string[]> {
             if (ratio < 4.5) failures.push(`${node.tagName.toLowerCase()}.${(node as HTMLElement).className}: ${ratio.toFixed(2)} "${node.textContent.trim().slice(0, 30)}"`);
         }
         return failures;
+    });
+}
+
+/**
+ * Elements of the page, with every aside open, that reach past the window's side, where the column clips
+ * them, unless a box of theirs scrolls or clips on purpose (a table's, a formula's, the code editor's view).
+ */
+function pastTheEdge(page: Page): Promise<string[]> {
+    return page.evaluate(() => {
+        for (const details of document.querySelectorAll('details')) details.open = true;
+        const inOwnBox = (node: Element) => {
+            for (let box = node.parentElement; box; box = box.parentElement) if (getComputedStyle(box).overflowX !== 'visible') return true;
+            return false;
+        };
+        return [...document.querySelectorAll('main *')].flatMap((node) => {
+            const { left, right, width } = node.getBoundingClientRect();
+            if (width === 0 || (left >= -0.5 && right <= innerWidth + 0.5) || inOwnBox(node)) return [];
+            return [`${node.tagName.toLowerCase()}.${node.getAttribute('class') ?? ''} spans ${left.toFixed(0)}–${right.toFixed(0)} px: "${node.textContent?.trim().slice(0, 30)}"`];
+        });
     });
 }
 
@@ -91,15 +110,17 @@ describeWithSite('accessibility on llvmpipe', 'llvmpipe', (session) => {
                 });
             }
 
-            test(`${path}: no sideways scrolling and no formula cut off from a 360 px phone to a 1600 px desktop`, async () => {
+            test(`${path}: nothing cut off at the side from a 320 px phone to a 1600 px desktop, and no formula from 360 px`, async () => {
                 await page.emulateMedia({ colorScheme: 'light' });
-                for (const width of [360, 768, 1600]) {
+                for (const width of [320, 360, 768, 1600]) {
                     await page.setViewportSize({ width, height: 800 });
                     await reopen(page, session.site.url + path);
                     await waitForWidgets(page);
                     const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
                     assert.ok(overflow <= 0, `${width} px: ${overflow} px too wide`);
-                    assert.deepEqual(await cutFormulas(page), [], `${width} px`);
+                    assert.deepEqual(await pastTheEdge(page), [], `${width} px`);
+                    // Narrower than 360 px, the widest display formula scrolls in its own box.
+                    if (width >= 360) assert.deepEqual(await cutFormulas(page), [], `${width} px`);
                 }
             });
         });
