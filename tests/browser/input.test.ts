@@ -109,7 +109,8 @@ describeWithSite('reader input on llvmpipe', 'llvmpipe', (session) => {
             await waitForWidgets(page);
             for (const [index, name] of widgetsOn(path).entries()) {
                 const figure = page.locator('figure[data-widget]').nth(index);
-                await figure.scrollIntoViewIfNeeded();
+                // The pictures, not the whole figure, which may be taller than the window.
+                await figure.locator('.stage').scrollIntoViewIfNeeded();
                 await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
                 // The picture and any canvas beside it (the look-at camera's outside view), in CSS pixels of the viewport.
                 const frame = await figure.locator('.stage canvas').evaluateAll((canvases: HTMLCanvasElement[]) => {
