@@ -36,13 +36,17 @@ function lowContrast(page: Page): Promise<string[]> {
     });
 }
 
+/** Opens every go-deeper box and code panel, so what they hold is checked too. */
+function openAsides(page: Page): Promise<void> {
+    return page.locator('details').evaluateAll((all) => all.forEach((details) => ((details as HTMLDetailsElement).open = true)));
+}
+
 /**
- * Elements of the page, with every aside open, that reach past the window's side, where the column clips
+ * Elements of the page that reach past the window's side, where the column clips
  * them, unless a box of theirs scrolls or clips on purpose (a table's, a formula's, the code editor's view).
  */
 function pastTheEdge(page: Page): Promise<string[]> {
     return page.evaluate(() => {
-        for (const details of document.querySelectorAll('details')) details.open = true;
         const inOwnBox = (node: Element) => {
             for (let box = node.parentElement; box; box = box.parentElement) if (getComputedStyle(box).overflowX !== 'visible') return true;
             return false;
@@ -56,13 +60,12 @@ function pastTheEdge(page: Page): Promise<string[]> {
 }
 
 /**
- * Formulas, with every aside open, that do not wholly show: a display formula wider or taller than its
+ * Formulas that do not wholly show: a display formula wider or taller than its
  * box (it would scroll), an inline one reaching past its paragraph (the column clips it). Those in a
  * table are left out: the table scrolls as a whole.
  */
 function cutFormulas(page: Page): Promise<string[]> {
     return page.evaluate(() => {
-        for (const details of document.querySelectorAll('details')) details.open = true;
         return [...document.querySelectorAll('main math')].flatMap((math) => {
             const name = `"${math.textContent?.slice(0, 30)}"`;
             if (math.classList.contains('tml-display')) {
@@ -103,7 +106,7 @@ describeWithSite('accessibility on llvmpipe', 'llvmpipe', (session) => {
             for (const colorScheme of ['light', 'dark'] as const) {
                 test(`${path}: text contrast meets WCAG AA in the ${colorScheme} theme`, async () => {
                     await page.emulateMedia({ colorScheme });
-                    await page.locator('details').evaluateAll((all) => all.forEach((d) => ((d as HTMLDetailsElement).open = true)));
+                    await openAsides(page);
                     assert.deepEqual(await lowContrast(page), []);
                     const pageLuminance = await page.evaluate(() => getComputedStyle(document.documentElement).backgroundColor);
                     assert.equal(Number(/rgb\((\d+)/.exec(pageLuminance)![1]) < 100, colorScheme === 'dark', `background ${pageLuminance}`);
@@ -118,6 +121,7 @@ describeWithSite('accessibility on llvmpipe', 'llvmpipe', (session) => {
                     await waitForWidgets(page);
                     const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
                     assert.ok(overflow <= 0, `${width} px: ${overflow} px too wide`);
+                    await openAsides(page);
                     assert.deepEqual(await pastTheEdge(page), [], `${width} px`);
                     // Narrower than 360 px, the widest display formula scrolls in its own box.
                     if (width >= 360) assert.deepEqual(await cutFormulas(page), [], `${width} px`);
