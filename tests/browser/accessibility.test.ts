@@ -42,8 +42,8 @@ function openAsides(page: Page): Promise<void> {
 }
 
 /**
- * Elements of the page that reach past the window's side, where the column clips
- * them, unless a box of theirs scrolls or clips on purpose (a table's, a formula's, the code editor's view).
+ * Elements of the page that reach past the window's side, where the column clips them, unless a box
+ * of theirs scrolls or clips on purpose (a table's, a formula's, the code editor's view).
  */
 function pastTheEdge(page: Page): Promise<string[]> {
     return page.evaluate(() => {
