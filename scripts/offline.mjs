@@ -1,6 +1,8 @@
 // The offline copy: after the rest of the build, lists every file in dist/, hashes their contents
 // and writes dist/sw.js, the service worker (site/service-worker.js) with that list and version
 // built in. Any change to any file gives a new version, and so a new worker and a fresh cache.
+// Source maps stay on the server: only the developer tools ask for them, and they are over half
+// the bytes of the build.
 import { build } from 'esbuild';
 import { createHash } from 'node:crypto';
 import { readFileSync, readdirSync } from 'node:fs';
@@ -19,7 +21,7 @@ function filesUnder(dir, top = dir) {
 
 /** Writes `dist`/sw.js for the files now in `dist`; returns the version and the cached file list. */
 export async function writeServiceWorker(dist) {
-    const files = filesUnder(dist).filter((file) => file !== WORKER_FILE);
+    const files = filesUnder(dist).filter((file) => file !== WORKER_FILE && !file.endsWith('.map'));
     const hash = createHash('sha256');
     for (const file of files) hash.update(`${file}\0`).update(readFileSync(join(dist, file))).update('\0');
     const version = hash.digest('hex').slice(0, 16);

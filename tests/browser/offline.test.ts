@@ -60,6 +60,12 @@ describe('offline reading', () => {
         const status = landing.locator('[data-offline-status]');
         await status.waitFor({ state: 'visible' });
         assert.match(await status.textContent() ?? '', /without a network/);
+        const cached = await landing.evaluate(async () => {
+            const [key] = await caches.keys();
+            return (await (await caches.open(key)).keys()).map((request) => new URL(request.url).pathname);
+        });
+        assert.ok(cached.some((path) => path.endsWith('/main.js')), `cached: ${cached.length} files, no main.js`);
+        assert.deepEqual(cached.filter((path) => path.endsWith('.map')), [], 'source maps kept offline');
 
         serveFolder('nothing');
         await context.setOffline(true);
