@@ -9,6 +9,7 @@ import type { PageProblems } from '../helpers/browser.ts';
 import { compareImages } from '../helpers/images.ts';
 import { describeWithSite, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
+import { pageBytes, pagePicture } from '../helpers/transfer.ts';
 import { countDrawCalls, drawCallsDuring, loseAndRestore } from '../helpers/context-loss.ts';
 import { compareChannel, twinImage, widgetState } from '../helpers/plane.ts';
 import { GLYPH_EFFECTS, type GlyphView, glyphPixel, liveGlyphColor, pointerToGlyph } from '../../lib/scenes/live-glyph.ts';
@@ -31,8 +32,8 @@ forEachBackend('live glyph', 'levels/5-worlds.html', (session) => {
     test('the texture the page builds from the ring glyph is the twin\'s, byte for byte', async () => {
         for (const size of ['16', '128', '64']) {
             await setWidgetState(page, WIDGET, { size });
-            const bytes = await page.locator(figure).evaluate((f) => Array.from((window.signedDistance.widgets.get(f as HTMLElement)! as unknown as { glyphTexture: { data: Uint8Array } }).glyphTexture.data));
-            assert.deepEqual(bytes, Array.from(buildGlyphTexture(ring, Number(size)).data), `size ${size}`);
+            const bytes = await pageBytes(page, (selector) => (window.signedDistance.widgets.get(document.querySelector<HTMLElement>(selector)!)! as unknown as { glyphTexture: { data: Uint8Array } }).glyphTexture.data, figure);
+            assert.deepEqual(bytes, Uint8Array.from(buildGlyphTexture(ring, Number(size)).data), `size ${size}`);
         }
     });
 
@@ -199,14 +200,14 @@ describeWithSite('live glyph without WebGL2', 'no-webgl', (session) => {
         assert.equal(await page.locator(figure).getAttribute('data-state'), 'no-webgl2');
         assert.match(await page.locator(`${figure} .stage-note`).textContent() ?? '', /WebGL2/);
         await useRingGlyph(page);
-        const still = await page.locator(`${figure} canvas`).evaluate((canvas: HTMLCanvasElement) => {
-            const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
-            return { width: canvas.width, height: canvas.height, data: Array.from(data) };
-        });
+        const still = await pagePicture(page, (selector) => {
+            const canvas = document.querySelector<HTMLCanvasElement>(`${selector} canvas`)!;
+            return canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height);
+        }, figure);
         const view: GlyphView = { center: [0.6, 0.7], zoom: 3 };
         const texture = buildGlyphTexture(ring, 64);
         const twin = twinImage(still.width, still.height, (c, res) => liveGlyphColor(c, res, view, texture, 'outline'));
-        const result = compareImages({ ...still, data: Uint8Array.from(still.data) }, twin, { channel: 1, outlierShare: 0 });
+        const result = compareImages(still, twin, { channel: 1, outlierShare: 0 });
         assert.ok(result.ok, result.message);
         assert.ok(new Set(still.data.filter((_, i) => i % 4 === 0)).size > 16, 'the still is blank');
         assert.deepEqual(problems.console.slice(consoleAtLoad), []);

@@ -6,6 +6,7 @@ import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
 import { nextFrame } from '../helpers/browser.ts';
 import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { pageFloats } from '../helpers/transfer.ts';
 import { onBorder } from '../helpers/twin-compare.ts';
 import { twinImage, widgetSource } from '../helpers/plane.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
@@ -19,9 +20,9 @@ const [WIDTH, HEIGHT] = [96, 48];
 type Widget = { countEvaluations(traced: boolean): number[]; renderPixels(w: number, h: number, o: unknown): { data: Float32Array } };
 
 function costOutput(page: Page, traced: boolean): Promise<number[]> {
-    return page.evaluate(({ width, height, traced }) => {
+    return pageFloats(page, ({ width, height, traced }) => {
         const widget = window.signedDistance.widgets.get(document.querySelector<HTMLElement>('figure[data-widget="reflections"]')!)! as unknown as Widget;
-        return Array.from(widget.renderPixels(width, height, { float: true, defines: { COST_OUTPUT: true, SPHERE_TRACED: traced } }).data);
+        return widget.renderPixels(width, height, { float: true, defines: { COST_OUTPUT: true, SPHERE_TRACED: traced } }).data;
     }, { width: WIDTH, height: HEIGHT, traced });
 }
 

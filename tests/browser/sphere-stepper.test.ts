@@ -8,6 +8,7 @@ import type { Page } from 'playwright-core';
 import { PNG } from 'pngjs';
 import { nextFrame, openPage, waitForWidgets } from '../helpers/browser.ts';
 import { assertGolden, forEachBackend } from '../helpers/suite.ts';
+import { pagePicture } from '../helpers/transfer.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
 import { MARCH_STATUS_BY_CODE, type MarchOptions, type MarchResult, raymarch } from '../../lib/march.ts';
 import { raymarchAutoRelaxed, raymarchOverRelaxed } from '../../lib/march-relaxed.ts';
@@ -41,14 +42,10 @@ function twinMarch(view: Pick<StepperView, 'plane' | 'field' | 'origin' | 'angle
 
 /** The stage as the widget composes it (WebGL picture and drawing layer), what Save PNG writes: top-down RGBA8. */
 async function stageImage(page: Page) {
-    const { width, height, data } = await page.evaluate(() => new Promise<{ width: number; height: number; data: number[] }>((resolve) => {
+    return pagePicture(page, () => new Promise<ImageData>((resolve) => {
         const figure = document.querySelector<HTMLElement>('figure[data-widget="sphere-stepper"]')!;
-        window.signedDistance.widgets.get(figure)!.snapshot((canvas) => {
-            const pixels = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height);
-            resolve({ width: canvas.width, height: canvas.height, data: Array.from(pixels.data) });
-        });
-    }));
-    return { width, height, data: Uint8Array.from(data) };
+        window.signedDistance.widgets.get(figure)!.snapshot((canvas) => resolve(canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height)));
+    }), undefined);
 }
 
 forEachBackend('sphere-trace stepper', 'levels/3-march.html', (session) => {

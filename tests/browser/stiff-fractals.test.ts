@@ -6,6 +6,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
 import { forEachBackend } from '../helpers/suite.ts';
+import { pageFloats } from '../helpers/transfer.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
 import { FRACTALS } from '../../lib/scenes/fractals.ts';
 
@@ -24,9 +25,9 @@ const EXTREMES: [string, Record<string, unknown>][] = [
 
 /** The colour picture read back from a float target: what the canvas would show, before clamping. */
 function colourFloats(page: Page, widget: string): Promise<number[]> {
-    return page.evaluate(({ widget, width, height }) => {
+    return pageFloats(page, ({ widget, width, height }) => {
         const figure = document.querySelector<HTMLElement>(`figure[data-widget="${widget}"]`)!;
-        return Array.from(window.signedDistance.widgets.get(figure)!.renderPixels(width, height, { float: true }).data);
+        return window.signedDistance.widgets.get(figure)!.renderPixels(width, height, { float: true }).data as Float32Array;
     }, { widget, width: WIDTH, height: HEIGHT });
 }
 
@@ -64,9 +65,9 @@ forEachBackend('Level 5’s stiff cases', 'levels/5-worlds.html', (session) => {
         test(`the reflections at ${name}: no colour is NaN and every count is finite`, async () => {
             await setWidgetState(session.page, 'reflections', patch);
             assertColoursFinite(await colourFloats(session.page, 'reflections'), name);
-            const counts = await session.page.evaluate(({ width, height }) => {
+            const counts = await pageFloats(session.page, ({ width, height }) => {
                 const figure = document.querySelector<HTMLElement>('figure[data-widget="reflections"]')!;
-                return Array.from(window.signedDistance.widgets.get(figure)!.renderPixels(width, height, { float: true, defines: { COST_OUTPUT: true } }).data);
+                return window.signedDistance.widgets.get(figure)!.renderPixels(width, height, { float: true, defines: { COST_OUTPUT: true } }).data as Float32Array;
             }, { width: WIDTH, height: HEIGHT });
             assert.ok(counts.every((c) => Number.isInteger(c) && c >= 0 && c <= 128 + 4), 'every count is a whole number of evaluations within MAX_STEPS + 4');
         });

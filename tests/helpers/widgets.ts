@@ -3,6 +3,7 @@
 import type { Page } from 'playwright-core';
 import type { Rgba } from './images.ts';
 import { flipRows } from './images.ts';
+import { pageBytes, pageFloats } from './transfer.ts';
 
 export type RawPixels = { width: number; height: number; data: number[] };
 
@@ -16,18 +17,18 @@ export async function setWidgetState(page: Page, widget: string, patch: Record<s
 
 /** Renders the widget at exactly width × height and returns top-down RGBA8. */
 export async function renderWidget(page: Page, widget: string, width: number, height: number, index = 0): Promise<Rgba> {
-    const data = await page.evaluate(({ widget, width, height, index }) => {
+    const data = await pageBytes(page, ({ widget, width, height, index }) => {
         const figure = document.querySelectorAll<HTMLElement>(`figure[data-widget="${widget}"]`)[index];
-        return Array.from(window.signedDistance.widgets.get(figure)!.renderPixels(width, height).data);
+        return window.signedDistance.widgets.get(figure)!.renderPixels(width, height).data as Uint8Array;
     }, { widget, width, height, index });
-    return flipRows({ width, height, data: Uint8Array.from(data) });
+    return flipRows({ width, height, data });
 }
 
 /** Renders the widget's RAW_OUTPUT variant into a float target; rows bottom-up, as gl_FragCoord counts. */
 export async function renderRaw(page: Page, widget: string, width: number, height: number): Promise<RawPixels> {
-    const data = await page.evaluate(({ widget, width, height }) => {
+    const data = await pageFloats(page, ({ widget, width, height }) => {
         const figure = document.querySelector<HTMLElement>(`figure[data-widget="${widget}"]`)!;
-        return Array.from(window.signedDistance.widgets.get(figure)!.renderPixels(width, height, { float: true, defines: { RAW_OUTPUT: true } }).data);
+        return window.signedDistance.widgets.get(figure)!.renderPixels(width, height, { float: true, defines: { RAW_OUTPUT: true } }).data as Float32Array;
     }, { widget, width, height });
     return { width, height, data };
 }
