@@ -1,5 +1,5 @@
 // npm test: builds the site, type-checks, bundles every tests/**/*.test.ts for Node and runs them
-// with node's test runner. --update-goldens rewrites the golden images instead of comparing.
+// with node's test runner, then prints the time each file took. --update-goldens rewrites the golden images instead of comparing.
 import { build } from 'esbuild';
 import { spawnSync } from 'node:child_process';
 import { readdirSync, rmSync } from 'node:fs';
@@ -49,5 +49,6 @@ const files = tests.map((file) => join(out, relative(join(root, 'tests'), file))
 const env = { ...process.env, SIGNED_DISTANCE_ROOT: root };
 if (process.argv.includes('--update-goldens')) env.UPDATE_GOLDENS = '1';
 // Browser tests share two cores: one file at a time keeps each one's timing honest.
-const result = spawnSync(process.execPath, ['--enable-source-maps', '--test', '--test-concurrency=1', '--test-reporter=spec', ...files], { stdio: 'inherit', env, cwd: root });
+const reporters = ['--test-reporter=spec', '--test-reporter-destination=stdout', `--test-reporter=${join(root, 'scripts/test-times.mjs')}`, '--test-reporter-destination=stdout'];
+const result = spawnSync(process.execPath, ['--enable-source-maps', '--test', '--test-concurrency=1', ...reporters, ...files], { stdio: 'inherit', env, cwd: root });
 process.exit(result.status ?? 1);
