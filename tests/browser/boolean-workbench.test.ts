@@ -3,7 +3,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { nextFrame, waitForWidget } from '../helpers/browser.ts';
-import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { behaviourTest, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, mouseDrag, widgetState } from '../helpers/plane.ts';
 import { BOOLEAN_OPS, WORKBENCH, boxField, circleField, shapesOverlap, workbenchField } from '../../lib/scenes/boolean-workbench.ts';
@@ -31,7 +31,7 @@ forEachBackend('Boolean workbench', 'levels/2-algebra.html', (session) => {
         ['subtraction', { op: 'subtraction', ax: 0.6, ay: 0.2, bx: 0.2, by: 0 }],
     ]);
 
-    test('the operation is picked with radio buttons, and the readout says where the result is exact', async () => {
+    behaviourTest(session, 'the operation is picked with radio buttons, and the readout says where the result is exact', async () => {
         await session.page.reload();
         await waitForWidget(session.page, WIDGET);
         const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
@@ -43,7 +43,7 @@ forEachBackend('Boolean workbench', 'levels/2-algebra.html', (session) => {
         assert.match(await figure.locator('output').first().textContent() ?? '', /^opSubtraction\(a, b\) = max\(−a, b\)/);
     });
 
-    test('the mouse drags the circle by its centre and leaves the box where it was', async () => {
+    behaviourTest(session, 'the mouse drags the circle by its centre and leaves the box where it was', async () => {
         const target: Vec2 = [-1.2, -0.5];
         await mouseDrag(session.page, WIDGET, [-0.35, 0.1], target, WORKBENCH.halfHeight);
         const state = await widgetState(session.page, WIDGET);
@@ -52,7 +52,7 @@ forEachBackend('Boolean workbench', 'levels/2-algebra.html', (session) => {
         assert.match(await session.page.locator(`[data-widget="${WIDGET}"] output`).first().textContent() ?? '', /circle a at \(-1\.2\d, -0\.(49|50|51)\)/);
     });
 
-    test('on the focused picture, Space selects the other shape and the arrow keys move it', async () => {
+    behaviourTest(session, 'on the focused picture, Space selects the other shape and the arrow keys move it', async () => {
         await session.page.reload();
         await waitForWidget(session.page, WIDGET);
         await session.page.locator(`[data-widget="${WIDGET}"] canvas`).focus();

@@ -3,7 +3,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { waitForWidget } from '../helpers/browser.ts';
-import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { behaviourTest, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { compareImages } from '../helpers/images.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, mouseDrag, touchDrag, twinImage, widgetState } from '../helpers/plane.ts';
@@ -52,7 +52,7 @@ forEachBackend('distance probe', 'levels/1-distance.html', (session) => {
         assert.ok(result.ok, result.message);
     });
 
-    test('dragging with the mouse moves the probe to the pointer, and the readout gives f there', async () => {
+    behaviourTest(session, 'dragging with the mouse moves the probe to the pointer, and the readout gives f there', async () => {
         await session.page.reload();
         await waitForWidget(session.page, WIDGET);
         const target: Vec2 = [-0.8, -0.3];
@@ -65,7 +65,7 @@ forEachBackend('distance probe', 'levels/1-distance.html', (session) => {
         assert.ok(readout?.includes(`f(p) = ${f.toFixed(3)}, outside`), readout ?? '');
     });
 
-    test('a finger drags the probe as the mouse does', async () => {
+    behaviourTest(session, 'a finger drags the probe as the mouse does', async () => {
         const target: Vec2 = [0.1, 0.2];
         await touchDrag(session.page, WIDGET, [-0.8, -0.3], target, PROBE.halfHeight);
         const state = await widgetState(session.page, WIDGET);
@@ -74,7 +74,7 @@ forEachBackend('distance probe', 'levels/1-distance.html', (session) => {
         assert.match(readout ?? '', /f\(p\) = -0\.\d{3}, inside/);
     });
 
-    test('at devicePixelRatio 2 the drawing buffer doubles and a drag still lands where the pointer is', async () => {
+    behaviourTest(session, 'at devicePixelRatio 2 the drawing buffer doubles and a drag still lands where the pointer is', async () => {
         const context = await session.browser.newContext({ viewport: { width: 900, height: 700 }, deviceScaleFactor: 2 });
         const hiDpi = await context.newPage();
         await hiDpi.goto(`${session.site.url}levels/1-distance.html`);
@@ -89,7 +89,7 @@ forEachBackend('distance probe', 'levels/1-distance.html', (session) => {
         await context.close();
     });
 
-    test('arrow keys on the focused picture move the probe by 0.02, Shift by 0.1, and the ruler follows', async () => {
+    behaviourTest(session, 'arrow keys on the focused picture move the probe by 0.02, Shift by 0.1, and the ruler follows', async () => {
         await setWidgetState(session.page, WIDGET, { px: 1, py: 0, radius: 0.6 });
         await session.page.locator(`[data-widget="${WIDGET}"] canvas`).focus();
         for (let i = 0; i < 5; i++) await session.page.keyboard.press('ArrowLeft');
@@ -102,7 +102,7 @@ forEachBackend('distance probe', 'levels/1-distance.html', (session) => {
         assert.ok(await session.page.evaluate(() => document.activeElement?.tagName === 'CANVAS'), 'the canvas lost focus');
     });
 
-    test('the radius slider resizes the circle the readout measures', async () => {
+    behaviourTest(session, 'the radius slider resizes the circle the readout measures', async () => {
         await setWidgetState(session.page, WIDGET, { px: 1, py: 0, radius: 0.6 });
         const slider = session.page.locator(`[data-widget="${WIDGET}"] input[type="range"]`);
         await slider.focus();
@@ -111,7 +111,7 @@ forEachBackend('distance probe', 'levels/1-distance.html', (session) => {
         assert.match(await session.page.locator(`[data-widget="${WIDGET}"] output`).first().textContent() ?? '', /f\(p\) = 0\.000, on the boundary/);
     });
 
-    test('a probe moved by keys onto the rim reads "on the boundary", and one step in reads inside, as the twin says', async () => {
+    behaviourTest(session, 'a probe moved by keys onto the rim reads "on the boundary", and one step in reads inside, as the twin says', async () => {
         await setWidgetState(session.page, WIDGET, { px: 0.64, py: 0, radius: 0.6 });
         await session.page.locator(`[data-widget="${WIDGET}"] canvas`).focus();
         const readout = session.page.locator(`[data-widget="${WIDGET}"] output`).first();

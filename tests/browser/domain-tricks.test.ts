@@ -4,7 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { type Backend, nextFrame, reopen, waitForWidget } from '../helpers/browser.ts';
-import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { behaviourTest, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { compareImages } from '../helpers/images.ts';
 import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, twinImage, widgetSource, widgetState } from '../helpers/plane.ts';
@@ -71,7 +71,7 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
         assert.ok(result.ok, result.message);
     });
 
-    test('the trick, its knob and the toggles are form controls, and the readout follows what they do to the promise', async () => {
+    behaviourTest(session, 'the trick, its knob and the toggles are form controls, and the readout follows what they do to the promise', async () => {
         await session.page.reload();
         await waitForWidget(session.page, WIDGET);
         const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
@@ -139,7 +139,7 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
         assert.match(await honesty.textContent() ?? '', /^exact, L = 1: the circle keeps to its own side/);
     });
 
-    test('the largest |∇f| the readout gives is the twin\'s for the state on screen, once the frame showing it is drawn', async () => {
+    behaviourTest(session, 'the largest |∇f| the readout gives is the twin\'s for the state on screen, once the frame showing it is drawn', async () => {
         await session.page.reload();
         await waitForWidget(session.page, WIDGET);
         const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
@@ -153,7 +153,7 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
         assert.ok(largestGradient(state) > 1.5, `the wave at amplitude ${state.amplitude} should overestimate`);
     });
 
-    test('the centred repetition names the cell the point falls in, in plain words', async () => {
+    behaviourTest(session, 'the centred repetition names the cell the point falls in, in plain words', async () => {
         await session.page.reload();
         await waitForWidget(session.page, WIDGET);
         const honesty = session.page.locator(`[data-widget="${WIDGET}"] output`).nth(1);
@@ -161,7 +161,7 @@ forEachBackend('domain tricks', 'levels/2-algebra.html', (session) => {
         assert.doesNotMatch(await honesty.textContent() ?? '', /own cell/);
     });
 
-    test('the figure keeps its height as the tricks and their readouts change, at desktop and phone width', async () => {
+    behaviourTest(session, 'the figure keeps its height as the tricks and their readouts change, at desktop and phone width', async () => {
         // One page, loaded afresh at each width; only this figure is looked at.
         const page = await session.browser.newPage();
         for (const viewport of [{ width: 1100, height: 900 }, { width: 580, height: 900 }, { width: 390, height: 844 }]) {

@@ -5,7 +5,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
 import { nextFrame, waitForWidget } from '../helpers/browser.ts';
-import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { behaviourTest, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
 import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { SLICER, type SlicerPixel, slicerPixel, slicerViewMap } from '../../lib/scenes/field-slicer.ts';
@@ -83,7 +83,7 @@ forEachBackend('field slicer', 'levels/3-march.html', (session) => {
         ['default', { sliceZ: 0.3 }, [384, 192]], ['centre', { sliceZ: 0 }, [384, 192]], ['empty', { sliceZ: -0.8 }, [384, 192]], ['narrow', { sliceZ: 0.3 }, [200, 250]],
     ]);
 
-    test('the plane follows the slider by pointer and by keyboard', async () => {
+    behaviourTest(session, 'the plane follows the slider by pointer and by keyboard', async () => {
         await session.page.reload();
         await waitForWidget(session.page, 'field-slicer');
         const slider = session.page.locator('[data-widget="field-slicer"] input[type="range"]');
@@ -111,6 +111,9 @@ forEachBackend('field slicer', 'levels/3-march.html', (session) => {
     });
 
     test('a shader that fails to compile shows its mapped error in the figure', async () => {
+        // A fresh page: a program already built for this state would be found again, not compiled.
+        await session.page.reload();
+        await waitForWidget(session.page, 'field-slicer');
         const message = await session.page.evaluate(async () => {
             const figure = document.querySelector<HTMLElement>('figure[data-widget="field-slicer"]')!;
             const widget = window.signedDistance.widgets.get(figure)! as unknown as { programSpec(): { scene: { segments: { lines: string[] }[] } }; invalidate(): void };
@@ -129,7 +132,7 @@ forEachBackend('field slicer', 'levels/3-march.html', (session) => {
         assert.match(message.text ?? '', /^shaders\/scenes\/field-slicer\.frag:\d+: error: 'missingName' : undeclared identifier/);
     });
 
-    test('at the pole the readout names the single point the slice still draws, and past it nothing', async () => {
+    behaviourTest(session, 'at the pole the readout names the single point the slice still draws, and past it nothing', async () => {
         await session.page.reload();
         await waitForWidget(session.page, 'field-slicer');
         const slider = session.page.locator('[data-widget="field-slicer"] input[type="range"]');

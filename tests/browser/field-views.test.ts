@@ -3,7 +3,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { nextFrame, waitForWidget } from '../helpers/browser.ts';
-import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { behaviourTest, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { compareImages } from '../helpers/images.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, twinImage, widgetSource, widgetState } from '../helpers/plane.ts';
@@ -45,7 +45,7 @@ forEachBackend('field views', 'levels/1-distance.html', (session) => {
         assert.ok(Math.abs(grey(133, 50) - 128) < 6, `rim ${grey(133, 50)}`);
     });
 
-    test('the radio buttons pick the shape and the paint, the readout gives the registry label, the program its define', async () => {
+    behaviourTest(session, 'the radio buttons pick the shape and the paint, the readout gives the registry label, the program its define', async () => {
         await session.page.reload();
         await waitForWidget(session.page, WIDGET);
         const figure = session.page.locator(`[data-widget="${WIDGET}"]`);

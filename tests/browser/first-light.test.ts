@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
 import { type PageProblems, nextFrame, openPage, reopen, waitForWidget } from '../helpers/browser.ts';
 import { widgetsOn } from '../helpers/pages.ts';
-import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { behaviourTest, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
 import { type RawPixels, renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { MARCH_STATUS_BY_CODE, type MarchOptions, type MarchResult, raymarch } from '../../lib/march.ts';
@@ -185,7 +185,7 @@ forEachBackend('first light', 'levels/3-march.html', (session) => {
         await setWidgetState(session.page, 'first-light', DEFAULTS);
     });
 
-    test('either figure’s permalink restores the view exactly: the picked pixel, the tilted slice, the camera and the pixels', async () => {
+    behaviourTest(session, 'either figure’s permalink restores the view exactly: the picked pixel, the tilted slice, the camera and the pixels', async () => {
         const [width, height] = [81, 41];
         const view = async (page: Page) => ({ ...(await readShared(page)), firstLightPixels: (await renderRaw(page, 'first-light', width, height)).data, stepperPixels: (await renderRaw(page, 'sphere-stepper', 64, 32)).data });
         const linkOf = async (name: string) => {
@@ -238,7 +238,7 @@ forEachBackend('first light', 'levels/3-march.html', (session) => {
         await linked?.page.close();
     });
 
-    test('a click on a pixel puts its ray into the stepper, which shows the tilted slice', async () => {
+    behaviourTest(session, 'a click on a pixel puts its ray into the stepper, which shows the tilted slice', async () => {
         await resetRay(session.page);
         const canvas = session.page.locator('[data-widget="first-light"] .stage-canvas');
         await canvas.scrollIntoViewIfNeeded();
@@ -259,7 +259,7 @@ forEachBackend('first light', 'levels/3-march.html', (session) => {
         assert.match((await readShared(session.page)).plane, /horizontal plane/);
     });
 
-    test('the keyboard picks pixels too: arrow keys move the ringed pixel from the centre', async () => {
+    behaviourTest(session, 'the keyboard picks pixels too: arrow keys move the ringed pixel from the centre', async () => {
         await resetRay(session.page);
         const canvas = session.page.locator('[data-widget="first-light"] .stage-canvas');
         await canvas.focus();
@@ -335,7 +335,7 @@ forEachBackend('first light', 'levels/3-march.html', (session) => {
         ['default', DEFAULTS], ['step-cost', { ...DEFAULTS, stepCost: true }], ['overestimate', { ...DEFAULTS, field: 'overestimate' }], ['timid', { ...DEFAULTS, field: 'timid' }],
     ], () => resetRay(session.page));
 
-    test('its code panel shows the library’s raymarch loop, with the step-cost view compiled in only while it is on', async () => {
+    behaviourTest(session, 'its code panel shows the library’s raymarch loop, with the step-cost view compiled in only while it is on', async () => {
         const sourceNow = async (patch: Record<string, unknown>) => {
             await setWidgetState(session.page, 'first-light', { ...DEFAULTS, ...patch });
             return session.page.evaluate(async () => {

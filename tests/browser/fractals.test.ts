@@ -5,7 +5,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
-import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { behaviourTest, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { onBorder } from '../helpers/twin-compare.ts';
 import { twinImage, widgetSource, widgetState } from '../helpers/plane.ts';
 import { type RawPixels, renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
@@ -151,7 +151,7 @@ forEachBackend('fractals', PAGE, (session) => {
         ['menger', { ...DEFAULTS, fractal: 'menger' }], ['mandelbulb-power-3', { ...DEFAULTS, power: 3 }],
     ]);
 
-    test('while knobs move the governor draws fewer pixels, and a full-resolution frame follows once they rest', async () => {
+    behaviourTest(session, 'while knobs move the governor draws fewer pixels, and a full-resolution frame follows once they rest', async () => {
         await session.page.locator('[data-widget="fractals"] .stage-canvas').scrollIntoViewIfNeeded();
         await setWidgetState(session.page, 'fractals', DEFAULTS);
         const atRest = () => session.page.waitForFunction(() => {
@@ -179,7 +179,7 @@ forEachBackend('fractals', PAGE, (session) => {
         await atRest();
     });
 
-    test('the count of evaluations per pixel is announced, and follows the knobs', async () => {
+    behaviourTest(session, 'the count of evaluations per pixel is announced, and follows the knobs', async () => {
         // The readout must come to show the GPU's count for the state just set: waiting only for some
         // change could catch the late rest of an earlier change under load.
         const countAfter = async (patch: Partial<State>) => {
@@ -198,7 +198,7 @@ forEachBackend('fractals', PAGE, (session) => {
     });
 
     // After the CDP touch emulation of this test the coarse-frame check above did not hold; it runs first.
-    test('a mouse drag, a finger and the arrow keys turn the camera; + moves it nearer', async () => {
+    behaviourTest(session, 'a mouse drag, a finger and the arrow keys turn the camera; + moves it nearer', async () => {
         await setWidgetState(session.page, 'fractals', DEFAULTS);
         const canvas = session.page.locator('[data-widget="fractals"] .stage-canvas');
         await canvas.scrollIntoViewIfNeeded();
@@ -220,7 +220,7 @@ forEachBackend('fractals', PAGE, (session) => {
         assert.ok(Math.abs((state.distance as number) - DEFAULTS.distance * 0.9) < 1e-9, JSON.stringify(state));
     });
 
-    test('its code panel shows the library’s fractal and the step factor as compiled', async () => {
+    behaviourTest(session, 'its code panel shows the library’s fractal and the step factor as compiled', async () => {
         await setWidgetState(session.page, 'fractals', { ...DEFAULTS, lipschitz: 1.5 });
         await session.page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
         const bulb = await widgetSource(session.page, 'fractals');

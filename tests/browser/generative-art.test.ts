@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
 import { waitForWidget } from '../helpers/browser.ts';
-import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { behaviourTest, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { TOLERANCE, compareImages } from '../helpers/images.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, twinImage, widgetState } from '../helpers/plane.ts';
@@ -35,7 +35,7 @@ forEachBackend('generative art', 'levels/2-algebra.html', (session) => {
         assert.ok(result.ok, result.message);
     });
 
-    test('each knob is a slider that changes the picture', async () => {
+    behaviourTest(session, 'each knob is a slider that changes the picture', async () => {
         await session.page.reload();
         await waitForWidget(session.page, WIDGET);
         const before = await renderWidget(session.page, WIDGET, 160, 80);
@@ -50,7 +50,7 @@ forEachBackend('generative art', 'levels/2-algebra.html', (session) => {
         assert.deepEqual(await widgetState(session.page, WIDGET), DEFAULT);
     });
 
-    test('Save PNG downloads a PNG of the picture as drawn, at the canvas size', async () => {
+    behaviourTest(session, 'Save PNG downloads a PNG of the picture as drawn, at the canvas size', async () => {
         await setWidgetState(session.page, WIDGET, { period: 0.7, hue: 0.3 });
         const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
         const [download] = await Promise.all([session.page.waitForEvent('download'), figure.getByRole('button', { name: 'Save PNG' }).click()]);

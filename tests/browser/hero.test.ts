@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
 import { nextFrame, openPage, waitForWidgets } from '../helpers/browser.ts';
 import { compareImages } from '../helpers/images.ts';
-import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { behaviourTest, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
 import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { HERO, heroMap, heroPixelRay, heroSunlight } from '../../lib/scenes/hero.ts';
@@ -109,7 +109,7 @@ forEachBackend('landing hero', 'index.html', (session) => {
         ['still', { paused: true, time: HERO.stillTime }, [384, 192]], ['apart', { paused: true, time: 15 }, [384, 192]], ['phone', { paused: true, time: 21 }, [240, 180]],
     ]);
 
-    test('a permalink holds one exact moment, still', async () => {
+    behaviourTest(session, 'a permalink holds one exact moment, still', async () => {
         const { page: held, problems: heldProblems } = await openPage(session.browser, `${session.site.url}index.html#hero?paused=1&time=15`);
         await waitForWidgets(held);
         assert.deepEqual(await heroState(held), { paused: true, time: 15 });
@@ -121,7 +121,7 @@ forEachBackend('landing hero', 'index.html', (session) => {
         await held.close();
     });
 
-    test('under prefers-reduced-motion it draws one still frame at the chosen moment', async () => {
+    behaviourTest(session, 'under prefers-reduced-motion it draws one still frame at the chosen moment', async () => {
         const context = await session.browser.newContext({ reducedMotion: 'reduce', viewport: { width: 1100, height: 900 } });
         const still = await context.newPage();
         await still.goto(`${session.site.url}index.html`);
@@ -135,7 +135,7 @@ forEachBackend('landing hero', 'index.html', (session) => {
         await context.close();
     });
 
-    test('turning on reduced motion while it plays stops it at the chosen moment', async () => {
+    behaviourTest(session, 'turning on reduced motion while it plays stops it at the chosen moment', async () => {
         await setWidgetState(session.page, 'hero', { paused: false });
         // Media query lists hear a change oldest first, so once this new one has heard it the widget's has too.
         const emulate = async (reducedMotion: 'reduce' | 'no-preference') => {
@@ -152,7 +152,7 @@ forEachBackend('landing hero', 'index.html', (session) => {
         assert.deepEqual(await heroState(session.page), { paused: true, time: HERO.stillTime }, 'it stays still until the reader presses Play');
     });
 
-    test('the pause button holds the moment on screen, and Play goes on from it, by pointer and by keyboard', async () => {
+    behaviourTest(session, 'the pause button holds the moment on screen, and Play goes on from it, by pointer and by keyboard', async () => {
         await setWidgetState(session.page, 'hero', { paused: false });
         const button = session.page.locator('[data-widget="hero"] .knob-button');
         await button.click();
@@ -175,7 +175,7 @@ forEachBackend('landing hero', 'index.html', (session) => {
         await setWidgetState(session.page, 'hero', { paused: true });
     });
 
-    test('the time slider moves the picture by keyboard', async () => {
+    behaviourTest(session, 'the time slider moves the picture by keyboard', async () => {
         await setWidgetState(session.page, 'hero', { paused: true, time: 0 });
         const slider = session.page.locator('[data-widget="hero"] input[type="range"]');
         await slider.focus();
@@ -185,7 +185,7 @@ forEachBackend('landing hero', 'index.html', (session) => {
         assert.match(await session.page.locator('[data-widget="hero"] .knob-label').textContent() ?? '', /^time = 0\.5 s$/);
     });
 
-    test('moving the time slider while it plays pauses on the moment picked, and End shows the loop\'s end, 24.0 s', async () => {
+    behaviourTest(session, 'moving the time slider while it plays pauses on the moment picked, and End shows the loop\'s end, 24.0 s', async () => {
         await setWidgetState(session.page, 'hero', { paused: false, time: 3 });
         const slider = session.page.locator('[data-widget="hero"] input[type="range"]');
         const label = session.page.locator('[data-widget="hero"] .knob-label');
@@ -217,7 +217,7 @@ forEachBackend('landing hero', 'index.html', (session) => {
         assert.equal(compareImages(end, start, { channel: 0, outlierShare: 0 }).outliers, 0);
     });
 
-    test('Copy link while it plays saves the moment on screen, and the link opens there', async () => {
+    behaviourTest(session, 'Copy link while it plays saves the moment on screen, and the link opens there', async () => {
         await setWidgetState(session.page, 'hero', { paused: false, time: 3 });
         await session.page.waitForTimeout(1200);
         const before = await heroMoment(session.page);

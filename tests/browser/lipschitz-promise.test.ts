@@ -3,7 +3,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { waitForWidget } from '../helpers/browser.ts';
-import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { behaviourTest, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, mouseDrag, pagePoint, widgetState } from '../helpers/plane.ts';
 import { PROMISE, promiseField, promiseSides } from '../../lib/scenes/lipschitz-promise.ts';
@@ -44,7 +44,7 @@ forEachBackend('Lipschitz promise', 'levels/1-distance.html', (session) => {
         });
     }
 
-    test('the readout states both sides of the promise, and dragging q with the mouse changes them as the geometry says', async () => {
+    behaviourTest(session, 'the readout states both sides of the promise, and dragging q with the mouse changes them as the geometry says', async () => {
         await session.page.reload();
         await waitForWidget(session.page, WIDGET);
         const target: Vec2 = [0.2, 0.1];
@@ -58,7 +58,7 @@ forEachBackend('Lipschitz promise', 'levels/1-distance.html', (session) => {
         assert.equal(readout, `|f(p) − f(q)| = ${change.toFixed(3)} ≤ |p − q| = ${distance.toFixed(3)}`);
     });
 
-    test('p starts selected, Space switches to q, and the arrow keys move only the selected probe', async () => {
+    behaviourTest(session, 'p starts selected, Space switches to q, and the arrow keys move only the selected probe', async () => {
         await session.page.reload();
         await waitForWidget(session.page, WIDGET);
         await setWidgetState(session.page, WIDGET, { px: -1, py: 0.5, qx: 1, qy: -0.5 });
@@ -72,7 +72,7 @@ forEachBackend('Lipschitz promise', 'levels/1-distance.html', (session) => {
         assert.ok(state.qx === 1 && Math.abs(Number(state.qy) + 0.54) < 1e-9, JSON.stringify(state));
     });
 
-    test('the picture names its probes p and q beside them, and the names follow a drag', async () => {
+    behaviourTest(session, 'the picture names its probes p and q beside them, and the names follow a drag', async () => {
         await session.page.reload();
         await waitForWidget(session.page, WIDGET);
         const figure = session.page.locator(`[data-widget="${WIDGET}"]`);

@@ -6,7 +6,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
 import { openPage, waitForWidget } from '../helpers/browser.ts';
-import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { behaviourTest, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
 import { widgetState } from '../helpers/plane.ts';
@@ -101,7 +101,7 @@ forEachBackend('look-at camera', PAGE, (session) => {
         ['high-wide', { ...DEFAULTS, azimuth: -120, elevation: 55, focal: 0.8, pickX: 0.4, pickY: 0.1 }, [240, 180]],
     ]);
 
-    test('a mouse drag, a touch drag and the arrow keys orbit the camera; the elevation stays in its range', async () => {
+    behaviourTest(session, 'a mouse drag, a touch drag and the arrow keys orbit the camera; the elevation stays in its range', async () => {
         await setWidgetState(session.page, WIDGET, DEFAULTS);
         await canvas(session.page).scrollIntoViewIfNeeded();
         const box = (await canvas(session.page).boundingBox())!;
@@ -160,7 +160,7 @@ forEachBackend('look-at camera', PAGE, (session) => {
         assert.ok(Math.abs((moved.pickX as number) - (before.pickX as number) - 0.05) < 1e-9 && Math.abs((moved.pickY as number) - (before.pickY as number) - 0.25) < 1e-9, JSON.stringify({ before, moved }));
     });
 
-    test('the focal slider shows its field of view; after a drag the picture is drawn at full resolution', async () => {
+    behaviourTest(session, 'the focal slider shows its field of view; after a drag the picture is drawn at full resolution', async () => {
         await setWidgetState(session.page, WIDGET, DEFAULTS);
         const figure = session.page.locator(`[data-widget="${WIDGET}"]`);
         const slider = figure.getByLabel('focal length');
@@ -180,7 +180,7 @@ forEachBackend('look-at camera', PAGE, (session) => {
         }, undefined, { timeout: 10_000 });
     });
 
-    test('while the camera moves the outside view leaves out the grid rays’ spheres; at rest it draws them, as a link to that camera does', async () => {
+    behaviourTest(session, 'while the camera moves the outside view leaves out the grid rays’ spheres; at rest it draws them, as a link to that camera does', async () => {
         await setWidgetState(session.page, WIDGET, DEFAULTS);
         await canvas(session.page).scrollIntoViewIfNeeded();
         await outsidePixels(session.page);
@@ -208,7 +208,7 @@ forEachBackend('look-at camera', PAGE, (session) => {
         assert.equal(rested, opened, 'the view at rest against the one a link to the same camera opens with');
     });
 
-    test('the outside view is drawn by a program of its own, listed in the code panel, and repaints the same after its context is lost', async () => {
+    behaviourTest(session, 'the outside view is drawn by a program of its own, listed in the code panel, and repaints the same after its context is lost', async () => {
         await setWidgetState(session.page, WIDGET, DEFAULTS);
         await canvas(session.page).scrollIntoViewIfNeeded();
         const before = await outsidePixels(session.page);
@@ -234,7 +234,7 @@ forEachBackend('look-at camera', PAGE, (session) => {
         await panel.locator('summary').click();
     });
 
-    test('a permalink restores the orbit, the focal length and the highlighted pixel, and its outside view is, pixel for pixel, the one a reader reached them by; nothing went to the console', async () => {
+    behaviourTest(session, 'a permalink restores the orbit, the focal length and the highlighted pixel, and its outside view is, pixel for pixel, the one a reader reached them by; nothing went to the console', async () => {
         const linkedState = { azimuth: -90, elevation: 40, focal: 2.5, pickX: 0.25, pickY: 0.1 };
         // Here the camera moves first and the picked pixel after it, as a reader's orbit and hover come.
         await setWidgetState(session.page, WIDGET, DEFAULTS);

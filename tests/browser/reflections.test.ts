@@ -5,7 +5,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
 import { nextFrame } from '../helpers/browser.ts';
-import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { behaviourTest, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { pageFloats } from '../helpers/transfer.ts';
 import { onBorder } from '../helpers/twin-compare.ts';
 import { twinImage, widgetSource } from '../helpers/plane.ts';
@@ -89,7 +89,7 @@ forEachBackend('reflections', PAGE, (session) => {
         for (const t of totals) assert.ok(t.traced < t.marched, JSON.stringify(totals));
     });
 
-    test('the readouts announce the bounces’ cost and the saving once the knobs rest', async () => {
+    behaviourTest(session, 'the readouts announce the bounces’ cost and the saving once the knobs rest', async () => {
         const figure = session.page.locator('[data-widget="reflections"]');
         // The counts are made once the knobs rest: wait for the visible bars to show the GPU's counts for
         // the state just set (a hidden bar keeps its old number, so the bars' text alone may not change).
@@ -135,7 +135,7 @@ forEachBackend('reflections', PAGE, (session) => {
         ['default', DEFAULTS], ['no-bounce', { ...DEFAULTS, bounces: 0 }], ['traced-three-bounces', { ...DEFAULTS, traced: true, bounces: 3 }],
     ]);
 
-    test('its code panel shows the traced sphere compiled in only while it is on', async () => {
+    behaviourTest(session, 'its code panel shows the traced sphere compiled in only while it is on', async () => {
         // A figure off screen draws nothing, so its program is built once it is in view.
         await session.page.locator('[data-widget="reflections"]').scrollIntoViewIfNeeded();
         const sourceNow = async (traced: boolean) => {
@@ -149,7 +149,7 @@ forEachBackend('reflections', PAGE, (session) => {
         assert.match(traced, /float traceSphere\(vec3 ro, vec3 rd, vec3 centre, float radius, float tmin\)/);
     });
 
-    test('the bounce slider answers the keyboard', async () => {
+    behaviourTest(session, 'the bounce slider answers the keyboard', async () => {
         await setWidgetState(session.page, 'reflections', DEFAULTS);
         const slider = session.page.locator('[data-widget="reflections"] input[type="range"]').first();
         await slider.focus();

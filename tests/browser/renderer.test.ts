@@ -11,7 +11,7 @@ import { widgetsOn } from '../helpers/pages.ts';
 import { GOLDEN_DIR, TOLERANCE, compareImages, readPng } from '../helpers/images.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { countDrawCalls, drawCallsDuring, loseAndRestore } from '../helpers/context-loss.ts';
-import { type GoldenCase, forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { type GoldenCase, behaviourTest, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
 import { STAGES, type Stage } from '../../lib/render/stages.ts';
 import { type RenderKnobs, plainStageColor } from '../../lib/render/shading.ts';
@@ -155,7 +155,7 @@ forEachBackend('the renderer', PAGE, (session) => {
         });
     }
 
-    test('only the stages on are compiled: the panel\'s line count grows as they are switched on', async () => {
+    behaviourTest(session, 'only the stages on are compiled: the panel\'s line count grows as they are switched on', async () => {
         const lines: number[] = [];
         for (let i = 0; i <= STAGES.length; i++) {
             await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, ...Object.fromEntries(STAGES.slice(0, i).map((s) => [s, true])) });
@@ -173,7 +173,7 @@ forEachBackend('the renderer', PAGE, (session) => {
         for (let i = 1; i < lines.length; i++) assert.ok(lines[i] > lines[i - 1], `line counts ${lines}`);
     });
 
-    test('moving k and the probe compiles no program: the stages\' program is found again', async () => {
+    behaviourTest(session, 'moving k and the probe compiles no program: the stages\' program is found again', async () => {
         await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, softShadow: true });
         const frames = () => page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(done, 100)))));
         await frames();
@@ -189,7 +189,7 @@ forEachBackend('the renderer', PAGE, (session) => {
         assert.equal(await compiles(), 0);
     });
 
-    test('the evaluation count waits for the picture: none while k moves, one at rest, and the bar shows it', async () => {
+    behaviourTest(session, 'the evaluation count waits for the picture: none while k moves, one at rest, and the bar shows it', async () => {
         await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, normals: true, lambert: true, hardShadow: true, softShadow: true });
         await page.evaluate(() => new Promise((done) => setTimeout(done, 400))); // the state's own count and rest pass
         await page.evaluate(() => {
@@ -227,7 +227,7 @@ forEachBackend('the renderer', PAGE, (session) => {
         assert.equal(key.split(' per pixel')[0], lastTotal.toFixed(1), 'the bar shows the count made at rest');
     });
 
-    test('the probe follows a click, a finger and the arrow keys, and says what it found', async () => {
+    behaviourTest(session, 'the probe follows a click, a finger and the arrow keys, and says what it found', async () => {
         await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, softShadow: true, probeX: 0, probeY: 0 });
         const stage = page.locator('#renderer .stage');
         const box = (await stage.boundingBox())!;
@@ -253,7 +253,7 @@ forEachBackend('the renderer', PAGE, (session) => {
         assert.equal(await page.locator('#renderer .probe-readout').getAttribute('aria-live'), 'polite');
     });
 
-    test('its saved picture carries the probe ring where the screen shows it', async () => {
+    behaviourTest(session, 'its saved picture carries the probe ring where the screen shows it', async () => {
         await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, probeX: 0.3, probeY: -0.4 });
         await nextFrame(page); // the frame that shows the change moves the ring
         const ring = await page.evaluate(() => {
@@ -281,7 +281,7 @@ forEachBackend('the renderer', PAGE, (session) => {
         assert.deepEqual(greenAt, [true, false], 'the ring on its edge, the picture in its middle');
     });
 
-    test('every stage switch is a labelled checkbox the keyboard can flip, and a stage brings what it needs', async () => {
+    behaviourTest(session, 'every stage switch is a labelled checkbox the keyboard can flip, and a stage brings what it needs', async () => {
         await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS });
         const soft = page.getByRole('checkbox', { name: 'soft shadow' });
         await soft.focus();
@@ -296,40 +296,38 @@ forEachBackend('the renderer', PAGE, (session) => {
         assert.match(await page.locator('#renderer .cost-bar-key').textContent() ?? '', /per pixel/);
     });
 
-    if (backend === 'llvmpipe') {
-        test('a permalink restores the stages, k, the penumbra and the probed pixel; garbage gives defaults', async () => {
-            const { page: linked, problems } = await openPage(session.browser, `${session.site.url}${PAGE}#renderer?normals=1&lambert=1&hardShadow=1&softShadow=1&k=32&penumbra=improved&probeX=0.1&probeY=-0.25`);
-            // Only the renderer reads this link and is looked at.
-            await waitForWidget(linked, widgetsOn(PAGE).indexOf('renderer'));
-            const { state } = await view(linked);
-            assert.deepEqual([STAGES.filter((s) => state[s]), state.k, state.penumbra, state.probeX, state.probeY], [['normals', 'lambert', 'hardShadow', 'softShadow'], 32, 'improved', 0.1, -0.25]);
-            await linked.goto(`${session.site.url}${PAGE}#renderer?k=NaN&probeX=1e300&penumbra=<b>&shadowSteps=-4`);
-            await linked.reload();
-            await waitForWidget(linked, widgetsOn(PAGE).indexOf('renderer'));
-            const garbage = (await view(linked)).state;
-            assert.deepEqual([garbage.k, garbage.probeX, garbage.penumbra, garbage.shadowSteps], [10, 2.5, 'classic', 4]);
-            assert.deepEqual(problems.console, []);
-            await linked.close();
-        });
+    behaviourTest(session, 'a permalink restores the stages, k, the penumbra and the probed pixel; garbage gives defaults', async () => {
+        const { page: linked, problems } = await openPage(session.browser, `${session.site.url}${PAGE}#renderer?normals=1&lambert=1&hardShadow=1&softShadow=1&k=32&penumbra=improved&probeX=0.1&probeY=-0.25`);
+        // Only the renderer reads this link and is looked at.
+        await waitForWidget(linked, widgetsOn(PAGE).indexOf('renderer'));
+        const { state } = await view(linked);
+        assert.deepEqual([STAGES.filter((s) => state[s]), state.k, state.penumbra, state.probeX, state.probeY], [['normals', 'lambert', 'hardShadow', 'softShadow'], 32, 'improved', 0.1, -0.25]);
+        await linked.goto(`${session.site.url}${PAGE}#renderer?k=NaN&probeX=1e300&penumbra=<b>&shadowSteps=-4`);
+        await linked.reload();
+        await waitForWidget(linked, widgetsOn(PAGE).indexOf('renderer'));
+        const garbage = (await view(linked)).state;
+        assert.deepEqual([garbage.k, garbage.probeX, garbage.penumbra, garbage.shadowSteps], [10, 2.5, 'classic', 4]);
+        assert.deepEqual(problems.console, []);
+        await linked.close();
+    });
 
-        test('a picked pixel a hair from the centre is written as zero in the permalink', async () => {
-            await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, probeX: 0.3, probeY: -0.4 });
-            const stage = page.locator('#renderer .stage');
-            const box = (await stage.boundingBox())!;
-            await stage.click({ position: { x: box.width / 2 + 1e-3, y: box.height / 2 } });
-            await page.locator('#renderer .action-button', { hasText: 'Copy link' }).click();
-            assert.match(new URL(page.url()).hash, /probeX=0(&|$)|^(?!.*probeX)/);
-            assert.doesNotMatch(page.url(), /e-\d/);
-        });
+    behaviourTest(session, 'a picked pixel a hair from the centre is written as zero in the permalink', async () => {
+        await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, probeX: 0.3, probeY: -0.4 });
+        const stage = page.locator('#renderer .stage');
+        const box = (await stage.boundingBox())!;
+        await stage.click({ position: { x: box.width / 2 + 1e-3, y: box.height / 2 } });
+        await page.locator('#renderer .action-button', { hasText: 'Copy link' }).click();
+        assert.match(new URL(page.url()).hash, /probeX=0(&|$)|^(?!.*probeX)/);
+        assert.doesNotMatch(page.url(), /e-\d/);
+    });
 
-        test('a lost context comes back with the same pixels; nothing draws while idle', async () => {
-            await setWidgetState(page, 'renderer', { ...ALL, ...DEFAULT_KNOBS, k: 24 });
-            const before = await renderWidget(page, 'renderer', 96, 48);
-            await loseAndRestore(page, '#renderer');
-            assert.deepEqual((await renderWidget(page, 'renderer', 96, 48)).data, before.data);
-            await page.evaluate(countDrawCalls);
-            await page.waitForTimeout(500);
-            assert.equal(await drawCallsDuring(page, 1000), 0);
-        });
-    }
+    behaviourTest(session, 'a lost context comes back with the same pixels; nothing draws while idle', async () => {
+        await setWidgetState(page, 'renderer', { ...ALL, ...DEFAULT_KNOBS, k: 24 });
+        const before = await renderWidget(page, 'renderer', 96, 48);
+        await loseAndRestore(page, '#renderer');
+        assert.deepEqual((await renderWidget(page, 'renderer', 96, 48)).data, before.data);
+        await page.evaluate(countDrawCalls);
+        await page.waitForTimeout(500);
+        assert.equal(await drawCallsDuring(page, 1000), 0);
+    });
 });

@@ -3,7 +3,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { waitForWidgets } from '../helpers/browser.ts';
-import { forEachBackend, goldenTests } from '../helpers/suite.ts';
+import { behaviourTest, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { setWidgetState } from '../helpers/widgets.ts';
 import { compareChannel, widgetState } from '../helpers/plane.ts';
 import { blendField, creaseField, smoothPanelPoint } from '../../lib/scenes/smooth-union.ts';
@@ -26,7 +26,7 @@ forEachBackend('smooth union', 'levels/2-algebra.html', (session) => {
 
     goldenTests(session, WIDGET, [['default', { k: 0.3 }], ['crease', { k: 0.01 }], ['wide', { k: 0.8 }]]);
 
-    test('the k slider sets the blend by keyboard and pointer, and the readout gives the k/4 it lowers', async () => {
+    behaviourTest(session, 'the k slider sets the blend by keyboard and pointer, and the readout gives the k/4 it lowers', async () => {
         await session.page.reload();
         await waitForWidgets(session.page);
         const slider = session.page.locator(`[data-widget="${WIDGET}"] input[type="range"]`);

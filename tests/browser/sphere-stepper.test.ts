@@ -7,7 +7,7 @@ import { readFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { PNG } from 'pngjs';
 import { nextFrame, openPage, waitForWidgets } from '../helpers/browser.ts';
-import { assertGolden, forEachBackend } from '../helpers/suite.ts';
+import { assertGolden, behaviourTest, forEachBackend } from '../helpers/suite.ts';
 import { pagePicture } from '../helpers/transfer.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
 import { MARCH_STATUS_BY_CODE, type MarchOptions, type MarchResult, raymarch } from '../../lib/march.ts';
@@ -96,7 +96,7 @@ forEachBackend('sphere-trace stepper', 'levels/3-march.html', (session) => {
         });
     }
 
-    test('Save PNG writes every layer: the field, the ray, its start, the safety circles and the step dots', async () => {
+    behaviourTest(session, 'Save PNG writes every layer: the field, the ray, its start, the safety circles and the step dots', async () => {
         await session.page.reload();
         await waitForWidgets(session.page);
         const figure = session.page.locator('[data-widget="sphere-stepper"]');
@@ -133,7 +133,7 @@ forEachBackend('sphere-trace stepper', 'levels/3-march.html', (session) => {
         }
     });
 
-    test('dragging the start and aiming with the pointer: head-on costs few steps, grazing many', async () => {
+    behaviourTest(session, 'dragging the start and aiming with the pointer: head-on costs few steps, grazing many', async () => {
         await session.page.reload();
         await waitForWidgets(session.page);
         const overlay = session.page.locator('[data-widget="sphere-stepper"] .stepper-overlay');
@@ -177,7 +177,7 @@ forEachBackend('sphere-trace stepper', 'levels/3-march.html', (session) => {
         assert.equal(view.shown, `steps = ${view.result.steps}`);
     });
 
-    test('on a phone the ray’s start stays inside the picture: dragged or moved past its edge, a finger can grab it again', async () => {
+    behaviourTest(session, 'on a phone the ray’s start stays inside the picture: dragged or moved past its edge, a finger can grab it again', async () => {
         const { page, problems } = await openPage(session.browser, `${session.site.url}levels/3-march.html`, { width: 390, height: 844 });
         await waitForWidgets(page);
         const overlay = page.locator('[data-widget="sphere-stepper"] .stepper-overlay');
@@ -213,7 +213,7 @@ forEachBackend('sphere-trace stepper', 'levels/3-march.html', (session) => {
         await page.close();
     });
 
-    test('keyboard aiming: arrow keys move the start, Q and E turn it, and the count follows the geometry', async () => {
+    behaviourTest(session, 'keyboard aiming: arrow keys move the start, Q and E turn it, and the count follows the geometry', async () => {
         await session.page.reload();
         await waitForWidgets(session.page);
         const overlay = session.page.locator('[data-widget="sphere-stepper"] .stepper-overlay');
@@ -240,7 +240,7 @@ forEachBackend('sphere-trace stepper', 'levels/3-march.html', (session) => {
         assert.ok(Math.abs((await readStepper(session.page)).angle - (STEPPER.defaultRay.angle - 30 * DEGREE)) < 1e-9);
     });
 
-    test('step, play and reset walk the march, and the status says where it stands', async () => {
+    behaviourTest(session, 'step, play and reset walk the march, and the status says where it stands', async () => {
         await session.page.reload();
         await waitForWidgets(session.page);
         const figure = session.page.locator('[data-widget="sphere-stepper"]');
@@ -279,7 +279,7 @@ forEachBackend('sphere-trace stepper', 'levels/3-march.html', (session) => {
         assert.match((await readStepper(session.page)).status, /^out of steps: all MAX_STEPS = 5 used/);
     });
 
-    test('the convergence box plots the stepper’s ray marched three ways, with the counts the twins give', async () => {
+    behaviourTest(session, 'the convergence box plots the stepper’s ray marched three ways, with the counts the twins give', async () => {
         await session.page.reload();
         await waitForWidgets(session.page);
         await session.page.locator('#convergence summary').click();
@@ -304,7 +304,7 @@ forEachBackend('sphere-trace stepper', 'levels/3-march.html', (session) => {
         }
     });
 
-    test('its code panel shows the library’s 2D raymarch loop with the knobs as set', async () => {
+    behaviourTest(session, 'its code panel shows the library’s 2D raymarch loop with the knobs as set', async () => {
         await session.page.locator('[data-widget="sphere-stepper"]').scrollIntoViewIfNeeded();
         await setWidgetState(session.page, 'sphere-stepper', { maxSteps: 40, epsilon: 0.002, far: 6 });
         // The panel follows the next frame drawn on screen; wait for it rather than for a fixed count of frames.

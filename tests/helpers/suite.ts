@@ -1,6 +1,6 @@
 // The frames browser tests share: a describe around a browser and the served site, one per software
 // back end around a page opened with every widget ready, and golden-image cases run inside it.
-import { after, before, describe, test } from 'node:test';
+import { type TestContext, after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { BACKENDS, type Backend, type BrowserSite, type WidgetPage, closeSite, openSite, openWidgetPage } from './browser.ts';
 import { type Rgba, TOLERANCE, checkGolden } from './images.ts';
@@ -21,6 +21,15 @@ export function forEachBackend(subject: string, path: string, body: (session: Ba
             body(session);
         });
     }
+}
+
+/**
+ * A test of the figure's behaviour, which no rasterizer changes: events, focus, the DOM, state,
+ * permalinks, program caching, what the CPU computes for a readout or an overlay. It runs on
+ * llvmpipe alone; whatever judges the GPU's pixels or counts is a plain `test`, run on both.
+ */
+export function behaviourTest(session: BackendSession, name: string, body: (t: TestContext) => Promise<void> | void): void {
+    if (session.backend === 'llvmpipe') test(name, body);
 }
 
 /** Checks an image against golden `name` at the back end's tolerance; only llvmpipe may rewrite it. */
