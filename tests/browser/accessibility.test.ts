@@ -83,15 +83,29 @@ function cutFormulas(page: Page): Promise<string[]> {
 describeWithSite('accessibility on llvmpipe', 'llvmpipe', (session) => {
     for (const path of PAGES) {
         describe(path, () => {
-            // One page per path, its tests in turn: the dark theme is CSS alone (prefers-color-scheme),
-            // so emulating it restyles the page as loading it dark would; each width loads it afresh.
+            // One page per path, its tests in turn: loaded afresh at each width, as a reader's device
+            // loads it, the widest last; the names and contrast are then read at that width. The dark
+            // theme is CSS alone (prefers-color-scheme), so emulating it restyles the page as loading
+            // it dark would.
             let page: Page;
             before(async () => {
                 page = await session.browser.newPage({ colorScheme: 'light' });
-                await page.goto(session.site.url + path);
-                await waitForWidgets(page);
             });
             after(() => page.close());
+
+            test(`${path}: nothing cut off at the side from a 320 px phone to a 1600 px desktop, and no formula from 360 px`, async () => {
+                for (const width of [320, 360, 768, 1600]) {
+                    await page.setViewportSize({ width, height: 800 });
+                    await reopen(page, session.site.url + path);
+                    await waitForWidgets(page);
+                    const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+                    assert.ok(overflow <= 0, `${width} px: ${overflow} px too wide`);
+                    await openAsides(page);
+                    assert.deepEqual(await pastTheEdge(page), [], `${width} px`);
+                    // Narrower than 360 px, the widest display formula scrolls in its own box.
+                    if (width >= 360) assert.deepEqual(await cutFormulas(page), [], `${width} px`);
+                }
+            });
 
             test(`${path}: every control has an accessible name`, async () => {
                 const unnamed = await page.locator('input, button, select, summary, [tabindex]').evaluateAll((nodes) =>
@@ -112,21 +126,6 @@ describeWithSite('accessibility on llvmpipe', 'llvmpipe', (session) => {
                     assert.equal(Number(/rgb\((\d+)/.exec(pageLuminance)![1]) < 100, colorScheme === 'dark', `background ${pageLuminance}`);
                 });
             }
-
-            test(`${path}: nothing cut off at the side from a 320 px phone to a 1600 px desktop, and no formula from 360 px`, async () => {
-                await page.emulateMedia({ colorScheme: 'light' });
-                for (const width of [320, 360, 768, 1600]) {
-                    await page.setViewportSize({ width, height: 800 });
-                    await reopen(page, session.site.url + path);
-                    await waitForWidgets(page);
-                    const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
-                    assert.ok(overflow <= 0, `${width} px: ${overflow} px too wide`);
-                    await openAsides(page);
-                    assert.deepEqual(await pastTheEdge(page), [], `${width} px`);
-                    // Narrower than 360 px, the widest display formula scrolls in its own box.
-                    if (width >= 360) assert.deepEqual(await cutFormulas(page), [], `${width} px`);
-                }
-            });
         });
     }
 

@@ -1,6 +1,6 @@
 // Every page checked by a standard engine, axe-core, against WCAG 2.0 and 2.1 levels A and AA, in the
 // light and the dark theme, with every widget ready and every code panel and go-deeper box open.
-import { before, test } from 'node:test';
+import { before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
 import { readFileSync } from 'node:fs';
@@ -24,23 +24,30 @@ async function axeViolations(page: Page): Promise<string[]> {
     return results.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
 }
 
-for (const colorScheme of ['light', 'dark'] as const) {
-    describeWithSite(`axe-core, WCAG 2.1 A and AA, ${colorScheme} theme`, 'llvmpipe', (session) => {
-        let page: Page;
-        before(async () => {
-            // Only this test's context bypasses the CSP, to inject axe; tests/unit/site checks the CSP itself.
-            const context = await session.browser.newContext({ colorScheme, bypassCSP: true, viewport: { width: 1100, height: 900 } });
-            page = await context.newPage();
-        });
+describeWithSite('axe-core, WCAG 2.1 A and AA', 'llvmpipe', (session) => {
+    let page: Page;
+    before(async () => {
+        // Only this test's context bypasses the CSP, to inject axe; tests/unit/site checks the CSP itself.
+        const context = await session.browser.newContext({ colorScheme: 'light', bypassCSP: true, viewport: { width: 1100, height: 900 } });
+        page = await context.newPage();
+    });
 
-        for (const path of PAGES) {
-            test(`${path}: no violations`, async () => {
+    for (const path of PAGES) {
+        describe(path, () => {
+            before(async () => {
                 await page.goto(session.site.url + path);
                 await waitForWidgets(page);
                 await page.locator('details').evaluateAll((all) => all.forEach((d) => ((d as HTMLDetailsElement).open = true)));
                 await page.waitForFunction(() => [...document.querySelectorAll('details.code-panel')].every((d) => d.querySelector('.code-file')));
-                assert.deepEqual(await axeViolations(page), []);
             });
-        }
-    });
-}
+
+            // The dark theme is CSS alone (prefers-color-scheme): emulating it restyles the page as loading it dark would.
+            for (const colorScheme of ['light', 'dark'] as const) {
+                test(`${path}: no violations in the ${colorScheme} theme`, async () => {
+                    await page.emulateMedia({ colorScheme });
+                    assert.deepEqual(await axeViolations(page), []);
+                });
+            }
+        });
+    }
+});
