@@ -4,7 +4,7 @@
 import { FullscreenWidget } from './base/fullscreen-widget.ts';
 import { glslFloat } from '../lib/glsl/compose.ts';
 import { MANDELBULB_LIPSCHITZ } from '../lib/fractals.ts';
-import { FRACTALS, FRACTALS_SCHEMA, type FractalView, type Orbit, fractalColor, lipschitzOf, orbitEye } from '../lib/scenes/fractals.ts';
+import { FRACTALS, FRACTALS_SCHEMA, type FractalView, type Orbit, distanceOutside, eyeInSolid, fractalColor, lipschitzOf, orbitEye } from '../lib/scenes/fractals.ts';
 import { screenUv } from '../lib/scenes/first-light.ts';
 import { marchDefines } from '../lib/march-knobs.ts';
 import type { StateOf } from '../lib/state.ts';
@@ -12,10 +12,10 @@ import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/fractals.frag';
 import { CostLegend } from './parts/cost-legend.ts';
 import { channelMeans, shareOf } from './parts/gpu-count.ts';
-import { type Slider, addReadout } from './parts/knobs.ts';
+import { type Slider, addButton, addReadout } from './parts/knobs.ts';
 import { addOrbitDrag, yawPitchOrbit } from './parts/orbit-drag.ts';
 import { FrameGovernor } from './parts/frame-governor.ts';
-import { showText } from './parts/figure.ts';
+import { element, showText } from './parts/figure.ts';
 
 /** The GPU count is made on a small target: the mean barely depends on the resolution. */
 const COUNT_SIZE = [96, 48] as const;
@@ -30,6 +30,10 @@ export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
     private readonly legend: CostLegend;
     private readonly label: HTMLOutputElement;
     private readonly cost: HTMLOutputElement;
+    /** Over the picture while the camera stands in the solid: why it is one colour, and the way out. */
+    private readonly insideNote = element('div', 'stage-message stage-note stage-note-strip');
+    private readonly insideText = element('p');
+    private readonly stepOut: HTMLButtonElement;
     private gl: WebGL2RenderingContext | null = null;
 
     constructor(figure: HTMLElement) {
@@ -45,6 +49,11 @@ export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
         this.cost.setAttribute('aria-live', 'polite');
         this.parts.canvas.setAttribute('aria-label', `${this.parts.canvas.getAttribute('aria-label')}: drag to turn the camera, or use the arrow keys; + and − move it nearer and farther`);
         addOrbitDrag(this.parts.canvas, yawPitchOrbit(() => this.orbit, (orbit) => this.set(orbit)));
+        this.insideNote.hidden = true;
+        this.insideNote.setAttribute('role', 'status');
+        this.insideNote.append(this.insideText);
+        this.stepOut = addButton(this.insideNote, '', () => this.set({ distance: distanceOutside(this.view, this.orbit) }));
+        this.parts.stage.append(this.insideNote);
     }
 
     get orbit(): Orbit {
@@ -91,6 +100,16 @@ export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
         showText(this.label, this.state.fractal === 'menger'
             ? 'f = the cube’s distance after the folds, ÷ 3 per fold · a bound, L = 1: each step is f'
             : `f = 0.5·log(r)·r/dr · not a bound (|∇f| up to ${MANDELBULB_LIPSCHITZ} just outside): each step is f / ${this.state.lipschitz.toFixed(2)}`);
+        this.showInside();
+    }
+
+    private showInside(): void {
+        const inside = eyeInSolid(this.view, this.orbit);
+        this.insideNote.hidden = !inside;
+        if (!inside) return;
+        const name = this.state.fractal === 'menger' ? 'sponge' : 'bulb';
+        showText(this.insideText, `The camera is inside the ${name}: every ray starts in the solid and stops at its first step (t = 0), so every pixel is the same colour.`);
+        showText(this.stepOut, `Step back out to ${distanceOutside(this.view, this.orbit).toFixed(2)}`);
     }
 
     protected override defines() {

@@ -52,6 +52,19 @@ export function orbitEye(orbit: Orbit): Vec3 {
     return scale<Vec3>([c * Math.sin(orbit.yaw), Math.sin(orbit.pitch), c * Math.cos(orbit.yaw)], orbit.distance);
 }
 
+/** Whether the camera stands in the solid: every ray's first evaluation is then a hit at t = 0, and the picture one colour. */
+export function eyeInSolid(view: FractalView, orbit: Orbit): boolean {
+    return fractalField(view)(orbitEye(orbit)) < FRACTALS.march.epsilon;
+}
+
+/** The nearest camera distance on the knob's steps, out along the same direction, from which the camera sees the solid from outside. */
+export function distanceOutside(view: FractalView, orbit: Orbit): number {
+    const { step, max } = FRACTALS_SCHEMA.distance;
+    let steps = Math.round(orbit.distance / step);
+    while (steps * step < max && eyeInSolid(view, { ...orbit, distance: steps * step })) steps++;
+    return Math.min(Number((steps * step).toFixed(2)), max);
+}
+
 /** The primary ray of the pixel at screen coordinates uv (the shorter side spans [−1, 1]), looking at the origin. */
 export function fractalRay(orbit: Orbit, uv: Vec2): Vec3 {
     return pinholeRay(scale(orbitEye(orbit), -1), uv, FRACTALS.focal);

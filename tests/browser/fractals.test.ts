@@ -5,12 +5,13 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
+import { nextFrame } from '../helpers/browser.ts';
 import { behaviourTest, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { onBorder } from '../helpers/twin-compare.ts';
 import { twinImage, widgetSource, widgetState } from '../helpers/plane.ts';
 import { type RawPixels, renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { MARCH_STATUS_BY_CODE, type MarchResult, raymarch } from '../../lib/march.ts';
-import { type FractalView, type Orbit, FRACTALS, fractalColor, fractalField, lipschitzOf, orbitEye } from '../../lib/scenes/fractals.ts';
+import { type FractalView, type Orbit, FRACTALS, distanceOutside, eyeInSolid, fractalColor, fractalField, lipschitzOf, orbitEye } from '../../lib/scenes/fractals.ts';
 import { pixelRays, referenceMarches, scoreAgainstReference } from '../../lib/scenes/fractal-reference.ts';
 import { screenUv } from '../../lib/scenes/first-light.ts';
 import { GOVERNOR } from '../../lib/frame-governor.ts';
@@ -218,6 +219,32 @@ forEachBackend('fractals', PAGE, (session) => {
         state = await widgetState(session.page, 'fractals');
         assert.ok(Math.abs((state.yaw as number) - (DEFAULTS.yaw - 0.15)) < 1e-6, JSON.stringify(state));
         assert.ok(Math.abs((state.distance as number) - DEFAULTS.distance * 0.9) < 1e-9, JSON.stringify(state));
+    });
+
+    behaviourTest(session, 'a camera inside the solid sees one colour and is told why, with a button that steps it back out', async () => {
+        const figure = session.page.locator('[data-widget="fractals"]');
+        const note = figure.locator('.stage-note-strip');
+        await figure.scrollIntoViewIfNeeded();
+        await setWidgetState(session.page, 'fractals', { ...DEFAULTS, distance: 0.3 });
+        await nextFrame(session.page);
+        assert.equal(await note.isVisible(), true);
+        assert.match(await note.textContent() ?? '', /inside the bulb: every ray starts in the solid and stops at its first step/);
+        const inside = await renderWidget(session.page, 'fractals', WIDTH, HEIGHT);
+        assert.ok(new Set(inside.data.filter((_, i) => i % 4 === 1)).size <= 2, 'inside, the picture is one colour');
+        const { view, orbit } = viewOf({ ...DEFAULTS, distance: 0.3 });
+        const outside = distanceOutside(view, orbit);
+        // The nearest distance out along the same direction, on the knob's 0.05 steps.
+        assert.ok(eyeInSolid(view, { ...orbit, distance: outside - 0.05 }) && !eyeInSolid(view, { ...orbit, distance: outside }), `${outside}`);
+        await note.getByRole('button', { name: `Step back out to ${outside.toFixed(2)}` }).click();
+        assert.equal((await widgetState(session.page, 'fractals')).distance, outside);
+        await nextFrame(session.page);
+        assert.equal(await note.isVisible(), false);
+        const seen = await renderWidget(session.page, 'fractals', WIDTH, HEIGHT);
+        assert.ok(new Set(seen.data.filter((_, i) => i % 4 === 1)).size > 40, 'outside, the bulb shows');
+        // In the sponge's empty central tunnel the camera is outside the solid: walls, and no note.
+        await setWidgetState(session.page, 'fractals', { ...DEFAULTS, fractal: 'menger', spongeIterations: 6, yaw: 0, pitch: 0, distance: 0.6 });
+        await nextFrame(session.page);
+        assert.equal(await note.isVisible(), false);
     });
 
     behaviourTest(session, 'its code panel shows the library’s fractal and the step factor as compiled', async () => {
