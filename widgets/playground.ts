@@ -159,7 +159,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
     private checkLater(): void {
         if (!this.checkDue) return;
         this.checkDue = false;
-        setTimeout(() => this.gl && !this.gl.isContextLost() && this.view.showCheck(runFieldCheck(this, this.running.source).verdict), 0);
+        setTimeout(() => this.gl && !this.gl.isContextLost() && this.view.showCheck(runFieldCheck(this, this.running.source)), 0);
     }
 
     protected override setStatus(status: WidgetState): void {

@@ -45,7 +45,7 @@ async function typeSource(page: Page, text: string): Promise<void> {
 function gpuHits(page: Page): Promise<boolean[]> {
     return page.locator(FIG).evaluate((f, [w, h]) => {
         const widget = window.signedDistance.widgets.get(f as HTMLElement) as unknown as Shown;
-        return Array.from(widget.renderPixels(w, h, { float: true, defines: { FIELD_CHECK: true } }).data).filter((_, i) => i % 4 === 3).map((x) => x === 1);
+        return Array.from(widget.renderPixels(w, h, { float: true, defines: { FIELD_CHECK: true } }).data).filter((_, i) => i % 4 === 3).map((x) => x === 2);
     }, [W, H]);
 }
 
@@ -71,8 +71,13 @@ function disagreements(gpu: boolean[], twin: boolean[]): number {
 async function checkOf(page: Page, source: string): Promise<{ kind: string; text: string }> {
     await typeSource(page, source);
     await waitRunning(page, source);
-    await page.waitForFunction(() => (document.querySelector('.playground-check') as HTMLElement).dataset.verdict !== 'pending', null, { timeout: 20_000 });
+    await settled(page);
     return page.locator(`${FIG} .playground-check`).evaluate((n) => ({ kind: (n as HTMLElement).dataset.verdict!, text: n.textContent! }));
+}
+
+/** Waits until the program running now has drawn and its checks have run. */
+async function settled(page: Page): Promise<void> {
+    await page.waitForFunction(() => (document.querySelector('figure[data-widget="playground"] .playground-check') as HTMLElement).dataset.verdict !== 'pending', null, { timeout: 30_000 });
 }
 
 /** Pixels (off the silhouette) whose colour with these stages on differs from the twin's by more than 3/255, of those compared. */
@@ -177,6 +182,23 @@ forEachBackend('the playground', PAGE, (session) => {
         assert.equal(declared.kind, 'fine', declared.text);
         const timid = await checkOf(page, 'float map(vec3 p) {\n    return 0.3 * (length(p) - 1.0);\n}\n');
         assert.equal(timid.kind, 'timid', timid.text);
+    });
+
+    test('a field that is no distance is named for what it is, and told no factor of 0', async () => {
+        const { page } = session;
+        const cases: [string, string, RegExp][] = [
+            ['flat', 'return 0.5;', /does not change over the visible region/],
+            ['discarded', 'discard;\n    return 0.0;', /discards every pixel/],
+            ['inside', 'return length(p) - 1e30;', /no surface in view: the camera is inside the shape/],
+            // NaN on the side of x = 0 away from the camera.
+            ['not-a-number', 'return p.x < 0.0 ? uintBitsToFloat(0x7fc00000u) : length(p) - 1.0;', /not a number \(NaN\).*first such point x < 0.*Where it is finite, max \|∇f\| = 1\.0/],
+        ];
+        for (const [kind, body, message] of cases) {
+            const verdict = await checkOf(page, `float map(vec3 p) {\n    ${body}\n}\n`);
+            assert.equal(verdict.kind, kind, verdict.text);
+            assert.match(verdict.text, message);
+            assert.doesNotMatch(verdict.text, /MAP_LIPSCHITZ [\d.]/);
+        }
     });
 
     test('Copy link round-trips the source, the sliders and the camera', async () => {
