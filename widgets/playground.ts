@@ -1,8 +1,9 @@
 // widgets/playground.ts — Level 5, "The keys": the reader writes float map(vec3 p) with the library
 // at hand, and the playground links it with the same linker as every figure, compiles it once typing
 // stops, draws it with Level 4's renderer (its stage switches and cost view) and an orbit camera,
-// checks its slope on the GPU, and shares, keeps and exports it. The reader's code is untrusted
-// (widgets/parts/playground-guard.ts).
+// checks its slope on the GPU, and shares, keeps and exports it. The reader's code is untrusted:
+// every loop of it ends within a budget per pixel (lib/playground/loops.ts), and a program that
+// stopped the GPU does not run again unasked (widgets/parts/playground-guard.ts).
 import { FullscreenWidget } from './base/fullscreen-widget.ts';
 import type { Program } from '../lib/gl/program.ts';
 import { composeShader } from '../lib/glsl/compose.ts';
@@ -23,12 +24,14 @@ import { ReaderSliders } from './parts/playground-sliders.ts';
 import { type PlaygroundView, mountPlaygroundView } from './parts/playground-view.ts';
 import { playgroundExports } from './parts/playground-exports.ts';
 import { runFieldCheck } from './parts/playground-check.ts';
+import { cutLoopLines } from './parts/playground-loops.ts';
 import { LinkMaker, readPlaygroundLink } from './parts/playground-link.ts';
 import { playgroundStore } from './parts/playground-store.ts';
 import { FrameGovernor } from './parts/frame-governor.ts';
 
 const FIRST_LOOK_SCALE = 0.12; // a linked program's first frame: small, so a slow one costs little
 const STILL_PIXELS = 5_000; // without WebGL2 the twin paints about this many pixels, scaled up
+const SLIDERS_AT_REST_MS = 400; // the budget's report follows a slider once it has rested this long
 
 export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEMA> {
     readonly guard = new ProgramGuard();
@@ -43,6 +46,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
     private startKnobs: Record<string, number> = {};
     private gl: WebGL2RenderingContext | null = null;
     private checkDue = true;
+    private loopsDue: ReturnType<typeof setTimeout> | undefined;
     protected override readonly governor = new FrameGovernor(() => this.invalidate());
     private readonly links = new LinkMaker(this);
     /** The z of the grid slice the STL export samples now. */
@@ -63,7 +67,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
             stages: (stages) => this.set(stages),
             exports: playgroundExports(this, new URL('../stl-worker.js', import.meta.url)),
         });
-        this.sliders = new ReaderSliders(this.view.slidersBox, () => (this.governor.moved(), this.stateChanged(), this.invalidate()));
+        this.sliders = new ReaderSliders(this.view.slidersBox, () => (this.governor.moved(), this.stateChanged(), this.invalidate(), this.reportLoopsAtRest()));
         this.sliders.show(parseSliders(this.running.source).sliders);
         this.bindSlider('distance', this.view.cameraBox);
         this.bindToggle('stepCost', this.view.cameraBox);
@@ -93,12 +97,11 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         this.view.editor.setIssues([...(issues ?? []), ...notes]);
         if (issues !== null || source === this.running.source || this.guard.blocked === source) return;
         this.previous = this.running;
-        this.running = { source, linked: link.linked };
+        this.running = { source, linked: link.linked, loops: link.loops };
         this.sliders.show(parseSliders(source).sliders, knobs);
         this.startKnobs = {};
         this.guard.start(source);
-        this.checkDue = true;
-        this.view.showCheck(null);
+        this.checkAgain();
         this.view.clearNote();
         this.invalidate();
     }
@@ -155,11 +158,34 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         this.governor.moved();
     }
 
-    /** The field check, once per program: max |∇f| over the visible region, read back from the GPU. */
+    /** The field check and the budget's report, once per program after its first frame, read back from the GPU. */
     private checkLater(): void {
         if (!this.checkDue) return;
         this.checkDue = false;
-        setTimeout(() => this.gl && !this.gl.isContextLost() && this.view.showCheck(runFieldCheck(this, this.running.source)), 0);
+        setTimeout(() => {
+            if (!this.gl || this.gl.isContextLost()) return;
+            this.reportLoops();
+            this.view.showCheck(runFieldCheck(this, this.running.source));
+        }, 0);
+    }
+
+    /** The checks are due for the program drawn from now on; until they run, they say nothing. */
+    private checkAgain(): void {
+        this.checkDue = true;
+        this.view.showCheck(null);
+        this.view.showCutLoops([]);
+    }
+
+    /** Names the loops the budget cut short in the picture as drawn now. */
+    private reportLoops(): void {
+        this.view.showCutLoops(this.running.loops.length > 0 ? cutLoopLines(this) : []);
+    }
+
+    /** A slider may make a loop run longer: the report follows it once it rests. */
+    private reportLoopsAtRest(): void {
+        if (this.running.loops.length === 0) return;
+        clearTimeout(this.loopsDue);
+        this.loopsDue = setTimeout(() => this.gl && !this.gl.isContextLost() && this.reportLoops(), SLIDERS_AT_REST_MS);
     }
 
     protected override setStatus(status: WidgetState): void {
@@ -193,6 +219,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
     private returnToPrevious(what: string): void {
         this.running = this.previous.source === this.guard.blocked ? linked(PRESETS[0].source)! : this.previous;
         this.firstLook = false;
+        this.checkAgain();
         this.sliders.show(parseSliders(this.running.source).sliders);
         this.view.blocked(`${what} The picture is back to the last code that drew in time; yours stays in the editor.`);
         this.invalidate();

@@ -34,6 +34,7 @@ import softShadowImprovedSource from '../../shaders/light/softShadowImproved.gls
 import pinholeRaySource from '../../shaders/camera/pinholeRay.glsl' with { type: 'text' };
 import playgroundRenderSource from '../../shaders/playground/render.glsl' with { type: 'text' };
 import playgroundFieldCheckSource from '../../shaders/playground/fieldCheck.glsl' with { type: 'text' };
+import playgroundLoopBudgetSource from '../../shaders/playground/loopBudget.glsl' with { type: 'text' };
 import costCountSource from '../../shaders/render/costCount.glsl' with { type: 'text' };
 import heroShadingSource from '../../shaders/render/heroShading.glsl' with { type: 'text' };
 import lambertSource from '../../shaders/render/lambert.glsl' with { type: 'text' };
@@ -78,6 +79,7 @@ export const LIBRARY_SOURCES: Readonly<Record<string, string>> = {
     'camera/pinholeRay.glsl': pinholeRaySource,
     'playground/render.glsl': playgroundRenderSource,
     'playground/fieldCheck.glsl': playgroundFieldCheckSource,
+    'playground/loopBudget.glsl': playgroundLoopBudgetSource,
     'color/viridis.glsl': viridisSource,
     'render/costCount.glsl': costCountSource,
     'render/heroShading.glsl': heroShadingSource,

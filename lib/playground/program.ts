@@ -1,6 +1,8 @@
 // The reader's program: their code (a float map(vec3 p) and whatever it needs) wrapped into an
 // entry the linker links with the library. The reader writes no includes: each library function
-// their code calls is included for them, and nothing else, so only what it calls is compiled.
+// their code calls is included for them, and nothing else, so only what it calls is compiled. Their
+// brackets are matched first, their loops given a budget (loops.ts) and the library's names a
+// prefix (names.ts), so no loop runs for ever and any helper's name is free.
 import type { Defines } from '../glsl/compose.ts';
 import { type LinkedShader, type ReadShader, LinkError, linkShader } from '../glsl/link.ts';
 import { marchDefines } from '../march-knobs.ts';
@@ -8,30 +10,40 @@ import { type Stage, stageProgram } from '../render/stages.ts';
 import { PLAYGROUND } from './schema.ts';
 import { readLibrary } from './library.ts';
 import { PALETTE } from './palette.ts';
+import { matchBrackets } from './brackets.ts';
+import { boundLoops } from './loops.ts';
+import { LIBRARY_PREFIX, declaredNames, libraryName, prefixLibraryNames } from './names.ts';
+import { glslTokens } from './tokens.ts';
+import type { LineIssue } from './sliders.ts';
 
 /** The reader's code and the entry around it, as paths under shaders/. */
 export const READER_FILE = 'playground/reader.glsl';
 export const ENTRY_FILE = 'playground/scene.frag';
 
 /** The entry's own lines around the reader's code: `head` after #version and before the
- * includes, `tail` after the reader's code (it may #include "render.glsl"). */
-export type ProgramFrame = { head: string[]; tail: string[] };
+ * includes, `tail` after the reader's code (it may #include "render.glsl"); with `loopBudget` the
+ * head includes loopBudget.glsl and every loop of the reader's code spends from it. */
+export type ProgramFrame = { head: string[]; tail: string[]; loopBudget: boolean };
 
 /**
  * The playground's picture: the reader's map drawn by Level 4's renderer through
  * shaders/playground/render.glsl, its stages chosen by STAGE_* defines (lib/render/stages.ts).
  * COST_VIEW paints every evaluation of map() instead, FIELD_CHECK writes the field check's numbers
- * (shaders/playground/fieldCheck.glsl) and STL_SAMPLE writes map() at the nodes of one z slice of a grid.
- * While the renderer counts evaluations, the reader's map is renamed and the renderer's map counts each call.
+ * (shaders/playground/fieldCheck.glsl), STL_SAMPLE writes map() at the nodes of one z slice of a grid,
+ * and LOOP_REPORT the line of the first loop of the reader's that the budget cut in each pixel (0 where
+ * none was) before the pixel's colour. While the renderer counts evaluations, the reader's map is
+ * renamed and the renderer's map counts each call.
  */
 export const RENDER_FRAME: ProgramFrame = {
+    loopBudget: true,
     head: [
         'precision highp float;',
         'uniform vec2 u_resolution;',
         'uniform float u_time;',
+        '#include "loopBudget.glsl"',
         '#include "../render/costCount.glsl"',
         '#ifdef COUNT_EVALUATIONS',
-        '#define map readerMap',
+        `#define map ${libraryName('readerMap')}`,
         '#endif',
     ],
     tail: [
@@ -39,7 +51,7 @@ export const RENDER_FRAME: ProgramFrame = {
         '#undef map',
         'float map(vec3 p) {',
         '    COUNT_EVALUATION();',
-        '    return readerMap(p);',
+        `    return ${libraryName('readerMap')}(p);`,
         '}',
         '#endif',
         '#include "render.glsl"',
@@ -57,6 +69,9 @@ export const RENDER_FRAME: ProgramFrame = {
         'void main() {',
         '#if defined(FIELD_CHECK)',
         '    fragColor = playgroundFieldCheck(gl_FragCoord.xy, u_resolution, u_eye, u_target);',
+        '#elif defined(LOOP_REPORT)',
+        '    vec3 color = playgroundPixel(gl_FragCoord.xy, u_resolution, u_eye, u_target);',
+        '    fragColor = vec4(float(loopCutLine), color);',
         '#elif defined(STL_SAMPLE)',
         '    vec2 node = (gl_FragCoord.xy - 0.5) / (u_resolution - 1.0);',
         '    fragColor = vec4(map(vec3(mix(u_gridMin.xy, u_gridMax.xy, node), u_gridZ)), 0.0, 0.0, 1.0);',
@@ -79,12 +94,20 @@ export function calledLibraryFiles(source: string): string[] {
         .map((entry) => entry.file);
 }
 
-export type ProgramLink = { ok: true; linked: LinkedShader } | { ok: false; line: number | null; message: string };
+/** A linked program, with the lines of the reader's loops that spend from the budget; or why it does not link. */
+export type ProgramLink = { ok: true; linked: LinkedShader; loops: number[] } | { ok: false; line: number | null; message: string };
+
+/** The palette's functions keep their names in the program: the reader calls them. */
+const PALETTE_NAMES: ReadonlySet<string> = new Set([...PALETTE.map((entry) => entry.name), 'map']);
 
 export function linkProgram(source: string, frame: ProgramFrame = RENDER_FRAME, read: ReadShader = readLibrary): ProgramLink {
     if (!/\bfloat\s+map\s*\(\s*(in\s+)?vec3\s+\w+\s*\)\s*\{/.test(withoutComments(source))) {
         return { ok: false, line: null, message: 'the renderer marches float map(vec3 p) { … }: define it in your code' };
     }
+    const code = readerCode(source, frame);
+    if (!code.ok) return { ok: false, ...code.issue };
+    const taken = reservedName(source, [...frame.head, ...frame.tail]);
+    if (taken) return { ok: false, ...taken };
     const entry = [
         '#version 300 es',
         ...frame.head,
@@ -92,15 +115,35 @@ export function linkProgram(source: string, frame: ProgramFrame = RENDER_FRAME, 
         `#include "${READER_FILE.split('/').pop()}"`,
         ...frame.tail,
     ].join('\n');
-    const files: Record<string, string> = { [ENTRY_FILE]: entry, [READER_FILE]: source };
+    const files: Record<string, string> = { [ENTRY_FILE]: entry, [READER_FILE]: code.text };
     try {
-        return { ok: true, linked: linkShader(ENTRY_FILE, (path) => (Object.hasOwn(files, path) ? files[path] : read(path))) };
+        const linked = linkShader(ENTRY_FILE, (path) => (Object.hasOwn(files, path) ? files[path] : read(path)));
+        return { ok: true, linked: prefixLibraryNames(linked, { reader: READER_FILE, entry: ENTRY_FILE }, PALETTE_NAMES), loops: code.loops };
     } catch (error) {
         if (!(error instanceof LinkError)) throw error;
         const where = new RegExp(`^shaders/${READER_FILE}:(\\d+): `).exec(error.message);
         const message = error.message.slice(where ? where[0].length : 0);
         return { ok: false, line: where ? Number(where[1]) : null, message: /#version/.test(message) ? 'leave out #version: the playground writes it' : message };
     }
+}
+
+/** The reader's code as the program holds it: its brackets matched and, in a frame with the budget, its loops bounded. */
+function readerCode(source: string, frame: ProgramFrame): { ok: true; text: string; loops: number[] } | { ok: false; issue: LineIssue } {
+    if (frame.loopBudget) {
+        const bounded = boundLoops(source, { spend: libraryName('loopGoesOn'), passes: libraryName('passes') });
+        return bounded.ok ? { ok: true, text: bounded.source, loops: bounded.lines } : bounded;
+    }
+    const matched = matchBrackets(source);
+    return matched.ok ? { ok: true, text: source, loops: [] } : matched;
+}
+
+/** A name the reader's code declares that the entry around it declares too (main, fragColor), or that the library's prefix marks. */
+function reservedName(source: string, frame: string[]): LineIssue | null {
+    const own = new Set(declaredNames(glslTokens(frame.join('\n'))).map((token) => token.text).filter((name) => name !== 'map'));
+    const clash = declaredNames(glslTokens(source)).find(({ text }) => own.has(text) || text.startsWith(LIBRARY_PREFIX));
+    if (!clash) return null;
+    const why = clash.text.startsWith(LIBRARY_PREFIX) ? `names that begin with ${LIBRARY_PREFIX} are the library's` : `${clash.text} is the playground's own`;
+    return { line: clash.line, message: `${why}: give yours another name` };
 }
 
 /** A linked program pruned to the renderer's stages that are on, with the playground's march knobs: what is compiled and drawn. */

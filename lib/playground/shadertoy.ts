@@ -34,6 +34,7 @@ export function shadertoySource(source: string, values: Record<string, number>):
 export function exportShadertoy(source: string, settings: ShadertoySettings, read: ReadShader = readLibrary): { ok: true; code: string } | Exclude<ProgramLink, { ok: true }> {
     const { eye, target } = settings.camera;
     const link = linkProgram(shadertoySource(source, settings.sliders), {
+        loopBudget: false,
         head: [`const vec3 CAMERA_EYE = ${vec3Literal(eye)};`, `const vec3 CAMERA_TARGET = ${vec3Literal(target)};`],
         tail: [
             '#include "render.glsl"',

@@ -141,6 +141,109 @@ forEachBackend('the playground', PAGE, (session) => {
         assert.equal(await page.locator(`${FIG} .stage-error:not([hidden])`).count(), 0);
     });
 
+    test('a loop that never ends is cut by the budget within seconds, the page responsive and the loop named', async () => {
+        const { page } = session;
+        const hanging = [
+            ['for', 'for (int i = 0; i < 1; i += 0) { d += 1e-9; if (d > 1e30) break; }'],
+            ['while', 'while (true) d += 1e-9;'],
+            ['do-while', 'do { d += 1e-9; } while (d < 1e30);'],
+        ];
+        for (const [kind, loop] of hanging) {
+            const source = `float map(vec3 p) {\n    float d = 0.0;\n    ${loop}\n    return length(p) - 1.0 + 0.0 * d;\n}\n`;
+            // The longest the page's main thread went without running a task, from the edit to the note.
+            await page.evaluate(() => {
+                const watch = window as unknown as { stall: number; last: number; ticking: number };
+                watch.stall = 0;
+                watch.last = performance.now();
+                clearInterval(watch.ticking);
+                watch.ticking = window.setInterval(() => {
+                    const now = performance.now();
+                    watch.stall = Math.max(watch.stall, now - watch.last);
+                    watch.last = now;
+                }, 20);
+            });
+            const start = Date.now();
+            await typeSource(page, source);
+            await waitRunning(page, source);
+            await page.waitForFunction(() => /line 3 was cut short/.test(document.querySelector('figure[data-widget="playground"] .playground-loops')!.textContent!), null, { timeout: 20_000 });
+            const seconds = (Date.now() - start) / 1000;
+            const stall = await page.evaluate(() => (window as unknown as { stall: number }).stall);
+            console.log(`${session.backend} ${kind}: answered in ${seconds.toFixed(1)} s, the longest stall ${stall.toFixed(0)} ms`);
+            assert.ok(seconds < 10, `${kind}: ${seconds} s`);
+            assert.ok(stall < 3000, `${kind}: the page stalled ${stall} ms`);
+            assert.equal(await running(page), source, `${kind}: the guard took the code off`);
+        }
+        await page.evaluate(() => clearInterval((window as unknown as { ticking: number }).ticking));
+        assert.match(await page.locator(`${FIG} .code-editor-hint`).innerText(), /1,024 passes each time it starts, and your loops 16,384 in all for each pixel/);
+    });
+
+    test('a Mandelbulb’s own loop, written out, is never cut: no pixel of its picture reaches the budget, and no note', async () => {
+        const { page } = session;
+        const bulb = [
+            'float map(vec3 p) {',
+            '    vec3 z = p;',
+            '    float dr = 1.0;',
+            '    float r = max(length(z), 1e-20);',
+            '    for (int i = 0; i < 10 && r < 2.0; i++) {',
+            '        dr = 8.0 * pow(r, 7.0) * dr + 1.0;',
+            '        float theta = 8.0 * acos(clamp(z.z / r, -1.0, 1.0));',
+            '        float phi = 8.0 * atan(z.y, z.x);',
+            '        z = pow(r, 8.0) * vec3(sin(theta) * cos(phi), sin(theta) * sin(phi), cos(theta)) + p;',
+            '        r = max(length(z), 1e-20);',
+            '    }',
+            '    return 0.5 * log(r) * r / dr;',
+            '}',
+        ].join('\n');
+        await typeSource(page, bulb);
+        await waitRunning(page, bulb);
+        await settled(page);
+        assert.equal(await page.locator(`${FIG} .playground-loops`).innerText(), '');
+        const [budgeted, report] = await page.locator(FIG).evaluate((f, [w, h]) => {
+            const widget = window.signedDistance.widgets.get(f as HTMLElement) as unknown as { renderPixels(w: number, h: number, o: object): { data: ArrayLike<number> } };
+            return [false, true].map((float) => Array.from(widget.renderPixels(w, h, { float, defines: float ? { LOOP_REPORT: true } : {} }).data));
+        }, [W, H]);
+        assert.ok(budgeted.some((x, i) => i % 4 !== 3 && x > 40), 'the picture is dark');
+        // No pass of the loop was refused in any pixel, so every pixel computed what it did without a budget.
+        assert.equal(report.filter((x, i) => i % 4 === 0 && x > 0).length, 0, 'the budget cut the loop');
+    });
+
+    test('a missing } is reported on the reader’s last line, and rough compiler messages are in plain words', async () => {
+        const { page } = session;
+        await typeSource(page, 'float map(vec3 p) {\n    return sdSphere(p, 1.0);\n');
+        await page.waitForSelector(`${FIG} .code-editor-issue`, { timeout: 20_000 });
+        assert.deepEqual(await page.locator(`${FIG} .code-editor-number.has-issue`).allInnerTexts(), ['2']);
+        assert.match(await page.locator(`${FIG} .code-editor-issue`).first().innerText(), /^line 2 map\(\) is not closed: a \} is missing/);
+        const cases: [string, RegExp][] = [
+            ['float map(vec3 p) {\n    float r = 1;\n    return length(p) - r;\n}\n', /^line 2 an int cannot be stored in a float: write a float with its point, 1\.0 rather than 1$/],
+            ['float map(vec3 p) {\n    return vec3(1.0);\n}\n', /^line 2 the value returned is not of the type the function promises$/],
+            ['float map(vec3 p) {\n    return length(p) - 2;\n}\n', /^line 2 - cannot combine a float and an int: write a float with its point/],
+        ];
+        for (const [source, message] of cases) {
+            await typeSource(page, source);
+            await page.waitForFunction((m) => new RegExp(m).test(document.querySelector('figure[data-widget="playground"] .code-editor-issue')?.textContent ?? ''), message.source, { timeout: 20_000 });
+            assert.doesNotMatch(await page.locator(`${FIG} .code-editor-issues`).innerText(), /shaders\/|'|: *$/);
+        }
+    });
+
+    test('helpers named like the renderer’s own functions draw', async () => {
+        const { page } = session;
+        const source = [
+            'float shadow(vec3 p, vec3 n, float t) { return 0.0; }',
+            'vec3 fog(vec3 color, vec3 rd, float t) { return color; }',
+            'vec3 light(vec3 p, vec3 n, vec3 rd, float t, bool withShadows) { return n; }',
+            'float ambientOcclusion(vec3 p, vec3 n) { return 1.0; }',
+            'vec3 render(vec3 ro, vec3 rd) { return rd; }',
+            'vec3 calcNormal(vec3 p, float t) { return p; }',
+            'float map(vec3 p) {',
+            '    return sdSphere(p, 0.6) + shadow(p, p, 0.0) + ambientOcclusion(p, p) - 1.0;',
+            '}',
+        ].join('\n');
+        await typeSource(page, source);
+        await waitRunning(page, source);
+        assert.equal(await page.locator(`${FIG} .code-editor-issue`).count(), 0);
+        assert.equal(disagreements(await gpuHits(page), twinHits(0.6)), 0);
+    });
+
     test('an annotated uniform becomes a slider that changes the picture without a recompile', async () => {
         const { page } = session;
         const source = 'uniform float size; // slider 0.2 1.2 0.5\n\nfloat map(vec3 p) {\n    return sdSphere(p, size);\n}\n';

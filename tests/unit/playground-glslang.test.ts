@@ -98,12 +98,31 @@ describe('compile errors in the reader’s code map to their lines, in words', (
         assert.equal(issues[0].message, 'a float cannot be stored in a vec3');
     });
 
-    test('a clash with the library is reported at the library file and line', () => {
-        const { issues } = compileProgram('const int MARCH_HIT = 5;\nfloat map(vec3 p) {\n    return sdSphere(p, 1.0);\n}\n');
-        const march = issues.find((issue) => issue.where.startsWith('shaders/'));
-        assert.ok(march, JSON.stringify(issues));
-        assert.equal(march.line, null);
-        assert.match(march.where, /^shaders\/march\/march\.glsl:\d+$/);
-        assert.equal(march.message, 'MARCH_HIT is defined twice');
+    test('helpers named like the renderer’s own functions and constants compile beside it', () => {
+        const source = [
+            'const int MARCH_HIT = 5;',
+            'float shadow(vec3 p, vec3 n, float t) { return t; }',
+            'vec3 fog(vec3 color, vec3 rd, float t) { return color; }',
+            'vec3 light(vec3 p, vec3 n, vec3 rd, float t, bool withShadows) { return n; }',
+            'float ambientOcclusion(vec3 p, vec3 n) { return 1.0; }',
+            'vec3 render(vec3 ro, vec3 rd) { return rd; }',
+            'vec3 calcNormal(vec3 p, float t) { return p; }',
+            'vec3 albedo(vec3 p) { return p; }',
+            'float map(vec3 p) {',
+            '    return sdSphere(p, 1.0) + 0.0 * shadow(p, p, float(MARCH_HIT));',
+            '}',
+        ].join('\n');
+        for (const feature of [{}, { COST_VIEW: true }, { FIELD_CHECK: true }, { LOOP_REPORT: true }] as Record<string, boolean>[]) {
+            const { result, issues } = compileProgram(source, feature);
+            assert.ok(result.ok, JSON.stringify(issues));
+        }
+    });
+
+    test('a loop of the reader’s compiles with its budget, and an error after the rewrite is on the reader’s line', () => {
+        const loop = 'float map(vec3 p) {\n    float d = 0.0;\n    for (int i = 0; i < 1; i += 0) { d += 1e-9; if (d > 1e30) break; }\n    while (true) d += 1.0;\n    do d *= 0.5; while (d > 1.0);\n    return length(p) - 1.0 + d;\n}\n';
+        assert.ok(compileProgram(loop).result.ok);
+        const { issues } = compileProgram('float map(vec3 p) {\n    for (int i = 0; i < 4; i++)\n        p += nowhere;\n    return length(p) - 1.0;\n}\n');
+        assert.equal(issues[0].line, 3);
+        assert.match(issues[0].message, /^nowhere is not declared here/);
     });
 });

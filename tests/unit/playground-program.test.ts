@@ -3,7 +3,7 @@
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { inWords } from '../../lib/playground/issues.ts';
-import { ENTRY_FILE, READER_FILE, calledLibraryFiles, linkProgram } from '../../lib/playground/program.ts';
+import { ENTRY_FILE, READER_FILE, calledLibraryFiles, linkProgram, withoutComments } from '../../lib/playground/program.ts';
 import { shadertoySource } from '../../lib/playground/shadertoy.ts';
 import { MAX_SLIDERS, clampSlider, parseSliders } from '../../lib/playground/sliders.ts';
 
@@ -95,11 +95,56 @@ describe('library calls and the linked entry', () => {
     });
 });
 
+describe('brackets and names, before anything is compiled', () => {
+    const refused = (source: string) => {
+        const link = linkProgram(source);
+        assert.equal(link.ok, false);
+        return link.ok ? { line: null, message: '' } : { line: link.line, message: link.message };
+    };
+
+    test('a missing } is reported on the reader’s last line, naming the function it leaves open', () => {
+        assert.deepEqual(refused('float map(vec3 p) {\n    return sdSphere(p, 1.0);\n\n'), { line: 2, message: 'map() is not closed: a } is missing at its end, or inside it (its { is on line 1)' });
+        const inner = refused('float blob(vec3 p) {\n    if (p.x > 0.0) {\n        p.x = 0.0;\n    return length(p);\n}\nfloat map(vec3 p) { return blob(p); }');
+        assert.deepEqual(inner, { line: 6, message: 'blob() is not closed: a } is missing at its end, or inside it (its { is on line 1)' });
+    });
+
+    test('a bracket closed by the wrong one, or closing nothing, is reported on its line', () => {
+        assert.deepEqual(refused('float map(vec3 p) {\n    return sdSphere(p, 1.0;\n}'), { line: 2, message: 'this ( is not closed: a ) is missing before the } on line 3' });
+        assert.deepEqual(refused('float map(vec3 p) { return abs(p.x]; }'), { line: 1, message: 'this ( is not closed: a ) is missing before the ] after it' });
+        assert.deepEqual(refused('float map(vec3 p) {\n    return 1.0;\n}\n}'), { line: 4, message: 'this } closes nothing: one too many, or the { it closes is missing' });
+        assert.equal(refused('#define OPEN (\nfloat map(vec3 p) { return OPEN 1.0); }').line, 1);
+    });
+
+    test('the reader’s helpers may take the renderer’s names; main, fragColor and the lib_ prefix are the playground’s', () => {
+        const helpers = ['shadow', 'fog', 'light', 'render', 'calcNormal', 'ambientOcclusion', 'raymarch', 'background'];
+        const source = `${helpers.map((name) => `float ${name}(vec3 p, vec3 n, float t) { return t; }`).join('\n')}\nfloat map(vec3 p) { return length(p) - 1.0; }`;
+        const link = linkProgram(source);
+        assert.ok(link.ok);
+        const library = withoutComments(link.linked.segments.filter((segment) => segment.path !== READER_FILE).flatMap((segment) => segment.lines).join('\n'));
+        assert.match(library, /\bvec3 lib_render\(vec3 ro, vec3 rd\)/);
+        assert.match(library, /\blib_March lib_raymarch\(/);
+        for (const name of helpers) assert.doesNotMatch(library, new RegExp(`(?<![.\\w])${name}\\s*\\(`), name);
+        // The palette keeps its names, as the reader calls them.
+        assert.ok(linkProgram('float map(vec3 p) { return sdMenger(p, 3); }').ok);
+        assert.deepEqual(refused('float map(vec3 p) { return 0.0; }\nvoid main() {}'), { line: 2, message: "main is the playground's own: give yours another name" });
+        assert.deepEqual(refused('vec4 fragColor;\nfloat map(vec3 p) { return 0.0; }'), { line: 1, message: "fragColor is the playground's own: give yours another name" });
+        assert.match(refused('float lib_x = 1.0;\nfloat map(vec3 p) { return lib_x; }').message, /^names that begin with lib_ are the library's/);
+    });
+});
+
 describe('messages in words', () => {
     test('the common glslang and ANGLE messages', () => {
         assert.equal(inWords("'foo' : undeclared identifier"), 'foo is not declared here: a typo, or something defined further down?');
         assert.equal(inWords("'=' :  cannot convert from ' const float' to ' temp highp 3-component vector of float'"), 'a float cannot be stored in a vec3');
-        assert.equal(inWords("'=' : cannot convert from 'const highp 2-component vector of int' to 'highp 4X4 matrix of float'"), 'a ivec2 cannot be stored in a mat4');
+        assert.equal(inWords("'=' : cannot convert from 'const highp 2-component vector of int' to 'highp 4X4 matrix of float'"), 'an ivec2 cannot be stored in a mat4');
+        assert.equal(inWords("'assign' : cannot convert from 'const int' to 'highp float'"), 'an int cannot be stored in a float: write a float with its point, 1.0 rather than 1');
+        assert.equal(inWords("'return' : function return is not matching type:"), 'the value returned is not of the type the function promises');
+        assert.equal(
+            inWords("'*' : wrong operand types - no operation '*' exists that takes a left-hand operand of type 'highp 3-component vector of float' and a right operand of type 'const int' (or there is no acceptable conversion)"),
+            '* cannot combine a vec3 and an int: write a float with its point, 1.0 rather than 1',
+        );
+        assert.equal(inWords("'map' : function does not return a value: map"), 'map() ends without returning a value: every path through it needs a return');
+        assert.equal(inWords("'w' : vector field selection out of range"), '.w asks for a component this vector does not have (a vec2 has x and y, a vec3 also z)');
         assert.equal(inWords("'' : syntax error, unexpected RETURN, expecting COMMA or SEMICOLON"), 'this line does not parse: a missing semicolon or bracket, here or just above?');
         assert.equal(inWords("'mix' : something new"), 'mix: something new');
     });

@@ -21,6 +21,8 @@ export type CodeEditor = {
 export type EditorOptions = {
     label: string;
     value: string;
+    /** A line under the editor after the keys' hint: what the reader's text must or may hold. */
+    hint?: string;
     /** Called with the text once typing has stopped for `quietMs`. */
     onChange(source: string): void;
     quietMs?: number;
@@ -40,7 +42,7 @@ export function mountCodeEditor(parent: HTMLElement, options: EditorOptions): Co
     textarea.setAttribute('autocapitalize', 'off');
     textarea.setAttribute('autocomplete', 'off');
     textarea.setAttribute('aria-label', options.label);
-    const hint = element('p', 'code-editor-hint', 'Tab indents the selected lines, Shift-Tab takes the indent back; press Esc, then Tab, to leave the editor.');
+    const hint = element('p', 'code-editor-hint', `Tab indents the selected lines, Shift-Tab takes the indent back; press Esc, then Tab, to leave the editor.${options.hint ? ` ${options.hint}` : ''}`);
     hint.id = `${id}-hint`;
     const issueList = element('ul', 'code-editor-issues');
     issueList.id = `${id}-issues`;

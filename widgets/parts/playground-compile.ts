@@ -28,11 +28,11 @@ export function sliderIssues(issues: LineIssue[]): ProgramIssue[] {
     return issues.map(({ line, message }) => ({ line, where: `line ${line}`, message }));
 }
 
-/** A program the playground can draw: the reader's source and its linked shader. */
-export type Running = { source: string; linked: LinkedShader };
+/** A program the playground can draw: the reader's source, its linked shader and the lines of its loops. */
+export type Running = { source: string; linked: LinkedShader; loops: readonly number[] };
 
 /** The source linked, or null when it does not link. */
 export function linked(source: string): Running | null {
     const link = linkProgram(source);
-    return link.ok ? { source, linked: link.linked } : null;
+    return link.ok ? { source, linked: link.linked, loops: link.loops } : null;
 }

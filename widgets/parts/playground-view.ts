@@ -1,9 +1,11 @@
-// The playground's layout: the preset row, the editor with the library beside the picture and its
-// knobs (the reader's sliders, the camera, the renderer's stage switches and the cost view's key),
-// the field check's verdict, a note for what happened to the reader's code, and the figure's action
-// row with the playground's own Copy link and its exports.
+// The playground's layout: the preset row, the editor with the library beside the picture and
+// its knobs (the reader's sliders, the camera, the renderer's stage switches and the cost view's key),
+// the field check's verdict, the loops the budget cut, a note for what happened to the reader's code,
+// and the figure's action row with the playground's own Copy link and its exports.
 import type { FieldVerdict } from '../../lib/playground/field-check.ts';
 import { PRESETS } from '../../lib/playground/presets.ts';
+import { LIBRARY_PREFIX } from '../../lib/playground/names.ts';
+import { BUDGET_WORDS, cutLoopsNote } from '../../lib/playground/loops.ts';
 import { type CodeEditor, mountCodeEditor } from './code-editor.ts';
 import { element } from './figure.ts';
 import type { FigureParts } from './figure.ts';
@@ -23,6 +25,8 @@ export type PlaygroundView = {
     clearNote(): void;
     /** Shows the field check's verdict; null clears it while a new program waits for its check. */
     showCheck(verdict: FieldVerdict | null): void;
+    /** Names the lines of the reader's loops that the budget cut short; none clears it. */
+    showCutLoops(lines: readonly number[]): void;
     /** Shows the stages on, and the cost view's key while the cost view is on. */
     showRenderer(stages: StageSet, costView: boolean, maxSteps: number): void;
 };
@@ -35,6 +39,9 @@ export type ViewHandlers = {
     stages(stages: StageSet): void;
     exports: Exportable;
 };
+
+/** What the reader's code may and must hold, under the editor. */
+const CODE_HINT = `Your code defines float map(vec3 p) and may read u_time and u_resolution; main, fragColor, u_eye, u_target and names beginning ${LIBRARY_PREFIX} are the playground’s own. So that none runs for ever, ${BUDGET_WORDS}.`;
 
 export function mountPlaygroundView(widget: { figure: HTMLElement; parts: FigureParts }, text: string, handlers: ViewHandlers): PlaygroundView {
     const { figure, parts } = widget;
@@ -54,7 +61,10 @@ export function mountPlaygroundView(widget: { figure: HTMLElement; parts: Figure
     const pictureColumn = element('div', 'playground-picture');
     parts.stage.before(toolbar, work);
     work.append(codeColumn, pictureColumn);
-    const editor = mountCodeEditor(codeColumn, { label: 'Your scene’s GLSL', value: text, onChange: handlers.changed });
+    const editor = mountCodeEditor(codeColumn, {
+        label: 'Your scene’s GLSL', value: text, hint: CODE_HINT,
+        onChange: handlers.changed,
+    });
     mountPalette(codeColumn, (call) => editor.insertAtCursor(call));
     const slidersBox = element('div', 'playground-slider-box');
     const cameraBox = element('div', 'playground-camera');
@@ -63,10 +73,12 @@ export function mountPlaygroundView(widget: { figure: HTMLElement; parts: Figure
     const legend = new CostLegend(parts.knobs, 'evaluations per pixel');
     const check = element('p', 'playground-check');
     check.setAttribute('aria-live', 'polite');
+    const cutLoops = element('p', 'playground-loops');
+    cutLoops.setAttribute('aria-live', 'polite');
     const noteBox = element('div', 'playground-note');
     noteBox.setAttribute('aria-live', 'polite');
     noteBox.hidden = true;
-    pictureColumn.append(parts.stage, parts.knobs, check, noteBox);
+    pictureColumn.append(parts.stage, parts.knobs, check, cutLoops, noteBox);
 
     reset.addEventListener('click', () => {
         const chosen = PRESETS.find((p) => p.id === preset.value) ?? PRESETS[0];
@@ -105,6 +117,9 @@ export function mountPlaygroundView(widget: { figure: HTMLElement; parts: Figure
         showCheck(verdict) {
             check.textContent = verdict?.message ?? '';
             check.dataset.verdict = verdict?.kind ?? 'pending';
+        },
+        showCutLoops(lines) {
+            cutLoops.textContent = cutLoopsNote(lines);
         },
         showRenderer(stages, costView, maxSteps) {
             switches.show(stages);
