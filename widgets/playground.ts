@@ -95,14 +95,28 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         const program = stagedProgram(link.linked, this.renderView);
         const issues = fragmentLog(gl, composeShader(program.scene, program.defines));
         this.view.editor.setIssues([...(issues ?? []), ...notes]);
-        if (issues !== null || source === this.running.source || this.guard.blocked === source) return;
+        // A link's first look is for a program it brings in; any other keeps the full size.
+        const firstLook = this.firstLook;
+        this.firstLook = false;
+        if (issues !== null || this.guard.blocked === source) return;
+        if (source === this.running.source) return this.takeKnobs(knobs);
         this.previous = this.running;
         this.running = { source, linked: link.linked, loops: link.loops };
+        this.firstLook = firstLook;
         this.sliders.show(parseSliders(source).sliders, knobs);
         this.startKnobs = {};
         this.guard.start(source);
         this.checkAgain();
         this.view.clearNote();
+        this.invalidate();
+    }
+
+    /** A link to the program that runs now still brings its sliders' values. */
+    private takeKnobs(knobs: Record<string, number>): void {
+        this.startKnobs = {};
+        if (Object.keys(knobs).length === 0) return;
+        this.sliders.show(parseSliders(this.running.source).sliders, knobs);
+        this.stateChanged();
         this.invalidate();
     }
 

@@ -9,7 +9,7 @@ import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
 import { forEachBackend } from '../helpers/suite.ts';
 import { onBorder } from '../helpers/twin-compare.ts';
-import { openPage } from '../helpers/browser.ts';
+import { openPage, reopen } from '../helpers/browser.ts';
 import { pinholeRay } from '../../lib/camera.ts';
 import { raymarch } from '../../lib/march.ts';
 import { orbitEye } from '../../lib/scenes/fractals.ts';
@@ -304,7 +304,18 @@ forEachBackend('the playground', PAGE, (session) => {
         }
     });
 
-    test('Copy link round-trips the source, the sliders and the camera', async () => {
+    test('a link with settings to a figure of another level scrolls it into view, as its bare #id would', async () => {
+        const figure = 'figure[data-widget="lipschitz-promise"]';
+        const { page, problems } = await openPage(session.browser, `${session.site.url}levels/1-distance.html#lipschitz-promise?px=0.5`);
+        await page.waitForFunction((selector) => window.signedDistance?.widgets.has(document.querySelector<HTMLElement>(selector)!), figure, { timeout: 20_000 });
+        const top = await page.locator(figure).evaluate((f) => f.getBoundingClientRect().top);
+        assert.ok(Math.abs(top) < 100, `the figure's top is at ${top} px`);
+        assert.equal(await page.locator(figure).evaluate((f) => window.signedDistance.widgets.get(f as HTMLElement)!.state.px), 0.5);
+        assert.deepEqual(problems.console, []);
+        await page.close();
+    });
+
+    test('Copy link round-trips the source, the sliders and the camera, over the code a browser keeps, on opening and reloading, scrolled to', async () => {
         const { page } = session;
         const source = 'uniform float size; // slider 0.2 1.2 0.5\nfloat map(vec3 p) {\n    return sdBox(p, vec3(size));\n}\n';
         await typeSource(page, source);
@@ -316,14 +327,27 @@ forEachBackend('the playground', PAGE, (session) => {
         await page.keyboard.press('+');
         await page.locator(FIG).getByRole('button', { name: 'Copy link' }).click();
         await page.waitForFunction(() => location.hash.startsWith('#playground?code='));
+        const link = page.url();
         const state = await page.locator(FIG).evaluate((f) => JSON.stringify(window.signedDistance.widgets.get(f as HTMLElement)!.state));
-        const { page: shared, problems } = await openPlayground(session, page.url());
-        await waitRunning(shared, source);
-        assert.equal(await shared.locator(`${FIG} textarea.code-editor-input`).inputValue(), source);
-        assert.equal(await shared.locator(FIG).evaluate((f) => JSON.stringify(window.signedDistance.widgets.get(f as HTMLElement)!.state)), state);
-        assert.match(await shared.locator(`${FIG} .playground-slider-box`).innerText(), /size = 0\.20/);
+        // A browser that keeps other code of its reader's.
+        const { page: reader, problems } = await openPlayground(session, session.site.url + PAGE);
+        const other = 'float map(vec3 p) {\n    return sdTorus(p, 0.6, 0.2);\n}\n';
+        await typeSource(reader, other);
+        await waitRunning(reader, other);
+        await settled(reader);
+        // The page differs from the link only in its hash: it is loaded afresh, as a pasted link is.
+        for (const open of [() => reopen(reader, link), () => reader.reload()]) {
+            await open();
+            await waitRunning(reader, source);
+            assert.equal(await reader.locator(`${FIG} textarea.code-editor-input`).inputValue(), source);
+            await reader.waitForFunction(() => /size = 0\.20/.test((document.querySelector('figure[data-widget="playground"] .playground-slider-box') as HTMLElement).innerText));
+            assert.equal(await reader.locator(FIG).evaluate((f) => JSON.stringify(window.signedDistance.widgets.get(f as HTMLElement)!.state)), state);
+            const top = await reader.locator(FIG).evaluate((f) => f.getBoundingClientRect().top);
+            assert.ok(Math.abs(top) < 100, `the playground's top is at ${top} px`);
+            await settled(reader);
+        }
         assert.deepEqual(problems.console, []);
-        await shared.close();
+        await reader.close();
     });
 
     test('a source too long for a link says so and leaves the address alone', async () => {

@@ -7,7 +7,7 @@ import type { Program } from '../../lib/gl/program.ts';
 import { type BooleanField, type ChoiceField, type NumberField, type Schema, type StateOf, defaultState, sanitizePatch } from '../../lib/state.ts';
 import { mountFigure, type FigureParts } from '../parts/figure.ts';
 import { CodePanel } from '../parts/code-panel.ts';
-import { addFigureActions, readPermalink } from '../parts/actions.ts';
+import { addFigureActions, readPermalink, showLinkedFigure } from '../parts/actions.ts';
 import { Controls, type KeysOf } from '../parts/bind.ts';
 import type { Slider } from '../parts/knobs.ts';
 import type { Choice } from '../parts/choice.ts';
@@ -41,10 +41,11 @@ export abstract class GLWidget<S extends Schema> {
     private pendingDraw = true;
     private readoutsStale = true; // a change the sliders' labels and readouts do not show yet
 
-    /** The state starts at the schema's defaults, overridden by a permalink naming this figure. */
+    /** The state starts at the schema's defaults, overridden by a permalink naming this figure, which it scrolls into view. */
     constructor(readonly figure: HTMLElement, readonly schema: S) {
         this.state = { ...defaultState(schema), ...readPermalink(figure, schema) };
         this.parts = mountFigure(figure);
+        showLinkedFigure(figure);
         this.codePanel = new CodePanel(this.parts.codePanel);
         this.controls = new Controls(this);
         addFigureActions(this);

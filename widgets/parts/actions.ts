@@ -13,13 +13,22 @@ type Shareable<S extends Schema> = {
     snapshot(use: (canvas: HTMLCanvasElement) => void): void;
 };
 
-/** The state a permalink gives this figure: only the first figure of its kind on the page is addressed. */
-export function readPermalink<S extends Schema>(figure: HTMLElement, schema: S): Partial<StateOf<S>> {
+/** The settings a permalink in the address gives this figure, or null when it names another: only the first figure of its kind on the page is addressed. */
+function linkedSettings(figure: HTMLElement): string | null {
     const name = figure.dataset.widget ?? '';
-    const hash = decodeHash(location.hash);
-    const [target, query = ''] = hash.split('?');
-    if (target !== name || document.querySelector(`figure[data-widget="${name}"]`) !== figure) return {};
-    return decodeState(schema, query);
+    const [target, query = ''] = decodeHash(location.hash).split('?');
+    return target === name && document.querySelector(`figure[data-widget="${name}"]`) === figure ? query : null;
+}
+
+/** The state a permalink gives this figure. */
+export function readPermalink<S extends Schema>(figure: HTMLElement, schema: S): Partial<StateOf<S>> {
+    const query = linkedSettings(figure);
+    return query === null ? {} : decodeState(schema, query);
+}
+
+/** A link with settings names no element's id (`#renderer?normals=1`), so the browser scrolls nowhere: the figure it addresses is scrolled into view as a bare `#renderer` is. */
+export function showLinkedFigure(figure: HTMLElement): void {
+    if (linkedSettings(figure)) figure.scrollIntoView({ block: 'start' });
 }
 
 export function permalink<S extends Schema>(widget: Shareable<S>): string {
