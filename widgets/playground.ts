@@ -61,7 +61,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         this.wanted = text;
         this.view = mountPlaygroundView(this, text, {
             changed: (source) => this.compile(source),
-            reset: (source) => this.compile(source),
+            load: (source) => this.compile(source),
             rerun: () => (this.guard.release(), this.compile(this.wanted)),
             share: (button) => this.links.share(button),
             stages: (stages) => this.set(stages),
@@ -214,7 +214,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         } else {
             const { source, knobs, camera, switches } = decoded.link;
             this.set({ ...camera, ...switches });
-            this.view.editor.value = source;
+            this.view.starts.openLink(source);
             this.startKnobs = knobs;
             this.firstLook = true;
             if (this.guard.blocked === source) this.view.blocked('This code stopped the GPU the last time it ran here.');

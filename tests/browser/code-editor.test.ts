@@ -1,5 +1,5 @@
 // The playground's editor in Chromium, on its own test page: highlighting as text nodes, line
-// numbers, Tab and Shift-Tab with undo, insertAtCursor, issue markers wired for assistive
+// numbers, Tab and Shift-Tab with undo, insertAtCursor and replaceAll, issue markers wired for assistive
 // technology, the change sent once typing stops, and a layout that fits a phone.
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -72,6 +72,23 @@ describe('the playground’s editor', () => {
         assert.equal(await page.locator('.code-editor-highlight .tok-call', { hasText: 'sdBox' }).count(), 1);
         await page.keyboard.press('Control+z');
         assert.equal(await textarea().inputValue(), 'float map(vec3 p) {\n    return ;\n}\n');
+    });
+
+    test('replaceAll is one edit that Ctrl-Z takes back, sends no change and leaves the focus where it was', async () => {
+        const mine = 'float map(vec3 p) {\n    return sdTorus(p, 0.7, 0.2);\n}\n';
+        await reset(mine);
+        const outside = page.locator('#outside');
+        await outside.focus();
+        await page.evaluate(() => window.editor.replaceAll('float map(vec3 p) {\n    return sdBox(p, vec3(0.4));\n}\n'));
+        assert.match(await textarea().inputValue(), /sdBox/);
+        assert.equal(await page.locator('.code-editor-highlight .tok-call', { hasText: 'sdBox' }).count(), 1);
+        assert.ok(await outside.evaluate((node) => node === document.activeElement));
+        await textarea().focus();
+        await page.keyboard.press('Control+z');
+        assert.equal(await textarea().inputValue(), mine);
+        await page.waitForTimeout(400);
+        // The undo is the reader's own edit, which is sent; the replacement was not.
+        assert.deepEqual(await page.evaluate(() => window.changes.map((change) => change.source)), [mine]);
     });
 
     test('one change is sent about 300 ms after typing stops, with the text', async () => {

@@ -304,6 +304,29 @@ forEachBackend('the playground', PAGE, (session) => {
         }
     });
 
+    test('choosing a preset loads it, and the reader’s code stays one step away: Ctrl-Z, and Your code in the list', async () => {
+        const { page } = session;
+        const mine = 'float map(vec3 p) {\n    return sdTorus(p, 0.7, 0.2);\n}\n';
+        await typeSource(page, mine);
+        await waitRunning(page, mine);
+        const menu = page.locator(FIG).getByRole('combobox', { name: 'Start from' });
+        assert.equal(await menu.inputValue(), 'yours');
+        const repeat = PRESETS.find((preset) => preset.id === 'repeat')!.source;
+        await menu.selectOption('repeat');
+        await waitRunning(page, repeat);
+        assert.equal(await page.locator(`${FIG} textarea.code-editor-input`).inputValue(), repeat);
+        await page.locator(`${FIG} textarea.code-editor-input`).focus();
+        await page.keyboard.press('Control+z');
+        assert.equal(await page.locator(`${FIG} textarea.code-editor-input`).inputValue(), mine);
+        await waitRunning(page, mine);
+        assert.equal(await menu.inputValue(), 'yours');
+        await menu.selectOption('sphere');
+        await waitRunning(page, PRESETS[0].source);
+        await menu.selectOption('yours');
+        await waitRunning(page, mine);
+        assert.equal(await page.locator(`${FIG} textarea.code-editor-input`).inputValue(), mine);
+    });
+
     test('a link with settings to a figure of another level scrolls it into view, as its bare #id would', async () => {
         const figure = 'figure[data-widget="lipschitz-promise"]';
         const { page, problems } = await openPage(session.browser, `${session.site.url}levels/1-distance.html#lipschitz-promise?px=0.5`);
@@ -344,8 +367,13 @@ forEachBackend('the playground', PAGE, (session) => {
             assert.equal(await reader.locator(FIG).evaluate((f) => JSON.stringify(window.signedDistance.widgets.get(f as HTMLElement)!.state)), state);
             const top = await reader.locator(FIG).evaluate((f) => f.getBoundingClientRect().top);
             assert.ok(Math.abs(top) < 100, `the playground's top is at ${top} px`);
+            const menu = reader.locator(FIG).getByRole('combobox', { name: 'Start from' });
+            assert.equal(await menu.inputValue(), 'link');
+            assert.deepEqual(await menu.locator('option').allInnerTexts(), ['Your code', 'The link’s code', ...PRESETS.map((preset) => preset.title)]);
             await settled(reader);
         }
+        await reader.locator(FIG).getByRole('combobox', { name: 'Start from' }).selectOption('yours');
+        await waitRunning(reader, other);
         assert.deepEqual(problems.console, []);
         await reader.close();
     });
@@ -460,10 +488,8 @@ forEachBackend('the playground', PAGE, (session) => {
         await page.locator(`${FIG} canvas.stage-canvas`).focus();
         await page.keyboard.press('ArrowRight');
         assert.notEqual(await page.locator(FIG).evaluate((f) => window.signedDistance.widgets.get(f as HTMLElement)!.state.yaw as number), yaw);
-        await page.locator(`${FIG} .playground-preset select`).focus();
+        await page.locator(FIG).getByRole('combobox', { name: 'Start from' }).focus();
         await page.keyboard.press('End');
-        await page.keyboard.press('Tab');
-        await page.keyboard.press('Enter');
         await waitRunning(page, PRESETS.at(-1)!.source);
         await page.keyboard.press('Tab');
         assert.ok(await page.locator(`${FIG} textarea.code-editor-input`).evaluate((n) => n === document.activeElement));

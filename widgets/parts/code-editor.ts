@@ -1,6 +1,7 @@
 // The playground's editor, built on the platform: a textarea over a highlighted copy of its text,
 // with line numbers, Tab and Shift-Tab indenting the selected lines (through the browser's own
-// editing, so undo keeps working), error markers on lines and a change event once typing stops.
+// editing, so undo keeps working, as it does after the whole text is replaced), error markers on
+// lines and a change event once typing stops.
 import { element } from './figure.ts';
 import { highlightLine } from './highlight.ts';
 import { indentLines } from './indent.ts';
@@ -14,6 +15,8 @@ export type CodeEditor = {
     value: string;
     /** Types text at the caret (replacing the selection) as the reader would, undoable. */
     insertAtCursor(text: string): void;
+    /** Replaces the whole text as one edit the reader can undo (Ctrl-Z brings the text before it back); sends no change. */
+    replaceAll(text: string): void;
     /** Marks these issues' lines and lists them under the editor; an empty list clears them. */
     setIssues(issues: EditorIssue[]): void;
 };
@@ -115,6 +118,20 @@ export function mountCodeEditor(parent: HTMLElement, options: EditorOptions): Co
         insertAtCursor(text) {
             textarea.focus();
             typeText(textarea, text);
+        },
+        replaceAll(text) {
+            // The browser's editing keeps an undo step only for the focused field: focus comes back after.
+            const focused = document.activeElement;
+            textarea.focus({ preventScroll: true });
+            textarea.select();
+            typeText(textarea, text);
+            clearTimeout(quiet);
+            textarea.setSelectionRange(0, 0);
+            textarea.scrollTop = 0;
+            follow();
+            if (focused === textarea) return;
+            if (focused instanceof HTMLElement && focused !== document.body) focused.focus({ preventScroll: true });
+            else textarea.blur();
         },
         setIssues(issues) {
             issueLines = new Set(issues.flatMap((issue) => (issue.line === null ? [] : [issue.line])));

@@ -1,9 +1,8 @@
-// The playground's layout: the preset row, the editor with the library beside the picture and
+// The playground's layout: the "Start from" row, the editor with the library beside the picture and
 // its knobs (the reader's sliders, the camera, the renderer's stage switches and the cost view's key),
 // the field check's verdict, the loops the budget cut, a note for what happened to the reader's code,
 // and the figure's action row with the playground's own Copy link and its exports.
 import type { FieldVerdict } from '../../lib/playground/field-check.ts';
-import { PRESETS } from '../../lib/playground/presets.ts';
 import { LIBRARY_PREFIX } from '../../lib/playground/names.ts';
 import { BUDGET_WORDS, cutLoopsNote } from '../../lib/playground/loops.ts';
 import { type CodeEditor, mountCodeEditor } from './code-editor.ts';
@@ -11,12 +10,13 @@ import { element } from './figure.ts';
 import type { FigureParts } from './figure.ts';
 import { mountPalette } from './playground-palette.ts';
 import { type Exportable, mountExports } from './playground-exports.ts';
-import { playgroundStore } from './playground-store.ts';
+import { StartMenu } from './playground-start.ts';
 import { type StageSet, StageSwitches } from './stage-switches.ts';
 import { CostLegend } from './cost-legend.ts';
 
 export type PlaygroundView = {
     editor: CodeEditor;
+    starts: StartMenu;
     slidersBox: HTMLElement;
     cameraBox: HTMLElement;
     note(text: string): void;
@@ -33,7 +33,8 @@ export type PlaygroundView = {
 
 export type ViewHandlers = {
     changed(source: string): void;
-    reset(source: string): void;
+    /** An entry of "Start from" was chosen: its source is in the editor. */
+    load(source: string): void;
     rerun(): void;
     share(button: HTMLButtonElement): void;
     stages(stages: StageSet): void;
@@ -46,16 +47,6 @@ const CODE_HINT = `Your code defines float map(vec3 p) and may read u_time and u
 export function mountPlaygroundView(widget: { figure: HTMLElement; parts: FigureParts }, text: string, handlers: ViewHandlers): PlaygroundView {
     const { figure, parts } = widget;
     const toolbar = element('div', 'playground-toolbar');
-    const presetLabel = element('label', 'playground-preset', 'Start from ');
-    const preset = element('select');
-    for (const p of PRESETS) preset.append(Object.assign(element('option', '', p.title), { value: p.id }));
-    preset.value = PRESETS.some((p) => p.id === playgroundStore.preset) ? playgroundStore.preset! : PRESETS[0].id;
-    presetLabel.append(preset);
-    const reset = element('button', 'action-button', 'Reset to preset');
-    reset.type = 'button';
-    reset.title = 'Replace your code with the chosen preset';
-    toolbar.append(presetLabel, reset);
-
     const work = element('div', 'playground-work');
     const codeColumn = element('div', 'playground-code');
     const pictureColumn = element('div', 'playground-picture');
@@ -63,8 +54,9 @@ export function mountPlaygroundView(widget: { figure: HTMLElement; parts: Figure
     work.append(codeColumn, pictureColumn);
     const editor = mountCodeEditor(codeColumn, {
         label: 'Your scene’s GLSL', value: text, hint: CODE_HINT,
-        onChange: handlers.changed,
+        onChange: (source) => (starts.typed(source), handlers.changed(source)),
     });
+    const starts = new StartMenu(toolbar, editor, handlers.load);
     mountPalette(codeColumn, (call) => editor.insertAtCursor(call));
     const slidersBox = element('div', 'playground-slider-box');
     const cameraBox = element('div', 'playground-camera');
@@ -79,13 +71,6 @@ export function mountPlaygroundView(widget: { figure: HTMLElement; parts: Figure
     noteBox.setAttribute('aria-live', 'polite');
     noteBox.hidden = true;
     pictureColumn.append(parts.stage, parts.knobs, check, cutLoops, noteBox);
-
-    reset.addEventListener('click', () => {
-        const chosen = PRESETS.find((p) => p.id === preset.value) ?? PRESETS[0];
-        playgroundStore.preset = chosen.id;
-        editor.value = chosen.source;
-        handlers.reset(chosen.source);
-    });
 
     // The base's Copy link writes the figure's knobs only; the playground's link carries its source.
     const row = figure.querySelector<HTMLElement>('.figure-actions')!;
@@ -110,7 +95,7 @@ export function mountPlaygroundView(widget: { figure: HTMLElement; parts: Figure
         noteBox.append(again);
     };
     return {
-        editor, slidersBox, cameraBox,
+        editor, starts, slidersBox, cameraBox,
         note: (words) => say(words, false),
         blocked: (words) => say(words, true),
         clearNote: () => (noteBox.hidden = true),
