@@ -1,9 +1,11 @@
 // The playground on both back ends, driven as a reader would: typing changes the picture (the
 // sphere's silhouette and its colours with each set of Level 4's stages against the float64 twin), an error shows on its line while the picture stays,
-// an annotated uniform becomes a slider that redraws without compiling, the palette types a call,
-// the field check flags a field that grows three times faster than distance, a link round-trips,
-// hostile links change nothing, a lost context is recovered from without rerunning the code that
-// lost it, the exports, the keyboard, and no console error.
+// a loop that never ends is cut by the budget while a fractal's is not, errors and helpers in the
+// reader's terms, an annotated uniform becomes a slider that redraws without compiling, the palette
+// types a call, the field check flags a field that grows three times faster than distance and names
+// fields that are no distance, "Start from" keeps the reader's code, a link round-trips and wins over
+// stored code, hostile links change nothing, a lost context is recovered from without rerunning the
+// code that lost it, the exports, the keyboard, the layout at 1280 and 390 px, and no console error.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
@@ -500,6 +502,29 @@ forEachBackend('the playground', PAGE, (session) => {
         await page.keyboard.press('Tab');
         await page.keyboard.press('Enter');
         assert.equal(await page.locator(`${FIG} textarea.code-editor-input`).inputValue(), PRESETS.at(-1)!.source + PALETTE[0].insert);
+    });
+
+    test('the editor is as wide as the presets’ lines at 1280 px, and on a phone the picture stays in sight over the code', async () => {
+        const { page } = session;
+        const longest = Math.max(...PRESETS.flatMap((preset) => preset.source.split('\n').map((line) => [...line].length)));
+        await page.setViewportSize({ width: 1280, height: 900 });
+        await page.locator(FIG).scrollIntoViewIfNeeded();
+        const columns = await page.locator(`${FIG} textarea.code-editor-input`).evaluate((node: HTMLTextAreaElement) => {
+            const style = getComputedStyle(node);
+            const measure = document.createElement('canvas').getContext('2d')!;
+            measure.font = `${style.fontSize} ${style.fontFamily}`;
+            return (node.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight)) / measure.measureText('0').width;
+        });
+        await page.screenshot({ path: '/tmp/playground-1280.png' });
+        assert.ok(columns >= longest, `${columns.toFixed(1)} columns for lines of ${longest}`);
+        await page.setViewportSize({ width: 390, height: 844 });
+        // The code scrolled up to the top of the window: the picture, which comes before it, stays there.
+        await page.locator(`${FIG} textarea.code-editor-input`).focus();
+        await page.locator(`${FIG} .code-editor-hint`).evaluate((node) => node.scrollIntoView({ block: 'start' }));
+        const canvas = await page.locator(`${FIG} canvas.stage-canvas`).evaluate((node) => node.getBoundingClientRect().toJSON() as DOMRect);
+        await page.screenshot({ path: '/tmp/playground-390.png' });
+        assert.ok(canvas.top >= 0 && canvas.bottom <= 844 && canvas.width > 300, `the picture spans ${canvas.top}–${canvas.bottom} px, ${canvas.width} px wide`);
+        await page.setViewportSize({ width: 1100, height: 900 });
     });
 
     test('no console errors or foreign requests', () => {

@@ -1,5 +1,6 @@
-// The landing page's field: a sphere, a torus and a rounded box riding a breathing circle and
-// melting into one another above a floor. Everything moves with u_time, the seconds since the start.
+// The landing page's field: a sphere, a torus and a rounded box riding a
+// breathing circle and melting into one another above a floor. Everything
+// moves with u_time, the seconds since the start.
 uniform float blend; // slider 0.05 0.8 0.38
 
 const float TAU = 6.28318531;
@@ -14,7 +15,8 @@ mat2 rotation(float a) {
 vec3 shapeCentre(float i, float phase) {
     float orbit = 0.52 + 0.28 * sin(2.0 * phase);
     float angle = phase + i * TAU / 3.0;
-    return vec3(orbit * cos(angle), 0.08 + 0.14 * sin(2.0 * phase + 2.1 * i), orbit * sin(angle));
+    float height = 0.08 + 0.14 * sin(2.0 * phase + 2.1 * i);
+    return vec3(orbit * cos(angle), height, orbit * sin(angle));
 }
 
 float map(vec3 p) {
@@ -28,6 +30,7 @@ float map(vec3 p) {
     b.xz = rotation(-3.0 * phase) * b.xz;
     b.xy = rotation(0.6) * b.xy;
     float box = sdBox(b, vec3(0.27)) - 0.04;
-    float shapes = opSmoothUnion(opSmoothUnion(sphere, torus, blend), box, blend);
+    float shapes = opSmoothUnion(sphere, torus, blend);
+    shapes = opSmoothUnion(shapes, box, blend);
     return opUnion(shapes, sdPlane(p, vec3(0.0, 1.0, 0.0), 0.72));
 }
