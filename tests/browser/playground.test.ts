@@ -1,15 +1,17 @@
 // The playground on both back ends, driven as a reader would: typing changes the picture (the
 // sphere's silhouette and its colours with each set of Level 4's stages against the float64 twin), an error shows on its line while the picture stays,
-// an annotated uniform becomes a slider that redraws without compiling, the palette types a call,
-// the field check flags a field that grows three times faster than distance, a link round-trips,
-// hostile links change nothing, a lost context is recovered from without rerunning the code that
-// lost it, the exports, the keyboard, and no console error.
+// a loop that never ends is cut by the budget while a fractal's is not, errors and helpers in the
+// reader's terms, an annotated uniform becomes a slider that redraws without compiling, the palette
+// types a call, the field check flags a field that grows three times faster than distance and names
+// fields that are no distance, "Start from" keeps the reader's code, a link round-trips and wins over
+// stored code, hostile links change nothing, a lost context is recovered from without rerunning the
+// code that lost it, the exports, the keyboard, the layout at 1280 and 390 px, and no console error.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
 import { forEachBackend } from '../helpers/suite.ts';
 import { onBorder } from '../helpers/twin-compare.ts';
-import { openPage } from '../helpers/browser.ts';
+import { openPage, reopen } from '../helpers/browser.ts';
 import { pinholeRay } from '../../lib/camera.ts';
 import { raymarch } from '../../lib/march.ts';
 import { orbitEye } from '../../lib/scenes/fractals.ts';
@@ -45,7 +47,7 @@ async function typeSource(page: Page, text: string): Promise<void> {
 function gpuHits(page: Page): Promise<boolean[]> {
     return page.locator(FIG).evaluate((f, [w, h]) => {
         const widget = window.signedDistance.widgets.get(f as HTMLElement) as unknown as Shown;
-        return Array.from(widget.renderPixels(w, h, { float: true, defines: { FIELD_CHECK: true } }).data).filter((_, i) => i % 4 === 3).map((x) => x === 1);
+        return Array.from(widget.renderPixels(w, h, { float: true, defines: { FIELD_CHECK: true } }).data).filter((_, i) => i % 4 === 3).map((x) => x === 2);
     }, [W, H]);
 }
 
@@ -71,8 +73,13 @@ function disagreements(gpu: boolean[], twin: boolean[]): number {
 async function checkOf(page: Page, source: string): Promise<{ kind: string; text: string }> {
     await typeSource(page, source);
     await waitRunning(page, source);
-    await page.waitForFunction(() => (document.querySelector('.playground-check') as HTMLElement).dataset.verdict !== 'pending', null, { timeout: 20_000 });
+    await settled(page);
     return page.locator(`${FIG} .playground-check`).evaluate((n) => ({ kind: (n as HTMLElement).dataset.verdict!, text: n.textContent! }));
+}
+
+/** Waits until the program running now has drawn and its checks have run. */
+async function settled(page: Page): Promise<void> {
+    await page.waitForFunction(() => (document.querySelector('figure[data-widget="playground"] .playground-check') as HTMLElement).dataset.verdict !== 'pending', null, { timeout: 30_000 });
 }
 
 /** Pixels (off the silhouette) whose colour with these stages on differs from the twin's by more than 3/255, of those compared. */
@@ -136,6 +143,109 @@ forEachBackend('the playground', PAGE, (session) => {
         assert.equal(await page.locator(`${FIG} .stage-error:not([hidden])`).count(), 0);
     });
 
+    test('a loop that never ends is cut by the budget within seconds, the page responsive and the loop named', async () => {
+        const { page } = session;
+        const hanging = [
+            ['for', 'for (int i = 0; i < 1; i += 0) { d += 1e-9; if (d > 1e30) break; }'],
+            ['while', 'while (true) d += 1e-9;'],
+            ['do-while', 'do { d += 1e-9; } while (d < 1e30);'],
+        ];
+        for (const [kind, loop] of hanging) {
+            const source = `float map(vec3 p) {\n    float d = 0.0;\n    ${loop}\n    return length(p) - 1.0 + 0.0 * d;\n}\n`;
+            // The longest the page's main thread went without running a task, from the edit to the note.
+            await page.evaluate(() => {
+                const watch = window as unknown as { stall: number; last: number; ticking: number };
+                watch.stall = 0;
+                watch.last = performance.now();
+                clearInterval(watch.ticking);
+                watch.ticking = window.setInterval(() => {
+                    const now = performance.now();
+                    watch.stall = Math.max(watch.stall, now - watch.last);
+                    watch.last = now;
+                }, 20);
+            });
+            const start = Date.now();
+            await typeSource(page, source);
+            await waitRunning(page, source);
+            await page.waitForFunction(() => /line 3 was cut short/.test(document.querySelector('figure[data-widget="playground"] .playground-loops')!.textContent!), null, { timeout: 20_000 });
+            const seconds = (Date.now() - start) / 1000;
+            const stall = await page.evaluate(() => (window as unknown as { stall: number }).stall);
+            console.log(`${session.backend} ${kind}: answered in ${seconds.toFixed(1)} s, the longest stall ${stall.toFixed(0)} ms`);
+            assert.ok(seconds < 10, `${kind}: ${seconds} s`);
+            assert.ok(stall < 3000, `${kind}: the page stalled ${stall} ms`);
+            assert.equal(await running(page), source, `${kind}: the guard took the code off`);
+        }
+        await page.evaluate(() => clearInterval((window as unknown as { ticking: number }).ticking));
+        assert.match(await page.locator(`${FIG} .code-editor-hint`).innerText(), /1,024 passes each time it starts, and your loops 16,384 in all for each pixel/);
+    });
+
+    test('a Mandelbulb’s own loop, written out, is never cut: no pixel of its picture reaches the budget, and no note', async () => {
+        const { page } = session;
+        const bulb = [
+            'float map(vec3 p) {',
+            '    vec3 z = p;',
+            '    float dr = 1.0;',
+            '    float r = max(length(z), 1e-20);',
+            '    for (int i = 0; i < 10 && r < 2.0; i++) {',
+            '        dr = 8.0 * pow(r, 7.0) * dr + 1.0;',
+            '        float theta = 8.0 * acos(clamp(z.z / r, -1.0, 1.0));',
+            '        float phi = 8.0 * atan(z.y, z.x);',
+            '        z = pow(r, 8.0) * vec3(sin(theta) * cos(phi), sin(theta) * sin(phi), cos(theta)) + p;',
+            '        r = max(length(z), 1e-20);',
+            '    }',
+            '    return 0.5 * log(r) * r / dr;',
+            '}',
+        ].join('\n');
+        await typeSource(page, bulb);
+        await waitRunning(page, bulb);
+        await settled(page);
+        assert.equal(await page.locator(`${FIG} .playground-loops`).innerText(), '');
+        const [budgeted, report] = await page.locator(FIG).evaluate((f, [w, h]) => {
+            const widget = window.signedDistance.widgets.get(f as HTMLElement) as unknown as { renderPixels(w: number, h: number, o: object): { data: ArrayLike<number> } };
+            return [false, true].map((float) => Array.from(widget.renderPixels(w, h, { float, defines: float ? { LOOP_REPORT: true } : {} }).data));
+        }, [W, H]);
+        assert.ok(budgeted.some((x, i) => i % 4 !== 3 && x > 40), 'the picture is dark');
+        // No pass of the loop was refused in any pixel, so every pixel computed what it did without a budget.
+        assert.equal(report.filter((x, i) => i % 4 === 0 && x > 0).length, 0, 'the budget cut the loop');
+    });
+
+    test('a missing } is reported on the reader’s last line, and rough compiler messages are in plain words', async () => {
+        const { page } = session;
+        await typeSource(page, 'float map(vec3 p) {\n    return sdSphere(p, 1.0);\n');
+        await page.waitForSelector(`${FIG} .code-editor-issue`, { timeout: 20_000 });
+        assert.deepEqual(await page.locator(`${FIG} .code-editor-number.has-issue`).allInnerTexts(), ['2']);
+        assert.match(await page.locator(`${FIG} .code-editor-issue`).first().innerText(), /^line 2 map\(\) is not closed: a \} is missing/);
+        const cases: [string, RegExp][] = [
+            ['float map(vec3 p) {\n    float r = 1;\n    return length(p) - r;\n}\n', /^line 2 an int cannot be stored in a float: write a float with its point, 1\.0 rather than 1$/],
+            ['float map(vec3 p) {\n    return vec3(1.0);\n}\n', /^line 2 the value returned is not of the type the function promises$/],
+            ['float map(vec3 p) {\n    return length(p) - 2;\n}\n', /^line 2 - cannot combine a float and an int: write a float with its point/],
+        ];
+        for (const [source, message] of cases) {
+            await typeSource(page, source);
+            await page.waitForFunction((m) => new RegExp(m).test(document.querySelector('figure[data-widget="playground"] .code-editor-issue')?.textContent ?? ''), message.source, { timeout: 20_000 });
+            assert.doesNotMatch(await page.locator(`${FIG} .code-editor-issues`).innerText(), /shaders\/|'|: *$/);
+        }
+    });
+
+    test('helpers named like the renderer’s own functions draw', async () => {
+        const { page } = session;
+        const source = [
+            'float shadow(vec3 p, vec3 n, float t) { return 0.0; }',
+            'vec3 fog(vec3 color, vec3 rd, float t) { return color; }',
+            'vec3 light(vec3 p, vec3 n, vec3 rd, float t, bool withShadows) { return n; }',
+            'float ambientOcclusion(vec3 p, vec3 n) { return 1.0; }',
+            'vec3 render(vec3 ro, vec3 rd) { return rd; }',
+            'vec3 calcNormal(vec3 p, float t) { return p; }',
+            'float map(vec3 p) {',
+            '    return sdSphere(p, 0.6) + shadow(p, p, 0.0) + ambientOcclusion(p, p) - 1.0;',
+            '}',
+        ].join('\n');
+        await typeSource(page, source);
+        await waitRunning(page, source);
+        assert.equal(await page.locator(`${FIG} .code-editor-issue`).count(), 0);
+        assert.equal(disagreements(await gpuHits(page), twinHits(0.6)), 0);
+    });
+
     test('an annotated uniform becomes a slider that changes the picture without a recompile', async () => {
         const { page } = session;
         const source = 'uniform float size; // slider 0.2 1.2 0.5\n\nfloat map(vec3 p) {\n    return sdSphere(p, size);\n}\n';
@@ -179,7 +289,58 @@ forEachBackend('the playground', PAGE, (session) => {
         assert.equal(timid.kind, 'timid', timid.text);
     });
 
-    test('Copy link round-trips the source, the sliders and the camera', async () => {
+    test('a field that is no distance is named for what it is, and told no factor of 0', async () => {
+        const { page } = session;
+        const cases: [string, string, RegExp][] = [
+            ['flat', 'return 0.5;', /does not change over the visible region/],
+            ['discarded', 'discard;\n    return 0.0;', /discards every pixel/],
+            ['inside', 'return length(p) - 1e30;', /no surface in view: the camera is inside the shape/],
+            // NaN on the side of x = 0 away from the camera.
+            ['not-a-number', 'return p.x < 0.0 ? uintBitsToFloat(0x7fc00000u) : length(p) - 1.0;', /not a number \(NaN\).*first such point x < 0.*Where it is finite, max \|∇f\| = 1\.0/],
+        ];
+        for (const [kind, body, message] of cases) {
+            const verdict = await checkOf(page, `float map(vec3 p) {\n    ${body}\n}\n`);
+            assert.equal(verdict.kind, kind, verdict.text);
+            assert.match(verdict.text, message);
+            assert.doesNotMatch(verdict.text, /MAP_LIPSCHITZ [\d.]/);
+        }
+    });
+
+    test('choosing a preset loads it, and the reader’s code stays one step away: Ctrl-Z, and Your code in the list', async () => {
+        const { page } = session;
+        const mine = 'float map(vec3 p) {\n    return sdTorus(p, 0.7, 0.2);\n}\n';
+        await typeSource(page, mine);
+        await waitRunning(page, mine);
+        const menu = page.locator(FIG).getByRole('combobox', { name: 'Start from' });
+        assert.equal(await menu.inputValue(), 'yours');
+        const repeat = PRESETS.find((preset) => preset.id === 'repeat')!.source;
+        await menu.selectOption('repeat');
+        await waitRunning(page, repeat);
+        assert.equal(await page.locator(`${FIG} textarea.code-editor-input`).inputValue(), repeat);
+        await page.locator(`${FIG} textarea.code-editor-input`).focus();
+        await page.keyboard.press('Control+z');
+        assert.equal(await page.locator(`${FIG} textarea.code-editor-input`).inputValue(), mine);
+        await waitRunning(page, mine);
+        assert.equal(await menu.inputValue(), 'yours');
+        await menu.selectOption('sphere');
+        await waitRunning(page, PRESETS[0].source);
+        await menu.selectOption('yours');
+        await waitRunning(page, mine);
+        assert.equal(await page.locator(`${FIG} textarea.code-editor-input`).inputValue(), mine);
+    });
+
+    test('a link with settings to a figure of another level scrolls it into view, as its bare #id would', async () => {
+        const figure = 'figure[data-widget="lipschitz-promise"]';
+        const { page, problems } = await openPage(session.browser, `${session.site.url}levels/1-distance.html#lipschitz-promise?px=0.5`);
+        await page.waitForFunction((selector) => window.signedDistance?.widgets.has(document.querySelector<HTMLElement>(selector)!), figure, { timeout: 20_000 });
+        const top = await page.locator(figure).evaluate((f) => f.getBoundingClientRect().top);
+        assert.ok(Math.abs(top) < 100, `the figure's top is at ${top} px`);
+        assert.equal(await page.locator(figure).evaluate((f) => window.signedDistance.widgets.get(f as HTMLElement)!.state.px), 0.5);
+        assert.deepEqual(problems.console, []);
+        await page.close();
+    });
+
+    test('Copy link round-trips the source, the sliders and the camera, over the code a browser keeps, on opening and reloading, scrolled to', async () => {
         const { page } = session;
         const source = 'uniform float size; // slider 0.2 1.2 0.5\nfloat map(vec3 p) {\n    return sdBox(p, vec3(size));\n}\n';
         await typeSource(page, source);
@@ -191,14 +352,32 @@ forEachBackend('the playground', PAGE, (session) => {
         await page.keyboard.press('+');
         await page.locator(FIG).getByRole('button', { name: 'Copy link' }).click();
         await page.waitForFunction(() => location.hash.startsWith('#playground?code='));
+        const link = page.url();
         const state = await page.locator(FIG).evaluate((f) => JSON.stringify(window.signedDistance.widgets.get(f as HTMLElement)!.state));
-        const { page: shared, problems } = await openPlayground(session, page.url());
-        await waitRunning(shared, source);
-        assert.equal(await shared.locator(`${FIG} textarea.code-editor-input`).inputValue(), source);
-        assert.equal(await shared.locator(FIG).evaluate((f) => JSON.stringify(window.signedDistance.widgets.get(f as HTMLElement)!.state)), state);
-        assert.match(await shared.locator(`${FIG} .playground-slider-box`).innerText(), /size = 0\.20/);
+        // A browser that keeps other code of its reader's.
+        const { page: reader, problems } = await openPlayground(session, session.site.url + PAGE);
+        const other = 'float map(vec3 p) {\n    return sdTorus(p, 0.6, 0.2);\n}\n';
+        await typeSource(reader, other);
+        await waitRunning(reader, other);
+        await settled(reader);
+        // The page differs from the link only in its hash: it is loaded afresh, as a pasted link is.
+        for (const open of [() => reopen(reader, link), () => reader.reload()]) {
+            await open();
+            await waitRunning(reader, source);
+            assert.equal(await reader.locator(`${FIG} textarea.code-editor-input`).inputValue(), source);
+            await reader.waitForFunction(() => /size = 0\.20/.test((document.querySelector('figure[data-widget="playground"] .playground-slider-box') as HTMLElement).innerText));
+            assert.equal(await reader.locator(FIG).evaluate((f) => JSON.stringify(window.signedDistance.widgets.get(f as HTMLElement)!.state)), state);
+            const top = await reader.locator(FIG).evaluate((f) => f.getBoundingClientRect().top);
+            assert.ok(Math.abs(top) < 100, `the playground's top is at ${top} px`);
+            const menu = reader.locator(FIG).getByRole('combobox', { name: 'Start from' });
+            assert.equal(await menu.inputValue(), 'link');
+            assert.deepEqual(await menu.locator('option').allInnerTexts(), ['Your code', 'The link’s code', ...PRESETS.map((preset) => preset.title)]);
+            await settled(reader);
+        }
+        await reader.locator(FIG).getByRole('combobox', { name: 'Start from' }).selectOption('yours');
+        await waitRunning(reader, other);
         assert.deepEqual(problems.console, []);
-        await shared.close();
+        await reader.close();
     });
 
     test('a source too long for a link says so and leaves the address alone', async () => {
@@ -311,10 +490,8 @@ forEachBackend('the playground', PAGE, (session) => {
         await page.locator(`${FIG} canvas.stage-canvas`).focus();
         await page.keyboard.press('ArrowRight');
         assert.notEqual(await page.locator(FIG).evaluate((f) => window.signedDistance.widgets.get(f as HTMLElement)!.state.yaw as number), yaw);
-        await page.locator(`${FIG} .playground-preset select`).focus();
+        await page.locator(FIG).getByRole('combobox', { name: 'Start from' }).focus();
         await page.keyboard.press('End');
-        await page.keyboard.press('Tab');
-        await page.keyboard.press('Enter');
         await waitRunning(page, PRESETS.at(-1)!.source);
         await page.keyboard.press('Tab');
         assert.ok(await page.locator(`${FIG} textarea.code-editor-input`).evaluate((n) => n === document.activeElement));
@@ -325,6 +502,29 @@ forEachBackend('the playground', PAGE, (session) => {
         await page.keyboard.press('Tab');
         await page.keyboard.press('Enter');
         assert.equal(await page.locator(`${FIG} textarea.code-editor-input`).inputValue(), PRESETS.at(-1)!.source + PALETTE[0].insert);
+    });
+
+    test('the editor is as wide as the presets’ lines at 1280 px, and on a phone the picture stays in sight over the code', async () => {
+        const { page } = session;
+        const longest = Math.max(...PRESETS.flatMap((preset) => preset.source.split('\n').map((line) => [...line].length)));
+        await page.setViewportSize({ width: 1280, height: 900 });
+        await page.locator(FIG).scrollIntoViewIfNeeded();
+        const columns = await page.locator(`${FIG} textarea.code-editor-input`).evaluate((node: HTMLTextAreaElement) => {
+            const style = getComputedStyle(node);
+            const measure = document.createElement('canvas').getContext('2d')!;
+            measure.font = `${style.fontSize} ${style.fontFamily}`;
+            return (node.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight)) / measure.measureText('0').width;
+        });
+        await page.screenshot({ path: '/tmp/playground-1280.png' });
+        assert.ok(columns >= longest, `${columns.toFixed(1)} columns for lines of ${longest}`);
+        await page.setViewportSize({ width: 390, height: 844 });
+        // The code scrolled up to the top of the window: the picture, which comes before it, stays there.
+        await page.locator(`${FIG} textarea.code-editor-input`).focus();
+        await page.locator(`${FIG} .code-editor-hint`).evaluate((node) => node.scrollIntoView({ block: 'start' }));
+        const canvas = await page.locator(`${FIG} canvas.stage-canvas`).evaluate((node) => node.getBoundingClientRect().toJSON() as DOMRect);
+        await page.screenshot({ path: '/tmp/playground-390.png' });
+        assert.ok(canvas.top >= 0 && canvas.bottom <= 844 && canvas.width > 300, `the picture spans ${canvas.top}–${canvas.bottom} px, ${canvas.width} px wide`);
+        await page.setViewportSize({ width: 1100, height: 900 });
     });
 
     test('no console errors or foreign requests', () => {
