@@ -9,7 +9,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Browser, Page } from 'playwright-core';
-import { forEachBackend } from '../helpers/suite.ts';
+import { forEachBackend, behaviourTest } from '../helpers/suite.ts';
 import { onBorder } from '../helpers/twin-compare.ts';
 import { openPage, reopen } from '../helpers/browser.ts';
 import { pinholeRay } from '../../lib/camera.ts';
@@ -130,7 +130,7 @@ forEachBackend('the playground', PAGE, (session) => {
         assert.ok(after.filter(Boolean).length < 0.5 * before.filter(Boolean).length);
     });
 
-    test('an error shows on its line, in words, while the last good picture stays', async () => {
+    behaviourTest(session, 'an error shows on its line, in words, while the last good picture stays', async () => {
         const { page } = session;
         const good = await running(page);
         const shot = await page.locator(`${FIG} canvas.stage-canvas`).screenshot();
@@ -209,7 +209,7 @@ forEachBackend('the playground', PAGE, (session) => {
         assert.equal(report.filter((x, i) => i % 4 === 0 && x > 0).length, 0, 'the budget cut the loop');
     });
 
-    test('a missing } is reported on the reader’s last line, and rough compiler messages are in plain words', async () => {
+    behaviourTest(session, 'a missing } is reported on the reader’s last line, and rough compiler messages are in plain words', async () => {
         const { page } = session;
         await typeSource(page, 'float map(vec3 p) {\n    return sdSphere(p, 1.0);\n');
         await page.waitForSelector(`${FIG} .code-editor-issue`, { timeout: 20_000 });
@@ -227,7 +227,7 @@ forEachBackend('the playground', PAGE, (session) => {
         }
     });
 
-    test('helpers named like the renderer’s own functions draw', async () => {
+    behaviourTest(session, 'helpers named like the renderer’s own functions draw', async () => {
         const { page } = session;
         const source = [
             'float shadow(vec3 p, vec3 n, float t) { return 0.0; }',
@@ -246,7 +246,7 @@ forEachBackend('the playground', PAGE, (session) => {
         assert.equal(disagreements(await gpuHits(page), twinHits(0.6)), 0);
     });
 
-    test('an annotated uniform becomes a slider that changes the picture without a recompile', async () => {
+    behaviourTest(session, 'an annotated uniform becomes a slider that changes the picture without a recompile', async () => {
         const { page } = session;
         const source = 'uniform float size; // slider 0.2 1.2 0.5\n\nfloat map(vec3 p) {\n    return sdSphere(p, size);\n}\n';
         await typeSource(page, source);
@@ -262,7 +262,7 @@ forEachBackend('the playground', PAGE, (session) => {
         assert.match(await page.locator(`${FIG} .playground-slider-box`).innerText(), /size = 1\.20/);
     });
 
-    test('the palette types its call at the caret', async () => {
+    behaviourTest(session, 'the palette types its call at the caret', async () => {
         const { page } = session;
         const source = 'float map(vec3 p) {\n    return ;\n}\n';
         await typeSource(page, source);
@@ -306,7 +306,7 @@ forEachBackend('the playground', PAGE, (session) => {
         }
     });
 
-    test('choosing a preset loads it, and the reader’s code stays one step away: Ctrl-Z, and Your code in the list', async () => {
+    behaviourTest(session, 'choosing a preset loads it, and the reader’s code stays one step away: Ctrl-Z, and Your code in the list', async () => {
         const { page } = session;
         const mine = 'float map(vec3 p) {\n    return sdTorus(p, 0.7, 0.2);\n}\n';
         await typeSource(page, mine);
@@ -329,7 +329,7 @@ forEachBackend('the playground', PAGE, (session) => {
         assert.equal(await page.locator(`${FIG} textarea.code-editor-input`).inputValue(), mine);
     });
 
-    test('a link with settings to a figure of another level scrolls it into view, as its bare #id would', async () => {
+    behaviourTest(session, 'a link with settings to a figure of another level scrolls it into view, as its bare #id would', async () => {
         const figure = 'figure[data-widget="lipschitz-promise"]';
         const { page, problems } = await openPage(session.browser, `${session.site.url}levels/1-distance.html#lipschitz-promise?px=0.5`);
         await page.waitForFunction((selector) => window.signedDistance?.widgets.has(document.querySelector<HTMLElement>(selector)!), figure, { timeout: 20_000 });
@@ -340,7 +340,7 @@ forEachBackend('the playground', PAGE, (session) => {
         await page.close();
     });
 
-    test('Copy link round-trips the source, the sliders and the camera, over the code a browser keeps, on opening and reloading, scrolled to', async () => {
+    behaviourTest(session, 'Copy link round-trips the source, the sliders and the camera, over the code a browser keeps, on opening and reloading, scrolled to', async () => {
         const { page } = session;
         const source = 'uniform float size; // slider 0.2 1.2 0.5\nfloat map(vec3 p) {\n    return sdBox(p, vec3(size));\n}\n';
         await typeSource(page, source);
@@ -380,7 +380,7 @@ forEachBackend('the playground', PAGE, (session) => {
         await reader.close();
     });
 
-    test('a source too long for a link says so and leaves the address alone', async () => {
+    behaviourTest(session, 'a source too long for a link says so and leaves the address alone', async () => {
         const { page } = session;
         // A comment of pseudo-random digits barely compresses: far past the 8 KB a link may hold.
         let seed = 1;
@@ -394,7 +394,7 @@ forEachBackend('the playground', PAGE, (session) => {
         assert.equal(page.url(), before);
     });
 
-    test('a linked program is drawn once small before it is drawn at full size', async () => {
+    behaviourTest(session, 'a linked program is drawn once small before it is drawn at full size', async () => {
         const { page } = session;
         const source = 'float map(vec3 p) {\n    return sdTorus(p, 0.9, 0.3);\n}\n';
         await typeSource(page, source);
@@ -423,7 +423,7 @@ forEachBackend('the playground', PAGE, (session) => {
         await linked.close();
     });
 
-    test('hostile and broken links give the playground’s own scene and a note', async () => {
+    behaviourTest(session, 'hostile and broken links give the playground’s own scene and a note', async () => {
         const markup = Buffer.from(JSON.stringify({ v: 1, source: '<img src=x onerror=alert(1)>', knobs: { a: 1e999 }, camera: {} })).toString('base64url');
         for (const code of ['AAAA', markup, 'A'.repeat(40_000)]) {
             const { page, problems } = await openPlayground(session, `${session.site.url}${PAGE}#playground?code=${code}`);
@@ -435,7 +435,7 @@ forEachBackend('the playground', PAGE, (session) => {
         }
     });
 
-    test('a lost context is recovered from, and the code that lost it waits for a click', async () => {
+    behaviourTest(session, 'a lost context is recovered from, and the code that lost it waits for a click', async () => {
         const { page } = session;
         const good = await running(page);
         const risky = 'float map(vec3 p) {\n    return sdSphere(p, 0.8) - 0.0;\n}\n';
@@ -471,7 +471,7 @@ forEachBackend('the playground', PAGE, (session) => {
         await waitRunning(page, risky);
     });
 
-    test('Shadertoy and STL exports download their files', async () => {
+    behaviourTest(session, 'Shadertoy and STL exports download their files', async () => {
         const { page } = session;
         const [shader] = await Promise.all([page.waitForEvent('download'), page.locator(FIG).getByRole('button', { name: 'Export for Shadertoy' }).click()]);
         assert.equal(shader.suggestedFilename(), 'playground-shadertoy.glsl');
@@ -484,7 +484,7 @@ forEachBackend('the playground', PAGE, (session) => {
         assert.ok(triangles > 5000, status);
     });
 
-    test('keyboard only: presets, the editor, the palette and the camera', async () => {
+    behaviourTest(session, 'keyboard only: presets, the editor, the palette and the camera', async () => {
         const { page } = session;
         const yaw = await page.locator(FIG).evaluate((f) => window.signedDistance.widgets.get(f as HTMLElement)!.state.yaw as number);
         await page.locator(`${FIG} canvas.stage-canvas`).focus();
@@ -504,7 +504,7 @@ forEachBackend('the playground', PAGE, (session) => {
         assert.equal(await page.locator(`${FIG} textarea.code-editor-input`).inputValue(), PRESETS.at(-1)!.source + PALETTE[0].insert);
     });
 
-    test('the editor is as wide as the presets’ lines at 1280 px, and on a phone the picture stays in sight over the code', async () => {
+    behaviourTest(session, 'the editor is as wide as the presets’ lines at 1280 px, and on a phone the picture stays in sight over the code', async () => {
         const { page } = session;
         const longest = Math.max(...PRESETS.flatMap((preset) => preset.source.split('\n').map((line) => [...line].length)));
         await page.setViewportSize({ width: 1280, height: 900 });
