@@ -31,7 +31,7 @@ export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
     private readonly label: HTMLOutputElement;
     private readonly cost: HTMLOutputElement;
     /** Over the picture while the camera stands in the solid: why it is one colour, and the way out. */
-    private readonly insideNote = element('div', 'stage-message stage-note stage-note-strip');
+    private readonly insideNote = element('div', 'stage-message stage-note-strip stage-inside');
     private readonly insideText = element('p');
     private readonly stepOut: HTMLButtonElement;
     private gl: WebGL2RenderingContext | null = null;
@@ -52,7 +52,7 @@ export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
         this.insideNote.hidden = true;
         this.insideNote.setAttribute('role', 'status');
         this.insideNote.append(this.insideText);
-        this.stepOut = addButton(this.insideNote, '', () => this.set({ distance: distanceOutside(this.view, this.orbit) }));
+        this.stepOut = addButton(this.insideNote, 'Step back out', () => this.set({ distance: distanceOutside(this.view, this.orbit) }));
         this.parts.stage.append(this.insideNote);
     }
 

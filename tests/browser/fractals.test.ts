@@ -223,7 +223,7 @@ forEachBackend('fractals', PAGE, (session) => {
 
     behaviourTest(session, 'a camera inside the solid sees one colour and is told why, with a button that steps it back out', async () => {
         const figure = session.page.locator('[data-widget="fractals"]');
-        const note = figure.locator('.stage-note-strip');
+        const note = figure.locator('.stage-inside');
         await figure.scrollIntoViewIfNeeded();
         await setWidgetState(session.page, 'fractals', { ...DEFAULTS, distance: 0.3 });
         await nextFrame(session.page);
