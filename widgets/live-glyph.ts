@@ -13,7 +13,7 @@ import { LIVE_GLYPH, LIVE_GLYPH_SCHEMA, type GlyphView, describeEffect, liveGlyp
 import { uploadGlyphTexture } from '../lib/gl/upload-glyph.ts';
 import scene from '../shaders/scenes/live-glyph.frag';
 import { element, showText } from './parts/figure.ts';
-import { addReadout } from './parts/knobs.ts';
+import { addButton, addReadout } from './parts/knobs.ts';
 import { ZoomPan } from './parts/zoom-pan.ts';
 import { clientSize } from './parts/input.ts';
 import { rasterizeLetter } from './parts/font-glyph.ts';
@@ -43,6 +43,8 @@ export default class LiveGlyph extends FullscreenWidget<typeof LIVE_GLYPH_SCHEMA
         this.bindChoice('effect');
         this.bindChoice('size');
         this.bindChoice('letter');
+        // Zoomed far in over an empty corner, the letter can be anywhere: one press shows it whole again.
+        addButton(this.parts.knobs, 'Re-centre', () => this.set({ zoom: LIVE_GLYPH_SCHEMA.zoom.default, cx: LIVE_GLYPH_SCHEMA.cx.default, cy: LIVE_GLYPH_SCHEMA.cy.default }));
         this.readout = addReadout(this.parts.knobs, 'what the magnified textures show');
         new ZoomPan(this.parts.canvas, {
             get: () => this.view,

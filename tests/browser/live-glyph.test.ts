@@ -149,6 +149,20 @@ describeWithSite('live glyph input on llvmpipe', 'llvmpipe', (session) => {
         assert.ok(Math.hypot(landed[0] - grabbed[0], landed[1] - grabbed[1]) < 1e-6, `${grabbed} → ${landed}`);
     });
 
+    test('dragged far past the letter, the view stops at the texture\'s edge, and Re-centre shows the whole letter again', async () => {
+        const { box, offset: from } = await aimAt(page, 3, [0.2, 0.2]);
+        await page.mouse.down();
+        // Nearly the canvas's width and height: at 3× each panel's centre would move over a texture's width away.
+        await page.mouse.move(box.x + from[0] + 0.75 * box.width, box.y + from[1] + 0.75 * box.height, { steps: 8 });
+        await page.mouse.up();
+        const dragged = await widgetState(page, WIDGET);
+        const centre = [dragged.cx as number, dragged.cy as number];
+        assert.ok(centre.every((c) => c >= 0 && c <= 1) && centre.some((c) => c === 0 || c === 1), JSON.stringify(dragged));
+        await page.locator(figure).getByRole('button', { name: 'Re-centre' }).click();
+        const { zoom, cx, cy } = await widgetState(page, WIDGET);
+        assert.deepEqual({ zoom, cx, cy }, { zoom: 1.25, cx: 0.5, cy: 0.5 });
+    });
+
     test('a two-finger pinch zooms by the fingers\' spread', async () => {
         await setWidgetState(page, WIDGET, { zoom: 2, cx: 0.5, cy: 0.5 });
         const box = await canvasBox(page);
