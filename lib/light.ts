@@ -1,7 +1,7 @@
 // Float64 twins of shaders/light/ and the light stages of shaders/render/: the normal, Lambert's
 // law, hard and soft shadows and ambient occlusion that Level 4 asks of a field, and the landing
 // hero uses. Each loop is its GLSL loop, line for line.
-import { FLOAT32_RESOLUTION } from './march.ts';
+import { FLOAT32_RESOLUTION, marchReachedSurface } from './march.ts';
 import { type Vec3, add, along, dot, length, scale, sub } from './vec.ts';
 
 export type Field3 = (p: Vec3) => number;
@@ -92,13 +92,16 @@ export function softShadowImproved(map: Field3, ro: Vec3, rd: Vec3, tmin: number
     return light * light * (3 - 2 * light);
 }
 
-/** shaders/render/hardShadow.glsl — 0 if the march toward the light meets a surface before tmax, else 1. */
-export function hardShadow(map: Field3, ro: Vec3, rd: Vec3, tmin: number, tmax: number, steps = SOFT_SHADOW_STEPS, visit?: ShadowVisitor): number {
+/**
+ * shaders/render/hardShadow.glsl — 0 if the march toward the light meets a surface before tmax, else 1;
+ * its hit test the camera's over the whole path, the camera's distance to ro (`travelled`) plus t.
+ */
+export function hardShadow(map: Field3, ro: Vec3, rd: Vec3, tmin: number, tmax: number, steps = SOFT_SHADOW_STEPS, visit?: ShadowVisitor, path = { travelled: 0, epsilon: 1e-3 }): number {
     let t = tmin;
     for (let i = 0; i < steps; i++) {
         const d = map(along(ro, rd, t));
         visit?.(t, d, d / t);
-        if (d < 1e-3 * t) return 0;
+        if (marchReachedSurface(d, path.travelled + t, path.epsilon)) return 0;
         t += d;
         if (t > tmax) break;
     }

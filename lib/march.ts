@@ -18,6 +18,11 @@ export type MarchOptions = {
      * knob): every value is divided by it, so each step is f / L. GLSL: #define MAP_LIPSCHITZ.
      */
     lipschitz?: number;
+    /**
+     * How far the path had come before this march began (a reflected ray's bounce: the ray up to
+     * its start): the hit test is the band of the whole path, f ≤ ε · (travelled + t). GLSL: #define MARCH_TRAVELLED.
+     */
+    travelled?: number;
 };
 /** Called once per evaluation with the parameter and the field value there (the stepper draws these). */
 export type MarchVisitor = (t: number, distance: number) => void;
@@ -29,13 +34,14 @@ export const FLOAT32_MIN_NORMAL = 1.17549435e-38;
 export function raymarch<V extends Vec>(map: (p: V) => number, ro: V, rd: V, options: MarchOptions, visit?: MarchVisitor): MarchResult {
     const maxSteps = Number.isFinite(options.maxSteps) ? Math.max(0, Math.floor(options.maxSteps)) : 0;
     const lipschitz = lipschitzOf(options);
+    const travelled = options.travelled ?? 0;
     let t = 0;
     if (!marchDirectionIsUsable(dot(rd, rd))) return { t: 0, steps: 0, status: 'miss' };
     for (let i = 0; i < maxSteps; i++) {
         const d = map(along(ro, rd, t)) / lipschitz;
         if (!isFinite32(d)) return { t, steps: i + 1, status: 'miss' };
         visit?.(t, d);
-        if (marchReachedSurface(d, t, options.epsilon)) return { t: marchSurfaceDepth(t, d), steps: i + 1, status: 'hit' };
+        if (marchReachedSurface(d, travelled + t, options.epsilon)) return { t: marchSurfaceDepth(t, d), steps: i + 1, status: 'hit' };
         t += d;
         if (t > options.far) return { t, steps: i + 1, status: 'miss' };
     }

@@ -12,7 +12,7 @@ import { type Probe, probePixel } from '../lib/render/probe.ts';
 import type { Vec2 } from '../lib/vec.ts';
 import scene from '../shaders/scenes/renderer.frag';
 import { marchDefines } from '../lib/march-knobs.ts';
-import { CostLegend } from './parts/cost-legend.ts';
+import { CostLegend, EVALUATIONS_TOP } from './parts/cost-legend.ts';
 import { CostBar } from './parts/cost-bar.ts';
 import { ProbeSlice } from './parts/probe-slice.ts';
 import { StageSwitches } from './parts/stage-switches.ts';
@@ -57,7 +57,7 @@ export default class Renderer extends FullscreenWidget<typeof RENDERER_SCHEMA> {
         this.bindToggle('costView', row);
         this.legendBox = element('div', 'renderer-legend');
         this.parts.knobs.append(this.legendBox);
-        this.legend = new CostLegend(this.legendBox, 'evaluations per pixel');
+        this.legend = new CostLegend(this.legendBox, 'map() evaluations per pixel, all stages together', EVALUATIONS_TOP);
         this.picker = new ProbePicker(this.parts.stage, () => [this.state.probeX, this.state.probeY], (probeX, probeY) => {
             this.governor.moved();
             this.set({ probeX, probeY });

@@ -42,6 +42,7 @@ import hardShadowSource from '../../shaders/render/hardShadow.glsl' with { type:
 import reflectionSource from '../../shaders/render/reflection.glsl' with { type: 'text' };
 import skyFogSource from '../../shaders/render/skyFog.glsl' with { type: 'text' };
 import gammaSource from '../../shaders/render/gamma.glsl' with { type: 'text' };
+import toneMapSource from '../../shaders/render/toneMap.glsl' with { type: 'text' };
 import viridisSource from '../../shaders/color/viridis.glsl' with { type: 'text' };
 
 /** Every file the playground can link, by its path under shaders/. */
@@ -87,6 +88,7 @@ export const LIBRARY_SOURCES: Readonly<Record<string, string>> = {
     'render/reflection.glsl': reflectionSource,
     'render/skyFog.glsl': skyFogSource,
     'render/gamma.glsl': gammaSource,
+    'render/toneMap.glsl': toneMapSource,
 };
 
 export const readLibrary: ReadShader = (path) => (Object.hasOwn(LIBRARY_SOURCES, path) ? LIBRARY_SOURCES[path] : undefined);

@@ -1,6 +1,6 @@
 // Float64 twins of the renderer's stages (shaders/render/heroShading.glsl and its stage files) for a
-// scene given as a field: the shadow as the renderer asks it, the sky and fog, the display's tone map
-// and gamma, the light a surface gets and the colour of a pixel by the stages on. The hero's own
+// scene given as a field: the shadow as the renderer asks it, the sky and fog, the tone map and the
+// display's gamma, the light a surface gets and the colour of a pixel by the stages on. The hero's own
 // surfaces (its colours and mirrors) have no twin: its goldens cover them.
 import { type Rgb, smoothstep } from '../color.ts';
 import { ambientOcclusion, calcNormal, hardShadow, lambert, softShadow, softShadowImproved, type Field3, type ShadowVisitor } from '../light.ts';
@@ -32,13 +32,13 @@ export function heroStageScene(): StageScene {
     return { map: heroMap(HERO.stillTime), march: HERO.march, shadowTmax: HERO.shadow.tmax, fogStart: HERO.fogStart };
 }
 
-/** shadow() in heroShading.glsl: the march toward the sun from just above a hit, by the stages on. */
+/** shadow() in heroShading.glsl: the march toward the sun from just above a hit seen at distance t, by the stages on. */
 export function shadowAt(scene: StageScene, p: Vec3, n: Vec3, t: number, knobs: RenderKnobs, visit?: ShadowVisitor): number {
     const stages = withNeeds(knobs.stages);
     if (!stages.has('hardShadow')) return 1;
     const ro = along(p, n, knobs.shadowOffset * surfaceOffset(t));
-    const [tmin, tmax] = [HERO.shadow.tmin, scene.shadowTmax];
-    if (!stages.has('softShadow')) return hardShadow(scene.map, ro, HERO.sunDirection, tmin, tmax, knobs.shadowSteps, visit);
+    const [tmin, tmax] = [knobs.shadowOffset * HERO.shadow.tmin, scene.shadowTmax];
+    if (!stages.has('softShadow')) return hardShadow(scene.map, ro, HERO.sunDirection, tmin, tmax, knobs.shadowSteps, visit, { travelled: t, epsilon: scene.march.epsilon });
     const soft = knobs.penumbra === 'improved' ? softShadowImproved : softShadow;
     return soft(scene.map, ro, HERO.sunDirection, tmin, tmax, knobs.k, knobs.shadowSteps, visit);
 }
@@ -61,9 +61,14 @@ export function fog(color: Rgb, rd: Vec3, t: number, start: number): Rgb {
     return color.map((c, i) => sky[i] + (c - sky[i]) * clear) as Rgb;
 }
 
-/** displayColor() in gamma.glsl: the tone map's soft shoulder, then gamma 1/2.2. */
-export function displayColor(linear: Rgb): Rgb {
-    return linear.map((c) => Math.pow(1 - Math.exp(-1.2 * c), 1 / 2.2)) as Rgb;
+/** toneMap() in toneMap.glsl: the soft shoulder for light brighter than the display. */
+export function toneMap(linear: Rgb): Rgb {
+    return linear.map((c) => 1 - Math.exp(-1.2 * c)) as Rgb;
+}
+
+/** gammaEncode() in gamma.glsl: linear light clipped to [0, 1], then gamma 1/2.2. */
+export function gammaEncode(linear: Rgb): Rgb {
+    return linear.map((c) => Math.pow(Math.min(Math.max(c, 0), 1), 1 / 2.2)) as Rgb;
 }
 
 /** GLSL's reflect(): i mirrored in the plane of unit normal n. */
@@ -127,12 +132,12 @@ export function stageColor(scene: StageScene, ro: Vec3, rd: Vec3, knobs: RenderK
         }
         if (sky) color = fog(color, rd, march.t, scene.fogStart);
     }
-    return stages.has('gamma') ? displayColor(color) : color;
+    return gammaEncode(stages.has('toneMap') ? toneMap(color) : color);
 }
 
 /**
  * The renderer's colour at a pixel centre of the hero held still, while materials, reflection and the
- * cost view are off: the silhouette, the normal as a colour, or grey light, with sky and fog and gamma as switched.
+ * cost view are off: the silhouette, the normal as a colour, or grey light, with sky and fog and the tone map as switched.
  */
 export function plainStageColor(fragCoord: Vec2, resolution: Vec2, knobs: RenderKnobs): Rgb {
     const { ro, rd } = heroPixelRay(fragCoord, resolution);

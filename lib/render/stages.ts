@@ -4,7 +4,7 @@ import type { Defines } from '../glsl/compose.ts';
 import type { LinkedShader } from '../glsl/link.ts';
 import { pruneFeatures } from '../glsl/prune.ts';
 
-export const STAGES = ['normals', 'lambert', 'hardShadow', 'softShadow', 'occlusion', 'materials', 'reflection', 'skyFog', 'gamma'] as const;
+export const STAGES = ['normals', 'lambert', 'hardShadow', 'softShadow', 'occlusion', 'materials', 'reflection', 'skyFog', 'toneMap'] as const;
 export type Stage = (typeof STAGES)[number];
 
 /** Each stage's #define in shaders/render/heroShading.glsl. */
@@ -17,7 +17,7 @@ export const STAGE_DEFINES: Record<Stage, string> = {
     materials: 'STAGE_MATERIALS',
     reflection: 'STAGE_REFLECTION',
     skyFog: 'STAGE_SKY_FOG',
-    gamma: 'STAGE_GAMMA',
+    toneMap: 'STAGE_TONE_MAP',
 };
 
 /** What a stage cannot do without: the same chain as the #defines at the top of heroShading.glsl. */
@@ -30,7 +30,7 @@ export const STAGE_NEEDS: Record<Stage, readonly Stage[]> = {
     materials: ['lambert'],
     reflection: ['lambert'],
     skyFog: [],
-    gamma: [],
+    toneMap: [],
 };
 
 /** The stages on, with everything they need. */
@@ -45,9 +45,22 @@ export function withNeeds(on: Iterable<Stage>): Set<Stage> {
     return all;
 }
 
-/** The stages that need this one, directly or not: switching it off switches them off. */
+/** The stages that need this one, directly or not. */
 export function dependants(stage: Stage): Stage[] {
     return STAGES.filter((other) => other !== stage && withNeeds([other]).has(stage));
+}
+
+/** The stages that take part in the picture: switched on, with everything they need switched on too. */
+export function activeStages(on: ReadonlySet<Stage>): Set<Stage> {
+    const active = new Set<Stage>();
+    // A stage's needs come before it in STAGES, so one pass in order sees them decided.
+    for (const stage of STAGES) if (on.has(stage) && STAGE_NEEDS[stage].every((need) => active.has(need))) active.add(stage);
+    return active;
+}
+
+/** The first stage this one needs, directly or not, that is switched off: what a switched-on stage waits for. */
+export function waitsFor(stage: Stage, on: ReadonlySet<Stage>): Stage | null {
+    return STAGES.find((need) => need !== stage && withNeeds([stage]).has(need) && !on.has(need)) ?? null;
 }
 
 export type Penumbra = 'classic' | 'improved';

@@ -9,7 +9,7 @@ import { sdBox, sdPlane, sdSphere, sdTorus } from '../sdf.ts';
 import { traceSphere } from '../trace.ts';
 import { type Vec2, type Vec3, add, along, dot, length, normalize, scale, sub } from '../vec.ts';
 import type { Schema } from '../state.ts';
-import { formatExponent, formatInteger } from '../format.ts';
+import { formatInteger } from '../format.ts';
 
 export const REFLECTIONS = {
     eye: [0, 0.55, 3.6] as Vec3,
@@ -48,12 +48,12 @@ export function reflectionsField(traced: boolean): (p: Vec3) => number {
     };
 }
 
-/** castRay() in the shader: the march, its far limit cut to the traced sphere's t when that is nearer. */
-export function castRay(ro: Vec3, rd: Vec3, traced: boolean): Hit {
+/** castRay() in the shader: the march, its far limit cut to the traced sphere's t when that is nearer, its hit test the band of the path travelled before it. */
+export function castRay(ro: Vec3, rd: Vec3, traced: boolean, travelled = 0): Hit {
     const map = reflectionsField(traced);
     const root = traced ? traceSphere(ro, rd, REFLECTIONS.mirrorCentre, REFLECTIONS.mirrorRadius, 0) : -1;
     const far = root >= 0 ? Math.min(REFLECTIONS.march.far, root) : REFLECTIONS.march.far;
-    const m = raymarch(map, ro, rd, { ...REFLECTIONS.march, far });
+    const m = raymarch(map, ro, rd, { ...REFLECTIONS.march, far, travelled });
     if (m.status === 'hit') {
         const p = along(ro, rd, m.t);
         const d = shapeDistances(p);
@@ -78,12 +78,14 @@ export function traceBounces(uv: Vec2, view: ReflectionView): Segment[] {
     const segments: Segment[] = [];
     let ro = REFLECTIONS.eye;
     let rd = reflectionsRay(uv);
+    let travelled = 0;
     for (let bounce = 0; bounce <= view.bounces; bounce++) {
-        const hit = castRay(ro, rd, view.traced);
+        const hit = castRay(ro, rd, view.traced, travelled);
         segments.push({ ...hit, ro, rd });
         if (hit.surface < 0) break;
         const p = along(ro, rd, hit.t);
-        ro = add(p, scale(hit.n, view.offset));
+        travelled += hit.t;
+        ro = add(p, scale(hit.n, view.offset * REFLECTIONS.march.epsilon * travelled));
         rd = reflect(rd, hit.n);
     }
     return segments;
@@ -130,8 +132,8 @@ export function reflectionsColor(uv: Vec2, view: ReflectionView): Rgb {
 export const REFLECTIONS_SCHEMA = {
     bounces: { kind: 'number', min: 0, max: REFLECTIONS.maxBounces, default: 2, integer: true, label: 'bounces', description: 'how many times a ray may reflect', step: 1, format: formatInteger },
     offset: {
-        kind: 'number', min: 0, max: 0.01, default: 2e-3, label: 'start offset', description: 'how far above the surface a reflected ray starts',
-        step: 1e-4, format: (x: number) => (x === 0 ? '0' : formatExponent(x)),
+        kind: 'number', min: 0.01, max: 10, default: 2, label: 'start offset', description: 'how far above the surface a reflected ray starts, in surface bands ε·t',
+        step: 0.02, scale: 'log', format: (x: number) => `${x < 0.1 ? x.toFixed(3) : x.toFixed(2)} ε·t`,
     },
     traced: { kind: 'boolean', default: false, label: 'big sphere traced' },
 } satisfies Schema;

@@ -1,6 +1,6 @@
 // The renderer's state (Level 4's showpiece): which stages are on, the shadow knobs, the cost view
 // and the probed pixel (in screen coordinates, so a permalink finds the same spot at any size).
-import { STAGES, type Stage } from '../render/stages.ts';
+import { STAGES, type Stage, activeStages } from '../render/stages.ts';
 import type { Schema, StateOf } from '../state.ts';
 import { formatFixed, formatInteger } from '../format.ts';
 
@@ -21,8 +21,8 @@ export const RENDERER_SCHEMA = {
         label: 'SHADOW_STEPS', description: 'steps of the shadow march', step: 1, format: formatInteger,
     },
     shadowOffset: {
-        kind: 'number', min: 0, max: 3, default: 1, label: 'start offset',
-        description: 'shadow march start offset, in units of the hero’s offset 0.002·(1 + t)', step: 0.05, format: (x: number) => `${x.toFixed(2)} ×`,
+        kind: 'number', min: 0.01, max: 4, default: 1, label: 'start offset', scale: 'log',
+        description: 'shadow march start offset, in units of the hero’s: 0.002·(1 + t) along the normal, then 0.02 toward the sun', step: 0.02, format: (x: number) => `${x.toFixed(2)} ×`,
     },
     costView: { kind: 'boolean', default: false, label: 'cost view (evaluations per pixel)' },
     // A point on the floor half in the shapes' penumbra: the soft shadow's story in one pixel.
@@ -32,6 +32,12 @@ export const RENDERER_SCHEMA = {
 
 export type RendererState = StateOf<typeof RENDERER_SCHEMA>;
 
-export function stagesOf(state: Readonly<Record<Stage, boolean>>): Set<Stage> {
+/** The stages switched on, the reader's choice, kept while a stage they need is off. */
+export function switchedOn(state: Readonly<Record<Stage, boolean>>): Set<Stage> {
     return new Set(STAGES.filter((stage) => state[stage]));
+}
+
+/** The stages the picture is drawn with: those switched on whose needs are all switched on. */
+export function stagesOf(state: Readonly<Record<Stage, boolean>>): Set<Stage> {
+    return activeStages(switchedOn(state));
 }

@@ -96,7 +96,7 @@ export async function measureLight(browser: Browser, pagesUrl: string, log: (lin
                 if (r > 0.02 && r < 0.98) penumbraSum += error;
                 if (counts[i * 4 + 2] >= steps) exhausted++;
             });
-            const times = await page.evaluate(({ r, frames }) => window.timeLight(r, frames), { r: request({ ...FRAME, penumbra, shadowSteps: steps, stages: ['softShadow', 'gamma'] }), frames: FRAMES });
+            const times = await page.evaluate(({ r, frames }) => window.timeLight(r, frames), { r: request({ ...FRAME, penumbra, shadowSteps: steps, stages: ['softShadow', 'toneMap'] }), frames: FRAMES });
             shadows.push({ penumbra, steps, meanError: sum / scored, penumbraError: penumbraSum / inPenumbra, worstShare: bad / scored, exhausted: exhausted / scored, ms: median(times) });
             log(`light: ${penumbra} ${steps} steps`);
         }

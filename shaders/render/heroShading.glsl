@@ -2,7 +2,7 @@
 // stages on in order (STAGE_* defines) and the hero is every stage on. Each stage's lines stand in its
 // #ifdef, and its functions in its own file, so a stage that is off is absent from the program.
 /* use: vec3 render(vec3 ro, vec3 rd) — the colour seen along unit rd from ro, in linear light;
-   vec3 finish(vec3 color) — what the display is given. Needs a scene placed before it: float map(vec3 p)
+   vec3 finish(vec3 color) — what the display is given (gamma-encoded, tone-mapped once that stage is on). Needs a scene placed before it: float map(vec3 p)
    counting its evaluations (costCount.glsl), and for the materials and reflection stages its surfaces'
    albedo(p) and mirrorAt(…) (as shaders/fields/heroMaterials.glsl and heroMirror.glsl give them). A scene may #define SHADOW_TMAX,
    the distance past which the sun ray meets nothing, and FOG_START (skyFog.glsl) */
@@ -87,17 +87,20 @@ vec3 fog(vec3 color, vec3 rd, float t) { return color; }
 #include "hardShadow.glsl"
 #endif
 
-// How much of the sun reaches p: a march toward it from just above the surface.
+// How much of the sun reaches p, seen at distance t: a march toward it from just above the surface.
+// SHADOW_OFFSET scales both the lift along the normal and the first step toward the sun; too small,
+// and the march starts inside the band ε·t where the camera's march left p, and finds its own surface.
 float shadow(vec3 p, vec3 n, float t) {
     vec3 ro = p + SHADOW_OFFSET * surfaceOffset(t) * n;
+    float tmin = SHADOW_OFFSET * SHADOW_TMIN;
 #ifdef STAGE_SOFT_SHADOW
 #ifdef PENUMBRA_IMPROVED
-    return softShadowImproved(ro, SUN_DIRECTION, SHADOW_TMIN, SHADOW_TMAX, SHADOW_K);
+    return softShadowImproved(ro, SUN_DIRECTION, tmin, SHADOW_TMAX, SHADOW_K);
 #else
-    return softShadow(ro, SUN_DIRECTION, SHADOW_TMIN, SHADOW_TMAX, SHADOW_K);
+    return softShadow(ro, SUN_DIRECTION, tmin, SHADOW_TMAX, SHADOW_K);
 #endif
 #else
-    return hardShadow(ro, SUN_DIRECTION, SHADOW_TMIN, SHADOW_TMAX);
+    return hardShadow(ro, SUN_DIRECTION, tmin, SHADOW_TMAX, t);
 #endif
 }
 #endif
@@ -161,13 +164,15 @@ vec3 render(vec3 ro, vec3 rd) {
 #endif
 }
 
-#ifdef STAGE_GAMMA
+#ifdef STAGE_TONE_MAP
+#include "toneMap.glsl"
+#endif
 #include "gamma.glsl"
-#endif
 
+// The display is given gamma-encoded light at every stage, so each stage shows its own part.
 vec3 finish(vec3 color) {
-#ifdef STAGE_GAMMA
-    color = displayColor(color);
+#ifdef STAGE_TONE_MAP
+    color = toneMap(color);
 #endif
-    return color;
+    return gammaEncode(color);
 }

@@ -12,7 +12,7 @@ precision highp float;
 #define STAGE_MATERIALS
 #define STAGE_REFLECTION
 #define STAGE_SKY_FOG
-#define STAGE_GAMMA
+#define STAGE_TONE_MAP
 #include "../fields/heroField.glsl"
 #include "../render/heroShading.glsl"
 #include "../render/heroMain.glsl"

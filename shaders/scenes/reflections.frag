@@ -50,6 +50,9 @@ const float SCENE_FAR = FAR_LIMIT;
 float rayFar = SCENE_FAR;
 #undef FAR_LIMIT
 #define FAR_LIMIT rayFar
+// How far the ray has come before this segment: a bounce's hit test is the band of the whole path.
+float rayTravelled = 0.0;
+#define MARCH_TRAVELLED rayTravelled
 #include "../march/raymarch.glsl"
 #include "../camera/pinholeRay.glsl"
 #include "../light/calcNormal.glsl"
@@ -135,8 +138,10 @@ void main() {
         float k = bounce < u_bounces ? reflectivity(h.surface) : 0.0;
         color += throughput * (1.0 - k) * lit(h.surface, p, h.n);
         throughput *= k * albedo(h.surface, p);
-        // March again from the hit, lifted off the surface so the new ray does not find it at once.
-        ro = p + u_offset * h.n;
+        // March again from the hit, lifted off the surface so the new ray does not find it at once:
+        // u_offset surface bands, the band being ε times the path so far, within which the hit lies.
+        rayTravelled += h.t;
+        ro = p + u_offset * SURFACE_EPSILON * rayTravelled * h.n;
         rd = reflect(rd, h.n);
     }
 #ifdef COST_OUTPUT

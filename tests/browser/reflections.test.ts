@@ -1,6 +1,6 @@
 // The reflections figure on both back ends: each bounce's evaluations counted on the GPU against the
 // float64 twin at pixel centres, the colours against the twin, the traced sphere saving evaluations,
-// the zero start offset speckling, the readouts announced, goldens, and the code panel as compiled.
+// the start offset's low end speckling the mirror, the readouts announced, goldens, and the code panel as compiled.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
@@ -10,11 +10,12 @@ import { pageFloats } from '../helpers/transfer.ts';
 import { onBorder } from '../helpers/twin-compare.ts';
 import { twinImage, widgetSource } from '../helpers/plane.ts';
 import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
+import { pixelChanged } from '../helpers/images.ts';
 import { type ReflectionView, type Segment, reflectionsColor, traceBounces } from '../../lib/scenes/reflections.ts';
 import { screenUv } from '../../lib/scenes/first-light.ts';
 
 const PAGE = 'levels/5-worlds.html';
-const DEFAULTS = { bounces: 2, offset: 2e-3, traced: false };
+const DEFAULTS = { bounces: 2, offset: 2, traced: false };
 const [WIDTH, HEIGHT] = [96, 48];
 
 type Widget = { countEvaluations(traced: boolean): number[]; renderPixels(w: number, h: number, o: unknown): { data: Float32Array } };
@@ -48,7 +49,7 @@ function interior(segments: Segment[][]): number[] {
 forEachBackend('reflections', PAGE, (session) => {
     for (const traced of [false, true]) {
         test(`each bounce’s evaluations on the GPU equal the twin’s (± 1) away from silhouettes, sphere ${traced ? 'traced' : 'marched'}`, async () => {
-            const view = { bounces: 3, offset: 2e-3, traced };
+            const view = { bounces: 3, offset: 2, traced };
             await setWidgetState(session.page, 'reflections', view);
             const gpu = await costOutput(session.page, traced);
             const twin = twinSegments(view);
@@ -116,19 +117,31 @@ forEachBackend('reflections', PAGE, (session) => {
         assert.equal((await figure.locator('.cost-bars-row:not([hidden])').count()), 1);
     });
 
-    test('a start offset of 0 speckles the picture with self-hits that the default offset does not show', async () => {
-        const differing = async (a: number, b: number) => {
-            await setWidgetState(session.page, 'reflections', { ...DEFAULTS, traced: true, offset: a });
-            const first = await renderWidget(session.page, 'reflections', WIDTH * 2, HEIGHT * 2);
-            await setWidgetState(session.page, 'reflections', { offset: b });
-            const second = await renderWidget(session.page, 'reflections', WIDTH * 2, HEIGHT * 2);
-            let count = 0;
-            for (let i = 0; i < first.data.length; i += 4) if (Math.abs(first.data[i] - second.data[i]) > 40) count++;
-            return count;
+    test('at the start offset\'s low end the mirror is speckled with self-hits across its face; the default shows none', async (t) => {
+        const [width, height] = [WIDTH * 2, HEIGHT * 2];
+        // The mirror sphere's pixels in the twin, away from its silhouette.
+        const mirror: number[] = [];
+        for (let y = 1; y < height - 1; y++) {
+            for (let x = 1; x < width - 1; x++) {
+                const surface = (px: number, py: number) => traceBounces(screenUv([px + 0.5, py + 0.5], [width, height]), { ...DEFAULTS, bounces: 0 })[0].surface;
+                if (surface(x, y) === 4 && !onBorder(width, height, x, y, (nx, ny) => surface(nx, ny) !== 4)) mirror.push((height - 1 - y) * width + x); // images are top-down
+            }
+        }
+        const changedShare = async (offset: number, pixels: number[]) => {
+            await setWidgetState(session.page, 'reflections', { ...DEFAULTS, offset });
+            const moved = await renderWidget(session.page, 'reflections', width, height);
+            await setWidgetState(session.page, 'reflections', DEFAULTS);
+            const reference = await renderWidget(session.page, 'reflections', width, height);
+            return pixels.filter((i) => pixelChanged(moved, reference, i, 8)).length / pixels.length;
         };
-        const speckles = await differing(0, 2e-3);
-        const calm = await differing(4e-3, 2e-3);
-        assert.ok(speckles > 30 && speckles > 5 * calm, `${speckles} speckled pixels at offset 0, ${calm} between two safe offsets`);
+        const all = [...Array(width * height).keys()];
+        const shares = { low: await changedShare(0.01, mirror), speckled: await changedShare(0.8, mirror), safe: await changedShare(5, mirror), safeWhole: await changedShare(5, all) };
+        t.diagnostic(JSON.stringify({ mirror: mirror.length, ...shares }));
+        assert.ok(mirror.length > 0.03 * width * height, `${mirror.length} mirror pixels`);
+        // Measured on both back ends: 98 % of the mirror at 0.01 ε·t, 66 % at 0.8; 0.8 % of it (0.2 % of the picture) between 2 and 5.
+        assert.ok(shares.low > 0.9, `at 0.01 ε·t ${(100 * shares.low).toFixed(1)} % of the mirror changes`);
+        assert.ok(shares.speckled > 0.3, `at 0.8 ε·t ${(100 * shares.speckled).toFixed(1)} % of the mirror changes`);
+        assert.ok(shares.safe < 0.02 && shares.safeWhole < 0.005, `between two safe offsets ${(100 * shares.safe).toFixed(2)} % of the mirror and ${(100 * shares.safeWhole).toFixed(2)} % of the picture change`);
     });
 
     goldenTests(session, 'reflections', [

@@ -8,16 +8,19 @@ import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { nextFrame, openPage, waitForWidget } from '../helpers/browser.ts';
 import { widgetsOn } from '../helpers/pages.ts';
-import { GOLDEN_DIR, TOLERANCE, compareImages, readPng } from '../helpers/images.ts';
-import { renderWidget, setWidgetState } from '../helpers/widgets.ts';
+import { GOLDEN_DIR, TOLERANCE, compareImages, pixelChanged, readPng } from '../helpers/images.ts';
+import { renderRaw, renderWidget, setWidgetState } from '../helpers/widgets.ts';
 import { countDrawCalls, drawCallsDuring, loseAndRestore } from '../helpers/context-loss.ts';
 import { type GoldenCase, behaviourTest, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
-import { STAGES, type Stage } from '../../lib/render/stages.ts';
+import { STAGES, type Stage, withNeeds } from '../../lib/render/stages.ts';
 import { type RenderKnobs, plainStageColor } from '../../lib/render/shading.ts';
 import { type Probe, probePixel } from '../../lib/render/probe.ts';
 import { HERO, heroMap, heroPixelRay } from '../../lib/scenes/hero.ts';
 import { MARCH_STATUS_BY_CODE, raymarch } from '../../lib/march.ts';
+import { calcNormal, lambert } from '../../lib/light.ts';
+import { shadowAt, heroStageScene } from '../../lib/render/shading.ts';
+import { along } from '../../lib/vec.ts';
 import { countCompiles } from '../helpers/compile-count.ts';
 
 const PAGE = 'levels/4-light.html';
@@ -45,6 +48,11 @@ function rawPixelWith(page: Page, width: number, height: number, pixel: [number,
         const i = (pixel[1] * width + pixel[0]) * 4;
         return Array.from(data.slice(i, i + 4));
     }, { width, height, pixel, defines });
+}
+
+/** The renderer's switches for these stages and everything they need. */
+function switchesFor(stages: Stage[]): Record<string, boolean> {
+    return { ...NONE, ...Object.fromEntries([...withNeeds(stages)].map((s) => [s, true])) };
 }
 
 function knobsOf(stages: Stage[], patch: Partial<RenderKnobs> = {}): RenderKnobs {
@@ -83,17 +91,17 @@ forEachBackend('the renderer', PAGE, (session) => {
     const twinCases: [string, Stage[], Partial<RenderKnobs>][] = [
         ['silhouette', [], {}],
         ['normals', ['normals'], {}],
-        ['Lambert, gamma', ['lambert', 'gamma'], {}],
-        ['hard shadow', ['hardShadow', 'gamma'], {}],
-        ['soft shadow, classic', ['softShadow', 'gamma'], {}],
-        ['soft shadow, improved, k = 32', ['softShadow', 'gamma'], { penumbra: 'improved', k: 32 }],
-        ['occlusion, sky and fog', ['softShadow', 'occlusion', 'skyFog', 'gamma'], {}],
+        ['Lambert, tone map', ['lambert', 'toneMap'], {}],
+        ['hard shadow', ['hardShadow', 'toneMap'], {}],
+        ['soft shadow, classic', ['softShadow', 'toneMap'], {}],
+        ['soft shadow, improved, k = 32', ['softShadow', 'toneMap'], { penumbra: 'improved', k: 32 }],
+        ['occlusion, sky and fog', ['softShadow', 'occlusion', 'skyFog', 'toneMap'], {}],
     ];
     for (const [name, stages, patch] of twinCases) {
         test(`${name}: matches the float64 twin at pixel centres`, async (t) => {
             const [width, height] = [120, 60];
             const knobs = knobsOf(stages, patch);
-            await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, ...Object.fromEntries(stages.map((s) => [s, true])), ...patch });
+            await setWidgetState(page, 'renderer', { ...switchesFor(stages), ...DEFAULT_KNOBS, ...patch });
             const image = await renderWidget(page, 'renderer', width, height);
             const map = heroMap(HERO.stillTime);
             const status = (x: number, y: number) => raymarch(map, heroPixelRay([x + 0.5, y + 0.5], [width, height]).ro, heroPixelRay([x + 0.5, y + 0.5], [width, height]).rd, HERO.march).status;
@@ -116,6 +124,58 @@ forEachBackend('the renderer', PAGE, (session) => {
         });
     }
 
+    test('each stage switched on in order changes a visible share of the picture', async (t) => {
+        const [width, height] = [192, 96];
+        // The least share of the picture's pixels each stage changes by more than 8/255 (measured on both
+        // back ends, sky included: normals, Lambert and materials 62 %, hard shadow 3.1 %, soft shadow 0.9 %,
+        // occlusion 4.9 %, reflection 0.7 %, sky and fog 45 %, tone map 5.2 %).
+        const least: Record<Stage, number> = { normals: 0.5, lambert: 0.5, hardShadow: 0.02, softShadow: 0.005, occlusion: 0.03, materials: 0.5, reflection: 0.004, skyFog: 0.3, toneMap: 0.03 };
+        let before = await (async () => {
+            await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS });
+            return renderWidget(page, 'renderer', width, height);
+        })();
+        const shares: Record<string, number> = {};
+        for (let i = 0; i < STAGES.length; i++) {
+            await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, ...Object.fromEntries(STAGES.slice(0, i + 1).map((s) => [s, true])) });
+            const after = await renderWidget(page, 'renderer', width, height);
+            let changed = 0;
+            for (let j = 0; j < width * height; j++) if (pixelChanged(before, after, j, 8)) changed++;
+            shares[STAGES[i]] = changed / (width * height);
+            before = after;
+        }
+        t.diagnostic(JSON.stringify(shares));
+        for (const stage of STAGES) assert.ok(shares[stage] > least[stage], `${stage} changes ${(100 * shares[stage]).toFixed(1)} % of the pixels: ${JSON.stringify(shares)}`);
+    });
+
+    test('at the start offset\'s low end the hard shadow darkens most lit pixels with acne; at the default none', async (t) => {
+        const [width, height] = [192, 96];
+        const scene = heroStageScene();
+        const knobs = knobsOf(['hardShadow']);
+        // Lit in the twin at the default offset: hit, facing the sun and not in a shadow.
+        const lit: number[] = [];
+        for (let y = 0; y < height; y++) {
+            for (let x = 0; x < width; x++) {
+                const { ro, rd } = heroPixelRay([x + 0.5, y + 0.5], [width, height]);
+                const march = raymarch(scene.map, ro, rd, scene.march);
+                if (march.status !== 'hit') continue;
+                const p = along(ro, rd, march.t);
+                const n = calcNormal(scene.map, p, march.t);
+                if (lambert(n, HERO.sunDirection) > 0.05 && shadowAt(scene, p, n, march.t, knobs) === 1) lit.push(y * width + x);
+            }
+        }
+        const darkShare = async (shadowOffset: number) => {
+            await setWidgetState(page, 'renderer', { ...switchesFor(['hardShadow']), ...DEFAULT_KNOBS, shadowOffset });
+            const raw = await renderRaw(page, 'renderer', width, height);
+            return lit.filter((i) => raw.data[i * 4 + 3] < 0.5).length / lit.length;
+        };
+        const shares = { low: await darkShare(0.01), 0.05: await darkShare(0.05), 0.3: await darkShare(0.3), default: await darkShare(1) };
+        t.diagnostic(JSON.stringify({ lit: lit.length, ...shares }));
+        assert.ok(lit.length > 0.2 * width * height, `${lit.length} lit pixels`);
+        // Measured on both back ends: all of them at 0.01×, 92 % at 0.05×, none at 0.3× and at the default 1×.
+        assert.ok(shares.low > 0.99 && shares[0.05] > 0.8, `at 0.01× ${(100 * shares.low).toFixed(1)} % and at 0.05× ${(100 * shares[0.05]).toFixed(1)} % of the lit pixels are dark`);
+        assert.ok(shares[0.3] < 0.002 && shares.default < 0.002, `at 0.3× ${(100 * shares[0.3]).toFixed(2)} % and at 1× ${(100 * shares.default).toFixed(2)} % of the lit pixels are dark`);
+    });
+
     goldenTests(session, 'renderer', [...STAGE_GOLDENS, ['cost-view', { ...ALL, ...DEFAULT_KNOBS, costView: true }, [192, 96]]]);
 
     // Picked pixels in screen coordinates: the penumbra on the floor, a shape, the sky (a miss), the far floor.
@@ -124,7 +184,7 @@ forEachBackend('the renderer', PAGE, (session) => {
         test(`the probe's t, steps, shadow and occlusion equal the GPU's at picked pixels (${penumbra} penumbra)`, async () => {
             let misses = 0;
             for (const [probeX, probeY] of picks) {
-                await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, softShadow: true, occlusion: true, penumbra, k: 16, probeX, probeY });
+                await setWidgetState(page, 'renderer', { ...switchesFor(['softShadow', 'occlusion']), ...DEFAULT_KNOBS, penumbra, k: 16, probeX, probeY });
                 const { probe, probeTarget } = await view(page);
                 const [width, height] = probeTarget.resolution;
                 const [fx, fy] = probeTarget.fragCoord;
@@ -174,7 +234,7 @@ forEachBackend('the renderer', PAGE, (session) => {
     });
 
     behaviourTest(session, 'moving k and the probe compiles no program: the stages\' program is found again', async () => {
-        await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, softShadow: true });
+        await setWidgetState(page, 'renderer', { ...switchesFor(['softShadow']), ...DEFAULT_KNOBS });
         const frames = () => page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(done, 100)))));
         await frames();
         const compiles = await countCompiles(page);
@@ -228,7 +288,7 @@ forEachBackend('the renderer', PAGE, (session) => {
     });
 
     behaviourTest(session, 'the probe follows a click, a finger and the arrow keys, and says what it found', async () => {
-        await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS, softShadow: true, probeX: 0, probeY: 0 });
+        await setWidgetState(page, 'renderer', { ...switchesFor(['softShadow']), ...DEFAULT_KNOBS, probeX: 0, probeY: 0 });
         const stage = page.locator('#renderer .stage');
         const box = (await stage.boundingBox())!;
         const expected = (x: number, y: number) => [(2 * x - box.width) / box.height, (box.height - 2 * y) / box.height];
@@ -281,7 +341,7 @@ forEachBackend('the renderer', PAGE, (session) => {
         assert.deepEqual(greenAt, [true, false], 'the ring on its edge, the picture in its middle');
     });
 
-    behaviourTest(session, 'every stage switch is a labelled checkbox the keyboard can flip, and a stage brings what it needs', async () => {
+    behaviourTest(session, 'every stage switch is a labelled checkbox the keyboard can flip; a stage brings what it needs, and one whose need is switched off waits for it', async () => {
         await setWidgetState(page, 'renderer', { ...NONE, ...DEFAULT_KNOBS });
         const soft = page.getByRole('checkbox', { name: 'soft shadow' });
         await soft.focus();
@@ -290,9 +350,14 @@ forEachBackend('the renderer', PAGE, (session) => {
         assert.deepEqual(STAGES.filter((s) => state[s]), ['normals', 'lambert', 'hardShadow', 'softShadow']);
         await page.getByRole('checkbox', { name: 'Lambert light' }).uncheck();
         const after = (await view(page)).state;
-        assert.deepEqual(STAGES.filter((s) => after[s]), ['normals']);
+        assert.deepEqual(STAGES.filter((s) => after[s]), ['normals', 'hardShadow', 'softShadow'], 'the stages that need Lambert stay switched on');
+        assert.equal(await page.getByRole('checkbox', { name: 'soft shadow (waits for Lambert light)' }).isChecked(), true);
+        assert.match(await page.locator('#renderer .stage-list li.waiting').first().textContent() ?? '', /hard shadow \(waits for Lambert light\)/);
+        assert.equal(await page.locator('#renderer .stage-list li.waiting').count(), 2);
         await page.getByRole('button', { name: 'Next stage ▸' }).click();
-        assert.equal((await view(page)).state.lambert, true);
+        const again = (await view(page)).state;
+        assert.deepEqual(STAGES.filter((s) => again[s]), ['normals', 'lambert', 'hardShadow', 'softShadow'], 'Lambert back brings them back');
+        assert.equal(await page.locator('#renderer .stage-list li.waiting').count(), 0);
         assert.match(await page.locator('#renderer .cost-bar-key').textContent() ?? '', /per pixel/);
     });
 

@@ -85,3 +85,8 @@ export const TOLERANCE: Record<'llvmpipe' | 'swiftshader', Tolerance> = {
     llvmpipe: { channel: 2, outlierShare: 0.0005 },
     swiftshader: { channel: 6, outlierShare: 0.01 },
 };
+
+/** Whether pixel i (an index into the pixels, not the bytes) of two images of one size differs by more than `threshold` (of 255) in any of R, G, B. */
+export function pixelChanged(a: Rgba, b: Rgba, i: number, threshold: number): boolean {
+    return [0, 1, 2].some((c) => Math.abs(a.data[i * 4 + c] - b.data[i * 4 + c]) > threshold);
+}

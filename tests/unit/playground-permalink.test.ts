@@ -55,7 +55,7 @@ describe('permalink codec', () => {
         ['a knob named __proto__', () => deflatedJson({ ...link, v: 1, knobs: JSON.parse('{"__proto__": 1}') }), /knobs/],
         ['a huge number', () => deflated(new TextEncoder().encode(`{"v":1,"source":"","knobs":{"a":1e999},"camera":{}}`)), /knobs/],
         ['a camera that is an array', () => deflatedJson({ ...link, v: 1, camera: [1, 2] }), /camera/],
-        ['a switch that is not true or false', () => deflatedJson({ ...link, v: 1, switches: { gamma: 1 } }), /switches/],
+        ['a switch that is not true or false', () => deflatedJson({ ...link, v: 1, switches: { toneMap: 1 } }), /switches/],
         ['far too long', () => 'A'.repeat(3 * LINK_LIMIT), /longer/],
     ];
     for (const [name, make, reason] of hostile) {

@@ -5,7 +5,7 @@ import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { hardShadow, lambert, softShadow, softShadowImproved } from '../../lib/light.ts';
 import { cameraBasis, fieldOfView, lookAt, pinholeRay } from '../../lib/camera.ts';
-import { background, displayColor, fog } from '../../lib/render/shading.ts';
+import { background, fog, gammaEncode, toneMap } from '../../lib/render/shading.ts';
 import { probePixel, probePlane } from '../../lib/render/probe.ts';
 import { HERO, heroMap } from '../../lib/scenes/hero.ts';
 import { planeCoordinates } from '../../lib/scenes/blob.ts';
@@ -71,8 +71,8 @@ describe('light twins', () => {
         const classic = lines.map((z) => reversals(softShadow, z));
         const improved = lines.map((z) => reversals(softShadowImproved, z));
         const total = (counts: number[]) => counts.reduce((a, b) => a + b, 0);
-        // What levels/4-light.html says: 3 reversals against 25 on the worst line (z = −0.5).
-        assert.deepEqual([classic[0], improved[0]], [3, 25], `classic ${classic}, improved ${improved}`);
+        // What levels/4-light.html says: 1 reversal against 23 on the worst line (z = −0.5).
+        assert.deepEqual([classic[0], improved[0]], [1, 23], `classic ${classic}, improved ${improved}`);
         assert.ok(total(improved) > total(classic), `classic ${classic}, improved ${improved}`);
     });
 
@@ -88,14 +88,17 @@ describe('light twins', () => {
         assert.ok(Math.abs((fieldOfView(HERO.focal) * 180) / Math.PI - 47.0) < 0.5);
     });
 
-    test('fog leaves near colours alone and sinks far ones into the sky; gamma maps 0 to 0 and lifts the middle', () => {
+    test('fog leaves near colours alone and sinks far ones into the sky; gamma maps 0 to 0 and lifts the middle; the tone map bends bright light below 1', () => {
         const rd = normalize<Vec3>([0, 0.1, -1]);
         assert.deepEqual(fog([0.5, 0.5, 0.5], rd, 3, HERO.fogStart), [0.5, 0.5, 0.5]);
         const far = fog([0.5, 0.5, 0.5], rd, 20, HERO.fogStart);
         background(rd).forEach((c, i) => assert.ok(Math.abs(far[i] - c) < 1e-6));
-        assert.deepEqual(displayColor([0, 0, 0]), [0, 0, 0]);
-        const [mid] = displayColor([0.2, 0.2, 0.2]);
+        assert.deepEqual(gammaEncode([0, 0, 0]), [0, 0, 0]);
+        const [mid] = gammaEncode([0.2, 0.2, 0.2]);
         assert.ok(mid > 0.2 && mid < 1);
+        assert.deepEqual(gammaEncode([3, 1, 0.5]).slice(0, 2), [1, 1], 'light past 1 is clipped');
+        const [dim, , bright] = toneMap([0.05, 0, 3]);
+        assert.ok(dim > 0.05 && bright < 1);
     });
 
     test('the probe\'s marches lie in its slice plane, and its closest approach is the smallest d/t of the shadow march', () => {

@@ -10,7 +10,7 @@ import { join } from 'node:path';
 import { type Defines, composeShader } from '../../lib/glsl/compose.ts';
 import { linkShader } from '../../lib/glsl/link.ts';
 import { pruneFeatures } from '../../lib/glsl/prune.ts';
-import { STAGES, type Stage, dependants, stageProgram, withNeeds } from '../../lib/render/stages.ts';
+import { STAGES, type Stage, activeStages, dependants, stageProgram, waitsFor, withNeeds } from '../../lib/render/stages.ts';
 import { marchDefines } from '../../lib/march-knobs.ts';
 import { HERO } from '../../lib/scenes/hero.ts';
 import { ROOT } from '../helpers/browser.ts';
@@ -34,14 +34,18 @@ const STAGE_FUNCTIONS: Partial<Record<Stage, string[]>> = {
     materials: ['vec3 albedo(', 'float highlight('],
     reflection: ['vec3 reflection(', 'bool mirrorAt('],
     skyFog: ['vec3 fog(vec3 color, vec3 rd, float t) {\n    float haze'],
-    gamma: ['vec3 displayColor('],
+    toneMap: ['vec3 toneMap('],
 };
 
 describe('the renderer\'s stages', () => {
-    test('a stage brings what it needs; switching one off takes what needs it', () => {
+    test('a stage brings what it needs; a stage whose need is off waits for it and takes no part', () => {
         assert.deepEqual([...withNeeds(['softShadow'])].sort(), ['hardShadow', 'lambert', 'normals', 'softShadow']);
         assert.deepEqual(dependants('lambert').sort(), ['hardShadow', 'materials', 'occlusion', 'reflection', 'softShadow']);
-        assert.deepEqual(dependants('gamma'), []);
+        assert.deepEqual(dependants('toneMap'), []);
+        const on = new Set<Stage>(['normals', 'hardShadow', 'softShadow', 'skyFog']);
+        assert.deepEqual([...activeStages(on)], ['normals', 'skyFog']);
+        assert.equal(waitsFor('softShadow', on), 'lambert');
+        assert.equal(waitsFor('normals', on), null);
     });
 
     test('a stage\'s functions are absent from the composed source while it is off, and present while on', () => {

@@ -39,7 +39,12 @@ export class CostBar {
         });
         this.key.replaceChildren(
             element('strong', '', `${total.toFixed(1)} per pixel: `),
-            ...means.flatMap((mean, i) => [element('span', `cost-swatch cost-part-${i}`), `${COST_PARTS[i]} ${mean.toFixed(1)} `]),
+            // Each swatch and its label in one unbreakable part, so a narrow key wraps between parts only.
+            ...means.map((mean, i) => {
+                const part = element('span', 'cost-bar-part');
+                part.append(element('span', `cost-swatch cost-part-${i}`), `${COST_PARTS[i]} ${mean.toFixed(1)}`);
+                return part;
+            }),
         );
     }
 

@@ -1,7 +1,10 @@
 // The key under first light: what white, black and orange-red mean, and in the step-cost view the
-// viridis bar labelled in steps, painted with the colour map's float64 twin.
+// viridis bar labelled in steps or evaluations, painted with the colour map's float64 twin.
 import { viridis } from '../../lib/color.ts';
 import { element } from './figure.ts';
+
+/** The end of a renderer's scale: its colour tops out at MAX_STEPS evaluations, which every stage's together may pass. */
+export const EVALUATIONS_TOP = (end: number) => `${end} or more`;
 
 export class CostLegend {
     readonly root = element('div', 'cost-legend');
@@ -11,8 +14,11 @@ export class CostLegend {
     private readonly plainKey = element('p', 'cost-legend-key');
     private shown = ''; // the view and MAX_STEPS the key shows: new tick nodes every frame cost some 65 µs
 
-    /** `counted`: what the colour counts (a march's steps, or a whole renderer's evaluations of map()). */
-    constructor(container: HTMLElement, counted = 'steps per pixel') {
+    /**
+     * `counted`: what the colour counts (a march's steps, or a whole renderer's evaluations of map());
+     * `top`: the label of the scale's end, where the colour stops growing.
+     */
+    constructor(container: HTMLElement, counted = 'steps per pixel', private readonly top = (end: number) => `${end} = MAX_STEPS`) {
         this.bar.width = 256;
         this.bar.height = 1;
         this.bar.setAttribute('aria-hidden', 'true');
@@ -42,7 +48,7 @@ export class CostLegend {
         // Quarters, or under four steps every count: evenly spaced ticks, none repeated.
         const marks = maxSteps < 4 ? Array.from({ length: maxSteps + 1 }, (_, i) => i)
             : [0, Math.round(maxSteps / 4), Math.round(maxSteps / 2), Math.round((3 * maxSteps) / 4), maxSteps];
-        this.ticks.replaceChildren(...marks.map((m, i) => element('span', '', i === marks.length - 1 ? `${m} = MAX_STEPS` : String(m))));
+        this.ticks.replaceChildren(...marks.map((m, i) => element('span', '', i === marks.length - 1 ? this.top(m) : String(m))));
     }
 }
 

@@ -27,7 +27,14 @@ export type Slider = { input: HTMLInputElement; set(value: number): void; moveTo
 export function addSlider(container: HTMLElement, spec: SliderSpec): Slider {
     const log = spec.scale === 'log';
     const toInput = (v: number) => (log ? Math.log10(v) : v);
-    const fromInput = (x: number) => clamp(log ? 10 ** x : x, spec.min, spec.max);
+    // A log range is cut into whole steps of about spec.step, so its last step lands on log10(max) and the thumb reaches max.
+    const logStep = log ? (toInput(spec.max) - toInput(spec.min)) / Math.max(1, Math.round((toInput(spec.max) - toInput(spec.min)) / spec.step)) : spec.step;
+    // Either end of the range is its value exactly, not 10 to a power rounded on the way.
+    const fromInput = (x: number) => {
+        if (log && Math.abs(x - toInput(spec.max)) < logStep / 2) return spec.max;
+        if (log && Math.abs(x - toInput(spec.min)) < logStep / 2) return spec.min;
+        return clamp(log ? 10 ** x : x, spec.min, spec.max);
+    };
 
     const label = element('label', 'knob');
     const text = element('span', 'knob-label');
@@ -35,7 +42,7 @@ export function addSlider(container: HTMLElement, spec: SliderSpec): Slider {
     input.type = 'range';
     input.min = String(toInput(spec.min));
     input.max = String(toInput(spec.max));
-    input.step = String(spec.step);
+    input.step = String(logStep);
     input.setAttribute('aria-label', spec.description);
     label.append(text, input);
     container.append(label);

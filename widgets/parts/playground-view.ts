@@ -11,7 +11,7 @@ import { mountPalette } from './playground-palette.ts';
 import { type Exportable, mountExports } from './playground-exports.ts';
 import { playgroundStore } from './playground-store.ts';
 import { type StageSet, StageSwitches } from './stage-switches.ts';
-import { CostLegend } from './cost-legend.ts';
+import { CostLegend, EVALUATIONS_TOP } from './cost-legend.ts';
 
 export type PlaygroundView = {
     editor: CodeEditor;
@@ -60,7 +60,7 @@ export function mountPlaygroundView(widget: { figure: HTMLElement; parts: Figure
     const cameraBox = element('div', 'playground-camera');
     parts.knobs.append(slidersBox, cameraBox);
     const switches = new StageSwitches(parts.knobs, handlers.stages);
-    const legend = new CostLegend(parts.knobs, 'evaluations per pixel');
+    const legend = new CostLegend(parts.knobs, 'map() evaluations per pixel, all stages together', EVALUATIONS_TOP);
     const check = element('p', 'playground-check');
     check.setAttribute('aria-live', 'polite');
     const noteBox = element('div', 'playground-note');
