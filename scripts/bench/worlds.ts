@@ -6,6 +6,7 @@ import type { Page } from 'playwright-core';
 import { MARCH_STATUS_BY_CODE } from '../../lib/march.ts';
 import { type FractalView, type Orbit } from '../../lib/scenes/fractals.ts';
 import { type MissReport, pixelRays, referenceMarches, scoreAgainstReference } from '../../lib/scenes/fractal-reference.ts';
+import { REFLECTIONS_SCHEMA } from '../../lib/scenes/reflections.ts';
 
 export const [WORLDS_WIDTH, WORLDS_HEIGHT] = [850, 426];
 /** The reference march is long in float64: misses are scored on a picture a fifth as wide and tall. */
@@ -46,7 +47,7 @@ export async function measureReflections(page: Page, log: (line: string) => void
     const rows: BounceRow[] = [];
     for (const traced of [false, true]) {
         for (let bounces = 0; bounces <= 3; bounces++) {
-            const m = await measure(page, 'reflections', { bounces, offset: 2e-3, traced }, { COST_OUTPUT: true, SPHERE_TRACED: traced }, [0, 1, 2, 3]);
+            const m = await measure(page, 'reflections', { bounces, offset: REFLECTIONS_SCHEMA.offset.default, traced }, { COST_OUTPUT: true, SPHERE_TRACED: traced }, [0, 1, 2, 3]);
             rows.push({ bounces, traced, evaluations: m.evaluations.slice(0, bounces + 1), ms: m.ms });
             log(`reflections, ${bounces} bounce(s), sphere ${traced ? 'traced' : 'marched'}: ${m.ms.toFixed(0)} ms`);
         }
