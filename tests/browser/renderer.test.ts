@@ -361,6 +361,21 @@ forEachBackend('the renderer', PAGE, (session) => {
         assert.match(await page.locator('#renderer .cost-bar-key').textContent() ?? '', /per pixel/);
     });
 
+    behaviourTest(session, 'the log-scaled knobs reach their ends exactly: k from 2 to 128, the start offset from 0.01× to 4×', async () => {
+        await setWidgetState(page, 'renderer', { ...switchesFor(['softShadow']), ...DEFAULT_KNOBS });
+        const ends: number[] = [];
+        for (const [name, key] of [[/hardness/, 'k'], [/start offset/, 'shadowOffset']] as const) {
+            const slider = page.getByRole('slider', { name });
+            await slider.focus();
+            for (const press of ['End', 'Home']) {
+                await page.keyboard.press(press);
+                ends.push((await view(page)).state[key] as number);
+            }
+        }
+        assert.deepEqual(ends, [128, 2, 4, 0.01]);
+        assert.equal(await page.getByRole('slider', { name: /hardness/ }).getAttribute('aria-valuetext'), 'k = 2.0');
+    });
+
     behaviourTest(session, 'a permalink restores the stages, k, the penumbra and the probed pixel; garbage gives defaults', async () => {
         const { page: linked, problems } = await openPage(session.browser, `${session.site.url}${PAGE}#renderer?normals=1&lambert=1&hardShadow=1&softShadow=1&k=32&penumbra=improved&probeX=0.1&probeY=-0.25`);
         // Only the renderer reads this link and is looked at.

@@ -28,11 +28,12 @@ export function addSlider(container: HTMLElement, spec: SliderSpec): Slider {
     const log = spec.scale === 'log';
     const toInput = (v: number) => (log ? Math.log10(v) : v);
     // A log range is cut into whole steps of about spec.step, so its last step lands on log10(max) and the thumb reaches max.
-    const logStep = log ? (toInput(spec.max) - toInput(spec.min)) / Math.max(1, Math.round((toInput(spec.max) - toInput(spec.min)) / spec.step)) : spec.step;
+    const span = toInput(spec.max) - toInput(spec.min);
+    const step = log ? span / Math.max(1, Math.round(span / spec.step)) : spec.step;
     // Either end of the range is its value exactly, not 10 to a power rounded on the way.
     const fromInput = (x: number) => {
-        if (log && Math.abs(x - toInput(spec.max)) < logStep / 2) return spec.max;
-        if (log && Math.abs(x - toInput(spec.min)) < logStep / 2) return spec.min;
+        if (log && Math.abs(x - toInput(spec.max)) < step / 2) return spec.max;
+        if (log && Math.abs(x - toInput(spec.min)) < step / 2) return spec.min;
         return clamp(log ? 10 ** x : x, spec.min, spec.max);
     };
 
@@ -42,7 +43,7 @@ export function addSlider(container: HTMLElement, spec: SliderSpec): Slider {
     input.type = 'range';
     input.min = String(toInput(spec.min));
     input.max = String(toInput(spec.max));
-    input.step = String(logStep);
+    input.step = String(step);
     input.setAttribute('aria-label', spec.description);
     label.append(text, input);
     container.append(label);
