@@ -6,7 +6,7 @@ import { type MarchOptions, raymarch } from '../march.ts';
 import { opSmoothUnion } from '../ops.ts';
 import { sdBox, sdPlane, sdSphere, sdTorus } from '../sdf.ts';
 import { type Vec2, type Vec3, along, dot, length, normalize, sub } from '../vec.ts';
-import { type Rgb, smoothstep } from '../color.ts';
+import type { Rgb } from '../color.ts';
 import type { Schema } from '../state.ts';
 
 export const HERO = {
@@ -23,8 +23,8 @@ export const HERO = {
     /** Every shape and its blend stays within groupRadius of groupCentre. */
     groupCentre: [0, 0.08, 0] as Vec3,
     groupRadius: 1.6,
-    /** Between these distances from the group's sphere the field passes from the blend to that sphere's distance. */
-    boundPassage: [0.55, 0.9] as const,
+    /** Farther than this from the group's sphere the field is that sphere's distance; nearer, the blend, held so the two meet here. */
+    boundSwitch: 0.6,
     floorHeight: 0.72,
     sunDirection: normalize<Vec3>([-0.55, 0.72, 0.42]),
     shadow: { tmin: 0.02, tmax: 4, k: 10 },
@@ -65,16 +65,15 @@ export function heroShapeDistances(time: number): (p: Vec3) => Vec3 {
     };
 }
 
-/** shapes() in heroField.glsl: the blend near the group, far from it the distance to its bounding sphere, and between them a smooth passage from one to the other. */
+/** shapes() in heroField.glsl: far from the group the distance to its bounding sphere; nearer, the blend held between that and 2·switch − that, which meet at the switch. */
 export function heroShapes(time: number): (p: Vec3) => number {
     const distances = heroShapeDistances(time);
-    const [near, far] = HERO.boundPassage;
     return (p) => {
         const bound = length(sub(p, HERO.groupCentre)) - HERO.groupRadius;
-        if (bound > far) return bound;
+        if (bound > HERO.boundSwitch) return bound;
         const [sphere, torus, box] = distances(p);
         const blend = opSmoothUnion(opSmoothUnion(sphere, torus, HERO.blend), box, HERO.blend);
-        return blend + (bound - blend) * smoothstep(near, far, bound);
+        return Math.max(bound, Math.min(blend, 2 * HERO.boundSwitch - bound));
     };
 }
 

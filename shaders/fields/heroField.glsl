@@ -64,21 +64,21 @@ vec3 shapeDistances(vec3 p) {
 
 // The blend, and around it a bounding sphere: every shape and its blend stays within
 // GROUP_RADIUS of GROUP_CENTRE, so far from the group the distance to that sphere is a cheap
-// bound (it never overestimates) and the three shapes need not be asked. Between BOUND_NEAR and
-// BOUND_FAR from the sphere the field passes smoothly from the blend to the sphere's distance, both
-// bounds, so it has no step where it switches; nearer it is the blend itself, exact for the
-// occlusion's taps (at most 0.52 high), which read a step in the field as a ring on the open floor.
+// bound (it never overestimates) and the three shapes need not be asked. Nearer than BOUND_SWITCH
+// the blend is held between the sphere's distance and 2·BOUND_SWITCH − that distance, which meet
+// at the switch: the field has no step there and still grows no faster than distance, and it is
+// the blend itself wherever the blend is below BOUND_SWITCH, as for the occlusion's taps (at most
+// 0.52 high), which read a step in the field as a ring on the open floor.
 const vec3 GROUP_CENTRE = vec3(0.0, 0.08, 0.0);
 const float GROUP_RADIUS = 1.6;
-const float BOUND_NEAR = 0.55;
-const float BOUND_FAR = 0.9;
+const float BOUND_SWITCH = 0.6;
 
 float shapes(vec3 p) {
     float bound = length(p - GROUP_CENTRE) - GROUP_RADIUS;
-    if (bound > BOUND_FAR) return bound;
+    if (bound > BOUND_SWITCH) return bound;
     vec3 d = shapeDistances(p);
     float blend = opSmoothUnion(opSmoothUnion(d.x, d.y, BLEND), d.z, BLEND);
-    return mix(blend, bound, smoothstep(BOUND_NEAR, BOUND_FAR, bound));
+    return max(bound, min(blend, 2.0 * BOUND_SWITCH - bound));
 }
 
 #include "../render/costCount.glsl"

@@ -1,8 +1,10 @@
-// The hero's scene twin: its bounding sphere is a true bound, and its animation repeats exactly,
-// so wrapping time at the period never makes the picture jump.
+// The hero's scene twin: its bounding sphere is a true bound, the field passes to it without a step
+// (so the occlusion draws no ring on the floor), and its animation repeats exactly, so wrapping
+// time at the period never makes the picture jump.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { HERO, heroMap, heroShapeDistances, heroShapes } from '../../lib/scenes/hero.ts';
+import { ambientOcclusion } from '../../lib/light.ts';
 import { opSmoothUnion } from '../../lib/ops.ts';
 import type { Vec3 } from '../../lib/vec.ts';
 import { seededRandom } from '../helpers/random.ts';
@@ -21,6 +23,23 @@ describe('the hero scene', () => {
             if (value !== blend) bounded++;
         }
         assert.ok(bounded > 5000, `the bound was used only ${bounded} times`);
+    });
+
+    test('the field has no step and grows no faster than distance where it passes to the bounding sphere, so the occlusion on the open floor has no step either', () => {
+        const shapes = heroShapes(HERO.stillTime);
+        const map = heroMap(HERO.stillTime);
+        const up: Vec3 = [0, 1, 0];
+        let worstField = 0, worstOcclusion = 0;
+        // Outward along the floor, and along a line at a tap's height, across the whole passage.
+        for (let i = 0; i < 4000; i++) {
+            const x = 1.2 + i * 1e-3;
+            const [a, b] = [shapes([x, -0.2, 0.3]), shapes([x + 1e-3, -0.2, 0.3])];
+            worstField = Math.max(worstField, Math.abs(b - a));
+            const floor = (u: number): Vec3 => [u, -HERO.floorHeight, 0.3];
+            worstOcclusion = Math.max(worstOcclusion, Math.abs(ambientOcclusion(map, floor(x + 1e-3), up) - ambientOcclusion(map, floor(x), up)));
+        }
+        assert.ok(worstField <= 1e-3 * (1 + 1e-6), `the field moves by ${worstField} over 1e-3`);
+        assert.ok(worstOcclusion < 5e-3, `the occlusion moves by ${worstOcclusion} over 1e-3 of floor`);
     });
 
     test('the animation repeats exactly after one period', () => {
