@@ -1,6 +1,7 @@
 // The normal and gradient estimators with an explicit offset (lib/light.ts, lib/analysis.ts) and the
 // look-at basis (lib/camera.ts) in float64: each estimator's error shrinks at its order as h does,
-// the sample counts the pages quote, and lookAt agrees with Level 3's pinholeRay.
+// the sample counts the pages quote, the needles' orange shares the caption quotes, and lookAt
+// agrees with Level 3's pinholeRay.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { calcNormalCentral, calcNormalForward, calcNormalTetrahedral } from '../../lib/light.ts';
@@ -8,6 +9,7 @@ import { gradientCentral2, gradientForward2, gradientSimplex2 } from '../../lib/
 import { basisRay, lookAt, pinholeRay } from '../../lib/camera.ts';
 import { sdCircle, sdSphere } from '../../lib/sdf.ts';
 import { type Vec2, type Vec3, cross, dot, length, normalize, sub } from '../../lib/vec.ts';
+import { cellCentre, estimateGradient, summarizeNeedles } from '../../lib/scenes/gradient-needles.ts';
 
 const angle = (a: readonly number[], b: readonly number[]) => Math.acos(Math.min(1, dot(normalize(a), normalize(b))));
 const P3: Vec3 = normalize([0.3, 0.8, -0.52]);
@@ -65,5 +67,18 @@ describe('lookAt', () => {
         for (const uv of [[0, 0], [0.7, -0.3], [-1.2, 0.9]] as Vec2[]) {
             assert.ok(length(sub(basisRay(basis, uv, 1.8), pinholeRay(forward, uv, 1.8))) < 1e-12);
         }
+    });
+});
+
+describe('the gradient needles with central differences, in float64', () => {
+    test('as the caption says: all blue at h = 1e-3, the first orange by 0.01, about one in ten at 0.1, more than half at 0.5', () => {
+        const orange = (h: number) => {
+            const summary = summarizeNeedles((cell) => estimateGradient('central', cellCentre(cell), h), [1024, 512]);
+            return (summary.needles - summary.trueLength) / summary.needles;
+        };
+        assert.equal(orange(1e-3), 0);
+        assert.ok(orange(0.01) > 0);
+        assert.ok(orange(0.1) > 0.07 && orange(0.1) < 0.13, `${orange(0.1)} at 0.1`);
+        assert.ok(orange(0.5) > 0.5, `${orange(0.5)} at 0.5`);
     });
 });
