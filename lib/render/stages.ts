@@ -45,11 +45,6 @@ export function withNeeds(on: Iterable<Stage>): Set<Stage> {
     return all;
 }
 
-/** The stages that need this one, directly or not. */
-export function dependants(stage: Stage): Stage[] {
-    return STAGES.filter((other) => other !== stage && withNeeds([other]).has(stage));
-}
-
 /** The stages that take part in the picture: switched on, with everything they need switched on too. */
 export function activeStages(on: ReadonlySet<Stage>): Set<Stage> {
     const active = new Set<Stage>();

@@ -10,7 +10,7 @@ import { join } from 'node:path';
 import { type Defines, composeShader } from '../../lib/glsl/compose.ts';
 import { linkShader } from '../../lib/glsl/link.ts';
 import { pruneFeatures } from '../../lib/glsl/prune.ts';
-import { STAGES, type Stage, activeStages, dependants, stageProgram, waitsFor, withNeeds } from '../../lib/render/stages.ts';
+import { STAGES, type Stage, activeStages, stageProgram, waitsFor, withNeeds } from '../../lib/render/stages.ts';
 import { marchDefines } from '../../lib/march-knobs.ts';
 import { HERO } from '../../lib/scenes/hero.ts';
 import { ROOT } from '../helpers/browser.ts';
@@ -40,8 +40,8 @@ const STAGE_FUNCTIONS: Partial<Record<Stage, string[]>> = {
 describe('the renderer\'s stages', () => {
     test('a stage brings what it needs; a stage whose need is off waits for it and takes no part', () => {
         assert.deepEqual([...withNeeds(['softShadow'])].sort(), ['hardShadow', 'lambert', 'normals', 'softShadow']);
-        assert.deepEqual(dependants('lambert').sort(), ['hardShadow', 'materials', 'occlusion', 'reflection', 'softShadow']);
-        assert.deepEqual(dependants('toneMap'), []);
+        assert.deepEqual([...activeStages(new Set(STAGES.filter((s) => s !== 'lambert')))], ['normals', 'skyFog', 'toneMap'], 'without Lambert every lit stage waits');
+        assert.deepEqual([...activeStages(new Set(STAGES.filter((s) => s !== 'toneMap')))].length, STAGES.length - 1, 'nothing waits for the tone map');
         const on = new Set<Stage>(['normals', 'hardShadow', 'softShadow', 'skyFog']);
         assert.deepEqual([...activeStages(on)], ['normals', 'skyFog']);
         assert.equal(waitsFor('softShadow', on), 'lambert');
@@ -50,7 +50,7 @@ describe('the renderer\'s stages', () => {
 
     test('a stage\'s functions are absent from the composed source while it is off, and present while on', () => {
         for (const [stage, functions] of Object.entries(STAGE_FUNCTIONS) as [Stage, string[]][]) {
-            const without = compose(STAGES.filter((s) => s !== stage && !dependants(stage).includes(s))).source;
+            const without = compose([...activeStages(new Set(STAGES.filter((s) => s !== stage)))]).source;
             // The soft shadow replaces the hard one's march, so each is checked with nothing above it.
             const withIt = compose(stage === 'hardShadow' ? [...withNeeds([stage])] : [...STAGES]).source;
             for (const name of functions) {
