@@ -23,6 +23,8 @@ export const HERO = {
     /** Every shape and its blend stays within groupRadius of groupCentre. */
     groupCentre: [0, 0.08, 0] as Vec3,
     groupRadius: 1.6,
+    /** Farther than this from the group's sphere the field is that sphere's distance; nearer, the blend, held so the two meet here. */
+    boundSwitch: 0.6,
     floorHeight: 0.72,
     sunDirection: normalize<Vec3>([-0.55, 0.72, 0.42]),
     shadow: { tmin: 0.02, tmax: 4, k: 10 },
@@ -63,14 +65,15 @@ export function heroShapeDistances(time: number): (p: Vec3) => Vec3 {
     };
 }
 
-/** shapes() in hero.frag: the blend, or far from the group the distance to its bounding sphere. */
+/** shapes() in heroField.glsl: far from the group the distance to its bounding sphere; nearer, the blend held between that and 2·switch − that, which meet at the switch. */
 export function heroShapes(time: number): (p: Vec3) => number {
     const distances = heroShapeDistances(time);
     return (p) => {
         const bound = length(sub(p, HERO.groupCentre)) - HERO.groupRadius;
-        if (bound > 0.3) return bound;
+        if (bound > HERO.boundSwitch) return bound;
         const [sphere, torus, box] = distances(p);
-        return opSmoothUnion(opSmoothUnion(sphere, torus, HERO.blend), box, HERO.blend);
+        const blend = opSmoothUnion(opSmoothUnion(sphere, torus, HERO.blend), box, HERO.blend);
+        return Math.max(bound, Math.min(blend, 2 * HERO.boundSwitch - bound));
     };
 }
 

@@ -12,7 +12,7 @@ import { mountPalette } from './playground-palette.ts';
 import { type Exportable, mountExports } from './playground-exports.ts';
 import { StartMenu } from './playground-start.ts';
 import { type StageSet, StageSwitches } from './stage-switches.ts';
-import { CostLegend } from './cost-legend.ts';
+import { CostLegend, EVALUATIONS_TOP } from './cost-legend.ts';
 
 export type PlaygroundView = {
     editor: CodeEditor;
@@ -62,7 +62,7 @@ export function mountPlaygroundView(widget: { figure: HTMLElement; parts: Figure
     const cameraBox = element('div', 'playground-camera');
     parts.knobs.append(slidersBox, cameraBox);
     const switches = new StageSwitches(parts.knobs, handlers.stages);
-    const legend = new CostLegend(parts.knobs, 'evaluations per pixel');
+    const legend = new CostLegend(parts.knobs, 'map() evaluations per pixel, all stages together', EVALUATIONS_TOP);
     const check = element('p', 'playground-check');
     check.setAttribute('aria-live', 'polite');
     const cutLoops = element('p', 'playground-loops');
