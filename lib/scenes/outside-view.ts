@@ -6,7 +6,7 @@ import { type Vec2, type Vec3, add, along, scale } from '../vec.ts';
 import { LOOK, type Orbit, type RayPath, orbitBasis, orbitEye } from './look-at-camera.ts';
 
 // High above and to one side, so that the orbiting camera circles the scene rather than hiding it.
-const OBSERVER = { eye: [-5.4, 10.6, 3.4] as Vec3, target: [0.6, 0.6, 0.5] as Vec3, focal: 3 };
+const OBSERVER = { eye: [-5.4, 10.6, 3.4] as Vec3, target: [0.6, 0.6, 0.5] as Vec3, focal: 2.4 };
 const OBSERVER_BASIS: Basis = lookAt(OBSERVER.eye, OBSERVER.target, [0, 1, 0]);
 
 /** A point on the outside view's screen (shorter side spanning [−1, 1]) and its depth. */
@@ -49,8 +49,12 @@ export function sceneLines(): Segment[] {
     return lines;
 }
 
-/** The camera's frustum: from the eye to the four corners of the picture at a distance `depth` along forward. */
-export function frustum(orbit: Orbit, aspect: number, depth = 1.2): { eye: Vec3; corners: Vec3[] } {
+/**
+ * The camera's frustum: from the eye to the four corners of the picture, drawn the same size whatever
+ * the focal length (its shorter side 4/3 units across, 1.2 from the eye at f = 1.8), so that a wide
+ * lens's frustum stays in the view.
+ */
+export function frustum(orbit: Orbit, aspect: number, depth = (orbit.focal * 2) / 3): { eye: Vec3; corners: Vec3[] } {
     const eye = orbitEye(orbit);
     const b = orbitBasis(orbit);
     const [hx, hy] = aspect >= 1 ? [aspect, 1] : [1, 1 / aspect];

@@ -5,7 +5,8 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
-import { openPage, waitForWidget } from '../helpers/browser.ts';
+import { PNG } from 'pngjs';
+import { nextFrame, openPage, waitForWidget } from '../helpers/browser.ts';
 import { behaviourTest, forEachBackend, goldenTests } from '../helpers/suite.ts';
 import { marchAgreement, onBorder } from '../helpers/twin-compare.ts';
 import { renderRaw, setWidgetState } from '../helpers/widgets.ts';
@@ -206,6 +207,32 @@ forEachBackend('look-at camera', PAGE, (session) => {
         const opened = await outsidePixels(linked);
         await linked.close();
         assert.equal(rested, opened, 'the view at rest against the one a link to the same camera opens with');
+    });
+
+    test('the outside view on screen keeps the scene, drawn once, under every camera the reader moves to', async () => {
+        await setWidgetState(session.page, WIDGET, DEFAULTS);
+        const view = session.page.locator(`figure[data-widget="${WIDGET}"] canvas.outside-view`);
+        await view.scrollIntoViewIfNeeded();
+        const rest = async () => {
+            await session.page.waitForFunction((widget) => {
+                const figure = document.querySelector<HTMLElement>(`figure[data-widget="${widget}"]`)!;
+                return !(window.signedDistance.widgets.get(figure) as unknown as { governor: { moving: boolean } }).governor.moving;
+            }, WIDGET);
+            await nextFrame(session.page);
+            return PNG.sync.read(await view.screenshot());
+        };
+        // The box's edges are the view's only blue: the scene is drawn once and copied under every frame's shapes.
+        const boxPixels = (png: PNG) => {
+            let count = 0;
+            for (let i = 0; i < png.data.length; i += 4) if (png.data[i + 2] > 170 && png.data[i] < 150 && png.data[i + 2] > png.data[i + 1] + 30) count++;
+            return count;
+        };
+        const seen: number[] = [];
+        for (const azimuth of [DEFAULTS.azimuth + 40, -150, DEFAULTS.azimuth]) {
+            await setWidgetState(session.page, WIDGET, { azimuth });
+            seen.push(boxPixels(await rest()));
+        }
+        assert.ok(seen.every((count) => count > 40), `the box's pixels on screen at each camera: ${seen}`);
     });
 
     behaviourTest(session, 'the outside view is drawn by a program of its own, listed in the code panel, and repaints the same after its context is lost', async () => {

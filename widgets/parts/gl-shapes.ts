@@ -62,6 +62,9 @@ export class GLShapes {
             this.draw(gl, resources, backdrop.shapes(), background);
             gl.bindFramebuffer(gl.FRAMEBUFFER, null);
         }
+        // The browser clears a canvas's shown buffer lazily, at the next draw or clear into it, and a
+        // blit is neither: without this clear the shapes' draw below would wipe the copied backdrop.
+        gl.clear(gl.COLOR_BUFFER_BIT);
         gl.bindFramebuffer(gl.READ_FRAMEBUFFER, resources.backdrop);
         gl.blitFramebuffer(0, 0, width, height, 0, 0, width, height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
         gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
