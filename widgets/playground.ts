@@ -28,6 +28,7 @@ import { cutLoopLines } from './parts/playground-loops.ts';
 import { LinkMaker, readPlaygroundLink } from './parts/playground-link.ts';
 import { playgroundStore } from './parts/playground-store.ts';
 import { FrameGovernor } from './parts/frame-governor.ts';
+import { PlaygroundClock } from './parts/playground-clock.ts';
 
 const FIRST_LOOK_SCALE = 0.12; // a linked program's first frame: small, so a slow one costs little
 const STILL_PIXELS = 5_000; // without WebGL2 the twin paints about this many pixels, scaled up
@@ -49,6 +50,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
     private loopsDue: ReturnType<typeof setTimeout> | undefined;
     protected override readonly governor = new FrameGovernor(() => this.invalidate());
     private readonly links = new LinkMaker(this);
+    readonly clock: PlaygroundClock;
     /** The z of the grid slice the STL export samples now. */
     gridZ = 0;
 
@@ -69,6 +71,11 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         });
         this.sliders = new ReaderSliders(this.view.slidersBox, () => (this.governor.moved(), this.stateChanged(), this.invalidate(), this.reportLoopsAtRest()));
         this.sliders.show(parseSliders(this.running.source).sliders);
+        this.clock = new PlaygroundClock(this, (box) => this.bindSlider('time', box));
+        this.view.cameraBox.before(this.clock.box);
+        this.clock.follow(this.running.source);
+        // A reader who asked the system for less motion gets a still picture; Play still works.
+        if (matchMedia('(prefers-reduced-motion: reduce)').matches) this.state = { ...this.state, paused: true };
         this.bindSlider('distance', this.view.cameraBox);
         this.bindToggle('stepCost', this.view.cameraBox);
         addOrbitDrag(this.parts.canvas, yawPitchOrbit(() => this.state, (orbit) => this.set(orbit)));
@@ -104,6 +111,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         this.running = { source, linked: link.linked, loops: link.loops };
         this.firstLook = firstLook;
         this.sliders.show(parseSliders(source).sliders, knobs);
+        this.clock.follow(source);
         this.startKnobs = {};
         this.guard.start(source);
         this.checkAgain();
@@ -141,11 +149,20 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
     }
 
     protected override stillPixels(): number { return STILL_PIXELS; }
-    protected override resolutionScale(): number { return this.firstLook ? FIRST_LOOK_SCALE : super.resolutionScale(); }
+    protected override resolutionScale(): number {
+        if (this.firstLook) return FIRST_LOOK_SCALE;
+        if (this.clock.playing) this.governor.moved();
+        return super.resolutionScale();
+    }
+
+    /** While code that reads u_time plays, each frame is motion; paused, one still frame. */
+    protected override animating(): boolean { return this.clock.playing; }
+
+    protected override showReadouts(): void { this.clock.show(); }
 
     protected uniforms() {
         const e = PLAYGROUND.stlExtent;
-        return { u_time: 0, u_eye: this.eye, u_target: [0, 0, 0], u_gridMin: [-e, -e, -e], u_gridMax: [e, e, e], u_gridZ: this.gridZ, ...this.sliders.uniforms };
+        return { u_time: this.clock.frameTime(), u_eye: this.eye, u_target: [0, 0, 0], u_gridMin: [-e, -e, -e], u_gridMax: [e, e, e], u_gridZ: this.gridZ, ...this.sliders.uniforms };
     }
 
     protected override draw(gl: WebGL2RenderingContext, program: Program, target: Target): void {
@@ -168,6 +185,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
 
     /** Every reader's change is motion: the governor may draw it smaller until the knobs rest. */
     override set(patch: Parameters<FullscreenWidget<typeof PLAYGROUND_SCHEMA>['set']>[0]): void {
+        if ('time' in patch || 'paused' in patch) this.clock.restart();
         super.set(patch);
         this.governor.moved();
     }
@@ -212,8 +230,8 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         if (decoded === null || decoded.link === null) {
             this.view.note(`This link could not be read (${decoded?.reason ?? 'no payload'}): the playground shows its own scene instead.`);
         } else {
-            const { source, knobs, camera, switches } = decoded.link;
-            this.set({ ...camera, ...switches });
+            const { source, knobs, camera, switches, time } = decoded.link;
+            this.set({ ...camera, ...switches, ...time });
             this.view.starts.openLink(source);
             this.startKnobs = knobs;
             this.firstLook = true;
@@ -235,6 +253,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         this.firstLook = false;
         this.checkAgain();
         this.sliders.show(parseSliders(this.running.source).sliders);
+        this.clock.follow(this.running.source);
         this.view.blocked(`${what} The picture is back to the last code that drew in time; yours stays in the editor.`);
         this.invalidate();
     }

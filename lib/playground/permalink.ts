@@ -1,4 +1,4 @@
-// The playground's permalink: its source, knobs, camera and the renderer's switches as JSON, deflated (deflate-raw) and
+// The playground's permalink: its source, knobs, camera, the renderer's switches and the clock as JSON, deflated (deflate-raw) and
 // written in base64url for the address's hash. Decoding never throws: anything malformed,
 // truncated, oversized or of the wrong shape gives null and the reason.
 
@@ -10,6 +10,8 @@ export type PlaygroundLink = {
     camera: Record<string, number>;
     /** The renderer's switches by name (its stages, the cost view); a link without them keeps the defaults. */
     switches: Record<string, boolean>;
+    /** The clock of u_time: the moment shown and whether it plays; a link without it keeps the defaults. */
+    time?: { time: number; paused: boolean };
 };
 
 /** A link longer than this many characters of payload is reported rather than made. */
@@ -90,7 +92,10 @@ function checkShape(json: unknown): Decoded {
     if (!knobs) return fail('the knobs are not a record of names and finite numbers');
     if (!camera) return fail('the camera is not a record of names and finite numbers');
     if (!switches) return fail('the switches are not a record of names and true or false');
-    return { link: { source: json.source, knobs, camera, switches }, reason: null };
+    if (json.time === undefined) return { link: { source: json.source, knobs, camera, switches }, reason: null };
+    const time = isRecord(json.time) ? json.time : {};
+    if (!(typeof time.time === 'number' && Number.isFinite(time.time) && typeof time.paused === 'boolean')) return fail('the time is not a moment and whether it plays');
+    return { link: { source: json.source, knobs, camera, switches, time: { time: time.time, paused: time.paused } }, reason: null };
 }
 
 function isRecord(x: unknown): x is Record<string, unknown> {

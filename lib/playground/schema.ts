@@ -1,5 +1,5 @@
 // The playground's own knobs: the orbit camera around the origin, the renderer's stages (Level 4's,
-// all on to start) and the cost view. The reader's sliders come from their code (sliders.ts); the
+// all on to start), the cost view and the clock of u_time. The reader's sliders come from their code (sliders.ts); the
 // march knobs are the renderer's, fixed here.
 import type { Schema } from '../state.ts';
 import { formatFixed } from '../format.ts';
@@ -11,6 +11,8 @@ export const PLAYGROUND = {
     /** The STL export samples this cube around the origin: [−extent, extent]³. */
     stlExtent: 1.6,
     stlGrids: [64, 96, 128, 160, 192],
+    /** u_time loops over this many seconds, as on the landing page's picture. */
+    period: 24,
 };
 
 export const PLAYGROUND_SCHEMA = {
@@ -19,4 +21,6 @@ export const PLAYGROUND_SCHEMA = {
     distance: { kind: 'number', min: 1, max: 12, default: 4.2, label: 'camera distance', description: 'distance of the camera from the origin it looks at', step: 0.05, format: formatFixed(2) },
     ...stageFields(true),
     stepCost: { kind: 'boolean', default: false, label: 'cost view (evaluations per pixel)' },
+    time: { kind: 'number', min: 0, max: PLAYGROUND.period, default: 0, label: 'u_time', description: 'time in seconds, looping', step: 0.05, format: (s: number) => `${s.toFixed(1)} s` },
+    paused: { kind: 'boolean', default: false },
 } satisfies Schema;

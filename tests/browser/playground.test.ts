@@ -1,7 +1,8 @@
 // The playground on both back ends, driven as a reader would: typing changes the picture (the
 // sphere's silhouette and its colours with each set of Level 4's stages against the float64 twin), an error shows on its line while the picture stays,
 // a loop that never ends is cut by the budget while a fractal's is not, errors and helpers in the
-// reader's terms, an annotated uniform becomes a slider that redraws without compiling, the palette
+// reader's terms, an annotated uniform becomes a slider that redraws without compiling, code that
+// reads u_time plays, pauses and follows its time slider, the palette
 // types a call, the field check flags a field that grows three times faster than distance and names
 // fields that are no distance, "Start from" keeps the reader's code, a link round-trips and wins over
 // stored code, hostile links change nothing, a lost context is recovered from without rerunning the
@@ -260,6 +261,38 @@ forEachBackend('the playground', PAGE, (session) => {
         assert.equal(disagreements(await gpuHits(page), twinHits(1.2)), 0);
         assert.equal(await compiles(), 0);
         assert.match(await page.locator(`${FIG} .playground-slider-box`).innerText(), /size = 1\.20/);
+    });
+
+    behaviourTest(session, 'code that reads u_time plays: its picture moves while playing, holds while paused and follows the time slider', async () => {
+        const { page } = session;
+        const clock = page.locator(`${FIG} .playground-clock`);
+        assert.equal(await clock.isVisible(), false);
+        const hero = PRESETS.find((preset) => preset.id === 'hero')!.source;
+        await typeSource(page, hero);
+        await waitRunning(page, hero);
+        const picture = () => page.locator(FIG).evaluate((f) => Array.from((window.signedDistance.widgets.get(f as HTMLElement) as unknown as Shown).renderPixels(48, 24, {}).data).join());
+        const moment = () => page.locator(FIG).evaluate((f) => (window.signedDistance.widgets.get(f as HTMLElement) as unknown as { clock: { moment(): number } }).clock.moment());
+        const pause = clock.getByRole('button', { name: 'pause the animation' });
+        await pause.waitFor();
+        const first = await picture();
+        const played = await moment();
+        await page.waitForFunction(([at]) => (window.signedDistance.widgets.get(document.querySelector('figure[data-widget="playground"]')!) as unknown as { clock: { moment(): number } }).clock.moment() > at + 1, [played]);
+        assert.notEqual(await picture(), first);
+        await pause.click();
+        const held = await picture();
+        const heldAt = await moment();
+        await page.waitForTimeout(300); // a paused clock must not move however long one waits
+        assert.equal(await moment(), heldAt);
+        assert.equal(await picture(), held);
+        const slider = clock.getByRole('slider', { name: /time in seconds/ });
+        await slider.fill('12');
+        assert.equal(await moment(), 12);
+        assert.notEqual(await picture(), held);
+        assert.match(await clock.innerText(), /12\.0 s/);
+        await clock.getByRole('button', { name: 'play the animation' }).click();
+        await typeSource(page, PRESETS[0].source);
+        await waitRunning(page, PRESETS[0].source);
+        assert.equal(await clock.isVisible(), false);
     });
 
     behaviourTest(session, 'the palette types its call at the caret', async () => {

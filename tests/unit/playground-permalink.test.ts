@@ -6,7 +6,7 @@ import { INFLATED_LIMIT, LINK_LIMIT, type PlaygroundLink, decodeLink, encodeLink
 import { PRESETS } from '../../lib/playground/presets.ts';
 import { seededRandom } from '../helpers/random.ts';
 
-const link: PlaygroundLink = { source: PRESETS[1].source, knobs: { maxSteps: 96, blend: 0.25 }, camera: { yaw: -0.4, pitch: 0.3, distance: 4.5 }, switches: { reflection: false, stepCost: true } };
+const link: PlaygroundLink = { source: PRESETS[1].source, knobs: { maxSteps: 96, blend: 0.25 }, camera: { yaw: -0.4, pitch: 0.3, distance: 4.5 }, switches: { reflection: false, stepCost: true }, time: { time: 7.5, paused: true } };
 
 async function deflated(bytes: Uint8Array<ArrayBuffer>): Promise<string> {
     const out = new Uint8Array(await new Response(new Blob([bytes]).stream().pipeThrough(new CompressionStream('deflate-raw'))).arrayBuffer());
@@ -23,8 +23,8 @@ describe('permalink codec', () => {
         assert.deepEqual(await decodeLink(encoded.payload), { link, reason: null });
     });
 
-    test('a link made before it carried switches opens with none, so the renderer keeps its defaults', async () => {
-        const { switches: _, ...older } = link;
+    test('a link made before it carried switches and the time opens with none, so the renderer keeps its defaults', async () => {
+        const { switches: _, time: __, ...older } = link;
         assert.deepEqual(await decodeLink(await deflatedJson({ v: 1, ...older })), { link: { ...older, switches: {} }, reason: null });
     });
 
@@ -56,6 +56,8 @@ describe('permalink codec', () => {
         ['a huge number', () => deflated(new TextEncoder().encode(`{"v":1,"source":"","knobs":{"a":1e999},"camera":{}}`)), /knobs/],
         ['a camera that is an array', () => deflatedJson({ ...link, v: 1, camera: [1, 2] }), /camera/],
         ['a switch that is not true or false', () => deflatedJson({ ...link, v: 1, switches: { toneMap: 1 } }), /switches/],
+        ['a time that is not a number', () => deflatedJson({ ...link, v: 1, time: { time: '3', paused: false } }), /time/],
+        ['a time without whether it plays', () => deflatedJson({ ...link, v: 1, time: { time: 3 } }), /time/],
         ['far too long', () => 'A'.repeat(3 * LINK_LIMIT), /longer/],
     ];
     for (const [name, make, reason] of hostile) {

@@ -1,5 +1,5 @@
-// The playground's Copy link: the source, the reader's slider values, the camera and the renderer's
-// switches, compressed into the hash (#playground?code=…), or a plain word when the link would be
+// The playground's Copy link: the source, the reader's slider values, the camera, the renderer's
+// switches and the clock, compressed into the hash (#playground?code=…), or a plain word when the link would be
 // too long; and the link read back when the page opens with one. Compression is asynchronous, so the link is made
 // ahead after every change, once the frame that shows the change is drawn, and a click finds it ready and writes
 // the address at once.
@@ -9,9 +9,10 @@ import { STAGES } from '../../lib/render/stages.ts';
 import { afterNextFrame } from './after-frame.ts';
 
 type Shares = {
-    state: { yaw: number; pitch: number; distance: number; stepCost: boolean } & Record<(typeof STAGES)[number], boolean>;
+    state: { yaw: number; pitch: number; distance: number; stepCost: boolean; paused: boolean } & Record<(typeof STAGES)[number], boolean>;
     view: { editor: { value: string }; note(text: string): void };
     sliders: { uniforms: Record<string, number> };
+    clock: { moment(): number };
 };
 
 /** The decoded link of this hash, or null when the hash holds no playground link. */
@@ -30,7 +31,7 @@ export class LinkMaker {
     refresh(): Promise<Encoded> {
         const { state } = this.widget;
         const switches = Object.fromEntries([...STAGES, 'stepCost' as const].map((name) => [name, state[name]]));
-        const link: PlaygroundLink = { source: this.widget.view.editor.value, knobs: this.widget.sliders.uniforms, camera: { yaw: state.yaw, pitch: state.pitch, distance: state.distance }, switches };
+        const link: PlaygroundLink = { source: this.widget.view.editor.value, knobs: this.widget.sliders.uniforms, camera: { yaw: state.yaw, pitch: state.pitch, distance: state.distance }, switches, time: { time: this.widget.clock.moment(), paused: state.paused } };
         const key = JSON.stringify(link);
         if (this.made?.key !== key) this.made = { key, encoded: encodeLink(link) };
         return this.made.encoded;
