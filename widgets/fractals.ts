@@ -47,7 +47,7 @@ export default class Fractals extends FullscreenWidget<typeof FRACTALS_SCHEMA> {
         this.label = addReadout(knobs, 'the field and its label');
         this.cost = addReadout(knobs, 'evaluations of the field per pixel, counted on the GPU');
         this.cost.setAttribute('aria-live', 'polite');
-        this.parts.canvas.setAttribute('aria-label', `${this.parts.canvas.getAttribute('aria-label')}: drag to turn the camera, or use the arrow keys; + and − move it nearer and farther`);
+        this.parts.canvas.setAttribute('aria-label', `${this.parts.canvas.getAttribute('aria-label')}: drag to turn the camera, or use the arrow keys; the wheel, a pinch, + and − move it nearer and farther`);
         addOrbitDrag(this.parts.canvas, yawPitchOrbit(() => this.orbit, (orbit) => this.set(orbit)));
         this.insideNote.hidden = true;
         this.insideNote.setAttribute('role', 'status');

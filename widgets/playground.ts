@@ -79,6 +79,7 @@ export default class Playground extends FullscreenWidget<typeof PLAYGROUND_SCHEM
         this.bindSlider('distance', this.view.cameraBox);
         this.bindToggle('stepCost', this.view.cameraBox);
         addOrbitDrag(this.parts.canvas, yawPitchOrbit(() => this.state, (orbit) => this.set(orbit)));
+        this.parts.canvas.setAttribute('aria-label', `${this.parts.canvas.getAttribute('aria-label')}: drag to turn the camera, or use the arrow keys; the wheel, a pinch, + and − move it nearer and farther`);
         this.parts.canvas.addEventListener('webglcontextlost', () => this.contextLost());
         if (this.guard.blocked !== null && this.guard.blocked === text) this.view.blocked('The last time this code ran, the page stopped before its first frame finished.');
         const payload = readPlaygroundLink(location.hash);

@@ -2,7 +2,7 @@
 // sphere's silhouette and its colours with each set of Level 4's stages against the float64 twin), an error shows on its line while the picture stays,
 // a loop that never ends is cut by the budget while a fractal's is not, errors and helpers in the
 // reader's terms, an annotated uniform becomes a slider that redraws without compiling, code that
-// reads u_time plays, pauses and follows its time slider, the palette
+// reads u_time plays, pauses and follows its time slider, the wheel and keys zoom, the palette
 // types a call, the field check flags a field that grows three times faster than distance and names
 // fields that are no distance, "Start from" keeps the reader's code, a link round-trips and wins over
 // stored code, hostile links change nothing, a lost context is recovered from without rerunning the
@@ -293,6 +293,27 @@ forEachBackend('the playground', PAGE, (session) => {
         await typeSource(page, PRESETS[0].source);
         await waitRunning(page, PRESETS[0].source);
         assert.equal(await clock.isVisible(), false);
+    });
+
+    behaviourTest(session, 'the wheel and + and − move the camera nearer and farther, within the distance’s range', async () => {
+        const { page } = session;
+        const distance = () => page.locator(FIG).evaluate((f) => window.signedDistance.widgets.get(f as HTMLElement)!.state.distance as number);
+        const canvas = page.locator(`${FIG} canvas.stage-canvas`);
+        const start = await distance();
+        const box = (await canvas.boundingBox())!;
+        await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+        await page.mouse.wheel(0, 100);
+        await page.waitForFunction((d) => (window.signedDistance.widgets.get(document.querySelector('figure[data-widget="playground"]')!)!.state.distance as number) > d, start);
+        for (let i = 0; i < 30; i++) await page.mouse.wheel(0, 400);
+        await page.waitForFunction((d) => window.signedDistance.widgets.get(document.querySelector('figure[data-widget="playground"]')!)!.state.distance === d, PLAYGROUND_SCHEMA.distance.max);
+        await canvas.focus();
+        await page.keyboard.press('+');
+        assert.ok(await distance() < PLAYGROUND_SCHEMA.distance.max);
+        for (let i = 0; i < 40; i++) await page.keyboard.press('+');
+        assert.equal(await distance(), PLAYGROUND_SCHEMA.distance.min);
+        await page.keyboard.press('-');
+        assert.ok(await distance() > PLAYGROUND_SCHEMA.distance.min);
+        await page.locator(FIG).evaluate((f, d) => window.signedDistance.widgets.get(f as HTMLElement)!.set({ distance: d }), start);
     });
 
     behaviourTest(session, 'the palette types its call at the caret', async () => {
