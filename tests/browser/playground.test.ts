@@ -525,7 +525,7 @@ forEachBackend('the playground', PAGE, (session) => {
         await waitRunning(page, risky);
     });
 
-    behaviourTest(session, 'Shadertoy and STL exports download their files', async () => {
+    behaviourTest(session, 'Shadertoy and STL exports download their files, the STL at the longest side asked for', async () => {
         const { page } = session;
         const [shader] = await Promise.all([page.waitForEvent('download'), page.locator(FIG).getByRole('button', { name: 'Export for Shadertoy' }).click()]);
         assert.equal(shader.suggestedFilename(), 'playground-shadertoy.glsl');
@@ -536,6 +536,12 @@ forEachBackend('the playground', PAGE, (session) => {
         const status = await page.locator(`${FIG} .playground-export-status`).innerText();
         const triangles = Number(/([\d,]+) triangles/.exec(status)![1].replace(/,/g, ''));
         assert.ok(triangles > 5000, status);
+        const [longest] = /[\d.]+ × [\d.]+ × [\d.]+ mm/.exec(status)![0].split(' × ').map(parseFloat).sort((a, b) => b - a);
+        assert.equal(longest, 50, status);
+        await page.locator(FIG).getByRole('spinbutton', { name: 'STL longest side in millimetres' }).fill('80');
+        const [small] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.locator(FIG).getByRole('combobox', { name: 'STL grid size' }).selectOption('64').then(() => page.locator(FIG).getByRole('button', { name: 'Export STL' }).click())]);
+        assert.equal(small.suggestedFilename(), 'playground.stl');
+        assert.match(await page.locator(`${FIG} .playground-export-status`).innerText(), /^Downloaded playground\.stl: (80 × [\d.]+ × [\d.]+|[\d.]+ × 80 × [\d.]+|[\d.]+ × [\d.]+ × 80) mm,/);
     });
 
     behaviourTest(session, 'keyboard only: presets, the editor, the palette and the camera', async () => {

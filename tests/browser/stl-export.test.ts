@@ -1,5 +1,5 @@
 // The STL export in Chromium: a large grid goes to the worker (bundled as its own module script,
-// under the page's CSP) and comes back as the same file the main thread writes; a small one stays.
+// under the page's CSP) and comes back as the same file of the same size the main thread writes; a small one stays.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { Page } from 'playwright-core';
@@ -25,6 +25,8 @@ test('a 72³ grid is meshed in the worker into the same STL the main thread writ
     assert.ok(inWorker.length > 84 + 50 * 10_000, `${inWorker.length} bytes`);
     assert.equal(inWorker.length, inPlace.length);
     assert.deepEqual(inWorker.bytes, inPlace.bytes);
+    assert.deepEqual(inWorker.size, inPlace.size);
+    assert.ok(Math.abs(Math.max(...inWorker.size) - 50) < 1e-3, `${inWorker.size}`);
 });
 
 test('a small grid is meshed in place even when a worker is offered', async () => {

@@ -1,11 +1,12 @@
 // The STL export's test page (tests/pages/stl.html): meshes a sphere sampled on an n³ grid through
-// exportStl, with the worker or without, and reports what it made and whether a worker ran.
+// exportStl at a longest side of 50 mm, with the worker or without, and reports what it made, its
+// size and whether a worker ran.
 import { exportStl } from '../../lib/playground/stl-export.ts';
 import type { FieldGrid } from '../../lib/playground/marching-cubes.ts';
 
 declare global {
     interface Window {
-        sphereStl: (n: number, withWorker: boolean) => Promise<{ bytes: number[]; length: number; workers: number; detached: boolean }>;
+        sphereStl: (n: number, withWorker: boolean) => Promise<{ bytes: number[]; length: number; size: number[]; workers: number; detached: boolean }>;
     }
 }
 
@@ -24,8 +25,8 @@ window.sphereStl = async (n, withWorker) => {
     for (let k = 0; k < n; k++) for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) values[(k * n + j) * n + i] = Math.hypot(at(i), at(j), at(k)) - 0.7;
     const grid: FieldGrid = { values, size: [n, n, n], min: [-1, -1, -1], max: [1, 1, 1] };
     const before = workers;
-    const stl = await exportStl(grid, withWorker ? new URL('stl-worker.js', location.href) : null);
+    const { stl, size } = await exportStl(grid, 50, withWorker ? new URL('stl-worker.js', location.href) : null);
     // A digest of the file: its length and every 97th byte, enough to tell two meshes apart.
     const bytes = [...new Uint8Array(stl)].filter((_, i) => i % 97 === 0);
-    return { bytes, length: stl.byteLength, workers: workers - before, detached: values.length === 0 };
+    return { bytes, length: stl.byteLength, size, workers: workers - before, detached: values.length === 0 };
 };

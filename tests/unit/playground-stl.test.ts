@@ -1,10 +1,12 @@
 // Marching cubes and the STL writer: meshes of a sphere, a box and a solid cut by the bounds are
 // closed (every edge shared by exactly two triangles, once in each direction) and enclose the
-// volume they should; the STL holds every triangle with its unit normal.
+// volume they should; the STL holds every triangle with its unit normal, and a print's longest side
+// is the length asked for, in millimetres.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { type FieldGrid, type Mesh, marchingCubes, meshVolume } from '../../lib/playground/marching-cubes.ts';
 import { binaryStl } from '../../lib/playground/stl.ts';
+import { printStl, sizeWords } from '../../lib/playground/stl-print.ts';
 import { sdBox, sdSphere } from '../../lib/sdf.ts';
 import type { Vec3 } from '../../lib/vec.ts';
 import { seededRandom } from '../helpers/random.ts';
@@ -107,5 +109,40 @@ describe('binary STL', () => {
             assert.ok(normal[0] * first[0] + normal[1] * first[1] + normal[2] * first[2] > 0);
             assert.deepEqual(first, [...mesh.positions.subarray(mesh.triangles[3 * n] * 3, mesh.triangles[3 * n] * 3 + 3)]);
         }
+    });
+
+    /** The bounding box's sides of the corners written in the STL file. */
+    function writtenSize(stl: ArrayBuffer): number[] {
+        const view = new DataView(stl);
+        const min = [Infinity, Infinity, Infinity];
+        const max = [-Infinity, -Infinity, -Infinity];
+        for (let n = 0; n < view.getUint32(80, true); n++) {
+            for (let corner = 0; corner < 3; corner++) {
+                for (let axis = 0; axis < 3; axis++) {
+                    const x = view.getFloat32(84 + 50 * n + 12 + 12 * corner + 4 * axis, true);
+                    min[axis] = Math.min(min[axis], x);
+                    max[axis] = Math.max(max[axis], x);
+                }
+            }
+        }
+        return max.map((x, axis) => x - min[axis]);
+    }
+
+    test('a print’s longest side is the length asked for, in millimetres, and the other sides keep their proportion', () => {
+        const sphere = printStl(sampled((p) => sdSphere(p, 1), 48, 1.2), 50);
+        const written = writtenSize(sphere.stl);
+        assert.ok(Math.abs(Math.max(...written) - 50) < 1e-4, `${written}`);
+        assert.deepEqual(sphere.size.map((x) => Math.round(x * 1e3) / 1e3), written.map((x) => Math.round(x * 1e3) / 1e3));
+        assert.equal(sizeWords(sphere.size), '50 × 50 × 50 mm');
+        // A box 1.2 × 0.6 × 0.3 sampled on nodes 0.05 apart: its surface falls on the nodes' planes.
+        const box = printStl(sampled((p) => sdBox(p, [0.6, 0.3, 0.15]), 49, 1.2), 80);
+        assert.ok(Math.abs(Math.max(...writtenSize(box.stl)) - 80) < 1e-4);
+        assert.equal(sizeWords(box.size), '80 × 40 × 20 mm');
+    });
+
+    test('an empty mesh makes an empty print of no size', () => {
+        const empty = printStl(sampled(() => 1, 8, 1), 50); // outside everywhere: no surface
+        assert.equal(empty.stl.byteLength, 84);
+        assert.deepEqual(empty.size, [0, 0, 0]);
     });
 });

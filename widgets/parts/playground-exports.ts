@@ -1,8 +1,10 @@
 // The playground's exports: the program as one Shadertoy shader (downloaded, and shown in a text box
 // to copy), and the field's surface as a binary STL for 3D printing, sampled on the GPU at the
-// reader's grid with a progress bar and meshed in a worker when the grid is large.
+// reader's grid with a progress bar, meshed in a worker when the grid is large, and scaled so that its
+// longest side is the length in millimetres the reader asks for.
 import type { FieldGrid } from '../../lib/playground/marching-cubes.ts';
 import { exportStl } from '../../lib/playground/stl-export.ts';
+import { PRINT_SIDE, sizeWords } from '../../lib/playground/stl-print.ts';
 import { exportShadertoy } from '../../lib/playground/shadertoy.ts';
 import { PLAYGROUND } from '../../lib/playground/schema.ts';
 import type { Vec3 } from '../../lib/vec.ts';
@@ -82,9 +84,17 @@ export function mountExports(row: HTMLElement, after: HTMLElement, source: Expor
     grid.setAttribute('aria-label', 'STL grid size');
     for (const n of source.grids) grid.append(Object.assign(element('option', '', `${n}³`), { value: String(n) }));
     grid.value = String(source.grids[2] ?? source.grids[0]);
+    const side = element('input', 'playground-export-side');
+    Object.assign(side, { type: 'number', min: String(PRINT_SIDE.min), max: String(PRINT_SIDE.max), step: '1', value: String(PRINT_SIDE.default) });
+    side.setAttribute('aria-label', 'STL longest side in millimetres');
+    side.title = 'The printed model’s longest side, in millimetres';
+    const sideLabel = element('label', 'playground-export-side-label', 'longest side ');
+    sideLabel.append(side, ' mm');
     const stl = button('Export STL', 'Sample the field on a grid and download its surface as an STL file for 3D printing');
     stl.addEventListener('click', async () => {
         const n = Number(grid.value);
+        const mm = Math.min(PRINT_SIDE.max, Math.max(PRINT_SIDE.min, Number(side.value) || PRINT_SIDE.default));
+        side.value = String(mm);
         panel.hidden = false;
         code.hidden = true;
         bar.hidden = false;
@@ -94,11 +104,11 @@ export function mountExports(row: HTMLElement, after: HTMLElement, source: Expor
         try {
             const sampled = await source.sampleGrid(n, (share) => (bar.value = share));
             status.textContent = `Meshing the ${n}³ grid by marching cubes…`;
-            const file = await exportStl(sampled, source.workerUrl);
+            const { stl: file, size } = await exportStl(sampled, mm, source.workerUrl);
             const triangles = (file.byteLength - 84) / 50;
             download(file, 'model/stl', 'playground.stl');
             status.textContent = triangles > 0
-                ? `Downloaded playground.stl: ${triangles.toLocaleString('en')} triangles from a ${n}³ grid over the cube from −${source.extent} to ${source.extent}.`
+                ? `Downloaded playground.stl: ${sizeWords(size)}, ${triangles.toLocaleString('en')} triangles from a ${n}³ grid over the cube from −${source.extent} to ${source.extent}.`
                 : `The surface does not cross the cube from −${source.extent} to ${source.extent} that the export samples: nothing to mesh.`;
         } catch (error) {
             status.textContent = `The STL export failed: ${error instanceof Error ? error.message : String(error)}`;
@@ -107,5 +117,5 @@ export function mountExports(row: HTMLElement, after: HTMLElement, source: Expor
             stl.disabled = false;
         }
     });
-    row.append(shadertoy, grid, stl);
+    row.append(shadertoy, grid, sideLabel, stl);
 }
