@@ -35,6 +35,7 @@ import pinholeRaySource from '../../shaders/camera/pinholeRay.glsl' with { type:
 import playgroundRenderSource from '../../shaders/playground/render.glsl' with { type: 'text' };
 import playgroundFieldCheckSource from '../../shaders/playground/fieldCheck.glsl' with { type: 'text' };
 import playgroundLoopBudgetSource from '../../shaders/playground/loopBudget.glsl' with { type: 'text' };
+import playgroundMouseOrbitSource from '../../shaders/playground/mouseOrbit.glsl' with { type: 'text' };
 import costCountSource from '../../shaders/render/costCount.glsl' with { type: 'text' };
 import heroShadingSource from '../../shaders/render/heroShading.glsl' with { type: 'text' };
 import lambertSource from '../../shaders/render/lambert.glsl' with { type: 'text' };
@@ -81,6 +82,7 @@ export const LIBRARY_SOURCES: Readonly<Record<string, string>> = {
     'playground/render.glsl': playgroundRenderSource,
     'playground/fieldCheck.glsl': playgroundFieldCheckSource,
     'playground/loopBudget.glsl': playgroundLoopBudgetSource,
+    'playground/mouseOrbit.glsl': playgroundMouseOrbitSource,
     'color/viridis.glsl': viridisSource,
     'render/costCount.glsl': costCountSource,
     'render/heroShading.glsl': heroShadingSource,

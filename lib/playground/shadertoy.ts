@@ -1,11 +1,12 @@
 // The reader's program for Shadertoy: one self-contained mainImage with the library functions it
 // uses inlined by the linker and the renderer's stages that are on (only those), u_time and
 // u_resolution as iTime and iResolution.xy, each slider a const at its current value and the
-// camera where the reader left it.
+// orbit camera where the reader left it, which a drag with the mouse pressed turns (iMouse), as on the figure.
 import { defineLines, glslFloat } from '../glsl/compose.ts';
 import type { ReadShader } from '../glsl/link.ts';
 import { shaderPath } from '../glsl/link.ts';
-import type { Vec3 } from '../vec.ts';
+import { ORBIT_RATE, type Orbit } from '../scenes/fractals.ts';
+import { PLAYGROUND_SCHEMA } from './schema.ts';
 import { readLibrary } from './library.ts';
 import type { Stage } from '../render/stages.ts';
 import { ENTRY_FILE, READER_FILE, type ProgramLink, linkProgram, stagedProgram } from './program.ts';
@@ -16,10 +17,11 @@ export type ShadertoySettings = {
     stages: ReadonlySet<Stage>;
     /** Slider values by name; a missing or unreadable one is the slider's default. */
     sliders: Record<string, number>;
-    camera: { eye: Vec3; target: Vec3 };
+    /** The orbit round the origin as the reader left it. */
+    orbit: Orbit;
 };
 
-const vec3Literal = (v: Vec3) => `vec3(${v.map(glslFloat).join(', ')})`;
+const vecLiteral = (v: readonly number[]) => `vec${v.length}(${v.map(glslFloat).join(', ')})`;
 
 /** The reader's code with each slider line a const at its value and the frame's uniforms as Shadertoy's inputs. */
 export function shadertoySource(source: string, values: Record<string, number>): string {
@@ -32,14 +34,20 @@ export function shadertoySource(source: string, values: Record<string, number>):
 }
 
 export function exportShadertoy(source: string, settings: ShadertoySettings, read: ReadShader = readLibrary): { ok: true; code: string } | Exclude<ProgramLink, { ok: true }> {
-    const { eye, target } = settings.camera;
+    const { yaw, pitch, distance } = settings.orbit;
     const link = linkProgram(shadertoySource(source, settings.sliders), {
         loopBudget: false,
-        head: [`const vec3 CAMERA_EYE = ${vec3Literal(eye)};`, `const vec3 CAMERA_TARGET = ${vec3Literal(target)};`],
+        head: [
+            `const vec3 CAMERA_ORBIT = ${vecLiteral([yaw, pitch, distance])}; // yaw, pitch, distance`,
+            `const float ORBIT_PER_PIXEL = ${glslFloat(ORBIT_RATE.perPixel)};`,
+            `const vec2 PITCH_RANGE = ${vecLiteral([PLAYGROUND_SCHEMA.pitch.min, PLAYGROUND_SCHEMA.pitch.max])};`,
+        ],
         tail: [
             '#include "render.glsl"',
+            '#include "mouseOrbit.glsl"',
             'void mainImage(out vec4 fragColor, in vec2 fragCoord) {',
-            '    fragColor = vec4(playgroundPixel(fragCoord, iResolution.xy, CAMERA_EYE, CAMERA_TARGET), 1.0);',
+            '    vec3 eye = mouseOrbitEye(CAMERA_ORBIT, iMouse, ORBIT_PER_PIXEL, PITCH_RANGE);',
+            '    fragColor = vec4(playgroundPixel(fragCoord, iResolution.xy, eye, vec3(0.0)), 1.0);',
             '}',
         ],
     }, read);

@@ -15,6 +15,9 @@ export type FractalView = { fractal: Fractal; power: number; iterations: number;
 /** Where the camera stands: angles about the origin it looks at, and its distance from it. */
 export type Orbit = { yaw: number; pitch: number; distance: number };
 
+/** How far a yaw-and-pitch orbit turns, in radians, per CSS pixel dragged and per arrow key press. */
+export const ORBIT_RATE = { perPixel: 0.01, perKey: 0.05 };
+
 export const FRACTALS = {
     focal: 1.8,
     march: { maxSteps: 192, epsilon: 1e-3, far: 8 } satisfies MarchOptions,

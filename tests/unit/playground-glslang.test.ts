@@ -53,9 +53,10 @@ describe('the playground’s programs compile', () => {
                 assert.ok(result.ok, `${STAGES.slice(0, i).join(', ') || 'silhouette'}: ${JSON.stringify(issues)}`);
             }
         });
-        test(`preset ${preset.id}'s Shadertoy export compiles inside Shadertoy's prelude`, () => {
-            const exported = exportShadertoy(preset.source, { stages: new Set(STAGES), sliders: {}, camera: { eye: [0, 1, 4], target: [0, 0, 0] } });
+        test(`preset ${preset.id}'s Shadertoy export, its camera turned by iMouse, compiles inside Shadertoy's prelude`, () => {
+            const exported = exportShadertoy(preset.source, { stages: new Set(STAGES), sliders: {}, orbit: { yaw: 0.5, pitch: 0.3, distance: 4 } });
             assert.ok(exported.ok, exported.ok ? '' : exported.message);
+            assert.match(exported.code, /mouseOrbitEye\(CAMERA_ORBIT, iMouse,/);
             assert.doesNotMatch(exported.code, /#version|#include|#line|\buniform\b|\bu_(time|resolution)\b|precision/);
             const result = validate(`${SHADERTOY_PRELUDE}\n${exported.code}\n${SHADERTOY_MAIN}`, 'frag');
             assert.ok(result.ok, result.log);

@@ -3,7 +3,7 @@
 // picture (Shift: further). Where the figure has them, the wheel, a two-finger pinch and + and −
 // move the camera nearer and farther, and a press that does not move, or a mouse hovering, points at a pixel. A flat figure's handle
 // drag (drag-points.ts) has neither the orbit nor the hover, hence this gesture of its own.
-import type { Orbit } from '../../lib/scenes/fractals.ts';
+import { ORBIT_RATE, type Orbit } from '../../lib/scenes/fractals.ts';
 import { type Vec2, wrapAngle } from '../../lib/vec.ts';
 import { SHIFT_FACTOR, arrowDirection, pointerOffset, startDrag } from './input.ts';
 
@@ -104,7 +104,7 @@ export function addOrbitDrag(canvas: HTMLCanvasElement, handlers: OrbitHandlers)
 /** The handlers for a camera held as yaw, pitch (radians) and distance round its target: the fractals' and the playground's. */
 export function yawPitchOrbit(get: () => Orbit, set: (orbit: Partial<Orbit>) => void): OrbitHandlers {
     return {
-        rate: { perPixel: 0.01, perKey: 0.05 },
+        rate: ORBIT_RATE,
         turn: ([yaw, pitch]) => set({ yaw: wrapAngle(get().yaw + yaw), pitch: get().pitch + pitch }),
         zoom: (factor) => set({ distance: get().distance * factor }),
     };

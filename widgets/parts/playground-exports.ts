@@ -7,8 +7,8 @@ import { exportStl } from '../../lib/playground/stl-export.ts';
 import { PRINT_SIDE, sizeWords } from '../../lib/playground/stl-print.ts';
 import { exportShadertoy } from '../../lib/playground/shadertoy.ts';
 import { PLAYGROUND } from '../../lib/playground/schema.ts';
-import type { Vec3 } from '../../lib/vec.ts';
 import type { Stage } from '../../lib/render/stages.ts';
+import type { Orbit } from '../../lib/scenes/fractals.ts';
 import { element } from './figure.ts';
 import { type GridSampler, sampleGrid } from './playground-grid.ts';
 
@@ -22,12 +22,12 @@ export type Exportable = {
     extent: number;
 };
 
-type Exporter = GridSampler & { running: { source: string }; sliders: { uniforms: Record<string, number> }; eye: Vec3; renderView: { stages: ReadonlySet<Stage> } };
+type Exporter = GridSampler & { running: { source: string }; sliders: { uniforms: Record<string, number> }; state: Orbit; renderView: { stages: ReadonlySet<Stage> } };
 
 /** What the playground exports: the program drawn now, at the sliders and the camera as they are. */
 export function playgroundExports(widget: Exporter, workerUrl: URL): Exportable {
     return {
-        shadertoy: () => exportShadertoy(widget.running.source, { stages: widget.renderView.stages, sliders: widget.sliders.uniforms, camera: { eye: widget.eye, target: [0, 0, 0] } }),
+        shadertoy: () => exportShadertoy(widget.running.source, { stages: widget.renderView.stages, sliders: widget.sliders.uniforms, orbit: widget.state }),
         sampleGrid: (n, progress) => sampleGrid(widget, n, progress),
         grids: PLAYGROUND.stlGrids,
         extent: PLAYGROUND.stlExtent,
