@@ -99,6 +99,13 @@ export type ProgramLink = { ok: true; linked: LinkedShader; loops: number[] } | 
 
 /** The palette's functions keep their names in the program: the reader calls them. */
 const PALETTE_NAMES: ReadonlySet<string> = new Set([...PALETTE.map((entry) => entry.name), 'map']);
+/** With the reader's own vec3 albedo(vec3 p), the renderer's materials stage calls theirs, by its name. */
+const COLOURED_NAMES: ReadonlySet<string> = new Set([...PALETTE_NAMES, 'albedo']);
+
+/** Whether the reader's code defines vec3 albedo(vec3 p), the colours of their surfaces. */
+export function definesAlbedo(source: string): boolean {
+    return /\bvec3\s+albedo\s*\(\s*(in\s+)?vec3\s+\w+\s*\)\s*\{/.test(withoutComments(source));
+}
 
 export function linkProgram(source: string, frame: ProgramFrame = RENDER_FRAME, read: ReadShader = readLibrary): ProgramLink {
     if (!/\bfloat\s+map\s*\(\s*(in\s+)?vec3\s+\w+\s*\)\s*\{/.test(withoutComments(source))) {
@@ -108,8 +115,10 @@ export function linkProgram(source: string, frame: ProgramFrame = RENDER_FRAME, 
     if (!code.ok) return { ok: false, ...code.issue };
     const taken = reservedName(source, [...frame.head, ...frame.tail]);
     if (taken) return { ok: false, ...taken };
+    const coloured = definesAlbedo(source);
     const entry = [
         '#version 300 es',
+        ...(coloured ? ['#define READER_ALBEDO'] : []),
         ...frame.head,
         ...calledLibraryFiles(source).map((file) => `#include "../${file}"`),
         `#include "${READER_FILE.split('/').pop()}"`,
@@ -118,7 +127,7 @@ export function linkProgram(source: string, frame: ProgramFrame = RENDER_FRAME, 
     const files: Record<string, string> = { [ENTRY_FILE]: entry, [READER_FILE]: code.text };
     try {
         const linked = linkShader(ENTRY_FILE, (path) => (Object.hasOwn(files, path) ? files[path] : read(path)));
-        return { ok: true, linked: prefixLibraryNames(linked, { reader: READER_FILE, entry: ENTRY_FILE }, PALETTE_NAMES), loops: code.loops };
+        return { ok: true, linked: prefixLibraryNames(linked, { reader: READER_FILE, entry: ENTRY_FILE }, coloured ? COLOURED_NAMES : PALETTE_NAMES), loops: code.loops };
     } catch (error) {
         if (!(error instanceof LinkError)) throw error;
         const where = new RegExp(`^shaders/${READER_FILE}:(\\d+): `).exec(error.message);

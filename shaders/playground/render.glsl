@@ -1,6 +1,7 @@
 // shaders/playground/render.glsl — the playground's picture: the reader's map() drawn by Level 4's
 // renderer (shaders/render/heroShading.glsl) with the stages the reader switches on, seen by an
-// orbit camera. Linked after the reader's code, which defines float map(vec3 p).
+// orbit camera. Linked after the reader's code, which defines float map(vec3 p) and may define
+// vec3 albedo(vec3 p).
 /* use: vec3 playgroundPixel(vec2 fragCoord, vec2 resolution, vec3 eye, vec3 target) — the display colour
    of one pixel seen by a pinhole camera at eye looking at target (COST_VIEW: every evaluation it asked
    of map(), on the step-cost colour map); vec3 playgroundRay(…) — that pixel's unit ray */
@@ -15,9 +16,10 @@ const float PLAYGROUND_FOCAL = 1.8;
 float playgroundFogStart = 3.5;
 #define FOG_START playgroundFogStart
 
-// The reader's surfaces, for the materials and reflection stages: one warm clay, which mirrors a
-// little of what it faces wherever it is (the playground knows no bound to skip the march with).
-#ifdef STAGE_MATERIALS
+// The reader's surfaces, for the materials and reflection stages: their own albedo(p) where their
+// code defines one (READER_ALBEDO), else one warm clay; either mirrors a little of what it faces
+// wherever it is (the playground knows no bound to skip the march with).
+#if defined(STAGE_MATERIALS) && !defined(READER_ALBEDO)
 vec3 albedo(vec3 p) {
     return vec3(0.72, 0.66, 0.58);
 }

@@ -3,7 +3,7 @@
 // a loop that never ends is cut by the budget while a fractal's is not, errors and helpers in the
 // reader's terms, an annotated uniform becomes a slider that redraws without compiling, code that
 // reads u_time plays, pauses and follows its time slider, the wheel and keys zoom, the palette
-// types a call, the field check flags a field that grows three times faster than distance and names
+// types a call, a reader's albedo(p) colours the materials stage, the field check flags a field that grows three times faster than distance and names
 // fields that are no distance, "Start from" keeps the reader's code, a link round-trips and wins over
 // stored code, hostile links change nothing, a lost context is recovered from without rerunning the
 // code that lost it, the exports, the keyboard, the layout at 1280 and 390 px, and no console error.
@@ -19,7 +19,8 @@ import { orbitEye } from '../../lib/scenes/fractals.ts';
 import { PLAYGROUND, PLAYGROUND_SCHEMA } from '../../lib/playground/schema.ts';
 import { PRESETS } from '../../lib/playground/presets.ts';
 import { PALETTE } from '../../lib/playground/palette.ts';
-import { length, scale } from '../../lib/vec.ts';
+import { type Vec3, length, scale } from '../../lib/vec.ts';
+import type { Rgb } from '../../lib/color.ts';
 import { playgroundPixel } from '../../lib/playground/render.ts';
 import { STAGES, type Stage } from '../../lib/render/stages.ts';
 import { renderWidget } from '../helpers/widgets.ts';
@@ -83,8 +84,8 @@ async function settled(page: Page): Promise<void> {
     await page.waitForFunction(() => (document.querySelector('figure[data-widget="playground"] .playground-check') as HTMLElement).dataset.verdict !== 'pending', null, { timeout: 30_000 });
 }
 
-/** Pixels (off the silhouette) whose colour with these stages on differs from the twin's by more than 3/255, of those compared. */
-async function colourMisses(page: Page, stages: readonly Stage[]): Promise<{ off: number; compared: number }> {
+/** Pixels (off the silhouette) of the unit sphere whose colour with these stages on (and this albedo, else the clay) differs from the twin's by more than 3/255, of those compared. */
+async function colourMisses(page: Page, stages: readonly Stage[], albedo?: (p: Vec3) => Rgb): Promise<{ off: number; compared: number }> {
     await page.locator(FIG).evaluate((f, on) => window.signedDistance.widgets.get(f as HTMLElement)!.set(Object.fromEntries(on)), STAGES.map((s) => [s, stages.includes(s)]));
     const image = await renderWidget(page, 'playground', W, H);
     const twin = twinHits(1);
@@ -94,7 +95,7 @@ async function colourMisses(page: Page, stages: readonly Stage[]): Promise<{ off
         for (let x = 0; x < W; x++) {
             const i = (H - 1 - y) * W + x; // renderWidget's rows run top-down
             if (onBorder(W, H, x, y, (nx, ny) => twin[ny * W + nx] !== twin[y * W + x])) continue;
-            const colour = playgroundPixel((p) => length(p) - 1, [x + 0.5, y + 0.5], [W, H], orbitEye(camera), [0, 0, 0], new Set(stages));
+            const colour = playgroundPixel((p) => length(p) - 1, [x + 0.5, y + 0.5], [W, H], orbitEye(camera), [0, 0, 0], new Set(stages), albedo);
             compared++;
             // Before the tone map, light can be brighter than the display shows: the canvas clamps it.
             if (colour.some((c, k) => Math.abs(255 * Math.min(Math.max(c, 0), 1) - image.data[4 * i + k]) > 3)) off++;
@@ -129,6 +130,23 @@ forEachBackend('the playground', PAGE, (session) => {
         const after = await gpuHits(page);
         assert.equal(disagreements(after, twinHits(0.6)), 0);
         assert.ok(after.filter(Boolean).length < 0.5 * before.filter(Boolean).length);
+    });
+
+    test('a reader’s albedo(p) colours the surface in the materials stage, as the twin does with it', async () => {
+        const { page } = session;
+        const source = 'vec3 albedo(vec3 p) {\n    return p.y > 0.0 ? vec3(0.9, 0.1, 0.1) : vec3(0.1, 0.2, 0.9);\n}\n\nfloat map(vec3 p) {\n    return sdSphere(p, 1.0);\n}\n';
+        await typeSource(page, source);
+        await waitRunning(page, source);
+        const albedo = (p: Vec3): Rgb => (p[1] > 0 ? [0.9, 0.1, 0.1] : [0.1, 0.2, 0.9]);
+        for (const stages of [STAGES.filter((s) => s !== 'materials'), STAGES] as readonly (readonly Stage[])[]) {
+            const { off, compared } = await colourMisses(page, stages, stages.includes('materials') ? albedo : undefined);
+            assert.ok(off <= 0.01 * compared, `${stages.join(', ')}: ${off} of ${compared} pixels differ from the twin by more than 3/255`);
+        }
+        const image = await renderWidget(page, 'playground', W, H);
+        const centre = 4 * ((H / 2) * W + W / 2);
+        assert.ok(image.data[centre] > 2 * image.data[centre + 1], `the sphere's top is red: ${image.data.slice(centre, centre + 3)}`);
+        await typeSource(page, PRESETS[0].source);
+        await waitRunning(page, PRESETS[0].source);
     });
 
     behaviourTest(session, 'an error shows on its line, in words, while the last good picture stays', async () => {

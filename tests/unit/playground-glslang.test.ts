@@ -63,6 +63,19 @@ describe('the playground’s programs compile', () => {
         });
     }
 
+    test('a reader’s own albedo(p) is what the materials stage calls, with every set of stages, and the clay is left out', () => {
+        const source = 'vec3 albedo(vec3 p) {\n    return p.y > 0.0 ? vec3(0.9, 0.1, 0.1) : vec3(0.1, 0.2, 0.9);\n}\n\nfloat map(vec3 p) {\n    return sdSphere(p, 1.0);\n}\n';
+        for (let i = 0; i <= STAGES.length; i++) {
+            const { result, issues } = compileProgram(source, {}, STAGES.slice(0, i));
+            assert.ok(result.ok, `${STAGES.slice(0, i).join(', ') || 'silhouette'}: ${JSON.stringify(issues)}`);
+        }
+        const link = linkProgram(source);
+        assert.ok(link.ok);
+        const text = link.linked.segments.map((segment) => segment.lines.join('\n')).join('\n');
+        assert.doesNotMatch(text, /lib_albedo/);
+        assert.match(text, /#define READER_ALBEDO/);
+    });
+
     for (const entry of PALETTE) {
         test(`palette ${entry.name}: its insert compiles in a map`, () => {
             const { result, issues } = compileProgram(paletteProgram(entry.insert));

@@ -42,7 +42,7 @@ export type ViewHandlers = {
 };
 
 /** What the reader's code may and must hold, under the editor. */
-const CODE_HINT = `Your code defines float map(vec3 p) and may read u_time and u_resolution; main, fragColor, u_eye, u_target and names beginning ${LIBRARY_PREFIX} are the playground’s own. So that none runs for ever, ${BUDGET_WORDS}.`;
+const CODE_HINT = `Your code defines float map(vec3 p), may define vec3 albedo(vec3 p) for its colours (the materials stage wears them) and may read u_time and u_resolution; main, fragColor, u_eye, u_target and names beginning ${LIBRARY_PREFIX} are the playground’s own. So that none runs for ever, ${BUDGET_WORDS}.`;
 
 export function mountPlaygroundView(widget: { figure: HTMLElement; parts: FigureParts }, text: string, handlers: ViewHandlers): PlaygroundView {
     const { figure, parts } = widget;
