@@ -1,8 +1,9 @@
 // The playground on both back ends, driven as a reader would: typing changes the picture (the
 // sphere's silhouette and its colours with each set of Level 4's stages against the float64 twin), an error shows on its line while the picture stays,
 // a loop that never ends is cut by the budget while a fractal's is not, errors and helpers in the
-// reader's terms, an annotated uniform becomes a slider that redraws without compiling, the palette
-// types a call, the field check flags a field that grows three times faster than distance and names
+// reader's terms, an annotated uniform becomes a slider that redraws without compiling, code that
+// reads u_time plays, pauses and follows its time slider, the wheel and keys zoom, the palette
+// types a call, a reader's albedo(p) colours the materials stage, the field check flags a field that grows three times faster than distance and names
 // fields that are no distance, "Start from" keeps the reader's code, a link round-trips and wins over
 // stored code, hostile links change nothing, a lost context is recovered from without rerunning the
 // code that lost it, the exports, the keyboard, the layout at 1280 and 390 px, and no console error.
@@ -18,7 +19,8 @@ import { orbitEye } from '../../lib/scenes/fractals.ts';
 import { PLAYGROUND, PLAYGROUND_SCHEMA } from '../../lib/playground/schema.ts';
 import { PRESETS } from '../../lib/playground/presets.ts';
 import { PALETTE } from '../../lib/playground/palette.ts';
-import { length, scale } from '../../lib/vec.ts';
+import { type Vec3, length, scale } from '../../lib/vec.ts';
+import type { Rgb } from '../../lib/color.ts';
 import { playgroundPixel } from '../../lib/playground/render.ts';
 import { STAGES, type Stage } from '../../lib/render/stages.ts';
 import { renderWidget } from '../helpers/widgets.ts';
@@ -82,8 +84,8 @@ async function settled(page: Page): Promise<void> {
     await page.waitForFunction(() => (document.querySelector('figure[data-widget="playground"] .playground-check') as HTMLElement).dataset.verdict !== 'pending', null, { timeout: 30_000 });
 }
 
-/** Pixels (off the silhouette) whose colour with these stages on differs from the twin's by more than 3/255, of those compared. */
-async function colourMisses(page: Page, stages: readonly Stage[]): Promise<{ off: number; compared: number }> {
+/** Pixels (off the silhouette) of the unit sphere whose colour with these stages on (and this albedo, else the clay) differs from the twin's by more than 3/255, of those compared. */
+async function colourMisses(page: Page, stages: readonly Stage[], albedo?: (p: Vec3) => Rgb): Promise<{ off: number; compared: number }> {
     await page.locator(FIG).evaluate((f, on) => window.signedDistance.widgets.get(f as HTMLElement)!.set(Object.fromEntries(on)), STAGES.map((s) => [s, stages.includes(s)]));
     const image = await renderWidget(page, 'playground', W, H);
     const twin = twinHits(1);
@@ -93,7 +95,7 @@ async function colourMisses(page: Page, stages: readonly Stage[]): Promise<{ off
         for (let x = 0; x < W; x++) {
             const i = (H - 1 - y) * W + x; // renderWidget's rows run top-down
             if (onBorder(W, H, x, y, (nx, ny) => twin[ny * W + nx] !== twin[y * W + x])) continue;
-            const colour = playgroundPixel((p) => length(p) - 1, [x + 0.5, y + 0.5], [W, H], orbitEye(camera), [0, 0, 0], new Set(stages));
+            const colour = playgroundPixel((p) => length(p) - 1, [x + 0.5, y + 0.5], [W, H], orbitEye(camera), [0, 0, 0], new Set(stages), albedo);
             compared++;
             // Before the tone map, light can be brighter than the display shows: the canvas clamps it.
             if (colour.some((c, k) => Math.abs(255 * Math.min(Math.max(c, 0), 1) - image.data[4 * i + k]) > 3)) off++;
@@ -128,6 +130,23 @@ forEachBackend('the playground', PAGE, (session) => {
         const after = await gpuHits(page);
         assert.equal(disagreements(after, twinHits(0.6)), 0);
         assert.ok(after.filter(Boolean).length < 0.5 * before.filter(Boolean).length);
+    });
+
+    test('a reader’s albedo(p) colours the surface in the materials stage, as the twin does with it', async () => {
+        const { page } = session;
+        const source = 'vec3 albedo(vec3 p) {\n    return p.y > 0.0 ? vec3(0.9, 0.1, 0.1) : vec3(0.1, 0.2, 0.9);\n}\n\nfloat map(vec3 p) {\n    return sdSphere(p, 1.0);\n}\n';
+        await typeSource(page, source);
+        await waitRunning(page, source);
+        const albedo = (p: Vec3): Rgb => (p[1] > 0 ? [0.9, 0.1, 0.1] : [0.1, 0.2, 0.9]);
+        for (const stages of [STAGES.filter((s) => s !== 'materials'), STAGES] as readonly (readonly Stage[])[]) {
+            const { off, compared } = await colourMisses(page, stages, stages.includes('materials') ? albedo : undefined);
+            assert.ok(off <= 0.01 * compared, `${stages.join(', ')}: ${off} of ${compared} pixels differ from the twin by more than 3/255`);
+        }
+        const image = await renderWidget(page, 'playground', W, H);
+        const centre = 4 * ((H / 2) * W + W / 2);
+        assert.ok(image.data[centre] > 2 * image.data[centre + 1], `the sphere's top is red: ${image.data.slice(centre, centre + 3)}`);
+        await typeSource(page, PRESETS[0].source);
+        await waitRunning(page, PRESETS[0].source);
     });
 
     behaviourTest(session, 'an error shows on its line, in words, while the last good picture stays', async () => {
@@ -260,6 +279,59 @@ forEachBackend('the playground', PAGE, (session) => {
         assert.equal(disagreements(await gpuHits(page), twinHits(1.2)), 0);
         assert.equal(await compiles(), 0);
         assert.match(await page.locator(`${FIG} .playground-slider-box`).innerText(), /size = 1\.20/);
+    });
+
+    behaviourTest(session, 'code that reads u_time plays: its picture moves while playing, holds while paused and follows the time slider', async () => {
+        const { page } = session;
+        const clock = page.locator(`${FIG} .playground-clock`);
+        assert.equal(await clock.isVisible(), false);
+        const hero = PRESETS.find((preset) => preset.id === 'hero')!.source;
+        await typeSource(page, hero);
+        await waitRunning(page, hero);
+        const picture = () => page.locator(FIG).evaluate((f) => Array.from((window.signedDistance.widgets.get(f as HTMLElement) as unknown as Shown).renderPixels(48, 24, {}).data).join());
+        const moment = () => page.locator(FIG).evaluate((f) => (window.signedDistance.widgets.get(f as HTMLElement) as unknown as { clock: { moment(): number } }).clock.moment());
+        const pause = clock.getByRole('button', { name: 'pause the animation' });
+        await pause.waitFor();
+        const first = await picture();
+        const played = await moment();
+        await page.waitForFunction(([at]) => (window.signedDistance.widgets.get(document.querySelector('figure[data-widget="playground"]')!) as unknown as { clock: { moment(): number } }).clock.moment() > at + 1, [played]);
+        assert.notEqual(await picture(), first);
+        await pause.click();
+        const held = await picture();
+        const heldAt = await moment();
+        await page.waitForTimeout(300); // a paused clock must not move however long one waits
+        assert.equal(await moment(), heldAt);
+        assert.equal(await picture(), held);
+        const slider = clock.getByRole('slider', { name: /time in seconds/ });
+        await slider.fill('12');
+        assert.equal(await moment(), 12);
+        assert.notEqual(await picture(), held);
+        assert.match(await clock.innerText(), /12\.0 s/);
+        await clock.getByRole('button', { name: 'play the animation' }).click();
+        await typeSource(page, PRESETS[0].source);
+        await waitRunning(page, PRESETS[0].source);
+        assert.equal(await clock.isVisible(), false);
+    });
+
+    behaviourTest(session, 'the wheel and + and − move the camera nearer and farther, within the distance’s range', async () => {
+        const { page } = session;
+        const distance = () => page.locator(FIG).evaluate((f) => window.signedDistance.widgets.get(f as HTMLElement)!.state.distance as number);
+        const canvas = page.locator(`${FIG} canvas.stage-canvas`);
+        const start = await distance();
+        const box = (await canvas.boundingBox())!;
+        await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+        await page.mouse.wheel(0, 100);
+        await page.waitForFunction((d) => (window.signedDistance.widgets.get(document.querySelector('figure[data-widget="playground"]')!)!.state.distance as number) > d, start);
+        for (let i = 0; i < 30; i++) await page.mouse.wheel(0, 400);
+        await page.waitForFunction((d) => window.signedDistance.widgets.get(document.querySelector('figure[data-widget="playground"]')!)!.state.distance === d, PLAYGROUND_SCHEMA.distance.max);
+        await canvas.focus();
+        await page.keyboard.press('+');
+        assert.ok(await distance() < PLAYGROUND_SCHEMA.distance.max);
+        for (let i = 0; i < 40; i++) await page.keyboard.press('+');
+        assert.equal(await distance(), PLAYGROUND_SCHEMA.distance.min);
+        await page.keyboard.press('-');
+        assert.ok(await distance() > PLAYGROUND_SCHEMA.distance.min);
+        await page.locator(FIG).evaluate((f, d) => window.signedDistance.widgets.get(f as HTMLElement)!.set({ distance: d }), start);
     });
 
     behaviourTest(session, 'the palette types its call at the caret', async () => {
@@ -471,7 +543,7 @@ forEachBackend('the playground', PAGE, (session) => {
         await waitRunning(page, risky);
     });
 
-    behaviourTest(session, 'Shadertoy and STL exports download their files', async () => {
+    behaviourTest(session, 'Shadertoy and STL exports download their files, the STL at the longest side asked for', async () => {
         const { page } = session;
         const [shader] = await Promise.all([page.waitForEvent('download'), page.locator(FIG).getByRole('button', { name: 'Export for Shadertoy' }).click()]);
         assert.equal(shader.suggestedFilename(), 'playground-shadertoy.glsl');
@@ -482,6 +554,12 @@ forEachBackend('the playground', PAGE, (session) => {
         const status = await page.locator(`${FIG} .playground-export-status`).innerText();
         const triangles = Number(/([\d,]+) triangles/.exec(status)![1].replace(/,/g, ''));
         assert.ok(triangles > 5000, status);
+        const [longest] = /[\d.]+ × [\d.]+ × [\d.]+ mm/.exec(status)![0].split(' × ').map(parseFloat).sort((a, b) => b - a);
+        assert.equal(longest, 50, status);
+        await page.locator(FIG).getByRole('spinbutton', { name: 'STL longest side in millimetres' }).fill('80');
+        const [small] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.locator(FIG).getByRole('combobox', { name: 'STL grid size' }).selectOption('64').then(() => page.locator(FIG).getByRole('button', { name: 'Export STL' }).click())]);
+        assert.equal(small.suggestedFilename(), 'playground.stl');
+        assert.match(await page.locator(`${FIG} .playground-export-status`).innerText(), /^Downloaded playground\.stl: (80 × [\d.]+ × [\d.]+|[\d.]+ × 80 × [\d.]+|[\d.]+ × [\d.]+ × 80) mm,/);
     });
 
     behaviourTest(session, 'keyboard only: presets, the editor, the palette and the camera', async () => {

@@ -53,14 +53,28 @@ describe('the playground’s programs compile', () => {
                 assert.ok(result.ok, `${STAGES.slice(0, i).join(', ') || 'silhouette'}: ${JSON.stringify(issues)}`);
             }
         });
-        test(`preset ${preset.id}'s Shadertoy export compiles inside Shadertoy's prelude`, () => {
-            const exported = exportShadertoy(preset.source, { stages: new Set(STAGES), sliders: {}, camera: { eye: [0, 1, 4], target: [0, 0, 0] } });
+        test(`preset ${preset.id}'s Shadertoy export, its camera turned by iMouse, compiles inside Shadertoy's prelude`, () => {
+            const exported = exportShadertoy(preset.source, { stages: new Set(STAGES), sliders: {}, orbit: { yaw: 0.5, pitch: 0.3, distance: 4 } });
             assert.ok(exported.ok, exported.ok ? '' : exported.message);
+            assert.match(exported.code, /mouseOrbitEye\(CAMERA_ORBIT, iMouse,/);
             assert.doesNotMatch(exported.code, /#version|#include|#line|\buniform\b|\bu_(time|resolution)\b|precision/);
             const result = validate(`${SHADERTOY_PRELUDE}\n${exported.code}\n${SHADERTOY_MAIN}`, 'frag');
             assert.ok(result.ok, result.log);
         });
     }
+
+    test('a reader’s own albedo(p) is what the materials stage calls, with every set of stages, and the clay is left out', () => {
+        const source = 'vec3 albedo(vec3 p) {\n    return p.y > 0.0 ? vec3(0.9, 0.1, 0.1) : vec3(0.1, 0.2, 0.9);\n}\n\nfloat map(vec3 p) {\n    return sdSphere(p, 1.0);\n}\n';
+        for (let i = 0; i <= STAGES.length; i++) {
+            const { result, issues } = compileProgram(source, {}, STAGES.slice(0, i));
+            assert.ok(result.ok, `${STAGES.slice(0, i).join(', ') || 'silhouette'}: ${JSON.stringify(issues)}`);
+        }
+        const link = linkProgram(source);
+        assert.ok(link.ok);
+        const text = link.linked.segments.map((segment) => segment.lines.join('\n')).join('\n');
+        assert.doesNotMatch(text, /lib_albedo/);
+        assert.match(text, /#define READER_ALBEDO/);
+    });
 
     for (const entry of PALETTE) {
         test(`palette ${entry.name}: its insert compiles in a map`, () => {
