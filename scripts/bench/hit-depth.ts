@@ -8,6 +8,7 @@ import { REFERENCE_SCENES, cameraRays } from '../../lib/scenes/reference.ts';
 import { sdPlane } from '../../lib/sdf.ts';
 import type { Vec3 } from '../../lib/vec.ts';
 import { HEIGHT, WIDTH } from './march-rows.ts';
+import { fixed, table } from './markdown.ts';
 
 export type HitDepthRow = {
     scene: string; epsilonLabel: string; hits: number;
@@ -61,4 +62,18 @@ export function measureHitDepth(): HitDepthRow[] {
         for (const [label, epsilon] of [['half pixel', 0.5 * pixelAngle], ['1e-3', 1e-3]] as const) rows.push({ scene: c.scene, epsilonLabel: label, ...score(c, epsilon, pixelAngle) });
     }
     return rows;
+}
+
+/** The report's section on where a hit puts the surface. */
+export function hitDepthSection(rows: HitDepthRow[]): string {
+    const cell = (x: { p99: number; past: number }) => `${fixed(x.p99)} (${x.past} past)`;
+    return `Where a hit puts the surface, in the float64 twin against analytic roots (256 × 192 rays per reference scene, 320 on the
+grazing plane; MAX_STEPS = 512): p99 depth error in pixel footprints, and in brackets the hits placed past the root.
+None of the three placements costs an evaluation. Every marcher reports **t + f/L**, one sphere step past its last sample:
+the field's Lipschitz bound proves it never passes the first root (\`marchSurfaceDepth\` in \`shaders/march/march.glsl\`),
+but it gains little on a grazing ray, where f is ε·t and the gap ε·t / sin θ. The **secant** root of the last two samples is
+exact on a plane, but a field that curves away from the ray (the thin torus, a silhouette over the ground) carries it past
+the surface, and no two samples can prove otherwise, so the library does not use it.
+
+${table(['scene', 'ε', 'hits', 'last sample t', 't + f/L (reported)', 'secant'], rows.map((r) => [r.scene, r.epsilonLabel, r.hits, cell(r.last), cell(r.sphereStep), cell(r.secant)]))}`;
 }

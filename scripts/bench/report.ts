@@ -1,32 +1,31 @@
-// Writes bench/REPORT.md from the measured rows: targets first, then the speed-ups, the figure,
-// the float32 extremes, the widgets, the hit depth, links to the companion files, and every row.
+// Writes bench/REPORT.md from the measured rows: how long each pass took, targets first, then the
+// speed-ups, the figure, the float32 extremes, the widgets, the hit depth, links to the companion
+// files, and every row.
 import type { Row } from './march-rows.ts';
 import type { FarRow, InsideRow } from './targets.ts';
-import type { HitDepthRow } from './hit-depth.ts';
-import { hitDepthSection, widgetSection, widgetTarget } from './widget-report.ts';
+import { type HitDepthRow, hitDepthSection } from './hit-depth.ts';
+import { widgetSection } from './widget-report.ts';
 import type { WidgetRow } from './widgets.ts';
-import type { ThreadSpeeds } from './raster-threads.ts';
 import { type CompanionRun, companionSection } from './companions.ts';
 import { type GovernorRow, governorTarget } from './governor.ts';
+import { fixed, pct, table } from './markdown.ts';
+
+/** A part of the run and its seconds, in the order they ran. */
+export type Pass = { name: string; seconds: number };
 
 export type BenchResults = {
-    date: string; renderer: string; width: number; height: number; frames: number; seconds: number;
-    /** The machine's one-minute load average when the run started and when it ended, its cores, and the share of their time the host took for others (null where unknown). */
-    load: { start: number; end: number; cores: number; steal: number | null };
-    rows: Row[]; far: FarRow[]; inside: InsideRow[]; widgets: WidgetRow[]; threads: ThreadSpeeds; governor: GovernorRow; hitDepth: HitDepthRow[]; companions: CompanionRun[]; headlineSteps: number;
+    date: string; renderer: string; width: number; height: number; frames: number;
+    /** Seconds from node scripts/bench.mjs's start to the report, and each pass's. */
+    seconds: number; passes: Pass[];
+    /** The machine's one-minute load average when the run started and when it ended, and its cores. */
+    load: { start: number; end: number; cores: number };
+    rows: Row[]; far: FarRow[]; inside: InsideRow[]; widgets: WidgetRow[]; governor: GovernorRow; hitDepth: HitDepthRow[]; companions: CompanionRun[]; headlineSteps: number;
 };
 
 const PLAIN = 'sphere tracing (ω = 1)';
 const KEINERT = 'over-relaxed ω = 1.2';
 const AUTO = 'auto-relaxed';
 const SCENE = 'sphere + ground plane';
-
-const pct = (x: number) => `${(100 * x).toFixed(1)} %`;
-const fixed = (x: number, digits = 2) => x.toFixed(digits);
-
-function table(header: string[], body: (string | number)[][]): string {
-    return [`| ${header.join(' | ')} |`, `| ${header.map(() => '---').join(' | ')} |`, ...body.map((r) => `| ${r.join(' | ')} |`)].join('\n');
-}
 
 /** Fewer evaluations of `marcher` than plain sphere tracing, per epsilon, at MAX_STEPS = steps. */
 function savings(rows: Row[], marcher: string, steps: number) {
@@ -85,7 +84,6 @@ export function writeReport(results: BenchResults): string {
         ['exhausted rays ≤ 0.1 % of first light\'s pixels at default knobs',
             firstLight?.exhaustedShare != null ? pct(firstLight.exhaustedShare) : 'not measured: no first-light widget with a (t, steps, status) RAW_OUTPUT in this build',
             firstLight?.exhaustedShare != null ? verdict(firstLight.exhaustedShare <= 0.001) : '**missed** (not measurable here)'],
-        widgetTarget(widgets),
         governorTarget(results.governor),
     ];
 
@@ -109,10 +107,10 @@ export function writeReport(results: BenchResults): string {
 
     return `# Benchmark: error against run time
 
-Written by \`npm run bench\` (\`scripts/bench.mjs\`); do not edit by hand. Run ${results.date}, ${Math.round(results.seconds)} s in all,
-on headless Chromium with **${results.renderer}**, under a one-minute load average of ${results.load.start.toFixed(1)} at the start and
-${results.load.end.toFixed(1)} at the end on ${results.load.cores} cores (a load above the cores stretches and spreads every time below)${results.load.steal === null ? '' : `;
-the host took ${(100 * results.load.steal).toFixed(1)} % of this machine's CPU time for other machines during the run (steal, \`scripts/bench/cpu-steal.ts\`), which stretches and spreads them too`}.
+Written by \`npm run bench\` (\`scripts/bench.mjs\`); do not edit by hand. Run ${results.date}, ${Math.round(results.seconds)} s in all
+(${results.passes.map((p) => `${p.name} ${Math.round(p.seconds)} s`).join(', ')}), on headless Chromium with **${results.renderer}**,
+under a one-minute load average of ${results.load.start.toFixed(1)} at the start and ${results.load.end.toFixed(1)} at the end on ${results.load.cores} cores
+(a load above the cores stretches and spreads every time below).
 
 How it measures:
 - Each reference scene is marched on the GPU for every ray of a ${results.width} × ${results.height} camera
@@ -169,7 +167,7 @@ ${table(['case', 'marcher', 'most evaluations on any ray', 'every ray a hit at t
 
 ## Widgets
 
-${widgetSection(widgets, results.threads)}
+${widgetSection(widgets)}
 
 ## Where a hit puts the surface
 

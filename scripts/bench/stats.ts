@@ -1,9 +1,8 @@
-// The benchmark's statistics: medians and quantiles of frame times, and how well a median of
-// round-by-round ratios is known, from a bootstrap over whole runs.
+// The benchmark's statistics: medians of frame times, and how well a median of round-by-round
+// ratios is known, from a bootstrap over whole runs.
 import { seededRandom } from '../../tests/helpers/random.ts';
 
 export const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
-export const quantile = (values: number[], q: number) => [...values].sort((a, b) => a - b)[Math.floor(q * (values.length - 1))];
 
 /** The share of resampled medians an interval holds. */
 export const INTERVAL_LEVEL = 0.9;

@@ -21,10 +21,9 @@ export const BACKENDS: Record<Backend, { flags: string[]; renderer: RegExp }> = 
 // Re-exported for the tests that still take it from here; new code imports ./root.ts.
 export { ROOT };
 
-/** env: variables set for the browser's processes on top of this process's (the bench sets llvmpipe's thread count). */
-export async function launch(backend: Backend | 'no-webgl', extraFlags: string[] = [], env: Record<string, string> = {}): Promise<Browser> {
+export async function launch(backend: Backend | 'no-webgl', extraFlags: string[] = []): Promise<Browser> {
     const flags = backend === 'no-webgl' ? ['--disable-webgl', '--disable-3d-apis'] : BACKENDS[backend].flags;
-    return chromium.launch({ executablePath: '/usr/bin/chromium', args: [...COMMON_FLAGS, ...flags, ...extraFlags], env: { ...process.env, ...env } });
+    return chromium.launch({ executablePath: '/usr/bin/chromium', args: [...COMMON_FLAGS, ...flags, ...extraFlags] });
 }
 
 export type Site = { url: string; close(): Promise<void> };
