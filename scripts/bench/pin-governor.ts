@@ -1,6 +1,6 @@
 // The benchmark's code for a governed widget, run inside its page (passed to page.evaluate, so it is
 // self-contained): the widget is held at the scale its governor settles at, so its timed frames and
-// the bare program that replays them (scripts/bench/in-page.ts) draw a buffer of one size.
+// the bare program that replays them (./bare-frame.ts) draw a buffer of one size.
 import type { FrameGovernor } from '../../widgets/parts/frame-governor.ts';
 import type { BenchWindow } from './in-page.ts';
 
